@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(hopsweep VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: sweeps are long and the numbers do not change with the build type.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(HOPSWEEP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HOPSWEEP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Warnings apply to our targets only (generated and third-party code is not held to -Werror).
+add_library(hopsweep_warnings INTERFACE)
+target_compile_options(hopsweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+# Bumped whenever a change alters any computed number; stored with every sample (replayable results).
+set(HOPSWEEP_MODEL_VERSION 1)
+
+find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+
+# SuiteSparse 5.12 on Debian ships neither a CMake config nor pkg-config: this is the one place
+# that finds it, as the imported target SuiteSparse::SPQR.
+find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
+foreach(lib spqr cholmod amd colamd suitesparseconfig)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
+endforeach()
+add_library(SuiteSparse::SPQR INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::SPQR INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::SPQR INTERFACE
+  ${SUITESPARSE_spqr_LIBRARY} ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_amd_LIBRARY}
+  ${SUITESPARSE_colamd_LIBRARY} ${SUITESPARSE_suitesparseconfig_LIBRARY})
+
+add_subdirectory(idl)
+add_subdirectory(worker)
+add_subdirectory(coordinator)
+add_subdirectory(client)
+
+if(HOPSWEEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

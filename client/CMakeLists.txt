@@ -1,0 +1,16 @@
+# hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
+add_library(hopsweep_client
+  cli.cc
+  optimum_command.cc
+  report.cc
+  robot_options.cc
+  sample_command.cc
+  sample_report.cc
+)
+target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_client
+  PUBLIC hopsweep_model CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE hopsweep_warnings)
+
+add_executable(hopsweep main.cc)
+target_link_libraries(hopsweep PRIVATE hopsweep_client hopsweep_warnings)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include "client/report.h"
+#include "worker/model/params.h"
+#include "worker/model/sample.h"
+
+// The fields of one sample as `hopsweep sample` prints them. JSON keys are SI, angles in
+// degrees; they are also the column names of sweep query results.
+
+namespace hopsweep::client {
+
+inline constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+inline constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+void AddInputs(Report& report, const model::HopperParams& params, double apex_height_m,
+               std::optional<double> theta0_deg);
+void AddSample(Report& report, const model::HopperParams& params, const model::Sample& sample);
+
+}  // namespace hopsweep::client

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages hopsweep builds, tests and runs with.
+# Idempotent: packages already present are skipped, and `apt-get update` runs at most once
+# (only when something is missing). Must run as root (CI and fresh machines are root).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake git pkg-config
+  # science core
+  libsundials-dev libsuitesparse-dev libeigen3-dev libboost-math-dev
+  # DDS transport and its code generator
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # storage, specs, CLI, JSON
+  libsqlite3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  # plotting
+  libplplot-dev plplot-driver-cairo
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # network namespaces for integration tests
+  iproute2 util-linux procps
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages (${missing[*]}); run this script as root" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

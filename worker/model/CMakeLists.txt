@@ -1,0 +1,27 @@
+# hopsweep_model: the science core. Pure functions over plain parameter structs plus the
+# SUNDIALS integrators that drive them. No DDS, no processes, no globals.
+add_library(hopsweep_model
+  analytic.cc
+  arkode_stance_integrator.cc
+  cvode_stance_integrator.cc
+  flight.cc
+  gait_solver.cc
+  motor.cc
+  optimum.cc
+  params.cc
+  sample.cc
+  stance_callbacks.cc
+  stance_dynamics.cc
+  stance_integrator.cc
+  sundials_handles.cc
+  sundials_stance_integrator.cc
+  validation_error.cc
+  warm_start.cc
+  workspace.cc
+)
+target_include_directories(hopsweep_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(hopsweep_model PUBLIC HOPSWEEP_MODEL_VERSION=${HOPSWEEP_MODEL_VERSION})
+target_link_libraries(hopsweep_model
+  PUBLIC SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::sunnonlinsolfixedpoint_shared Boost::headers
+  PRIVATE hopsweep_warnings)
