@@ -43,7 +43,7 @@ void AddRobotOptions(CLI::App& command, RobotOptions& o) {
   add("--g", r.gravity_m_per_s2, "gravity, m/s^2 (default 9.81)");
   add("--rtol", s.rtol, "integrator relative tolerance (default 1e-10)");
   add("--gait-tol", s.gait_tol_rad, "gait residual tolerance, rad (default 1e-12)");
-  add("--integrator", o.integrator, "cvode | arkode (default cvode)");
+  add("--integrator", o.integrator, "arkode | cvode (default arkode)");
   add("--method", o.method, "newton | bracketing: gait root finder (default newton)");
 }
 

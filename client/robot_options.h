@@ -15,7 +15,7 @@ namespace hopsweep::client {
 struct RobotOptions {
   std::string model = "full";
   std::string touchdown = "matched";
-  std::string integrator = "cvode";
+  std::string integrator = "arkode";
   std::string method = "newton";
   model::HopperParams params;  // Defaults: the paper's Sec. V robot.
   double apex_height_m = 0.57;

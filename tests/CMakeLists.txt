@@ -1,1 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test binary per unit, mirroring the source tree: hopsweep_add_test(worker/model/params).
+function(hopsweep_add_test path)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  string(REPLACE "/" "_" name "${path}")
+  add_executable(${name}_test ${path}_test.cc)
+  target_include_directories(${name}_test PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name}_test PRIVATE ${ARG_LIBS} GTest::gtest_main hopsweep_warnings)
+  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hopsweep_add_test(worker/model/params LIBS hopsweep_model)
+hopsweep_add_test(worker/model/stance_dynamics LIBS hopsweep_model)
+hopsweep_add_test(worker/model/stance_integrator LIBS hopsweep_model)
+hopsweep_add_test(worker/model/gait_solver LIBS hopsweep_model)
+hopsweep_add_test(worker/model/sample LIBS hopsweep_model)
+hopsweep_add_test(worker/model/analytic LIBS hopsweep_model)
+hopsweep_add_test(worker/model/optimum LIBS hopsweep_model)
+hopsweep_add_test(worker/model/warm_start LIBS hopsweep_model)
+hopsweep_add_test(client/cli LIBS hopsweep_client)
+
+if(HOPSWEEP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

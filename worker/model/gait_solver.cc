@@ -81,6 +81,24 @@ class Residual {
     return e;
   }
 
+  // Makes e moved by `step` along its sensitivities the solution (see RunNewton).
+  void AcceptLinearised(const Evaluation& e, double step, double predicted_residual) {
+    Evaluation moved = e;
+    StanceState& s = moved.trace.mid;
+    const double l_ddot = ComputeAccelerations(constants_, s[kLength], s[kAngle], s[kLengthRate],
+                                               s[kAngleRate]).length_m_per_s2;
+    // l_dot = 0 at mid-stance, so l and the work integral do not move with t_mid to first order.
+    moved.x = e.x + step;
+    moved.start = MakeStanceStart(params_.robot, gait_, moved.x);
+    moved.trace.mid_time_s += -s[kSensLengthRate] / l_ddot * step;
+    s[kLength] += s[kSensLength] * step;
+    s[kWork] += s[kSensWork] * step;
+    s[kAngle] = predicted_residual;
+    moved.trace.peak_length_rate_m_per_s += moved.trace.peak_length_rate_sensitivity * step;
+    moved.residual = predicted_residual;
+    best_ = moved;
+  }
+
   const std::optional<Evaluation>& best() const { return best_; }
   bool converged() const {
     return best_ && std::abs(best_->residual) <= params_.solver.gait_tol_rad;
@@ -102,17 +120,34 @@ std::string Describe(const Evaluation& e) {
 }
 
 // Safeguarded Newton from the guess. Returns false when it should hand over to bracketing.
-bool RunNewton(Residual& residual, double guess, GaitSolution& solution) {
+//
+// The last Newton step is applied without another integration when the quadratic model says it
+// lands within tolerance: with r'' estimated from the last two derivatives, the residual at
+// x + step is about r'' step^2 / 2, and every output moves by its sensitivity times step with
+// an error of the same (second) order. This saves the verifying integration, i.e. one of the
+// two integrations a warm-started solve needs.
+bool RunNewton(Residual& residual, double guess, const SolverOptions& options,
+               GaitSolution& solution) {
   double x = guess;
+  std::optional<Evaluation> previous;
   for (int i = 0; i < kMaxNewtonIterations; ++i) {
     ++solution.iterations;
     const Evaluation e = residual.Evaluate(x, /*with_sensitivity=*/true);
     if (e.failed || !e.reached_mid) return false;
     if (residual.converged()) return true;
-    double step = -e.residual / e.derivative;
+    const double step = -e.residual / e.derivative;
     if (!std::isfinite(step)) return false;
-    step = std::clamp(step, -0.5 * x, 0.5 * x);  // never more than halve or 1.5x per step
-    x += step;
+    if (previous && std::abs(step) < 0.5 * x) {
+      const double curvature =
+          std::abs(e.derivative - previous->derivative) / std::abs(e.x - previous->x);
+      const double predicted = 0.5 * curvature * step * step;
+      if (predicted <= options.gait_tol_rad) {
+        residual.AcceptLinearised(e, step, predicted);
+        return true;
+      }
+    }
+    previous = e;
+    x += std::clamp(step, -0.5 * x, 0.5 * x);  // never more than halve or 1.5x per step
   }
   return false;
 }
@@ -164,7 +199,8 @@ GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait
   Residual residual(params, gait, integrator, solution);
   const double guess = guess_m_per_s.value_or(LinearTheoryApexSpeed(params.robot, gait));
 
-  bool done = params.solver.method == GaitMethod::kNewton && RunNewton(residual, guess, solution);
+  bool done = params.solver.method == GaitMethod::kNewton &&
+              RunNewton(residual, guess, params.solver, solution);
   bool fell_nearby = false;
   bool bracketed = false;
   std::optional<Evaluation> failure;
@@ -192,10 +228,14 @@ GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait
     solution.status = GaitStatus::kOk;
     return solution;
   }
-  if (fell_nearby || (!best && bracketed)) {
+  if (!best) {
+    solution.status = GaitStatus::kNoPeriodicGait;
+    solution.message = "no x_dot0 tried reaches mid-stance: the stance collapses or falls over "
+                       "for every apex speed";
+  } else if (fell_nearby) {
     solution.status = GaitStatus::kFalls;
-    solution.message = "the stance falls over or collapses before mid-stance for every x_dot0 "
-                       "near the symmetric one";
+    solution.message = "the symmetric stance sits on the edge of falling: x_dot0 just past it "
+                       "falls over or collapses before mid-stance";
   } else {
     solution.status = GaitStatus::kNoPeriodicGait;
     solution.message = bracketed ? "theta(t_mid) jumps across zero: no symmetric stance"

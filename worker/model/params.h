@@ -42,8 +42,9 @@ struct MotorParams {
 };
 
 enum class IntegratorKind {
-  kCvodeAdams,  // CVODE, variable-order Adams-Moulton with fixed-point iteration (default).
-  kArkodeErk,   // ARKODE ERKStep, Dormand-Prince 5(4).
+  kArkodeErk,   // ARKODE ERKStep, Dormand-Prince 5(4): the default, faster at equal accuracy
+                // (docs/benchmarks.md).
+  kCvodeAdams,  // CVODE, variable-order Adams-Moulton with fixed-point iteration.
 };
 
 enum class GaitMethod {
@@ -58,7 +59,7 @@ struct SolverOptions {
   // The passive gait is accepted when |theta(t_mid)| <= gait_tol_rad, where t_mid is the
   // instant l_dot = 0. Allowed [1e-14, 1e-3] rad.
   double gait_tol_rad = 1e-12;
-  IntegratorKind integrator = IntegratorKind::kCvodeAdams;
+  IntegratorKind integrator = IntegratorKind::kArkodeErk;
   GaitMethod method = GaitMethod::kNewton;
 };
 

@@ -58,6 +58,7 @@ void LoadStart(const StanceConstants& c, const StanceStart& start, std::size_t s
   s[kSensAngle] = 0.0;
   s[kSensLengthRate] = start.length_rate_sensitivity;
   s[kSensAngleRate] = start.angle_rate_sensitivity;
+  s[kSensWork] = 0.0;
 }
 
 void SilenceErrors(int, const char*, const char*, char*, void*) {}

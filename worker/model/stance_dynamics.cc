@@ -60,6 +60,7 @@ void StanceDerivatives(const StanceConstants& c, const double* y, double* dydt,
   dydt[kSensAngle] = sw;
   dydt[kSensLengthRate] = dv_dl * sl + dv_dt * st + dv_dw * sw;
   dydt[kSensAngleRate] = dw_dl * sl + dw_dt * st + dw_dv * sv + dw_dw * sw;
+  dydt[kSensWork] = 2.0 * v * sv;
 }
 
 double EnergyPerMass(const StanceConstants& c, const double* y) {

@@ -16,7 +16,7 @@
 namespace hopsweep::model {
 
 // Layout of the integrated state. kWork is the integral of l_dot^2 (m^2/s), which times
-// b_tot is the stance energy bill; the last four entries are d(state)/d(x_dot0) and are only
+// b_tot is the stance energy bill; the last five entries are d(state)/d(x_dot0) and are only
 // present when the gait solver asks for forward sensitivities.
 enum StanceIndex : std::size_t {
   kLength = 0,     // l, m
@@ -28,9 +28,10 @@ enum StanceIndex : std::size_t {
   kSensAngle,      // dtheta/dx_dot0, s/m
   kSensLengthRate, // dl_dot/dx_dot0, 1
   kSensAngleRate,  // dtheta_dot/dx_dot0, 1/m
+  kSensWork,       // d(integral of l_dot^2)/dx_dot0, m
 };
 inline constexpr std::size_t kStanceStateSize = 5;
-inline constexpr std::size_t kStanceStateWithSensitivitySize = 9;
+inline constexpr std::size_t kStanceStateWithSensitivitySize = 10;
 
 struct StanceConstants {
   double gravity_m_per_s2;

@@ -50,6 +50,7 @@ struct StanceTrace {
   // stance when it happens after touchdown (NOTES.md); unset when |l_dot| peaks at touchdown.
   bool peak_speed_after_touchdown = false;
   double peak_length_rate_m_per_s = 0.0;
+  double peak_length_rate_sensitivity = 0.0;  // d l_dot / d x_dot0 there (with sensitivities)
   double liftoff_time_s = 0.0;  // Only for StanceStop::kLiftoff.
   StanceState liftoff{};
   long steps = 0;

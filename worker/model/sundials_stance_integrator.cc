@@ -75,6 +75,7 @@ StanceTrace SundialsStanceIntegrator::Integrate(const StanceConstants& constants
     if (roots[kRootPeakSpeed] != 0 && !mid_reached && !trace.peak_speed_after_touchdown) {
       trace.peak_speed_after_touchdown = true;
       trace.peak_length_rate_m_per_s = s[kLengthRate];
+      if (size > kSensLengthRate) trace.peak_length_rate_sensitivity = s[kSensLengthRate];
     }
     if (roots[kRootMidStance] != 0 && !mid_reached) {
       mid_reached = true;

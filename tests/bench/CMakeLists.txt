@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+# Speed targets live here, never in timed unit tests. Run: build/tests/bench/model_bench
+add_executable(model_bench model_bench.cc)
+target_include_directories(model_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(model_bench PRIVATE hopsweep_model benchmark::benchmark hopsweep_warnings)

@@ -1,0 +1,141 @@
+// Science-core benchmarks (issue 2 §5). One core: run with `taskset -c 0`.
+//   build/tests/bench/model_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Counters per sample: integrations (half-stance integrations) and rhs (right-hand-side
+// evaluations), so the time per sample can be split into integrations x cost per integration.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "worker/model/flight.h"
+#include "worker/model/optimum.h"
+#include "worker/model/sample.h"
+#include "worker/model/warm_start.h"
+
+namespace hopsweep::model {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+HopperParams Params(ModelKind kind, IntegratorKind integrator, double rtol,
+                    GaitMethod method = GaitMethod::kNewton) {
+  HopperParams params;
+  params.model.kind = kind;
+  params.solver.integrator = integrator;
+  params.solver.rtol = rtol;
+  params.solver.method = method;
+  return params;
+}
+
+void Report(benchmark::State& state, long samples, long integrations, long rhs) {
+  state.counters["integrations"] =
+      benchmark::Counter(static_cast<double>(integrations) / static_cast<double>(samples));
+  state.counters["rhs"] =
+      benchmark::Counter(static_cast<double>(rhs) / static_cast<double>(samples));
+  state.counters["per_sample_us"] = benchmark::Counter(
+      static_cast<double>(samples), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_sample_us"] = benchmark::Counter(
+      static_cast<double>(samples) * 1e-6,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// One cold sample: gait solve from the linear-theory guess, then the energy bill.
+void ColdSample(benchmark::State& state, ModelKind kind, IntegratorKind integrator, double rtol,
+                GaitMethod method) {
+  const HopperParams params = Params(kind, integrator, rtol, method);
+  const GaitParams gait{0.57, 15 * kDeg};
+  Workspace workspace;
+  long samples = 0, integrations = 0, rhs = 0;
+  for (auto _ : state) {
+    const Sample s = ComputeSample(params, gait, workspace);
+    benchmark::DoNotOptimize(s.energy_per_metre_J_per_m);
+    ++samples;
+    integrations += s.stats.integrations;
+    rhs += s.stats.rhs_evals;
+  }
+  Report(state, samples, integrations, rhs);
+}
+
+// A theta0 line of a sweep job (5..30 deg in 0.5 deg steps), each solve warm-started from its
+// neighbours.
+void WarmLine(benchmark::State& state, ModelKind kind, IntegratorKind integrator, double rtol) {
+  const HopperParams params = Params(kind, integrator, rtol);
+  Workspace workspace;
+  long samples = 0, integrations = 0, rhs = 0;
+  for (auto _ : state) {
+    WarmStart warm;
+    for (double theta = 5.0; theta <= 30.0 + 1e-9; theta += 0.5) {
+      const Sample s = ComputeSample(params, GaitParams{0.57, theta * kDeg}, workspace,
+                                     warm.Guess(theta * kDeg));
+      warm.Remember(theta * kDeg, s.apex_speed_m_per_s);
+      ++samples;
+      integrations += s.stats.integrations;
+      rhs += s.stats.rhs_evals;
+    }
+  }
+  Report(state, samples, integrations, rhs);
+}
+
+// One half-stance integration, the unit everything else is counted in.
+void HalfStance(benchmark::State& state, IntegratorKind integrator, double rtol) {
+  const HopperParams params = Params(ModelKind::kSlip, integrator, rtol);
+  const GaitParams gait{0.57, 15 * kDeg};
+  Workspace workspace;
+  StanceIntegrator& stance = workspace.Integrator(integrator);
+  const StanceConstants constants = MakeStanceConstants(params);
+  const StanceStart start = MakeStanceStart(params.robot, gait, 2.84);
+  long rhs = 0, n = 0;
+  for (auto _ : state) {
+    const StanceTrace t = stance.Integrate(constants, start, StanceStop::kMidStance, false, rtol);
+    benchmark::DoNotOptimize(t.mid);
+    rhs += t.rhs_evals;
+    ++n;
+  }
+  Report(state, n, n, rhs);
+}
+
+// One cell optimum to 0.01 deg: scan + Brent, warm-started along the line.
+void CellOptimum(benchmark::State& state, ModelKind kind, IntegratorKind integrator, double rtol) {
+  const HopperParams params = Params(kind, integrator, rtol);
+  Workspace workspace;
+  long samples = 0;
+  for (auto _ : state) {
+    const OptimumResult r = FindOptimum(params, 0.57, workspace);
+    benchmark::DoNotOptimize(r.theta0_opt_rad);
+    samples += r.samples;
+  }
+  state.counters["samples"] = benchmark::Counter(static_cast<double>(samples),
+                                                 benchmark::Counter::kAvgIterations);
+}
+
+constexpr auto kCvode = IntegratorKind::kCvodeAdams;
+constexpr auto kArkode = IntegratorKind::kArkodeErk;
+constexpr auto kSlip = ModelKind::kSlip;
+constexpr auto kFull = ModelKind::kFull;
+constexpr auto kNewton = GaitMethod::kNewton;
+constexpr auto kBracket = GaitMethod::kBracketing;
+
+BENCHMARK_CAPTURE(HalfStance, cvode_1e9, kCvode, 1e-9)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(HalfStance, arkode_1e9, kArkode, 1e-9)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(HalfStance, cvode_1e12, kCvode, 1e-12)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(HalfStance, arkode_1e12, kArkode, 1e-12)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(ColdSample, slip_cvode_1e9_newton, kSlip, kCvode, 1e-9, kNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, slip_arkode_1e9_newton, kSlip, kArkode, 1e-9, kNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, slip_arkode_1e9_toms748, kSlip, kArkode, 1e-9, kBracket)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, slip_cvode_1e12_newton, kSlip, kCvode, 1e-12, kNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, slip_arkode_1e12_newton, kSlip, kArkode, 1e-12, kNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, full_arkode_1e9_newton, kFull, kArkode, 1e-9, kNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ColdSample, full_arkode_1e12_newton, kFull, kArkode, 1e-12, kNewton)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(WarmLine, slip_cvode_1e9, kSlip, kCvode, 1e-9)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(WarmLine, slip_arkode_1e9, kSlip, kArkode, 1e-9)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(WarmLine, full_arkode_1e9, kFull, kArkode, 1e-9)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(CellOptimum, slip_arkode_1e10, kSlip, kArkode, 1e-10)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CellOptimum, full_arkode_1e10, kFull, kArkode, 1e-10)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hopsweep::model
+
+BENCHMARK_MAIN();

@@ -1,0 +1,39 @@
+#pragma once
+
+// Named tolerances for the test suite, each with the reason it is what it is. Tests use these
+// rather than bare literals.
+
+namespace hopsweep::testing {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// Integrator relative tolerance the physics tests run at (the CLI default).
+constexpr double kTestRtol = 1e-10;
+
+// Energy drift over a whole stance relative to the stance's energy scale. CVODE controls the
+// local error per step to ~rtol; over ~100 steps errors add up to ~100 rtol, and the energy is
+// a smooth function of the state, so 1e3 rtol bounds the drift with margin.
+constexpr double kEnergyDriftBound = 1e3 * kTestRtol;
+
+// Periodicity: liftoff angle and next apex height match theta0 and h. Both are read off the
+// liftoff event, located by CVODE's root finder to ~rtol in time, so 1e3 rtol (in rad, in m
+// relative to L) is a generous bound that still catches any asymmetry of the gait.
+constexpr double kPeriodicityBound = 1e3 * kTestRtol;
+
+// Round-off agreement for results that must agree exactly in exact arithmetic but go through
+// different floating-point operations (e.g. k/m scaling): a few hundred ulps of the quantity.
+constexpr double kRoundOff = 1e-12;
+
+// CVODE and ARKODE solve the same ODE to the same rtol; their results differ by the sum of
+// their global errors, ~100 rtol each, relative.
+constexpr double kCrossIntegratorBound = 1e3 * kTestRtol;
+
+// The convergence criterion: e_hat changes by less than this, relative, when rtol is
+// tightened tenfold from the default.
+constexpr double kConvergenceBound = 1e-8;
+
+// The paper quotes its optima to 0.1 deg (Eq. 41 values) and reads Fig. 3 to ~1 deg.
+constexpr double kPaperPrintedDigitsDeg = 0.05;
+
+}  // namespace hopsweep::testing
