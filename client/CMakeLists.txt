@@ -1,6 +1,7 @@
 # hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
 add_library(hopsweep_client
   cli.cc
+  curve_command.cc
   optimum_command.cc
   report.cc
   robot_options.cc

@@ -26,6 +26,15 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   AddRobotOptions(*optimum_app, optimum.robot);
   optimum_app->add_flag("--json", optimum.json, "print one JSON object");
 
+  CurveCommand curve;
+  CLI::App* curve_app =
+      app.add_subcommand("curve", "e_hat along a theta0 line, as in the paper's Fig. 3");
+  AddRobotOptions(*curve_app, curve.robot);
+  curve_app->add_option("--from", curve.from_deg, "first theta0, deg (default 5)");
+  curve_app->add_option("--to", curve.to_deg, "last theta0, deg (default 30)");
+  curve_app->add_option("--step", curve.step_deg, "theta0 step, deg (default 0.5)");
+  curve_app->add_flag("--csv", curve.csv, "print CSV with a header row");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -45,6 +54,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     int code = 0;
     if (sample_app->parsed()) code = RunSample(sample, buffer);
     if (optimum_app->parsed()) code = RunOptimum(optimum, buffer);
+    if (curve_app->parsed()) code = RunCurve(curve, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {

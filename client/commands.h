@@ -20,6 +20,16 @@ struct OptimumCommand {
   bool json = false;
 };
 
+// e_hat along a theta0 line (a Fig. 3 curve), warm-started from neighbour to neighbour.
+struct CurveCommand {
+  RobotOptions robot;
+  double from_deg = 5.0;
+  double to_deg = 30.0;
+  double step_deg = 0.5;
+  bool csv = false;
+};
+
+int RunCurve(const CurveCommand& command, std::ostream& out);
 int RunSample(const SampleCommand& command, std::ostream& out);
 int RunOptimum(const OptimumCommand& command, std::ostream& out);
 
