@@ -15,7 +15,9 @@ option(HOPSWEEP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Warnings apply to our targets only (generated and third-party code is not held to -Werror).
 add_library(hopsweep_warnings INTERFACE)
-target_compile_options(hopsweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(hopsweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # GCC 12 reports std::string operator+ chains as overlapping memcpy (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Bumped whenever a change alters any computed number; stored with every sample (replayable results).
 set(HOPSWEEP_MODEL_VERSION 1)

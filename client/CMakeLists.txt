@@ -3,6 +3,7 @@ add_library(hopsweep_client
   cli.cc
   curve_command.cc
   optimum_command.cc
+  plan_command.cc
   report.cc
   robot_options.cc
   sample_command.cc
@@ -10,7 +11,7 @@ add_library(hopsweep_client
 )
 target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_model hopsweep_spec CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep main.cc)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "client/commands.h"
+#include "coordinator/spec/spec_error.h"
 #include "worker/model/validation_error.h"
 
 namespace hopsweep::client {
@@ -35,6 +36,12 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   curve_app->add_option("--step", curve.step_deg, "theta0 step, deg (default 0.5)");
   curve_app->add_flag("--csv", curve.csv, "print CSV with a header row");
 
+  PlanCommand plan;
+  CLI::App* plan_app = app.add_subcommand("plan", "Validate a sweep spec; print its size and jobs");
+  plan_app->add_option("spec", plan.spec_path, "sweep spec (TOML)")->required();
+  plan_app->add_option("--max-points", plan.max_points, "reject grids above this many points");
+  plan_app->add_flag("--json", plan.json, "print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -55,9 +62,13 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (sample_app->parsed()) code = RunSample(sample, buffer);
     if (optimum_app->parsed()) code = RunOptimum(optimum, buffer);
     if (curve_app->parsed()) code = RunCurve(curve, buffer);
+    if (plan_app->parsed()) code = RunPlan(plan, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {
+    err << "hopsweep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const spec::SpecError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
+#include <string>
 
 #include "client/robot_options.h"
 
@@ -29,6 +31,14 @@ struct CurveCommand {
   bool csv = false;
 };
 
+// Validates a sweep spec and prints its size, jobs and estimated run time. Writes nothing.
+struct PlanCommand {
+  std::string spec_path;
+  std::uint64_t max_points = 100'000'000;
+  bool json = false;
+};
+
+int RunPlan(const PlanCommand& command, std::ostream& out);
 int RunCurve(const CurveCommand& command, std::ostream& out);
 int RunSample(const SampleCommand& command, std::ostream& out);
 int RunOptimum(const OptimumCommand& command, std::ostream& out);

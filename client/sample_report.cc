@@ -1,5 +1,7 @@
 #include "client/sample_report.h"
 
+#include "worker/model/sample_fields.h"
+
 namespace hopsweep::client {
 
 void AddInputs(Report& report, const model::HopperParams& params, double apex_height_m,
@@ -29,39 +31,21 @@ void AddInputs(Report& report, const model::HopperParams& params, double apex_he
 }
 
 void AddSample(Report& report, const model::HopperParams& params, const model::Sample& s) {
-  const bool has_gait =
-      s.status == model::SampleStatus::kOk || s.status == model::SampleStatus::kMotorSaturates;
-  auto value = [has_gait](double v) { return has_gait ? std::optional<double>(v) : std::nullopt; };
+  const bool has_gait = model::HasGait(s);
   report.AddText("status", "status", std::string(model::Name(s.status)));
   if (!s.message.empty()) report.AddText("message", "reason", s.message);
-  report.Add("xdot0", "apex speed x_dot0", value(s.apex_speed_m_per_s), "m/s");
-  report.Add("stance_time", "stance time T_s", value(s.stance_time_s), "s");
-  report.Add("flight_time", "flight time T_f", value(s.flight_time_s), "s");
-  report.Add("x_s", "stance distance x_s", value(s.stance_distance_m), "m");
-  report.Add("x_f", "flight distance x_f", value(s.flight_distance_m), "m");
-  report.Add("ldot_td", "leg speed at touchdown", value(s.touchdown_length_rate_m_per_s), "m/s");
-  report.Add("thetadot_td", "leg angular rate at touchdown",
-             value(s.touchdown_angle_rate_rad_per_s), "rad/s");
-  report.Add("ldot_absmax", "max |leg speed| in stance", value(s.max_length_rate_m_per_s), "m/s");
-  report.Add("l_min", "leg length at mid-stance", value(s.min_leg_length_m), "m");
-  report.Add("b_tot", "total damping b_tot", value(s.total_damping_N_s_per_m), "N s/m");
-  report.Add("p", "integral of l_dot^2", value(s.length_rate_integral_m2_per_s), "m^2/s");
-  report.Add("touchdown_loss", "touchdown impact loss", value(s.touchdown_loss_J), "J");
-  report.Add("e_s", "energy per stance e_s", value(s.stance_energy_J), "J");
-  report.Add("ehat", "energy per metre e_hat", value(s.energy_per_metre_J_per_m), "J/m");
-  report.Add("v_td", "voltage at touchdown", value(s.touchdown_voltage_V), "V");
-  report.Add("v_peak", "peak voltage", value(s.peak_voltage_V), "V");
-  report.Add("i_peak", "peak current", value(s.peak_current_A), "A");
-  report.AddBool("feasible_td", "motor feasible (touchdown test)", s.feasible_touchdown);
-  report.AddBool("feasible_stance", "motor feasible (whole stance)", s.feasible_stance);
-  if (params.model.kind == model::ModelKind::kFull) {
-    report.Add("hip_torque_peak", "peak hip torque in flight", value(s.hip_torque_peak_Nm), "N m");
-    report.Add("pitch_excursion_deg", "body pitch excursion in flight",
-               value(s.pitch_excursion_rad * kRadToDeg), "deg");
+  const bool full = params.model.kind == model::ModelKind::kFull;
+  for (const model::SampleField& f : model::SampleFields()) {
+    const bool full_only = f.name == "hip_torque_peak" || f.name == "pitch_excursion_deg";
+    if (full_only && !full) continue;
+    if (f.name == "feasible_td" || f.name == "feasible_stance") {
+      report.AddBool(std::string(f.name), std::string(f.label), f.get(s) != 0.0);
+      continue;
+    }
+    const bool known = has_gait || !f.gait_only;
+    report.Add(std::string(f.name), std::string(f.label),
+               known ? std::optional<double>(f.get(s)) : std::nullopt, std::string(f.unit));
   }
-  report.Add("gait_residual", "gait residual theta(t_mid)", s.stats.residual_rad, "rad");
-  report.Add("integrations", "half-stance integrations", s.stats.integrations, "");
-  report.Add("rhs_evals", "RHS evaluations", static_cast<double>(s.stats.rhs_evals), "");
 }
 
 }  // namespace hopsweep::client

@@ -10,6 +10,7 @@ add_library(hopsweep_model
   optimum.cc
   params.cc
   sample.cc
+  sample_fields.cc
   stance_callbacks.cc
   stance_dynamics.cc
   stance_integrator.cc
