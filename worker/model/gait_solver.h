@@ -10,9 +10,12 @@
 // time-reversal symmetric, i.e. theta = 0 at the instant l_dot = 0. One evaluation integrates
 // half a stance; the other half follows by symmetry.
 //
-// Convergence: the root is accepted when |theta(t_mid)| <= gait_tol_rad. After the search the
-// best residual is verified against max(gait_tol_rad, kResidualFloorFactor * rtol): a larger
-// one means the search closed on a discontinuity (a stance that falls), not a gait.
+// Convergence: the search stops when |theta(t_mid)| <= gait_tol_rad (for a final Newton step
+// applied along the sensitivities, when the quadratic model predicts so; the residual reported
+// is then that prediction). After the search the best residual is verified against
+// max(gait_tol_rad, kResidualFloorFactor * rtol): a larger one means the search closed on a
+// discontinuity (a stance that falls), not a gait; one in between is accepted as a gait
+// whose root is limited by the integrator's noise.
 
 namespace hopsweep::model {
 

@@ -56,8 +56,8 @@ struct SolverOptions {
   // Integrator relative tolerance; each state's absolute tolerance is rtol times its natural
   // scale (L for lengths, 1 rad, sqrt(g L) for speeds). Allowed [1e-14, 1e-3].
   double rtol = 1e-10;
-  // The passive gait is accepted when |theta(t_mid)| <= gait_tol_rad, where t_mid is the
-  // instant l_dot = 0. Allowed [1e-14, 1e-3] rad.
+  // The gait search stops when |theta(t_mid)| <= gait_tol_rad, t_mid being the instant
+  // l_dot = 0 (see gait_solver.h for the verification bound). Allowed [1e-14, 1e-3] rad.
   double gait_tol_rad = 1e-12;
   IntegratorKind integrator = IntegratorKind::kArkodeErk;
   GaitMethod method = GaitMethod::kNewton;

@@ -34,8 +34,8 @@ void SetAbsoluteTolerances(const StanceConstants& c, double rtol, std::size_t si
   a[kAngleRate] = rtol * speed / length;
   a[kWork] = rtol * speed * length;  // (m/s)^2 * s scale: speed^2 * sqrt(L/g)
   // Sensitivities ride on the steps chosen for the state and are kept out of error control
-  // (a huge absolute tolerance zeroes their error weight): they only steer Newton, and the
-  // residual that decides convergence is always the error-controlled theta.
+  // (a huge absolute tolerance zeroes their error weight): they steer Newton and move the
+  // outputs through the last, tiny Newton step; the residual itself is error-controlled.
   for (std::size_t i = kStanceStateSize; i < size; ++i) a[i] = 1e30;
 }
 
