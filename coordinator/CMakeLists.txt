@@ -1,3 +1,12 @@
 # coordinator/: spec (sweep specs, grids, jobs), store (the SQLite results database), and the
 # coordinator itself (scheduling, leases, DDS edge, main).
 add_subdirectory(spec)
+add_subdirectory(store)
+
+# hopsweep_coordinator: scheduling, leases and recording (scheduler.cc, testable without DDS),
+# the DDS edge and the process around them.
+add_library(hopsweep_coordinator
+  scheduler.cc
+)
+target_include_directories(hopsweep_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_coordinator PUBLIC hopsweep_spec hopsweep_store PRIVATE hopsweep_warnings)

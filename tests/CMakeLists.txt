@@ -2,11 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test binary per unit, mirroring the source tree: hopsweep_add_test(worker/model/params).
+# Tests that need example files or the build's programs find them through these.
+set(HOPSWEEP_TEST_DEFINES HOPSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 function(hopsweep_add_test path)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   string(REPLACE "/" "_" name "${path}")
   add_executable(${name}_test ${path}_test.cc)
   target_include_directories(${name}_test PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name}_test PRIVATE ${HOPSWEEP_TEST_DEFINES})
   target_link_libraries(${name}_test PRIVATE ${ARG_LIBS} GTest::gtest_main hopsweep_warnings)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -20,6 +24,11 @@ hopsweep_add_test(worker/model/analytic LIBS hopsweep_model)
 hopsweep_add_test(worker/model/optimum LIBS hopsweep_model)
 hopsweep_add_test(worker/model/warm_start LIBS hopsweep_model)
 hopsweep_add_test(client/cli LIBS hopsweep_client)
+hopsweep_add_test(coordinator/spec/sweep_spec LIBS hopsweep_spec)
+hopsweep_add_test(coordinator/spec/point_key LIBS hopsweep_spec)
+hopsweep_add_test(coordinator/store/results_store LIBS hopsweep_store hopsweep_spec)
+hopsweep_add_test(coordinator/store/where_filter LIBS hopsweep_store)
+hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,461 @@
+#include "coordinator/scheduler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "coordinator/spec/job_plan.h"
+#include "coordinator/spec/point_key.h"
+#include "coordinator/spec/spec_error.h"
+#include "worker/model/sample_fields.h"
+
+namespace hopsweep::coordinator {
+namespace {
+
+enum class JobStatus { kPending, kAssigned, kDone, kQuarantined };
+
+// Samples per second over a sliding window of about five seconds.
+class RateMeter {
+ public:
+  void Add(double now, std::uint64_t n) {
+    events_.push_back({now, n});
+    while (!events_.empty() && events_.front().first < now - kWindow) events_.pop_front();
+  }
+  double Rate(double now) const {
+    std::uint64_t n = 0;
+    double first = now;
+    for (const auto& [t, k] : events_) {
+      if (t >= now - kWindow) { n += k; first = std::min(first, t); }
+    }
+    const double span = std::max(now - first, 0.5);
+    return static_cast<double>(n) / span;
+  }
+
+ private:
+  static constexpr double kWindow = 5.0;
+  std::deque<std::pair<double, std::uint64_t>> events_;
+};
+
+std::string NewSweepId(const std::string& name) {
+  static std::mt19937_64 rng(std::random_device{}() ^
+                             static_cast<std::uint64_t>(
+                                 std::chrono::steady_clock::now().time_since_epoch().count()));
+  char suffix[8];
+  std::snprintf(suffix, sizeof suffix, "%06llx",
+                static_cast<unsigned long long>(rng() & 0xffffff));
+  std::string clean;
+  for (char c : name) clean += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '-';
+  return clean + "-" + suffix;
+}
+
+bool HasGaitStatus(const std::string& status) { return status == "ok" || status == "motor_saturates"; }
+
+}  // namespace
+
+struct Scheduler::Sweep {
+  store::SweepRow row;
+  spec::SweepSpec spec;
+  std::uint64_t job_size = 0;
+  std::uint64_t job_count = 0;
+  struct Job {
+    JobStatus status = JobStatus::kPending;
+    std::uint32_t attempt = 0;
+    std::uint32_t failures = 0;
+    std::uint32_t remaining = 0;  // points without a stored result
+    std::string worker;
+    double deadline = 0;
+  };
+  std::vector<Job> jobs;
+  std::deque<std::uint64_t> pending;
+  std::uint64_t done = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t duplicates = 0;
+  std::uint32_t quarantined = 0;
+  RateMeter rate;
+  double last_now = 0;
+};
+
+struct Scheduler::Worker {
+  WorkerInfo info;
+  std::uint32_t credits = 0;
+  std::uint64_t assigned_total = 0;  // jobs sent to it by this coordinator
+  std::uint64_t received = 0;        // jobs it says it has received
+  double last_seen = 0;
+  std::set<std::pair<std::string, std::uint64_t>> holding;
+};
+
+Scheduler::Scheduler(store::ResultsStore& store, JobTransport& transport, SchedulerOptions options)
+    : store_(store), transport_(transport), options_(options) {}
+
+Scheduler::~Scheduler() = default;
+
+Scheduler::Sweep* Scheduler::Find(const std::string& id) {
+  auto it = sweeps_.find(id);
+  return it == sweeps_.end() ? nullptr : it->second.get();
+}
+
+void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now) {
+  auto sweep = std::make_unique<Sweep>();
+  sweep->row = row;
+  sweep->spec = std::move(spec);
+  sweep->job_size = spec::JobSize(sweep->spec);
+  sweep->job_count = spec::JobCount(sweep->spec);
+  sweep->jobs.resize(sweep->job_count);
+  const std::vector<std::uint32_t> done = store_.DoneCountsPerJob(row.id, sweep->job_size, sweep->job_count);
+  std::set<std::uint64_t> quarantined;
+  for (const store::QuarantinedJob& q : store_.Quarantined(row.id)) quarantined.insert(q.job);
+  for (std::uint64_t j = 0; j < sweep->job_count; ++j) {
+    const spec::JobRange range = spec::JobAt(sweep->spec, j);
+    Sweep::Job& job = sweep->jobs[j];
+    job.remaining = static_cast<std::uint32_t>(range.end - range.begin) - done[j];
+    if (quarantined.count(j) > 0) {
+      job.status = JobStatus::kQuarantined;
+      ++sweep->quarantined;
+    } else if (job.remaining == 0) {
+      job.status = JobStatus::kDone;
+    } else {
+      sweep->pending.push_back(j);
+    }
+  }
+  const store::SweepCounts counts = store_.Counts(row.id);
+  sweep->done = counts.done;
+  sweep->failed = counts.failed;
+  sweep->duplicates = row.duplicates;
+  sweep->last_now = now;
+  round_robin_.push_back(row.id);
+  Sweep& ref = *sweep;
+  sweeps_[row.id] = std::move(sweep);
+  MaybeFinish(ref);
+}
+
+void Scheduler::Resume(double now) {
+  for (const store::SweepRow& row : store_.Sweeps()) {
+    if (row.state != "running" || Find(row.id)) continue;
+    spec::SweepSpec spec = spec::ParseSpec(row.spec_text, row.name + " (stored)", options_.limits);
+    AddSweep(row, std::move(spec), now);
+  }
+}
+
+SubmitResult Scheduler::Submit(const std::string& spec_text, const std::string& source, double now) {
+  SubmitResult result;
+  spec::SweepSpec spec;
+  try {
+    spec = spec::ParseSpec(spec_text, source, options_.limits);
+  } catch (const spec::SpecError& e) {
+    result.error = e.what();
+    return result;  // nothing written
+  }
+  store::SweepRow row;
+  row.id = NewSweepId(spec.name);
+  row.name = spec.name;
+  row.spec_text = spec_text;
+  row.state = "running";
+  row.total = spec.total_points;
+  row.job_size = spec::JobSize(spec);
+  store_.CreateSweep(row);
+  result.ok = true;
+  result.sweep_id = row.id;
+  result.total = spec.total_points;
+  result.jobs = spec::JobCount(spec);
+  AddSweep(row, std::move(spec), now);
+  for (auto& [id, worker] : workers_) Dispatch(*worker, now);
+  return result;
+}
+
+bool Scheduler::Cancel(const std::string& sweep_id, std::string& error) {
+  Sweep* sweep = Find(sweep_id);
+  if (!sweep) {
+    error = store_.Sweep(sweep_id) ? "sweep " + sweep_id + " is not running"
+                                   : "unknown sweep id " + sweep_id;
+    return false;
+  }
+  sweep->pending.clear();
+  for (Sweep::Job& job : sweep->jobs) {
+    if (job.status == JobStatus::kPending || job.status == JobStatus::kAssigned) {
+      job.status = JobStatus::kQuarantined;  // never dispatched again
+    }
+  }
+  for (auto& [id, worker] : workers_) {
+    for (auto it = worker->holding.begin(); it != worker->holding.end();) {
+      it = it->first == sweep_id ? worker->holding.erase(it) : std::next(it);
+    }
+  }
+  store_.SetState(sweep_id, "cancelled", "cancelled with " + std::to_string(sweep->done) + " of " +
+                                             std::to_string(sweep->row.total) + " points done");
+  round_robin_.erase(std::remove(round_robin_.begin(), round_robin_.end(), sweep_id), round_robin_.end());
+  sweeps_.erase(sweep_id);
+  return true;
+}
+
+void Scheduler::OnWorkRequest(const WorkerInfo& info, std::uint32_t credits,
+                              std::uint64_t received_jobs, double now) {
+  auto& slot = workers_[info.id];
+  if (!slot) slot = std::make_unique<Worker>();
+  Worker& worker = *slot;
+  worker.info = info;
+  worker.last_seen = now;
+  worker.received = std::max(worker.received, received_jobs);
+  // Assignments still in flight count against the credits the worker reported.
+  const std::uint64_t in_flight =
+      worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
+  worker.credits = credits > in_flight ? credits - static_cast<std::uint32_t>(in_flight) : 0;
+  Dispatch(worker, now);
+}
+
+bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, Assignment& a) {
+  const spec::JobRange range = spec::JobAt(sweep.spec, j);
+  std::vector<std::uint64_t> done = store_.DoneIndices(sweep.row.id, range.begin, range.end);
+  if (done.size() < range.end - range.begin) {
+    // Points an earlier sweep already computed are linked, not recomputed.
+    std::vector<std::pair<std::uint64_t, std::string>> missing;
+    std::size_t d = 0;
+    for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
+      if (d < done.size() && done[d] == idx) { ++d; continue; }
+      const spec::Point p = spec::PointAt(sweep.spec, idx);
+      missing.push_back({idx, spec::PointKey(p.params, p.gait)});
+    }
+    const std::uint64_t linked = store_.LinkExisting(sweep.row.id, missing);
+    if (linked > 0) {
+      counters_.reused += linked;
+      done = store_.DoneIndices(sweep.row.id, range.begin, range.end);
+      const store::SweepCounts counts = store_.Counts(sweep.row.id);
+      sweep.done = counts.done;
+      sweep.failed = counts.failed;
+    }
+  }
+  Sweep::Job& job = sweep.jobs[j];
+  job.remaining = static_cast<std::uint32_t>(range.end - range.begin - done.size());
+  if (job.remaining == 0) {
+    CompleteJob(sweep, j);
+    return false;
+  }
+  a.sweep_id = sweep.row.id;
+  a.job = j;
+  a.attempt = job.attempt;
+  a.begin = range.begin;
+  a.end = range.end;
+  a.offsets.clear();
+  if (!done.empty()) {
+    std::size_t d = 0;
+    for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
+      if (d < done.size() && done[d] == idx) { ++d; continue; }
+      a.offsets.push_back(static_cast<std::uint32_t>(idx - range.begin));
+    }
+  }
+  a.spec_text = sweep.row.spec_text;
+  a.lease_ms = options_.lease_ms;
+  return true;
+}
+
+void Scheduler::Dispatch(Worker& worker, double now) {
+  while (worker.credits > 0 && !round_robin_.empty()) {
+    // Fair share: one job from each running sweep in turn.
+    bool assigned = false;
+    for (std::size_t tries = 0; tries < round_robin_.size() && !assigned; ++tries) {
+      next_sweep_ = (next_sweep_ + 1) % round_robin_.size();
+      Sweep* sweep = Find(round_robin_[next_sweep_]);
+      while (sweep && !sweep->pending.empty() && !assigned) {
+        const std::uint64_t j = sweep->pending.front();
+        sweep->pending.pop_front();
+        Sweep::Job& job = sweep->jobs[j];
+        if (job.status != JobStatus::kPending) continue;
+        Assignment a;
+        a.worker_id = worker.info.id;
+        if (!PrepareJob(*sweep, j, a)) continue;
+        job.status = JobStatus::kAssigned;
+        job.worker = worker.info.id;
+        job.deadline = now + options_.lease_ms / 1000.0;
+        worker.holding.insert({sweep->row.id, j});
+        ++worker.assigned_total;
+        --worker.credits;
+        transport_.Assign(a);
+        assigned = true;
+      }
+    }
+    if (!assigned) break;
+  }
+}
+
+void Scheduler::OnResults(const ResultBatchIn& batch, double now) {
+  Sweep* sweep = Find(batch.sweep_id);
+  if (!sweep) {
+    const auto stored = store_.Sweep(batch.sweep_id);
+    if (!stored) { ++counters_.stale; return; }
+    // A finished or cancelled sweep: its late results are still recorded exactly once.
+  }
+  const spec::SweepSpec* spec = sweep ? &sweep->spec : nullptr;
+  std::optional<spec::SweepSpec> parsed;
+  if (!spec) {
+    const auto stored = store_.Sweep(batch.sweep_id);
+    try {
+      parsed = spec::ParseSpec(stored->spec_text, stored->name, options_.limits);
+    } catch (const spec::SpecError&) {
+      ++counters_.malformed;
+      return;
+    }
+    spec = &*parsed;
+  }
+  if (batch.job >= spec::JobCount(*spec)) { ++counters_.malformed; return; }
+  const spec::JobRange range = spec::JobAt(*spec, batch.job);
+  if (batch.begin != range.begin) { ++counters_.malformed; return; }
+  const std::size_t field_count = model::SampleFields().size();
+  std::vector<store::RecordedSample> records;
+  records.reserve(batch.samples.size());
+  std::uint64_t failed = 0;
+  for (const ResultSample& s : batch.samples) {
+    const bool ok_shape = s.offset < range.end - range.begin && s.values.size() == field_count &&
+                          model::ParseSampleStatus(s.status).has_value() &&
+                          std::all_of(s.values.begin(), s.values.end(),
+                                      [](double v) { return std::isfinite(v); });
+    if (!ok_shape) { ++counters_.malformed; continue; }
+    const std::uint64_t idx = range.begin + s.offset;
+    const spec::Point p = spec::PointAt(*spec, idx);
+    store::RecordedSample r;
+    r.idx = idx;
+    r.key = spec::PointKey(p.params, p.gait);
+    r.params = p.params;
+    r.gait = p.gait;
+    r.status = s.status;
+    r.message = s.message;
+    r.values = s.values;
+    r.provenance = {batch.worker_id, batch.host, batch.build_version, s.wall_time_us};
+    if (!HasGaitStatus(s.status)) ++failed;
+    records.push_back(std::move(r));
+  }
+  if (records.empty()) return;
+  const store::ResultsStore::BatchOutcome outcome = store_.Record(batch.sweep_id, records);
+  counters_.duplicates += outcome.duplicates;
+  if (!sweep) return;
+  sweep->duplicates += outcome.duplicates;
+  sweep->done += outcome.inserted;
+  // Failed counts only newly inserted points; duplicates come from points counted before.
+  if (outcome.duplicates == 0) sweep->failed += failed;
+  else sweep->failed = store_.Counts(batch.sweep_id).failed;
+  sweep->rate.Add(now, outcome.inserted);
+  Sweep::Job& job = sweep->jobs[batch.job];
+  job.remaining = job.remaining > outcome.inserted
+                      ? job.remaining - static_cast<std::uint32_t>(outcome.inserted) : 0;
+  if (job.remaining == 0 && job.status != JobStatus::kDone) {
+    CompleteJob(*sweep, batch.job);
+  } else if (batch.last && job.status == JobStatus::kAssigned && job.worker == batch.worker_id &&
+             batch.attempt == job.attempt && job.remaining > 0) {
+    // The worker says it is finished but points are missing: hand the rest out again.
+    FailJob(*sweep, batch.job, "worker finished the job with points missing");
+  }
+  if (auto it = workers_.find(batch.worker_id); it != workers_.end()) it->second->last_seen = now;
+}
+
+void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
+  Sweep::Job& job = sweep.jobs[j];
+  if (auto it = workers_.find(job.worker); it != workers_.end()) {
+    it->second->holding.erase({sweep.row.id, j});
+  }
+  job.status = JobStatus::kDone;
+  job.worker.clear();
+  MaybeFinish(sweep);
+}
+
+void Scheduler::FailJob(Sweep& sweep, std::uint64_t j, const std::string& why) {
+  Sweep::Job& job = sweep.jobs[j];
+  if (auto it = workers_.find(job.worker); it != workers_.end()) {
+    it->second->holding.erase({sweep.row.id, j});
+  }
+  job.worker.clear();
+  ++job.failures;
+  ++job.attempt;
+  if (job.failures >= options_.max_failures) {
+    job.status = JobStatus::kQuarantined;
+    ++sweep.quarantined;
+    store_.Quarantine(sweep.row.id, {j, job.failures, why});
+    MaybeFinish(sweep);
+    return;
+  }
+  job.status = JobStatus::kPending;
+  sweep.pending.push_front(j);  // retried first
+  ++counters_.reissued;
+}
+
+void Scheduler::OnWorkerLost(const std::string& worker_id, double now) {
+  auto it = workers_.find(worker_id);
+  if (it == workers_.end()) return;
+  const auto holding = it->second->holding;
+  workers_.erase(it);
+  for (const auto& [sweep_id, j] : holding) {
+    Sweep* sweep = Find(sweep_id);
+    if (sweep && sweep->jobs[j].status == JobStatus::kAssigned && sweep->jobs[j].worker == worker_id) {
+      FailJob(*sweep, j, "worker " + worker_id + " was lost while running it");
+    }
+  }
+  for (auto& [id, worker] : workers_) Dispatch(*worker, now);
+}
+
+void Scheduler::Tick(double now) {
+  std::vector<std::string> silent;
+  for (auto& [id, worker] : workers_) {
+    if (now - worker->last_seen > options_.worker_timeout_s) silent.push_back(id);
+  }
+  for (const std::string& id : silent) OnWorkerLost(id, now);
+  for (auto& [id, sweep] : sweeps_) {
+    for (std::uint64_t j = 0; j < sweep->job_count; ++j) {
+      const Sweep::Job& job = sweep->jobs[j];
+      if (job.status == JobStatus::kAssigned && now > job.deadline) {
+        FailJob(*sweep, j, "lease of " + std::to_string(options_.lease_ms) + " ms expired");
+      }
+    }
+    sweep->last_now = now;
+  }
+  for (auto& [id, worker] : workers_) Dispatch(*worker, now);
+}
+
+void Scheduler::MaybeFinish(Sweep& sweep) {
+  for (const Sweep::Job& job : sweep.jobs) {
+    if (job.status == JobStatus::kPending || job.status == JobStatus::kAssigned) return;
+  }
+  const std::string message =
+      sweep.quarantined == 0
+          ? ""
+          : std::to_string(sweep.quarantined) + " job(s) quarantined after " +
+                std::to_string(options_.max_failures) + " failures; their points are missing";
+  sweep.row.state = "done";
+  sweep.row.message = message;
+  store_.SetState(sweep.row.id, "done", message);
+}
+
+std::vector<SweepProgress> Scheduler::Progress() const {
+  std::vector<SweepProgress> out;
+  for (const auto& [id, sweep] : sweeps_) {
+    SweepProgress p;
+    p.id = id;
+    p.name = sweep->row.name;
+    p.state = sweep->row.state;
+    p.total = sweep->row.total;
+    p.done = sweep->done;
+    p.failed = sweep->failed;
+    p.duplicates = sweep->duplicates;
+    p.quarantined_jobs = sweep->quarantined;
+    p.samples_per_s = sweep->rate.Rate(sweep->last_now);
+    const double left = static_cast<double>(p.total > p.done ? p.total - p.done : 0);
+    p.eta_s = p.samples_per_s > 0 ? left / p.samples_per_s : -1;
+    p.message = sweep->row.message;
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::uint32_t Scheduler::WorkersAlive() const { return static_cast<std::uint32_t>(workers_.size()); }
+
+bool Scheduler::HasActiveSweeps() const {
+  for (const auto& [id, sweep] : sweeps_) {
+    if (sweep->row.state == "running") return true;
+  }
+  return false;
+}
+
+bool Scheduler::IsFinished(const std::string& sweep_id) const {
+  auto it = sweeps_.find(sweep_id);
+  return it != sweeps_.end() && it->second->row.state != "running";
+}
+
+}  // namespace hopsweep::coordinator

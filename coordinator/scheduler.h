@@ -1,0 +1,107 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "coordinator/job_transport.h"
+#include "coordinator/spec/sweep_spec.h"
+#include "coordinator/store/results_store.h"
+
+// The coordinator's brain, free of DDS and threads: accepts sweeps, cuts them into jobs, hands
+// jobs to workers that ask (pull with credits), re-issues the jobs of lost workers and of
+// expired leases, quarantines jobs that fail too often, and records every result exactly once
+// through the store. Time is passed in (seconds, monotonic) so tests drive it.
+
+namespace hopsweep::coordinator {
+
+struct SchedulerOptions {
+  std::uint32_t lease_ms = 30000;    // a job unfinished after this is re-issued
+  std::uint32_t max_failures = 3;    // crashes + expired leases before quarantine
+  double worker_timeout_s = 10.0;    // a worker silent this long is treated as lost
+  spec::SpecLimits limits;
+};
+
+struct SweepProgress {
+  std::string id;
+  std::string name;
+  std::string state;
+  std::uint64_t total = 0;
+  std::uint64_t done = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t duplicates = 0;
+  std::uint32_t quarantined_jobs = 0;
+  double samples_per_s = 0;
+  double eta_s = 0;
+  std::string message;
+};
+
+struct SchedulerCounters {
+  std::uint64_t malformed = 0;      // results that fail validation (ignored)
+  std::uint64_t stale = 0;          // results for unknown sweeps (ignored)
+  std::uint64_t duplicates = 0;     // results for points already stored (harmless)
+  std::uint64_t reissued = 0;       // jobs handed out again after a loss or expired lease
+  std::uint64_t reused = 0;         // points linked from earlier sweeps instead of computed
+};
+
+struct SubmitResult {
+  bool ok = false;
+  std::string sweep_id;
+  std::string error;
+  std::uint64_t total = 0;
+  std::uint64_t jobs = 0;
+};
+
+class Scheduler {
+ public:
+  Scheduler(store::ResultsStore& store, JobTransport& transport, SchedulerOptions options);
+  ~Scheduler();
+
+  // Picks up every sweep the store says is running (after a coordinator restart).
+  void Resume(double now);
+
+  // Parses and validates the spec first: a rejected sweep writes nothing.
+  SubmitResult Submit(const std::string& spec_text, const std::string& source, double now);
+  bool Cancel(const std::string& sweep_id, std::string& error);
+
+  void OnWorkRequest(const WorkerInfo& worker, std::uint32_t credits, std::uint64_t received_jobs,
+                     double now);
+  // Validates the batch; a malformed one is counted and ignored, never thrown.
+  void OnResults(const ResultBatchIn& batch, double now);
+  void OnWorkerLost(const std::string& worker_id, double now);
+  // Lease expiry, worker timeouts, dispatch to idle workers.
+  void Tick(double now);
+
+  std::vector<SweepProgress> Progress() const;
+  std::uint32_t WorkersAlive() const;
+  const SchedulerCounters& counters() const { return counters_; }
+  bool HasActiveSweeps() const;
+  bool IsFinished(const std::string& sweep_id) const;
+
+ private:
+  struct Sweep;
+  struct Worker;
+
+  Sweep* Find(const std::string& id);
+  void AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now);
+  void Dispatch(Worker& worker, double now);
+  bool PrepareJob(Sweep& sweep, std::uint64_t job, Assignment& assignment);
+  void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
+  void CompleteJob(Sweep& sweep, std::uint64_t job);
+  void MaybeFinish(Sweep& sweep);
+
+  store::ResultsStore& store_;
+  JobTransport& transport_;
+  SchedulerOptions options_;
+  std::map<std::string, std::unique_ptr<Sweep>> sweeps_;
+  std::vector<std::string> round_robin_;
+  std::size_t next_sweep_ = 0;
+  std::map<std::string, std::unique_ptr<Worker>> workers_;
+  SchedulerCounters counters_;
+};
+
+}  // namespace hopsweep::coordinator

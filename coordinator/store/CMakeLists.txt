@@ -1,0 +1,9 @@
+# hopsweep_store: the SQLite results database (sweeps, samples, exactly-once links, filters).
+find_package(SQLite3 REQUIRED)
+add_library(hopsweep_store
+  results_store.cc
+  sqlite.cc
+  where_filter.cc
+)
+target_include_directories(hopsweep_store PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_store PUBLIC hopsweep_model SQLite::SQLite3 PRIVATE hopsweep_warnings)

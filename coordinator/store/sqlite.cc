@@ -1,0 +1,85 @@
+#include "coordinator/store/sqlite.h"
+
+namespace hopsweep::store {
+
+Database::Database(const std::string& path, Mode mode) {
+  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
+                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int code = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  if (code != SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw StoreError("cannot open database " + path + ": " + message);
+  }
+  // Readers (the CLI's --db commands) and the coordinator may overlap; wait rather than fail.
+  sqlite3_busy_timeout(db_, 5000);
+}
+
+Database::~Database() { sqlite3_close(db_); }
+
+void Database::Check(int code, const char* what) const {
+  if (code != SQLITE_OK && code != SQLITE_ROW && code != SQLITE_DONE) {
+    throw StoreError(std::string(what) + ": " + sqlite3_errmsg(db_));
+  }
+}
+
+void Database::Execute(const std::string& sql) {
+  char* error = nullptr;
+  const int code = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error);
+  if (code != SQLITE_OK) {
+    const std::string message = error ? error : sqlite3_errstr(code);
+    sqlite3_free(error);
+    throw StoreError("SQL failed (" + sql.substr(0, 60) + "): " + message);
+  }
+}
+
+Statement Database::Prepare(const std::string& sql) {
+  sqlite3_stmt* stmt = nullptr;
+  Check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr), "prepare");
+  return Statement(*this, stmt);
+}
+
+Statement& Statement::Bind(int index, double value) {
+  db_->Check(sqlite3_bind_double(stmt_, index, value), "bind");
+  return *this;
+}
+
+Statement& Statement::Bind(int index, std::int64_t value) {
+  db_->Check(sqlite3_bind_int64(stmt_, index, value), "bind");
+  return *this;
+}
+
+Statement& Statement::Bind(int index, const std::string& value) {
+  db_->Check(sqlite3_bind_text(stmt_, index, value.c_str(), static_cast<int>(value.size()),
+                               SQLITE_TRANSIENT), "bind");
+  return *this;
+}
+
+Statement& Statement::BindNull(int index) {
+  db_->Check(sqlite3_bind_null(stmt_, index), "bind");
+  return *this;
+}
+
+bool Statement::Step() {
+  const int code = sqlite3_step(stmt_);
+  db_->Check(code, "step");
+  return code == SQLITE_ROW;
+}
+
+void Statement::Run() {
+  Step();
+  Reset();
+}
+
+void Statement::Reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+std::string Statement::Text(int column) const {
+  const unsigned char* text = sqlite3_column_text(stmt_, column);
+  return text ? reinterpret_cast<const char*>(text) : "";
+}
+
+}  // namespace hopsweep::store

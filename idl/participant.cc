@@ -1,0 +1,124 @@
+#include "idl/participant.h"
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace hopsweep::dds {
+namespace {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+namespace fdds = eprosima::fastdds::dds;
+
+// Fast DDS keeps loaded profiles process-wide; load each file once.
+void LoadProfiles(const std::string& file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard lock(mutex);
+  if (loaded.count(file) > 0) return;
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load DDS profile file " + file);
+  }
+  loaded.insert(file);
+}
+
+}  // namespace
+
+DdsConfig ResolveConfig(DdsConfig config) {
+  if (config.profile_file.empty()) {
+    const char* env = std::getenv("HOPSWEEP_DDS_PROFILE");
+    config.profile_file = env && *env ? env : HOPSWEEP_DEFAULT_PROFILE_FILE;
+  }
+  if (config.domain_id < 0) {
+    const char* env = std::getenv("HOPSWEEP_DOMAIN");
+    config.domain_id = env && *env ? std::atoi(env) : 0;
+  }
+  if (config.domain_id < 0 || config.domain_id > 232) {
+    throw DdsError("DDS domain id " + std::to_string(config.domain_id) +
+                   " is outside the allowed range [0, 232]");
+  }
+  return config;
+}
+
+Participant::Participant(const DdsConfig& requested, const std::string& name,
+                         fdds::DomainParticipantListener* listener) {
+  const DdsConfig config = ResolveConfig(requested);
+  LoadProfiles(config.profile_file);
+  domain_id_ = config.domain_id;
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("profile " + config.participant_profile + " not found in " +
+                   config.profile_file);
+  }
+  qos.name(name);
+  // The participant listener hears discovery only (not a status, so not masked); data
+  // callbacks go to each reader's own listener.
+  participant_ = factory->create_participant(config.domain_id, qos, listener,
+                                             fdds::StatusMask::none());
+  if (participant_ == nullptr) throw DdsError("cannot create DDS participant " + name);
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create DDS publisher/subscriber for " + name);
+  }
+}
+
+Participant::~Participant() {
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::TopicFor(const std::string& topic_name, fdds::TopicDataType* type) {
+  auto it = topics_.find(topic_name);
+  if (it != topics_.end()) {
+    delete type;
+    return it->second;
+  }
+  fdds::TypeSupport support(type);
+  support.register_type(participant_);
+  fdds::Topic* topic =
+      participant_->create_topic(topic_name, support.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw DdsError("cannot create topic " + topic_name);
+  topics_[topic_name] = topic;
+  return topic;
+}
+
+fdds::DataWriter* Participant::CreateWriter(fdds::Topic* topic, fdds::DataWriterListener* listener) {
+  fdds::DataWriter* writer =
+      publisher_->create_datawriter_with_profile(topic, topic->get_name(), listener);
+  if (writer == nullptr) throw DdsError("cannot create writer for " + topic->get_name() +
+                                        " (is its data_writer profile in the XML file?)");
+  return writer;
+}
+
+fdds::DataReader* Participant::CreateReader(fdds::Topic* topic,
+                                            fdds::DataReaderListener* listener,
+                                            const std::string& filter,
+                                            const std::vector<std::string>& parameters) {
+  fdds::TopicDescription* description = topic;
+  if (!filter.empty()) {
+    const std::string name = topic->get_name() + "_filtered_" + std::to_string(filtered_topics_++);
+    description = participant_->create_contentfilteredtopic(name, topic, filter, parameters);
+    if (description == nullptr) throw DdsError("cannot create filter '" + filter + "'");
+  }
+  fdds::DataReader* reader =
+      subscriber_->create_datareader_with_profile(description, topic->get_name(), listener);
+  if (reader == nullptr) throw DdsError("cannot create reader for " + topic->get_name() +
+                                        " (is its data_reader profile in the XML file?)");
+  return reader;
+}
+
+std::string ParticipantKey(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  std::ostringstream out;
+  out << prefix;
+  return out.str();
+}
+
+}  // namespace hopsweep::dds

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// The one place hopsweep creates DDS participants. Everything about the network — transports,
+// discovery (initial peers or a discovery server), leases, security — comes from an XML
+// profile file, so changing any of it is a profile change, not a code change:
+//   file:    --dds-profile FILE, else $HOPSWEEP_DDS_PROFILE, else deploy/dds/hopsweep-local.xml
+//   domain:  --domain N, else $HOPSWEEP_DOMAIN, else 0
+// QoS for each topic's writer and reader is the data_writer / data_reader profile named after
+// the topic. Participant owns every entity it creates and deletes them all on destruction.
+
+namespace hopsweep::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DdsConfig {
+  std::string profile_file;  // empty: environment, then the built-in default path
+  int domain_id = -1;        // < 0: environment, then 0
+  std::string participant_profile = "hopsweep_participant";
+};
+
+// Fills the empty fields from the environment and defaults.
+DdsConfig ResolveConfig(DdsConfig config);
+
+class Participant {
+ public:
+  Participant(const DdsConfig& config, const std::string& name,
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // Registers the type (once) and creates or finds the topic.
+  eprosima::fastdds::dds::Topic* TopicFor(const std::string& topic_name,
+                                          eprosima::fastdds::dds::TopicDataType* type);
+
+  eprosima::fastdds::dds::DataWriter* CreateWriter(
+      eprosima::fastdds::dds::Topic* topic,
+      eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
+
+  // filter: a ContentFilteredTopic expression ("worker_id = %0") with its parameters, or empty.
+  eprosima::fastdds::dds::DataReader* CreateReader(
+      eprosima::fastdds::dds::Topic* topic,
+      eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      const std::string& filter = "", const std::vector<std::string>& parameters = {});
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  int domain_id() const { return domain_id_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  int filtered_topics_ = 0;
+  int domain_id_ = 0;
+};
+
+// Guid prefix of the participant that wrote a sample / that discovery reports, as text: ties a
+// worker's messages to its participant so a lost participant names its worker.
+std::string ParticipantKey(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+
+}  // namespace hopsweep::dds
