@@ -21,6 +21,14 @@ target_compile_options(hopsweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
 
 # Bumped whenever a change alters any computed number; stored with every sample (replayable results).
 set(HOPSWEEP_MODEL_VERSION 1)
+# The build version stored as provenance with every sample: the git commit at configure time.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE HOPSWEEP_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HOPSWEEP_GIT_VERSION)
+  set(HOPSWEEP_GIT_VERSION "unknown")
+endif()
+set(HOPSWEEP_BUILD_VERSION "${PROJECT_VERSION}+${HOPSWEEP_GIT_VERSION}")
 
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)

@@ -1,17 +1,23 @@
 # hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
 add_library(hopsweep_client
   cli.cc
+  control_client.cc
   curve_command.cc
+  local_workers.cc
   optimum_command.cc
   plan_command.cc
+  progress_bar.cc
   report.cc
+  result_printer.cc
   robot_options.cc
+  run_command.cc
   sample_command.cc
   sample_report.cc
+  sweep_commands.cc
 )
 target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model hopsweep_spec CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep main.cc)

@@ -6,6 +6,7 @@
 
 #include "client/commands.h"
 #include "coordinator/spec/spec_error.h"
+#include "coordinator/store/where_filter.h"
 #include "worker/model/validation_error.h"
 
 namespace hopsweep::client {
@@ -42,6 +43,49 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   plan_app->add_option("--max-points", plan.max_points, "reject grids above this many points");
   plan_app->add_flag("--json", plan.json, "print one JSON object");
 
+  auto add_dds = [](CLI::App* command, DdsOptions& dds) {
+    command->add_option("--domain", dds.domain, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
+    command->add_option("--dds-profile", dds.profile, "Fast DDS XML profile file");
+    command->add_option("--timeout", dds.timeout_s, "seconds to wait for the coordinator (default 10)");
+  };
+  SweepCommand sweep;
+  CLI::App* submit_app = app.add_subcommand("submit", "Submit a sweep spec to the coordinator");
+  submit_app->add_option("spec", sweep.spec_path, "sweep spec (TOML)")->required();
+  submit_app->add_option("--max-points", sweep.max_points, "reject grids above this many points");
+  submit_app->add_flag("--json", sweep.json, "print the reply as JSON");
+  add_dds(submit_app, sweep.dds);
+  CLI::App* watch_app = app.add_subcommand("watch", "Follow a sweep's progress until it ends");
+  watch_app->add_option("id", sweep.sweep_id, "sweep id")->required();
+  add_dds(watch_app, sweep.dds);
+  CLI::App* status_app = app.add_subcommand("status", "Coordinator, workers and sweeps now");
+  status_app->add_option("id", sweep.sweep_id, "only this sweep");
+  status_app->add_flag("--json", sweep.json, "print JSON");
+  add_dds(status_app, sweep.dds);
+  CLI::App* list_app = app.add_subcommand("list", "Every sweep with its counts");
+  list_app->add_option("--db", sweep.db, "read this database directly (no coordinator)");
+  list_app->add_option("--format", sweep.format, "table | csv | json");
+  add_dds(list_app, sweep.dds);
+  CLI::App* cancel_app = app.add_subcommand("cancel", "Cancel a running sweep");
+  cancel_app->add_option("id", sweep.sweep_id, "sweep id")->required();
+  add_dds(cancel_app, sweep.dds);
+  CLI::App* query_app = app.add_subcommand("query", "A sweep's samples, filtered");
+  query_app->add_option("id", sweep.sweep_id, "sweep id")->required();
+  query_app->add_option("--where", sweep.where, "filter, e.g. \"model = 'full' and ehat < 6\"");
+  query_app->add_option("--format", sweep.format, "table | csv | json");
+  query_app->add_option("--db", sweep.db, "read this database directly (no coordinator)");
+  add_dds(query_app, sweep.dds);
+
+  RunCommand run;
+  CLI::App* run_app = app.add_subcommand(
+      "run", "Run a sweep here: embedded coordinator + local workers, then exit");
+  run_app->add_option("spec", run.spec_path, "sweep spec (TOML)")->required();
+  run_app->add_option("--workers", run.workers, "worker processes (default 2)");
+  run_app->add_option("--threads", run.threads_per_worker, "threads per worker (default 1)");
+  run_app->add_option("--db", run.db, "results database (default hopsweep.db)");
+  run_app->add_option("--max-points", run.max_points, "reject grids above this many points");
+  run_app->add_option("--lease", run.lease_s, "job lease before re-issue, s (default 30)");
+  add_dds(run_app, run.dds);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -63,12 +107,25 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (optimum_app->parsed()) code = RunOptimum(optimum, buffer);
     if (curve_app->parsed()) code = RunCurve(curve, buffer);
     if (plan_app->parsed()) code = RunPlan(plan, buffer);
+    if (submit_app->parsed()) code = RunSubmit(sweep, buffer);
+    if (watch_app->parsed()) code = RunWatch(sweep, buffer);
+    if (status_app->parsed()) code = RunStatus(sweep, buffer);
+    if (list_app->parsed()) code = RunList(sweep, buffer);
+    if (cancel_app->parsed()) code = RunCancel(sweep, buffer);
+    if (query_app->parsed()) code = RunQuery(sweep, buffer);
+    if (run_app->parsed()) code = RunSweep(run, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const spec::SpecError& e) {
+    err << "hopsweep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const store::FilterError& e) {
+    err << "hopsweep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const store::StoreError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

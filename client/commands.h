@@ -39,6 +39,44 @@ struct PlanCommand {
 };
 
 int RunPlan(const PlanCommand& command, std::ostream& out);
+
+// Where to find the coordinator over DDS.
+struct DdsOptions {
+  int domain = -1;             // -1: $HOPSWEEP_DOMAIN, then 0
+  std::string profile;         // empty: $HOPSWEEP_DDS_PROFILE, then deploy/dds/hopsweep-local.xml
+  double timeout_s = 10.0;     // bounded wait for the coordinator
+};
+
+struct SweepCommand {          // submit, watch, status, list, cancel, query
+  std::string spec_path;
+  std::string sweep_id;
+  std::string where;
+  std::string format = "table";
+  std::string db;              // read this database directly instead of asking the coordinator
+  std::uint64_t max_points = 100'000'000;
+  bool json = false;
+  DdsOptions dds;
+};
+
+int RunSubmit(const SweepCommand& command, std::ostream& out);
+int RunWatch(const SweepCommand& command, std::ostream& out);
+int RunStatus(const SweepCommand& command, std::ostream& out);
+int RunList(const SweepCommand& command, std::ostream& out);
+int RunCancel(const SweepCommand& command, std::ostream& out);
+int RunQuery(const SweepCommand& command, std::ostream& out);
+
+// hopsweep run: an embedded coordinator and N local worker processes for one sweep.
+struct RunCommand {
+  std::string spec_path;
+  int workers = 2;
+  int threads_per_worker = 1;
+  std::string db = "hopsweep.db";
+  std::uint64_t max_points = 100'000'000;
+  double lease_s = 30.0;
+  DdsOptions dds;
+};
+
+int RunSweep(const RunCommand& command, std::ostream& out);
 int RunCurve(const CurveCommand& command, std::ostream& out);
 int RunSample(const SampleCommand& command, std::ostream& out);
 int RunOptimum(const OptimumCommand& command, std::ostream& out);

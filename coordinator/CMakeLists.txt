@@ -6,7 +6,13 @@ add_subdirectory(store)
 # hopsweep_coordinator: scheduling, leases and recording (scheduler.cc, testable without DDS),
 # the DDS edge and the process around them.
 add_library(hopsweep_coordinator
+  coordinator.cc
+  dds_edge.cc
   scheduler.cc
 )
 target_include_directories(hopsweep_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_coordinator PUBLIC hopsweep_spec hopsweep_store PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_coordinator
+  PUBLIC hopsweep_spec hopsweep_store hopsweep_dds PRIVATE hopsweep_warnings)
+
+add_executable(hopsweep-coordinator main.cc)
+target_link_libraries(hopsweep-coordinator PRIVATE hopsweep_coordinator CLI11::CLI11 hopsweep_warnings)

@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "idl/hopsweepTypeObject.h"
+
 namespace hopsweep::dds {
 namespace {
 
@@ -45,6 +47,9 @@ DdsConfig ResolveConfig(DdsConfig config) {
 
 Participant::Participant(const DdsConfig& requested, const std::string& name,
                          fdds::DomainParticipantListener* listener) {
+  // Content filters need the types' TypeObjects registered first.
+  static std::once_flag types_registered;
+  std::call_once(types_registered, [] { registerhopsweepTypes(); });
   const DdsConfig config = ResolveConfig(requested);
   LoadProfiles(config.profile_file);
   domain_id_ = config.domain_id;

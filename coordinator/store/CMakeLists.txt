@@ -2,8 +2,9 @@
 find_package(SQLite3 REQUIRED)
 add_library(hopsweep_store
   results_store.cc
+  sweep_json.cc
   sqlite.cc
   where_filter.cc
 )
 target_include_directories(hopsweep_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_store PUBLIC hopsweep_model SQLite::SQLite3 PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_store PUBLIC hopsweep_model SQLite::SQLite3 nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)

@@ -1,1 +1,188 @@
-// placeholder: written by the spec/store test helper
+#include "coordinator/spec/point_key.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "coordinator/spec/sweep_spec.h"
+#include "tests/test_tolerances.h"
+
+namespace hopsweep::spec {
+namespace {
+
+using hopsweep::testing::kDeg;
+
+model::HopperParams Slip() {
+  model::HopperParams p;
+  p.model.kind = model::ModelKind::kSlip;
+  return p;
+}
+
+model::HopperParams Full() {
+  model::HopperParams p;
+  p.model.kind = model::ModelKind::kFull;
+  return p;
+}
+
+model::GaitParams Gait() { return model::GaitParams{0.57, 15.0 * kDeg}; }
+
+bool IsLowerHex16(const std::string& key) {
+  if (key.size() != 16) return false;
+  for (char c : key) {
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  }
+  return true;
+}
+
+TEST(PointKey, SamePointGivesTheSameSixteenHexDigitKey) {
+  const std::string a = PointKey(Slip(), Gait());
+  const std::string b = PointKey(Slip(), Gait());
+  EXPECT_EQ(a, b);
+  EXPECT_TRUE(IsLowerHex16(a)) << a;
+  EXPECT_TRUE(IsLowerHex16(PointKey(Full(), Gait())));
+}
+
+TEST(PointKey, IsTheFnv1aHashOfTheCanonicalText) {
+  // An independent FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
+  const std::string text = CanonicalPoint(Full(), Gait());
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 0x100000001b3ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  EXPECT_EQ(PointKey(Full(), Gait()), std::string(hex));
+}
+
+TEST(PointKey, CanonicalPointContainsTheModelVersion) {
+  const std::string text = CanonicalPoint(Slip(), Gait());
+  const std::string version = "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
+  EXPECT_EQ(text.rfind(version, 0), 0u) << text;
+  EXPECT_NE(text.find("slip"), std::string::npos) << text;
+}
+
+struct Change {
+  std::string name;
+  std::function<void(model::HopperParams&, model::GaitParams&)> apply;
+};
+
+std::vector<Change> EveryResultChangingParameter() {
+  return {
+      {"m", [](auto& p, auto&) { p.robot.mass_kg = 11.0; }},
+      {"k", [](auto& p, auto&) { p.robot.stiffness_N_per_m = 12000.0; }},
+      {"L", [](auto& p, auto&) { p.robot.leg_length_m = 0.45; }},
+      {"h", [](auto&, auto& g) { g.apex_height_m = 0.70; }},
+      {"theta0", [](auto&, auto& g) { g.touchdown_angle_rad = 15.5 * kDeg; }},
+      {"theta0_one_ulp",
+       [](auto&, auto& g) { g.touchdown_angle_rad = std::nextafter(g.touchdown_angle_rad, 1.0); }},
+      {"b", [](auto& p, auto&) { p.robot.damping_N_s_per_m = 0.0; }},
+      {"g", [](auto& p, auto&) { p.robot.gravity_m_per_s2 = 1.62; }},
+      {"km", [](auto& p, auto&) { p.motor.torque_constant_Nm_per_A = 0.05; }},
+      {"ge", [](auto& p, auto&) { p.motor.transmission_rad_per_m = 20.0; }},
+      {"r", [](auto& p, auto&) { p.motor.resistance_ohm = 0.0; }},
+      {"vmax_present", [](auto& p, auto&) { p.motor.max_voltage_V = 48.0; }},
+      {"rtol", [](auto& p, auto&) { p.solver.rtol = 1e-8; }},
+      {"gait_tol", [](auto& p, auto&) { p.solver.gait_tol_rad = 1e-10; }},
+      {"integrator", [](auto& p, auto&) { p.solver.integrator = model::IntegratorKind::kCvodeAdams; }},
+      {"method", [](auto& p, auto&) { p.solver.method = model::GaitMethod::kBracketing; }},
+  };
+}
+
+TEST(PointKey, EveryParameterChangesTheKeyOfASlipPoint) {
+  const std::string base = PointKey(Slip(), Gait());
+  std::set<std::string> keys = {base};
+  for (const Change& change : EveryResultChangingParameter()) {
+    model::HopperParams p = Slip();
+    model::GaitParams g = Gait();
+    change.apply(p, g);
+    const std::string key = PointKey(p, g);
+    EXPECT_NE(key, base) << change.name << " did not change the key";
+    keys.insert(key);
+  }
+  // And no two single changes collide with each other.
+  EXPECT_EQ(keys.size(), EveryResultChangingParameter().size() + 1);
+}
+
+TEST(PointKey, EveryParameterChangesTheKeyOfAFullPoint) {
+  const std::string base = PointKey(Full(), Gait());
+  for (const Change& change : EveryResultChangingParameter()) {
+    model::HopperParams p = Full();
+    model::GaitParams g = Gait();
+    change.apply(p, g);
+    EXPECT_NE(PointKey(p, g), base) << change.name << " did not change the key";
+  }
+}
+
+TEST(PointKey, DifferentVmaxValuesGiveDifferentKeys) {
+  model::HopperParams a = Slip();
+  a.motor.max_voltage_V = 48.0;
+  model::HopperParams b = Slip();
+  b.motor.max_voltage_V = 24.0;
+  EXPECT_NE(PointKey(a, Gait()), PointKey(b, Gait()));
+  EXPECT_NE(PointKey(a, Gait()), PointKey(Slip(), Gait()));
+}
+
+TEST(PointKey, ModelKindChangesTheKey) {
+  EXPECT_NE(PointKey(Slip(), Gait()), PointKey(Full(), Gait()));
+}
+
+TEST(PointKey, InertiasAndTouchdownDoNotChangeASlipPoint) {
+  const std::string base = PointKey(Slip(), Gait());
+  model::HopperParams p = Slip();
+  p.robot.body_inertia_kg_m2 = 2.0;
+  EXPECT_EQ(PointKey(p, Gait()), base);
+  p.robot.leg_inertia_kg_m2 = 0.2;
+  EXPECT_EQ(PointKey(p, Gait()), base);
+  p.model.touchdown = model::TouchdownKind::kAtRest;
+  EXPECT_EQ(PointKey(p, Gait()), base);
+}
+
+TEST(PointKey, InertiasAndTouchdownChangeAFullPoint) {
+  const std::string base = PointKey(Full(), Gait());
+  model::HopperParams ib = Full();
+  ib.robot.body_inertia_kg_m2 = 2.0;
+  EXPECT_NE(PointKey(ib, Gait()), base);
+  model::HopperParams il = Full();
+  il.robot.leg_inertia_kg_m2 = 0.2;
+  EXPECT_NE(PointKey(il, Gait()), base);
+  EXPECT_NE(PointKey(ib, Gait()), PointKey(il, Gait()));
+  model::HopperParams td = Full();
+  td.model.touchdown = model::TouchdownKind::kAtRest;
+  EXPECT_NE(PointKey(td, Gait()), base);
+}
+
+TEST(PointKey, SamePointInTwoSpecsHasOneKey) {
+  // Fig. 3's SLIP line at h = 0.57 and a spec that writes the same robot with defaults and a
+  // different theta0 grid: the shared angles (10 to 30 deg) must share their keys.
+  const SweepSpec fig3 =
+      LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/paper-fig3.toml", {});
+  const SweepSpec other = ParseSpec(
+      "name = \"other\"\nmodel = \"slip\"\n[robot]\nh = 0.57\n"
+      "theta0 = { from = 10.0, to = 40.0, step = 0.5 }\n",
+      "other.toml", {});
+  std::set<std::string> fig3_keys;
+  for (std::uint64_t i = 0; i < 51; ++i) {
+    const Point p = PointAt(fig3, i);
+    fig3_keys.insert(PointKey(p.params, p.gait));
+  }
+  ASSERT_EQ(fig3_keys.size(), 51u);
+  int shared = 0;
+  for (std::uint64_t i = 0; i < other.total_points; ++i) {
+    const Point p = PointAt(other, i);
+    shared += fig3_keys.count(PointKey(p.params, p.gait)) ? 1 : 0;
+  }
+  EXPECT_EQ(shared, 41);  // 10, 10.5, ..., 30 deg
+  // The full-model line of Fig. 3 shares nothing with the SLIP spec.
+  const Point full = PointAt(fig3, 102);
+  EXPECT_EQ(fig3_keys.count(PointKey(full.params, full.gait)), 0u);
+}
+
+}  // namespace
+}  // namespace hopsweep::spec

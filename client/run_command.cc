@@ -1,0 +1,97 @@
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "client/commands.h"
+#include "client/local_workers.h"
+#include "client/progress_bar.h"
+#include "coordinator/coordinator.h"
+#include "coordinator/spec/job_plan.h"
+#include "coordinator/spec/sweep_spec.h"
+#include "worker/model/validation_error.h"
+
+// hopsweep run SPEC: the one-command local sweep. An embedded coordinator (in this process,
+// on its own DDS participant) and N hopsweep-worker processes on a private DDS domain; live
+// progress; a summary; nothing left running afterwards.
+
+namespace hopsweep::client {
+namespace {
+
+// A domain of its own per run, so two runs on one machine never see each other's jobs.
+int PrivateDomain() { return 100 + static_cast<int>(getpid() % 100); }
+
+}  // namespace
+
+int RunSweep(const RunCommand& c, std::ostream& out) {
+  // The spec is validated before anything is opened or started: a rejected sweep writes nothing.
+  const spec::SweepSpec sweep = spec::LoadSpecFile(c.spec_path, {c.max_points});
+  if (c.workers < 1 || c.workers > 256) {
+    throw model::ValidationError("workers", c.workers, "a whole number in [1, 256]");
+  }
+  if (c.threads_per_worker < 1 || c.threads_per_worker > 256) {
+    throw model::ValidationError("threads", c.threads_per_worker, "a whole number in [1, 256]");
+  }
+  std::ifstream in(c.spec_path);
+  std::stringstream text;
+  text << in.rdbuf();
+
+  coordinator::CoordinatorOptions options;
+  options.db_path = c.db;
+  options.dds = {c.dds.profile, c.dds.domain >= 0 ? c.dds.domain : PrivateDomain()};
+  options.scheduler.limits.max_points = c.max_points;
+  options.scheduler.lease_ms = static_cast<std::uint32_t>(c.lease_s * 1000);
+  const auto started = std::chrono::steady_clock::now();
+  coordinator::Coordinator coordinator(options);
+  coordinator.Start();
+  LocalWorkers workers(c.workers, c.threads_per_worker, options.dds.domain_id, c.dds.profile);
+
+  const coordinator::SubmitResult submitted = coordinator.Submit(text.str(), c.spec_path);
+  if (!submitted.ok) throw std::runtime_error(submitted.error);
+  std::fprintf(stderr, "hopsweep run: sweep %s, %llu points in %llu jobs, %d worker(s), db %s\n",
+               submitted.sweep_id.c_str(), static_cast<unsigned long long>(submitted.total),
+               static_cast<unsigned long long>(submitted.jobs), c.workers, c.db.c_str());
+
+  ProgressBar bar;
+  coordinator::SweepProgress last;
+  std::uint32_t alive = 0;
+  for (;;) {
+    const coordinator::CoordinatorStatus status = coordinator.Status();
+    for (const auto& p : status.sweeps) {
+      if (p.id == submitted.sweep_id) last = p;
+    }
+    alive = status.workers_alive;
+    const bool finished = last.state != "running";
+    bar.Show({last.done, last.total, last.failed, last.samples_per_s, last.eta_s, alive}, finished);
+    if (finished) break;
+    if (workers.Alive() == 0) {
+      throw std::runtime_error("every worker process exited before the sweep finished");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const coordinator::CoordinatorStatus final_status = coordinator.Status();
+  workers.Stop();
+  coordinator.Stop();
+
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "sweep      %s (%s)\nstate      %s%s%s\npoints     %llu of %llu stored, %llu failed "
+                "(no gait, falls, integrator), %llu duplicates ignored, %llu reused\n"
+                "time       %.2f s, %.0f samples/s with %d worker(s)\ndatabase   %s\n",
+                submitted.sweep_id.c_str(), sweep.name.c_str(), last.state.c_str(),
+                last.message.empty() ? "" : ": ", last.message.c_str(),
+                static_cast<unsigned long long>(last.done), static_cast<unsigned long long>(last.total),
+                static_cast<unsigned long long>(last.failed),
+                static_cast<unsigned long long>(final_status.counters.duplicates),
+                static_cast<unsigned long long>(final_status.counters.reused), seconds,
+                static_cast<double>(last.done) / seconds, c.workers, c.db.c_str());
+  out << line << "next       hopsweep query " << submitted.sweep_id << " --db " << c.db << "\n";
+  return last.done == last.total ? 0 : 3;
+}
+
+}  // namespace hopsweep::client

@@ -1,0 +1,178 @@
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "client/commands.h"
+#include "client/control_client.h"
+#include "client/progress_bar.h"
+#include "client/report.h"
+#include "client/result_printer.h"
+#include "coordinator/spec/sweep_spec.h"
+#include "coordinator/store/results_store.h"
+#include "coordinator/store/sweep_json.h"
+#include "coordinator/store/where_filter.h"
+#include "worker/model/validation_error.h"
+
+// The commands that talk to a coordinator over DDS, or read a results database directly.
+
+namespace hopsweep::client {
+namespace {
+
+using nlohmann::ordered_json;
+
+dds::DdsConfig ToConfig(const DdsOptions& o) { return {o.profile, o.domain}; }
+
+ControlClient Connect(const DdsOptions& o) {
+  return ControlClient(ToConfig(o), std::chrono::milliseconds(static_cast<int>(o.timeout_s * 1000)));
+}
+
+// A failed request is a user-facing error (unknown id, bad filter, rejected spec): exit 2.
+class RequestError : public model::ValidationError {
+ public:
+  explicit RequestError(const std::string& message) : ValidationError("request", "", message) {}
+};
+
+ControlAnswer Ask(ControlClient& client, const std::string& command, const std::string& id,
+                  const std::string& argument = "") {
+  ControlAnswer answer = client.Request(command, id, argument);
+  if (!answer.ok) throw std::runtime_error(answer.error);
+  return answer;
+}
+
+void PrintSweeps(const ordered_json& list, const std::string& format, std::ostream& out) {
+  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
+                                            "duplicates", "message"};
+  RowPrinter printer(ParseRowFormat(format), columns, out);
+  for (const auto& sweep : list) {
+    ordered_json row = ordered_json::array();
+    for (const std::string& c : columns) row.push_back(sweep.value(c, ordered_json()));
+    printer.Row(row);
+  }
+  printer.Finish();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+int RunSubmit(const SweepCommand& c, std::ostream& out) {
+  // Validate here first: a bad spec is reported without any coordinator, and never sent.
+  spec::LoadSpecFile(c.spec_path, {c.max_points});
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, "submit", c.spec_path, ReadFile(c.spec_path));
+  const auto body = nlohmann::json::parse(answer.bodies.at(0));
+  if (c.json) out << body.dump() << "\n";
+  else out << body["sweep_id"].get<std::string>() << "\n";
+  return 0;
+}
+
+int RunStatus(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, "status", c.sweep_id);
+  const auto body = ordered_json::parse(answer.bodies.at(0));
+  if (c.json) {
+    out << body.dump() << "\n";
+    return 0;
+  }
+  out << "workers alive: " << body["workers_alive"] << "\n";
+  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
+                                            "duplicates", "quarantined_jobs", "samples_per_s"};
+  RowPrinter printer(RowFormat::kTable, columns, out);
+  for (const auto& s : body["sweeps"]) {
+    ordered_json row = ordered_json::array();
+    for (const std::string& col : columns) row.push_back(s.value(col, ordered_json()));
+    printer.Row(row);
+  }
+  printer.Finish();
+  out << "ignored messages: " << body["ignored_messages"].dump() << "\n";
+  return 0;
+}
+
+int RunList(const SweepCommand& c, std::ostream& out) {
+  ordered_json list = ordered_json::array();
+  if (!c.db.empty()) {
+    store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+    for (const store::SweepRow& s : store.Sweeps()) list.push_back(store::SweepToJson(s, store.Counts(s.id)));
+  } else {
+    ControlClient client = Connect(c.dds);
+    list = ordered_json::parse(Ask(client, "list", "").bodies.at(0));
+  }
+  PrintSweeps(list, c.format, out);
+  return 0;
+}
+
+int RunCancel(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  Ask(client, "cancel", c.sweep_id);
+  out << "cancelled " << c.sweep_id << "\n";
+  return 0;
+}
+
+int RunQuery(const SweepCommand& c, std::ostream& out) {
+  const RowFormat format = ParseRowFormat(c.format);
+  if (!c.db.empty()) {
+    store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+    if (!store.Sweep(c.sweep_id)) {
+      throw model::ValidationError("sweep id", c.sweep_id, "a sweep stored in " + c.db);
+    }
+    const store::SqlFilter filter = store::CompileFilter(c.where, store::ResultsStore::QueryColumns());
+    RowPrinter printer(format, store::ResultsStore::QueryColumns(), out);
+    store.Query(c.sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& cells) {
+      ordered_json row = ordered_json::array();
+      for (const auto& cell : cells) row.push_back(store::CellToJson(cell));
+      printer.Row(row);
+    });
+    printer.Finish();
+    return 0;
+  }
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, "query", c.sweep_id, c.where);
+  const auto header = ordered_json::parse(answer.bodies.at(0));
+  RowPrinter printer(format, header["columns"].get<std::vector<std::string>>(), out);
+  for (std::size_t i = 1; i < answer.bodies.size(); ++i) {
+    for (const auto& row : ordered_json::parse(answer.bodies[i])["rows"]) printer.Row(row);
+  }
+  printer.Finish();
+  return 0;
+}
+
+int RunWatch(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  // Fails with "unknown sweep id" before any waiting.
+  const auto status = ordered_json::parse(Ask(client, "status", c.sweep_id).bodies.at(0));
+  ProgressBar bar;
+  std::string state = "running";
+  ProgressLine line;
+  for (const auto& s : status["sweeps"]) {
+    state = s["state"];
+    line = {s["done"], s["total"], s["failed"], s["samples_per_s"], s["eta_s"],
+            status["workers_alive"].get<std::uint32_t>()};
+  }
+  auto last_update = std::chrono::steady_clock::now();
+  while (state == "running") {
+    if (auto p = client.LatestProgress(c.sweep_id)) {
+      state = p->state;
+      line = {p->done, p->total, p->failed, p->samples_per_s, p->eta_s, p->workers_alive};
+      last_update = std::chrono::steady_clock::now();
+      bar.Show(line, state != "running");
+    } else if (std::chrono::steady_clock::now() - last_update > std::chrono::duration<double>(c.dds.timeout_s)) {
+      throw std::runtime_error("no progress from the coordinator for " +
+                               std::to_string(static_cast<int>(c.dds.timeout_s)) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  bar.Show(line, true);
+  out << c.sweep_id << " " << state << ": " << line.done << "/" << line.total << " points, "
+      << line.failed << " failed\n";
+  return 0;
+}
+
+}  // namespace hopsweep::client

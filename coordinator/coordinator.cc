@@ -1,0 +1,204 @@
+#include "coordinator/coordinator.h"
+
+#include <future>
+#include <nlohmann/json.hpp>
+
+#include "coordinator/store/sweep_json.h"
+#include "coordinator/store/where_filter.h"
+
+namespace hopsweep::coordinator {
+namespace {
+
+// Rows per query reply message: ~1000 rows of ~60 columns is ~0.5 MB of JSON, well inside
+// what one reliable DDS message carries; many small chunks would hit the message-rate limit.
+constexpr std::size_t kQueryChunkRows = 1000;
+
+}  // namespace
+
+double MonotonicSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Coordinator::Coordinator(CoordinatorOptions options)
+    : options_(std::move(options)), store_(options_.db_path, store::ResultsStore::Access::kWrite) {
+  edge_ = std::make_unique<DdsEdge>(options_.dds, queue_);
+  scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options_.scheduler);
+  scheduler_->Resume(MonotonicSeconds());
+}
+
+Coordinator::~Coordinator() {
+  Stop();
+  edge_.reset();  // no DDS callback may run once the scheduler is gone
+}
+
+void Coordinator::Start() {
+  stop_ = false;
+  loop_ = std::thread([this] { Loop(); });
+}
+
+void Coordinator::Stop() {
+  stop_ = true;
+  if (loop_.joinable()) loop_.join();
+  for (std::thread& t : queries_) {
+    if (t.joinable()) t.join();
+  }
+  queries_.clear();
+}
+
+SubmitResult Coordinator::Submit(const std::string& spec_text, const std::string& source) {
+  auto promise = std::make_shared<std::promise<SubmitResult>>();
+  auto future = promise->get_future();
+  queue_.Push(CallEvent{[this, promise, spec_text, source] {
+    promise->set_value(scheduler_->Submit(spec_text, source, MonotonicSeconds()));
+  }});
+  return future.get();
+}
+
+CoordinatorStatus Coordinator::Status() {
+  auto promise = std::make_shared<std::promise<CoordinatorStatus>>();
+  auto future = promise->get_future();
+  queue_.Push(CallEvent{[this, promise] { promise->set_value(StatusOnLoop()); }});
+  return future.get();
+}
+
+CoordinatorStatus Coordinator::StatusOnLoop() const {
+  return {scheduler_->Progress(), scheduler_->WorkersAlive(), scheduler_->counters(),
+          edge_->wrong_version(), edge_->malformed()};
+}
+
+void Coordinator::Loop() {
+  double last_tick = 0;
+  while (!stop_) {
+    std::optional<Event> event = queue_.Pop(std::chrono::milliseconds(50));
+    const double now = MonotonicSeconds();
+    if (event) {
+      try {
+        Handle(*event, now);
+      } catch (const std::exception& e) {
+        // A message that trips the scheduler or the store must not take the process down.
+        fprintf(stderr, "hopsweep-coordinator: event failed: %s\n", e.what());
+      }
+    }
+    if (now - last_tick >= options_.tick_period_s) {
+      scheduler_->Tick(now);
+      last_tick = now;
+    }
+    if (now - last_progress_ >= options_.progress_period_s) PublishProgress(now);
+  }
+  PublishProgress(MonotonicSeconds());
+}
+
+void Coordinator::Handle(Event& event, double now) {
+  if (auto* e = std::get_if<WorkRequestEvent>(&event)) {
+    workers_by_participant_[e->participant].insert(e->worker.id);
+    scheduler_->OnWorkRequest(e->worker, e->credits, e->received_jobs, now);
+  } else if (auto* r = std::get_if<ResultEvent>(&event)) {
+    scheduler_->OnResults(r->batch, now);
+  } else if (auto* lost = std::get_if<ParticipantLostEvent>(&event)) {
+    auto it = workers_by_participant_.find(lost->participant);
+    if (it == workers_by_participant_.end()) return;
+    for (const std::string& worker : it->second) scheduler_->OnWorkerLost(worker, now);
+    workers_by_participant_.erase(it);
+  } else if (auto* c = std::get_if<ControlEvent>(&event)) {
+    HandleControl(*c, now);
+  } else if (auto* call = std::get_if<CallEvent>(&event)) {
+    call->call();
+  }
+}
+
+void Coordinator::HandleControl(const ControlEvent& c, double now) {
+  ControlReplyOut reply{c.client_id, c.request_id, true, "", 0, true, ""};
+  if (c.command == "submit") {
+    const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now);
+    reply.ok = r.ok;
+    reply.error = r.error;
+    reply.body = nlohmann::json{{"sweep_id", r.sweep_id}, {"total", r.total}, {"jobs", r.jobs}}.dump();
+  } else if (c.command == "cancel") {
+    reply.ok = scheduler_->Cancel(c.sweep_id, reply.error);
+  } else if (c.command == "list") {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const store::SweepRow& s : store_.Sweeps()) {
+      list.push_back(store::SweepToJson(s, store_.Counts(s.id)));
+    }
+    reply.body = list.dump();
+  } else if (c.command == "status") {
+    const CoordinatorStatus status = StatusOnLoop();
+    nlohmann::ordered_json sweeps = nlohmann::ordered_json::array();
+    for (const SweepProgress& p : status.sweeps) {
+      if (!c.sweep_id.empty() && p.id != c.sweep_id) continue;
+      sweeps.push_back({{"id", p.id}, {"name", p.name}, {"state", p.state}, {"total", p.total},
+                        {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
+                        {"quarantined_jobs", p.quarantined_jobs},
+                        {"samples_per_s", p.samples_per_s}, {"eta_s", p.eta_s},
+                        {"message", p.message}});
+    }
+    if (!c.sweep_id.empty() && sweeps.empty() && !store_.Sweep(c.sweep_id)) {
+      reply.ok = false;
+      reply.error = "unknown sweep id " + c.sweep_id;
+    }
+    reply.body = nlohmann::ordered_json{
+        {"workers_alive", status.workers_alive},
+        {"sweeps", sweeps},
+        {"ignored_messages", {{"wrong_version", status.wrong_version},
+                              {"malformed", status.malformed_messages + status.counters.malformed},
+                              {"stale", status.counters.stale}}},
+        {"duplicates", status.counters.duplicates},
+        {"reissued_jobs", status.counters.reissued},
+        {"reused_points", status.counters.reused}}.dump();
+  } else if (c.command == "query") {
+    // Streams from its own read-only connection so a large query never stalls scheduling.
+    queries_.emplace_back([this, c] { RunQuery(c); });
+    return;
+  } else {
+    reply.ok = false;
+    reply.error = "unknown command '" + c.command + "'";
+  }
+  edge_->Reply(reply);
+}
+
+void Coordinator::RunQuery(ControlEvent c) {
+  ControlReplyOut reply{c.client_id, c.request_id, true, "", 0, false, ""};
+  try {
+    store::ResultsStore reader(options_.db_path, store::ResultsStore::Access::kRead);
+    if (!reader.Sweep(c.sweep_id)) throw std::runtime_error("unknown sweep id " + c.sweep_id);
+    const store::SqlFilter filter = store::CompileFilter(c.argument, store::ResultsStore::QueryColumns());
+    reply.body = nlohmann::json{{"columns", store::ResultsStore::QueryColumns()}}.dump();
+    edge_->Reply(reply);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    auto flush = [&](bool last) {
+      ++reply.chunk;
+      reply.last = last;
+      reply.body = nlohmann::ordered_json{{"rows", rows}}.dump();
+      edge_->Reply(reply);
+      rows = nlohmann::ordered_json::array();
+    };
+    reader.Query(c.sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& cells) {
+      nlohmann::ordered_json row = nlohmann::ordered_json::array();
+      for (const auto& cell : cells) row.push_back(store::CellToJson(cell));
+      rows.push_back(std::move(row));
+      if (rows.size() >= kQueryChunkRows) flush(false);
+    });
+    flush(true);
+  } catch (const std::exception& e) {
+    reply.ok = false;
+    reply.last = true;
+    reply.error = e.what();
+    reply.body.clear();
+    edge_->Reply(reply);
+  }
+}
+
+void Coordinator::PublishProgress(double now) {
+  last_progress_ = now;
+  const std::uint32_t workers = scheduler_->WorkersAlive();
+  for (const SweepProgress& p : scheduler_->Progress()) {
+    // Finished sweeps are announced for a few seconds, so late watchers still see the end.
+    if (p.state != "running") {
+      auto [it, inserted] = finished_published_.emplace(p.id, now);
+      if (!inserted && now - it->second > 5.0) continue;
+    }
+    edge_->PublishProgress(p, workers);
+  }
+}
+
+}  // namespace hopsweep::coordinator

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "coordinator/dds_edge.h"
+#include "coordinator/events.h"
+#include "coordinator/scheduler.h"
+#include "coordinator/store/results_store.h"
+
+// The coordinator process's core: one loop thread that owns the scheduler and the database,
+// fed by the DDS edge. `hopsweep-coordinator` runs it until SIGTERM; `hopsweep run` embeds it.
+
+namespace hopsweep::coordinator {
+
+struct CoordinatorOptions {
+  std::string db_path = "hopsweep.db";
+  dds::DdsConfig dds;
+  SchedulerOptions scheduler;
+  double progress_period_s = 0.5;  // how often progress is published
+  double tick_period_s = 0.1;      // lease and timeout checks
+};
+
+struct CoordinatorStatus {
+  std::vector<SweepProgress> sweeps;
+  std::uint32_t workers_alive = 0;
+  SchedulerCounters counters;
+  std::uint64_t wrong_version = 0;
+  std::uint64_t malformed_messages = 0;
+};
+
+class Coordinator {
+ public:
+  explicit Coordinator(CoordinatorOptions options);
+  ~Coordinator();
+  Coordinator(const Coordinator&) = delete;
+  Coordinator& operator=(const Coordinator&) = delete;
+
+  void Start();
+  void Stop();
+
+  // Thread-safe: run on the loop thread and wait for the answer.
+  SubmitResult Submit(const std::string& spec_text, const std::string& source);
+  CoordinatorStatus Status();
+
+ private:
+  void Loop();
+  void Handle(Event& event, double now);
+  void HandleControl(const ControlEvent& control, double now);
+  void RunQuery(ControlEvent control);
+  void PublishProgress(double now);
+  CoordinatorStatus StatusOnLoop() const;
+
+  CoordinatorOptions options_;
+  EventQueue queue_;
+  store::ResultsStore store_;
+  std::unique_ptr<DdsEdge> edge_;
+  std::unique_ptr<Scheduler> scheduler_;
+  std::map<std::string, std::set<std::string>> workers_by_participant_;
+  std::map<std::string, double> finished_published_;
+  std::thread loop_;
+  std::vector<std::thread> queries_;
+  std::atomic<bool> stop_{false};
+  double last_progress_ = 0;
+};
+
+double MonotonicSeconds();
+
+}  // namespace hopsweep::coordinator

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "coordinator/events.h"
+#include "coordinator/job_transport.h"
+#include "coordinator/scheduler.h"
+#include "idl/participant.h"
+
+// The coordinator's DDS edge: subscribes to work requests, results and control requests,
+// watches participant discovery for lost workers, and publishes assignments, control replies
+// and progress. Listeners decode, check the protocol version and enqueue; nothing else.
+
+namespace hopsweep::coordinator {
+
+struct ControlReplyOut {
+  std::string client_id;
+  std::string request_id;
+  bool ok = true;
+  std::string error;
+  std::uint32_t chunk = 0;
+  bool last = true;
+  std::string body;
+};
+
+class DdsEdge final : public JobTransport {
+ public:
+  DdsEdge(const dds::DdsConfig& config, EventQueue& queue);
+  ~DdsEdge() override;
+
+  void Assign(const Assignment& assignment) override;
+  void Reply(const ControlReplyOut& reply);
+  void PublishProgress(const SweepProgress& progress, std::uint32_t workers_alive);
+
+  std::uint64_t wrong_version() const { return wrong_version_; }
+  std::uint64_t malformed() const { return malformed_; }
+
+ private:
+  class Listeners;
+  EventQueue& queue_;
+  std::atomic<std::uint64_t> wrong_version_{0};
+  std::atomic<std::uint64_t> malformed_{0};
+  std::unique_ptr<Listeners> listeners_;
+  std::unique_ptr<dds::Participant> participant_;
+  eprosima::fastdds::dds::DataWriter* assignment_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* reply_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* progress_writer_ = nullptr;
+};
+
+}  // namespace hopsweep::coordinator

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "coordinator/job_transport.h"
+
+// What the DDS edge hands to the coordinator's loop. Listeners only decode and enqueue; all
+// work happens on the loop thread, which owns the scheduler and the store.
+
+namespace hopsweep::coordinator {
+
+struct WorkRequestEvent {
+  WorkerInfo worker;
+  std::uint32_t credits = 0;
+  std::uint64_t received_jobs = 0;
+  std::string participant;  // writer's participant, to name the worker when it is lost
+};
+
+struct ResultEvent {
+  ResultBatchIn batch;
+  std::string participant;
+};
+
+struct ParticipantLostEvent {
+  std::string participant;
+};
+
+struct ControlEvent {
+  std::string client_id;
+  std::string request_id;
+  std::string command;
+  std::string sweep_id;
+  std::string argument;
+};
+
+// A call from another thread of this process (the embedded `hopsweep run`), run on the loop.
+struct CallEvent {
+  std::function<void()> call;
+};
+
+using Event = std::variant<WorkRequestEvent, ResultEvent, ParticipantLostEvent, ControlEvent,
+                           CallEvent>;
+
+class EventQueue {
+ public:
+  void Push(Event event) {
+    {
+      std::lock_guard lock(mutex_);
+      events_.push_back(std::move(event));
+    }
+    ready_.notify_one();
+  }
+
+  std::optional<Event> Pop(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (!ready_.wait_for(lock, timeout, [&] { return !events_.empty(); })) return std::nullopt;
+    Event event = std::move(events_.front());
+    events_.pop_front();
+    return event;
+  }
+
+  std::size_t Size() {
+    std::lock_guard lock(mutex_);
+    return events_.size();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Event> events_;
+};
+
+}  // namespace hopsweep::coordinator

@@ -1,0 +1,47 @@
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "worker/worker_node.h"
+
+// hopsweep-worker: computes sweep jobs for the coordinator on the DDS domain until SIGTERM or
+// SIGINT, then finishes the jobs it holds and exits.
+int main(int argc, char** argv) {
+  hopsweep::worker::WorkerOptions options;
+  options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CLI::App app("hopsweep-worker: computes hopsweep jobs");
+  app.add_option("--threads", options.threads, "compute threads (default: all cores)");
+  app.add_option("--id", options.worker_id, "worker id (default host-pid-random)");
+  app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
+  app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
+  CLI11_PARSE(app, argc, argv);
+
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by every thread created below
+  std::atomic<bool> stop{false};
+  std::thread waiter([&] {
+    int signal = 0;
+    sigwait(&signals, &signal);
+    stop = true;
+  });
+  int code = 0;
+  try {
+    hopsweep::worker::WorkerNode node(options);
+    std::fprintf(stderr, "hopsweep-worker %s: ready, %d threads\n", node.id().c_str(), options.threads);
+    node.Run(stop);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hopsweep-worker: %s\n", e.what());
+    code = 1;
+  }
+  if (!stop) {
+    pthread_kill(waiter.native_handle(), SIGTERM);
+  }
+  waiter.join();
+  return code;
+}

@@ -1,0 +1,185 @@
+#include "worker/worker_node.h"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <random>
+#include <unistd.h>
+
+#include "idl/hopsweepPubSubTypes.h"
+#include "idl/topics.h"
+#include "worker/job_runner.h"
+
+namespace hopsweep::worker {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string HostName() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+std::string DefaultWorkerId(const std::string& host) {
+  std::mt19937 rng(std::random_device{}());
+  char suffix[8];
+  std::snprintf(suffix, sizeof suffix, "%04x", static_cast<unsigned>(rng() & 0xffff));
+  return host + "-" + std::to_string(getpid()) + "-" + suffix;
+}
+
+}  // namespace
+
+class WorkerNode::Listener : public fdds::DataReaderListener {
+ public:
+  explicit Listener(WorkerNode& node) : node_(node) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    msg::JobAssignment m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (m.protocol_version() != msg::PROTOCOL_VERSION || m.worker_id() != node_.id() ||
+          m.end() <= m.begin()) {
+        ++node_.ignored_;
+        continue;
+      }
+      node_.Enqueue(Job{m.sweep_id(), m.job(), m.attempt(), m.begin(), m.end(), m.offsets(),
+                        m.spec_toml()});
+    }
+  }
+
+ private:
+  WorkerNode& node_;
+};
+
+WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)), host_(HostName()) {
+  if (options_.threads < 1) options_.threads = 1;
+  if (options_.worker_id.empty()) options_.worker_id = DefaultWorkerId(host_);
+  listener_ = std::make_unique<Listener>(*this);
+  participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker " + options_.worker_id);
+  dds::Participant& p = *participant_;
+  request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
+  result_writer_ = p.CreateWriter(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()));
+  // Only this worker's assignments reach it (the filter runs on the writer side when it can).
+  p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()),
+                 listener_.get(), "worker_id = %0", {"'" + options_.worker_id + "'"});
+  for (int i = 0; i < options_.threads; ++i) threads_.emplace_back([this] { ComputeLoop(); });
+}
+
+WorkerNode::~WorkerNode() {
+  {
+    std::lock_guard lock(mutex_);
+    draining_ = true;
+    queue_.clear();
+  }
+  work_ready_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  participant_.reset();
+}
+
+void WorkerNode::Enqueue(Job job) {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(job));
+  }
+  ++received_;
+  work_ready_.notify_one();
+}
+
+std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const Job& job) {
+  std::lock_guard lock(mutex_);
+  auto it = specs_.find(job.sweep_id);
+  if (it != specs_.end()) return it->second;
+  // Parsed once per sweep; limits are the coordinator's business, so none apply here.
+  auto spec = std::make_shared<const spec::SweepSpec>(
+      spec::ParseSpec(job.spec_text, job.sweep_id, {UINT64_MAX, UINT64_MAX}));
+  specs_[job.sweep_id] = spec;
+  return spec;
+}
+
+void WorkerNode::ComputeLoop() {
+  model::Workspace workspace;  // one SUNContext per thread, for the thread's lifetime
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [&] { return !queue_.empty() || draining_; });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      ++running_;
+    }
+    try {
+      const auto spec = SpecFor(job);
+      RunJob(*spec, job.begin, std::min(job.end, job.begin + spec->total_points), job.offsets,
+             workspace, [&](std::vector<coordinator::ResultSample>&& samples, bool last) {
+               msg::ResultBatch m;
+               m.protocol_version(msg::PROTOCOL_VERSION);
+               m.worker_id(options_.worker_id);
+               m.host(host_);
+               m.build_version(HOPSWEEP_BUILD_VERSION);
+               m.sweep_id(job.sweep_id);
+               m.job(job.job);
+               m.attempt(job.attempt);
+               m.begin(job.begin);
+               m.last(last);
+               m.samples().reserve(samples.size());
+               for (auto& s : samples) {
+                 msg::SampleRecord r;
+                 r.offset(s.offset);
+                 r.status(std::move(s.status));
+                 r.message(std::move(s.message));
+                 r.values(std::move(s.values));
+                 r.wall_time_us(s.wall_time_us);
+                 m.samples().push_back(std::move(r));
+               }
+               result_writer_->write(&m);
+             });
+    } catch (const std::exception& e) {
+      // A spec this build cannot read: the job is left to the coordinator's lease.
+      std::fprintf(stderr, "hopsweep-worker: skipped job %llu of %s: %s\n",
+                   static_cast<unsigned long long>(job.job), job.sweep_id.c_str(), e.what());
+    }
+    {
+      std::lock_guard lock(mutex_);
+      --running_;
+    }
+    job_done_.notify_all();
+  }
+}
+
+void WorkerNode::RequestWork() {
+  int busy = 0;
+  {
+    std::lock_guard lock(mutex_);
+    busy = static_cast<int>(queue_.size()) + running_;
+  }
+  // One job per thread plus one queued, so a thread never waits for a round trip.
+  const int credits = std::max(0, options_.threads + 1 - busy);
+  msg::WorkRequest m;
+  m.protocol_version(msg::PROTOCOL_VERSION);
+  m.worker_id(options_.worker_id);
+  m.host(host_);
+  m.build_version(HOPSWEEP_BUILD_VERSION);
+  m.threads(static_cast<std::uint32_t>(options_.threads));
+  m.credits(static_cast<std::uint32_t>(credits));
+  m.received_jobs(received_);
+  request_writer_->write(&m);
+}
+
+void WorkerNode::Run(const std::atomic<bool>& stop) {
+  const auto period = std::chrono::duration<double>(options_.request_period_s);
+  while (!stop) {
+    RequestWork();
+    std::unique_lock lock(mutex_);
+    // Ask again as soon as a job finishes, or after the period.
+    job_done_.wait_for(lock, period);
+  }
+  // SIGTERM: finish what was handed to us, publish it, then leave.
+  {
+    std::unique_lock lock(mutex_);
+    job_done_.wait(lock, [&] { return queue_.empty() && running_ == 0; });
+  }
+  result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+}
+
+}  // namespace hopsweep::worker

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "coordinator/spec/sweep_spec.h"
+#include "idl/participant.h"
+
+// A worker process: asks the coordinator for jobs (credits = free capacity, so it never
+// hoards), computes them on N threads with one SUNDIALS context each, and publishes result
+// batches. It knows nothing of leases or retries; a coordinator restart is invisible to it
+// beyond a pause, because it keeps asking and DDS rediscovers the new coordinator.
+
+namespace hopsweep::worker {
+
+struct WorkerOptions {
+  int threads = 1;
+  std::string worker_id;  // empty: host-pid-random
+  dds::DdsConfig dds;
+  double request_period_s = 0.2;  // how often it asks for work while it has capacity
+};
+
+class WorkerNode {
+ public:
+  explicit WorkerNode(WorkerOptions options);
+  ~WorkerNode();
+  WorkerNode(const WorkerNode&) = delete;
+  WorkerNode& operator=(const WorkerNode&) = delete;
+
+  // Serves until `stop` is set, then finishes the jobs it already has and returns.
+  void Run(const std::atomic<bool>& stop);
+
+  const std::string& id() const { return options_.worker_id; }
+  std::uint64_t ignored_messages() const { return ignored_; }
+
+ private:
+  struct Job {
+    std::string sweep_id;
+    std::uint64_t job = 0;
+    std::uint32_t attempt = 0;
+    std::uint64_t begin = 0;
+    std::uint64_t end = 0;
+    std::vector<std::uint32_t> offsets;
+    std::string spec_text;
+  };
+  class Listener;
+
+  void Enqueue(Job job);
+  void ComputeLoop();
+  void RequestWork();
+  std::shared_ptr<const spec::SweepSpec> SpecFor(const Job& job);
+
+  WorkerOptions options_;
+  std::string host_;
+  std::mutex mutex_;
+  std::condition_variable work_ready_;
+  std::condition_variable job_done_;
+  std::deque<Job> queue_;
+  int running_ = 0;
+  bool draining_ = false;
+  std::atomic<std::uint64_t> received_{0};
+  std::atomic<std::uint64_t> ignored_{0};
+  std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
+  std::unique_ptr<Listener> listener_;
+  std::unique_ptr<dds::Participant> participant_;
+  eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace hopsweep::worker
