@@ -29,7 +29,9 @@ std::vector<double> Linspace(double first, double last, double count, bool log,
   std::vector<double> values;
   for (std::uint64_t i = 0; i < n; ++i) {
     const double t = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-    const double v = first + t * (last - first);
+    // Interpolated so both ends are exact: the end values must match the same number written
+    // in a list, or their points would get other content keys.
+    const double v = (i + 1 == n && n > 1) ? last : first * (1.0 - t) + last * t;
     values.push_back(log ? std::pow(10.0, v) : v);
   }
   return values;

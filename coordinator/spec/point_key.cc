@@ -42,7 +42,7 @@ std::string CanonicalPoint(const model::HopperParams& p, const model::GaitParams
 }
 
 std::string PointKey(const model::HopperParams& params, const model::GaitParams& gait) {
-  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a 64 offset basis
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
   for (unsigned char c : CanonicalPoint(params, gait)) {
     hash ^= c;
     hash *= 1099511628211ull;  // FNV prime

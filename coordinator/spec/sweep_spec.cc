@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -91,6 +92,9 @@ class Parser {
       Fail(node, key, "expected a number, an array of numbers or a range table");
     }
     if (values.empty()) Fail(node, key, "empty axis: give at least one value");
+    if (values.size() > limits_.max_axis_values) {
+      Fail(node, key, "more than " + std::to_string(limits_.max_axis_values) + " values on one axis");
+    }
     return values;
   }
 
@@ -198,11 +202,13 @@ void ParseSolver(const Parser& parser, const toml::table& table, model::SolverOp
   if (auto n = table.get("rtol")) solver.rtol = parser.Number(*n, "solver.rtol");
   if (auto n = table.get("gait_tol")) solver.gait_tol_rad = parser.Number(*n, "solver.gait_tol");
   if (auto n = table.get("integrator")) {
+    parser.String(*n, "solver.integrator");  // one value: solvers are not a sweep axis
     const std::string v = parser.Labels(*n, "solver.integrator", {"arkode", "cvode"})[0];
     solver.integrator = v == "arkode" ? model::IntegratorKind::kArkodeErk
                                       : model::IntegratorKind::kCvodeAdams;
   }
   if (auto n = table.get("method")) {
+    parser.String(*n, "solver.method");
     const std::string v = parser.Labels(*n, "solver.method", {"newton", "bracketing"})[0];
     solver.method = v == "newton" ? model::GaitMethod::kNewton : model::GaitMethod::kBracketing;
   }
@@ -254,6 +260,18 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
     for (const Axis& a : spec.axes) ApplyAxisValue(a, 0, p, g);
     return std::pair{p, g};
   };
+  // The key to blame is the one that sets the field the model rejected, which need not be the
+  // axis being varied (every other axis sits at its first value meanwhile).
+  auto key_of = [&](const std::string& field, const Axis& varied) {
+    if (field == "rtol" || field == "gait_tol") return "solver." + field;
+    if (field == "km" || field == "ge" || field == "r" || field == "vmax") return std::string("motor");
+    const std::string robot_key = "robot." + field;
+    for (const Axis& a : spec.axes) {
+      if (a.name == robot_key) return robot_key;
+    }
+    if (rows) return std::string("rows");
+    return varied.name;
+  };
   for (const Axis& axis : spec.axes) {
     for (std::size_t i = 0; i < axis.size(); ++i) {
       auto [p, g] = first_point();
@@ -263,7 +281,8 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
         // theta0 alone: any h far above the leg isolates its own (0, 80) deg range check.
         model::Validate(p, model::GaitParams{1e6, g.touchdown_angle_rad});
       } catch (const model::ValidationError& e) {
-        fail(line_of(axis.name), axis.name, e.what());
+        const std::string key = key_of(e.field(), axis);
+        fail(line_of(key), key, e.what());
       }
     }
   }
@@ -391,10 +410,13 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
 }
 
 SweepSpec LoadSpecFile(const std::string& path, const SpecLimits& limits) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw SpecError(path, 0, "(file)", "", "cannot be read");
+  }
   std::ifstream in(path);
-  if (!in) throw SpecError(path, 0, "(file)", "", "cannot be read");
   std::stringstream text;
-  text << in.rdbuf();
+  if (!in || !(text << in.rdbuf())) throw SpecError(path, 0, "(file)", "", "cannot be read");
   return ParseSpec(text.str(), path, limits);
 }
 

@@ -134,7 +134,10 @@ class Compiler {
 }  // namespace
 
 SqlFilter CompileFilter(const std::string& expression, const std::vector<std::string>& columns) {
-  if (expression.find_first_not_of(" \t") == std::string::npos) return {};
+  if (std::all_of(expression.begin(), expression.end(),
+                  [](unsigned char c) { return std::isspace(c) != 0; })) {
+    return {};
+  }
   return Compiler(Tokenize(expression), columns).Compile();
 }
 
