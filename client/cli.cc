@@ -4,6 +4,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "client/command_error.h"
 #include "client/commands.h"
 #include "coordinator/spec/spec_error.h"
 #include "coordinator/store/where_filter.h"
@@ -120,6 +121,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const spec::SpecError& e) {
+    err << "hopsweep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const CommandError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const store::FilterError& e) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "idl/hopsweepPubSubTypes.h"
+#include "client/command_error.h"
 #include "idl/topics.h"
 
 namespace hopsweep::client {
@@ -45,7 +46,7 @@ void ControlClient::WaitForCoordinator() {
     reply_reader_->get_subscription_matched_status(sub);
     if (pub.current_count > 0 && sub.current_count > 0) return;
     if (Clock::now() > deadline) {
-      throw std::runtime_error(
+      throw CommandError(
           "no coordinator reachable on DDS domain " + std::to_string(participant_->domain_id()) +
           " within " + std::to_string(timeout_.count() / 1000.0).substr(0, 4) +
           " s (start hopsweep-coordinator with the same --domain and --dds-profile)");
@@ -97,7 +98,7 @@ ControlAnswer ControlClient::Request(const std::string& command, const std::stri
     if (got) deadline = Clock::now() + timeout_;  // a streaming reply keeps the wait alive
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  throw std::runtime_error("the coordinator did not answer '" + command + "' within " +
+  throw CommandError("the coordinator did not answer '" + command + "' within " +
                            std::to_string(timeout_.count() / 1000) + " s");
 }
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "client/commands.h"
+#include "client/command_error.h"
 #include "client/local_workers.h"
 #include "client/progress_bar.h"
 #include "coordinator/coordinator.h"
@@ -50,7 +51,7 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   LocalWorkers workers(c.workers, c.threads_per_worker, options.dds.domain_id, c.dds.profile);
 
   const coordinator::SubmitResult submitted = coordinator.Submit(text.str(), c.spec_path);
-  if (!submitted.ok) throw std::runtime_error(submitted.error);
+  if (!submitted.ok) throw CommandError(submitted.error);
   std::fprintf(stderr, "hopsweep run: sweep %s, %llu points in %llu jobs, %d worker(s), db %s\n",
                submitted.sweep_id.c_str(), static_cast<unsigned long long>(submitted.total),
                static_cast<unsigned long long>(submitted.jobs), c.workers, c.db.c_str());
@@ -68,7 +69,7 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
     bar.Show({last.done, last.total, last.failed, last.samples_per_s, last.eta_s, alive}, finished);
     if (finished) break;
     if (workers.Alive() == 0) {
-      throw std::runtime_error("every worker process exited before the sweep finished");
+      throw CommandError("every worker process exited before the sweep finished (see their messages above)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "client/commands.h"
+#include "client/command_error.h"
 #include "client/control_client.h"
 #include "client/progress_bar.h"
 #include "client/report.h"
@@ -29,16 +30,10 @@ ControlClient Connect(const DdsOptions& o) {
   return ControlClient(ToConfig(o), std::chrono::milliseconds(static_cast<int>(o.timeout_s * 1000)));
 }
 
-// A failed request is a user-facing error (unknown id, bad filter, rejected spec): exit 2.
-class RequestError : public model::ValidationError {
- public:
-  explicit RequestError(const std::string& message) : ValidationError("request", "", message) {}
-};
-
 ControlAnswer Ask(ControlClient& client, const std::string& command, const std::string& id,
                   const std::string& argument = "") {
   ControlAnswer answer = client.Request(command, id, argument);
-  if (!answer.ok) throw std::runtime_error(answer.error);
+  if (!answer.ok) throw CommandError(answer.error);
   return answer;
 }
 
@@ -121,7 +116,7 @@ int RunQuery(const SweepCommand& c, std::ostream& out) {
   if (!c.db.empty()) {
     store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
     if (!store.Sweep(c.sweep_id)) {
-      throw model::ValidationError("sweep id", c.sweep_id, "a sweep stored in " + c.db);
+      throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
     }
     const store::SqlFilter filter = store::CompileFilter(c.where, store::ResultsStore::QueryColumns());
     RowPrinter printer(format, store::ResultsStore::QueryColumns(), out);
@@ -152,9 +147,16 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
   std::string state = "running";
   ProgressLine line;
   for (const auto& s : status["sweeps"]) {
-    state = s["state"];
-    line = {s["done"], s["total"], s["failed"], s["samples_per_s"], s["eta_s"],
-            status["workers_alive"].get<std::uint32_t>()};
+    state = s["state"].get<std::string>();
+    line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(),
+            s["failed"].get<std::uint64_t>(), s["samples_per_s"].get<double>(),
+            s["eta_s"].get<double>(), status["workers_alive"].get<std::uint32_t>()};
+  }
+  if (status["sweeps"].empty()) {
+    // Not in the coordinator's memory: finished before it started, or cancelled.
+    for (const auto& s : ordered_json::parse(Ask(client, "list", "").bodies.at(0))) {
+      if (s["id"] == c.sweep_id) state = s["state"].get<std::string>();
+    }
   }
   auto last_update = std::chrono::steady_clock::now();
   while (state == "running") {
@@ -164,7 +166,7 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
       last_update = std::chrono::steady_clock::now();
       bar.Show(line, state != "running");
     } else if (std::chrono::steady_clock::now() - last_update > std::chrono::duration<double>(c.dds.timeout_s)) {
-      throw std::runtime_error("no progress from the coordinator for " +
+      throw CommandError("no progress from the coordinator for " +
                                std::to_string(static_cast<int>(c.dds.timeout_s)) + " s");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -12,7 +12,7 @@ packages=(
   # DDS transport and its code generator
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # storage, specs, CLI, JSON
-  libsqlite3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libsqlite3-dev sqlite3 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   # plotting
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks

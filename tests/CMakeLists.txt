@@ -30,6 +30,33 @@ hopsweep_add_test(coordinator/store/results_store LIBS hopsweep_store hopsweep_s
 hopsweep_add_test(coordinator/store/where_filter LIBS hopsweep_store)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
 
+# Integration and fault tests: real processes, real DDS, a real database, each in a private
+# network namespace (needs root, as on CI) and on a DDS domain of its own.
+set(HOPSWEEP_IT_ENV
+  HOPSWEEP=$<TARGET_FILE:hopsweep>
+  HOPSWEEP_COORDINATOR=$<TARGET_FILE:hopsweep-coordinator>
+  HOPSWEEP_WORKER=$<TARGET_FILE:hopsweep-worker>
+  HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
+  HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+add_executable(hopsweep_inject integration/inject.cc)
+target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_model hopsweep_warnings)
+function(hopsweep_add_integration_test name domain)
+  add_test(NAME integration.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/in-netns.sh
+            ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}_test.sh)
+  set_tests_properties(integration.${name} PROPERTIES
+    ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${domain}" TIMEOUT 600)
+endfunction()
+hopsweep_add_integration_test(run 11)
+hopsweep_add_integration_test(kill_worker 13)
+hopsweep_add_integration_test(kill_coordinator 15)
+hopsweep_add_integration_test(pause_worker 17)
+hopsweep_add_integration_test(bad_spec 19)
+hopsweep_add_integration_test(malformed 21)
+hopsweep_add_integration_test(client 23)
+hopsweep_add_integration_test(multihost 25)
+
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -14,6 +14,9 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+// Up to 30 s (300 x 100 ms) for a coordinator to match before a result batch is written.
+constexpr int kMatchWaitSteps = 300;
+
 std::string HostName() {
   char name[256] = {};
   gethostname(name, sizeof name - 1);
@@ -132,6 +135,7 @@ void WorkerNode::ComputeLoop() {
                  r.wall_time_us(s.wall_time_us);
                  m.samples().push_back(std::move(r));
                }
+               WaitForCoordinator();
                result_writer_->write(&m);
              });
     } catch (const std::exception& e) {
@@ -144,6 +148,17 @@ void WorkerNode::ComputeLoop() {
       --running_;
     }
     job_done_.notify_all();
+  }
+}
+
+void WorkerNode::WaitForCoordinator() {
+  // Results computed while no coordinator is matched (it restarts, or we were paused and lost
+  // each other) wait for it rather than vanish; bounded so shutdown never hangs.
+  for (int i = 0; i < kMatchWaitSteps; ++i) {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    result_writer_->get_publication_matched_status(status);
+    if (status.current_count > 0) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
 }
 

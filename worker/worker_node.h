@@ -55,6 +55,7 @@ class WorkerNode {
   void Enqueue(Job job);
   void ComputeLoop();
   void RequestWork();
+  void WaitForCoordinator();
   std::shared_ptr<const spec::SweepSpec> SpecFor(const Job& job);
 
   WorkerOptions options_;

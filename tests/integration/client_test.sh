@@ -1,0 +1,46 @@
+# The CLI over DDS: a clear error when no coordinator answers; then submit, watch, status, list,
+# query (streamed, filtered, every format), cancel and an unknown id against real processes.
+source "$(dirname "$0")/lib.sh"
+if out=$("$HOPSWEEP" status --timeout 2 2>&1); then fail "status succeeded with no coordinator"; fi
+echo "$out" | grep -q "^hopsweep: error: no coordinator reachable on DDS domain $HOPSWEEP_DOMAIN within 2" \
+  || fail "unreachable coordinator message: $out"
+pass "unreachable coordinator is a clear error after a bounded wait"
+
+db="$WORK/results.db"
+start_coordinator "$db"
+start_worker w1
+start_worker w2
+id=$("$HOPSWEEP" submit "$HOPSWEEP_SOURCE_DIR/examples/paper-fig3.toml" --timeout 20) || fail "submit failed"
+"$HOPSWEEP" watch "$id" --timeout 30 >"$WORK/watch.out" 2>"$WORK/watch.log" || fail "watch failed: $(cat "$WORK/watch.log")"
+grep -q "$id done: 204/204 points" "$WORK/watch.out" || fail "watch end: $(cat "$WORK/watch.out")"
+pass "submit + watch to completion"
+
+"$HOPSWEEP" status "$id" --json | grep -q '"state":"done"' || fail "status does not show done"
+"$HOPSWEEP" list --format csv | grep -q "^$id,paper-fig3,done,204,204,0," || fail "list: $("$HOPSWEEP" list --format csv)"
+pass "status and list over DDS"
+
+"$HOPSWEEP" query "$id" --format csv --where "model = 'slip' and h = 0.7" >"$WORK/q.csv" || fail "query failed"
+[ "$(($(wc -l <"$WORK/q.csv") - 1))" = 51 ] || fail "filtered query over DDS returned $(($(wc -l <"$WORK/q.csv") - 1)) rows"
+"$HOPSWEEP" query "$id" --format json >"$WORK/q.json"
+[ "$(grep -c '"idx"' "$WORK/q.json")" = 204 ] || fail "json query rows"
+"$HOPSWEEP" query "$id" --db "$db" --format csv --where "model = 'slip' and h = 0.7" >"$WORK/q-db.csv"
+cmp -s "$WORK/q.csv" "$WORK/q-db.csv" || fail "query over DDS differs from query --db"
+pass "query over DDS equals query --db"
+
+for args in "query no-such-id" "watch no-such-id" "status no-such-id" "cancel no-such-id"; do
+  if out=$("$HOPSWEEP" $args --timeout 20 2>&1); then fail "$args succeeded"; fi
+  echo "$out" | grep -q "^hopsweep: error: .*no-such-id" || fail "$args: $out"
+done
+if out=$("$HOPSWEEP" query "$id" --where "ehat <" 2>&1); then fail "bad filter accepted"; fi
+echo "$out" | grep -q "^hopsweep: error: bad filter at position 6" || fail "bad filter: $out"
+pass "unknown ids and bad filters are clear errors"
+
+write_big_spec "$WORK/big.toml"
+big=$("$HOPSWEEP" submit "$WORK/big.toml" --timeout 20)
+"$HOPSWEEP" cancel "$big" --timeout 20 | grep -q "cancelled $big" || fail "cancel"
+wait_until 20 test "$(sweep_state "$db" "$big")" = cancelled
+sleep 1
+before=$(done_points "$db" "$big")
+sleep 2
+[ "$(done_points "$db" "$big")" -le $((before + 1100)) ] || fail "cancelled sweep kept being scheduled"
+pass "cancel stops a running sweep"

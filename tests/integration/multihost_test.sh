@@ -1,0 +1,52 @@
+# Three simulated hosts: network namespaces joined by veth pairs on a bridge, with addresses
+# that exist only inside them (10.99.0.0/24). Host A runs a Fast DDS discovery server and the
+# coordinator, hosts B and C one worker each; every participant uses the discovery-client
+# profile rendered for its host. A sweep runs to completion; the namespaces are removed.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+tag="hs$$"
+A="$tag-a" B="$tag-b" C="$tag-c"
+remove_namespaces() {
+  for ns in "$A" "$B" "$C"; do ip netns pids "$ns" 2>/dev/null | xargs -r kill -9 2>/dev/null || true; done
+  for ns in "$A" "$B" "$C"; do ip netns del "$ns" 2>/dev/null || true; done
+}
+trap 'remove_namespaces; cleanup' EXIT
+
+for ns in "$A" "$B" "$C"; do ip netns add "$ns"; ip -n "$ns" link set lo up; done
+ip -n "$A" link add br0 type bridge
+ip -n "$A" addr add 10.99.0.1/24 dev br0
+ip -n "$A" link set br0 up
+n=2
+for ns in "$B" "$C"; do
+  ip link add "$tag-$n" type veth peer name "$tag-p$n"
+  ip link set "$tag-$n" netns "$ns"
+  ip link set "$tag-p$n" netns "$A"
+  ip -n "$A" link set "$tag-p$n" master br0 up
+  ip -n "$ns" addr add "10.99.0.$n/24" dev "$tag-$n"
+  ip -n "$ns" link set "$tag-$n" up
+  n=$((n + 1))
+done
+ip netns exec "$B" ping -c 1 -W 2 10.99.0.1 >/dev/null || fail "host B cannot reach host A"
+ip netns exec "$C" ping -c 1 -W 2 10.99.0.1 >/dev/null || fail "host C cannot reach host A"
+pass "three hosts on 10.99.0.0/24"
+
+render="$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh"
+for n in 1 2 3; do bash "$render" 10.99.0.1 11811 "10.99.0.$n" >"$WORK/host$n.xml"; done
+
+ip netns exec "$A" fast-discovery-server -i 0 -l 10.99.0.1 -p 11811 >"$WORK/discovery.log" 2>&1 &
+PIDS+=($!)
+db="$WORK/results.db"
+ip netns exec "$A" "$HOPSWEEP_COORDINATOR" --db "$db" --dds-profile "$WORK/host1.xml" >"$WORK/coordinator.log" 2>&1 &
+PIDS+=($!)
+ip netns exec "$B" "$HOPSWEEP_WORKER" --threads 1 --id worker-b --dds-profile "$WORK/host2.xml" >"$WORK/worker-b.log" 2>&1 &
+PIDS+=($!)
+ip netns exec "$C" "$HOPSWEEP_WORKER" --threads 1 --id worker-c --dds-profile "$WORK/host3.xml" >"$WORK/worker-c.log" 2>&1 &
+PIDS+=($!)
+
+id=$(ip netns exec "$A" "$HOPSWEEP" submit "$HOPSWEEP_SOURCE_DIR/examples/paper-table1.toml" \
+       --dds-profile "$WORK/host1.xml" --timeout 30) || fail "submit over the discovery server failed"
+wait_until 120 is_done "$db" "$id"
+check_exactly_once "$db" "$id" 732
+hosts=$(sql "$db" "SELECT group_concat(DISTINCT worker_id) FROM (SELECT worker_id FROM samples ORDER BY worker_id)")
+[ "$hosts" = "worker-b,worker-c" ] || fail "results came from '$hosts', expected both remote workers"
+pass "sweep completed across three hosts; results from $hosts"

@@ -1,0 +1,35 @@
+# hopsweep run: the README's main job end to end, with real worker processes, real DDS and a
+# real database: every point stored once, nothing left running, results readable afterwards.
+source "$(dirname "$0")/lib.sh"
+spec="$HOPSWEEP_SOURCE_DIR/examples/paper-fig3.toml"
+db="$WORK/run.db"
+
+"$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/run.out" 2>"$WORK/run.log" || fail "hopsweep run exited $?"
+id=$(sql "$db" "SELECT id FROM sweeps")
+[ "$(sweep_state "$db" "$id")" = done ] || fail "sweep not done"
+check_exactly_once "$db" "$id" 204
+grep -q "204 of 204 stored" "$WORK/run.out" || fail "summary does not report 204 of 204"
+pass "204 points stored exactly once"
+
+# No process of the run is left behind (workers are named after the run's pid).
+! pgrep -f "hopsweep-worker.*--id local-" >/dev/null || fail "a worker process outlived hopsweep run"
+pass "no process left behind"
+
+# Provenance on every sample.
+missing=$(sql "$db" "SELECT count(*) FROM samples WHERE worker_id IS NULL OR worker_id = '' OR build_version = '' OR wall_time_us <= 0")
+[ "$missing" = 0 ] || fail "$missing samples without provenance"
+pass "provenance stored"
+
+# The database is read directly afterwards, with no coordinator running.
+"$HOPSWEEP" query "$id" --db "$db" --format csv --where "model = 'full' and h = 0.57" >"$WORK/q.csv"
+head -1 "$WORK/q.csv" | grep -q "^idx,model,touchdown,m,k,L,h,theta0_deg," || fail "CSV header: $(head -1 "$WORK/q.csv")"
+head -1 "$WORK/q.csv" | grep -q ",status,message,xdot0,stance_time,flight_time,x_s,x_f," || fail "CSV outputs header"
+[ "$(($(wc -l <"$WORK/q.csv") - 1))" = 51 ] || fail "filtered query returned $(($(wc -l <"$WORK/q.csv") - 1)) rows, expected 51"
+"$HOPSWEEP" list --db "$db" --format json | grep -q "\"id\":\"$id\"" || fail "list --db does not show the sweep"
+pass "query and list read the database directly"
+
+# Running the same spec again reuses every stored point instead of recomputing it.
+"$HOPSWEEP" run "$spec" --workers 1 --db "$db" >"$WORK/run2.out" 2>>"$WORK/run.log" || fail "second run exited $?"
+grep -q "204 reused" "$WORK/run2.out" || fail "second run did not reuse the points: $(cat "$WORK/run2.out")"
+[ "$(sql "$db" "SELECT count(*) FROM samples")" = 204 ] || fail "samples were recomputed"
+pass "a repeated sweep reuses stored points"
