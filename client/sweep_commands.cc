@@ -133,7 +133,8 @@ int RunQuery(const SweepCommand& c, std::ostream& out) {
   const auto header = ordered_json::parse(answer.bodies.at(0));
   RowPrinter printer(format, header["columns"].get<std::vector<std::string>>(), out);
   for (std::size_t i = 1; i < answer.bodies.size(); ++i) {
-    for (const auto& row : ordered_json::parse(answer.bodies[i])["rows"]) printer.Row(row);
+    const ordered_json chunk = ordered_json::parse(answer.bodies[i]);  // outlives the loop
+    for (const auto& row : chunk["rows"]) printer.Row(row);
   }
   printer.Finish();
   return 0;
@@ -154,7 +155,8 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
   }
   if (status["sweeps"].empty()) {
     // Not in the coordinator's memory: finished before it started, or cancelled.
-    for (const auto& s : ordered_json::parse(Ask(client, "list", "").bodies.at(0))) {
+    const ordered_json list = ordered_json::parse(Ask(client, "list", "").bodies.at(0));
+    for (const auto& s : list) {
       if (s["id"] == c.sweep_id) state = s["state"].get<std::string>();
     }
   }

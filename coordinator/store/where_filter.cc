@@ -29,12 +29,12 @@ std::vector<Token> Tokenize(const std::string& s) {
       char* end = nullptr;
       std::strtod(s.c_str() + i, &end);
       i = static_cast<std::size_t>(end - s.c_str());
-      if (i == start) throw FilterError("bad number at position " + std::to_string(start));
+      if (i == start) throw FilterError("bad filter at position " + std::to_string(start) + ": bad number");
       tokens.push_back({Token::kNumber, s.substr(start, i - start), start});
     } else if (c == '\'' || c == '"') {
       const std::size_t close = s.find(c, i + 1);
       if (close == std::string::npos) {
-        throw FilterError("unterminated string starting at position " + std::to_string(start));
+        throw FilterError("bad filter at position " + std::to_string(start) + ": unterminated string");
       }
       tokens.push_back({Token::kString, s.substr(i + 1, close - i - 1), start});
       i = close + 1;
@@ -45,12 +45,14 @@ std::vector<Token> Tokenize(const std::string& s) {
       ++i;
       if (i < s.size() && s[i] == '=') ++i;
       std::string op = s.substr(start, i - start);
-      if (op == "!") throw FilterError("'!' must be '!=' at position " + std::to_string(start));
+      if (op == "!") {
+        throw FilterError("bad filter at position " + std::to_string(start) + ": '!' must be '!='");
+      }
       if (op == "==") op = "=";
       tokens.push_back({Token::kOperator, op, start});
     } else {
-      throw FilterError(std::string("unexpected character '") + c + "' at position " +
-                        std::to_string(start));
+      throw FilterError("bad filter at position " + std::to_string(start) +
+                        ": unexpected character '" + c + "'");
     }
   }
   tokens.push_back({Token::kEnd, "", s.size()});

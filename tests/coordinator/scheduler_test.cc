@@ -1,1 +1,988 @@
-// placeholder
+#include "coordinator/scheduler.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "coordinator/job_transport.h"
+#include "coordinator/spec/job_plan.h"
+#include "coordinator/spec/spec_error.h"
+#include "coordinator/spec/sweep_spec.h"
+#include "coordinator/store/results_store.h"
+#include "worker/model/sample_fields.h"
+
+// The scheduler driven without DDS: an in-process JobTransport records every Assignment, fake
+// workers answer them with fabricated values (it is a scheduling test, not a physics one), and
+// results go through the real SQLite store in a fresh directory per test. Time is explicit.
+
+namespace hopsweep::coordinator {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Timing: every duration the tests use, in seconds unless named _ms.
+
+// Lease of the default options: short, so lease tests need only small clock jumps.
+constexpr std::uint32_t kLeaseMs = 1000;
+constexpr double kLeaseS = kLeaseMs / 1000.0;
+// Worker timeout of the default options: five leases, so a worker that asks regularly while
+// its jobs are leased is never dropped by accident.
+constexpr double kWorkerTimeoutS = 5.0;
+// Quarantine threshold of the default options (the scheduler's own default).
+constexpr std::uint32_t kMaxFailures = 3;
+// How far past (or before) a deadline the clock is put to test it: far above double round-off
+// of times ~10 s (~1e-15 s) and far below every duration above.
+constexpr double kMargin = 0.01;
+// Clock advance per fake-worker round: a worker that answers every job immediately finishes the
+// small sweeps below in a handful of rounds, well inside one lease.
+constexpr double kRoundS = 0.001;
+// A fake worker gives up after this many rounds: the sweeps below need at most ~10.
+constexpr int kMaxRounds = 1000;
+// Credits a fake worker reports (one job per thread plus one queued, like a 1-thread worker).
+constexpr std::uint32_t kWorkerCredits = 2;
+
+// ---------------------------------------------------------------------------------------------
+// Specs: 8 apex heights x 4 touchdown angles = 32 points. Theta0 is the innermost axis, the
+// sweep has 8 theta0 lines, fewer than kMinJobs, so each job is one line: 8 jobs of 4 points.
+
+constexpr std::uint64_t kTotal = 32;
+constexpr std::uint64_t kJobSize = 4;
+constexpr std::uint64_t kJobs = 8;
+
+std::string SpecText(const std::string& name, double mass_kg = 10.0,
+                     const std::string& theta0 = "[5.0, 10.0, 15.0, 20.0]") {
+  return "name = \"" + name + "\"\n"
+         "model = \"slip\"\n"
+         "[robot]\n"
+         "m = " + std::to_string(mass_kg) + "\n"
+         "k = 10000.0\n"
+         "L = 0.5\n"
+         "b = 5.0\n"
+         "h = [0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90]\n"
+         "theta0 = " + theta0 + "\n";
+}
+
+// A spec the parser rejects: a negative mass.
+const std::string kBadSpec = R"(name = "bad"
+[robot]
+m = -1.0
+k = 10000.0
+h = 0.57
+theta0 = 10.0
+)";
+
+// ---------------------------------------------------------------------------------------------
+// Scaffolding.
+
+// A fresh directory per test, removed afterwards.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = ::testing::TempDir() + "/hopsweep_scheduler_XXXXXX";
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    if (mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = buffer.data();
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The test seam: every assignment the scheduler sends, in order.
+class RecordingTransport : public JobTransport {
+ public:
+  void Assign(const Assignment& assignment) override { log.push_back(assignment); }
+  std::vector<Assignment> log;
+};
+
+std::size_t FieldIndex(const std::string& name) {
+  const auto fields = model::SampleFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].name == name) return i;
+  }
+  throw std::runtime_error("no sample field " + name);
+}
+
+std::size_t ColumnIndex(const std::string& name) {
+  const std::vector<std::string> columns = store::ResultsStore::QueryColumns();
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::runtime_error("no query column " + name);
+  return static_cast<std::size_t>(it - columns.begin());
+}
+
+// The output that tags a stored row with the point it answers: one the store keeps for every
+// status (not gait-only), so it is there for failed points too.
+constexpr const char* kTagField = "iterations";
+
+// Fabricated outputs of point `idx`: every field is idx + field / 1000, and the tag field and
+// ehat are exactly idx, so a stored row shows which point it answers.
+std::vector<double> ValuesFor(std::uint64_t idx) {
+  std::vector<double> values(model::SampleFields().size());
+  for (std::size_t f = 0; f < values.size(); ++f) {
+    values[f] = static_cast<double>(idx) + static_cast<double>(f) / 1000.0;
+  }
+  values[FieldIndex("ehat")] = static_cast<double>(idx);
+  values[FieldIndex(kTagField)] = static_cast<double>(idx);
+  return values;
+}
+
+// The offsets an assignment asks for (empty means all of [begin, end)).
+std::vector<std::uint32_t> OffsetsOf(const Assignment& a) {
+  if (!a.offsets.empty()) return a.offsets;
+  std::vector<std::uint32_t> all;
+  for (std::uint64_t i = 0; i < a.end - a.begin; ++i) all.push_back(static_cast<std::uint32_t>(i));
+  return all;
+}
+
+ResultSample SampleFor(std::uint64_t begin, std::uint32_t offset,
+                       const std::string& status = "ok") {
+  ResultSample s;
+  s.offset = offset;
+  s.status = status;
+  s.values = ValuesFor(begin + offset);
+  s.wall_time_us = 100.0;
+  return s;
+}
+
+ResultBatchIn BatchHeader(const Assignment& a) {
+  ResultBatchIn b;
+  b.worker_id = a.worker_id;
+  b.host = "testhost";
+  b.build_version = "test";
+  b.sweep_id = a.sweep_id;
+  b.job = a.job;
+  b.attempt = a.attempt;
+  b.begin = a.begin;
+  return b;
+}
+
+// The answer to `a` for the given offsets (default: all it asks for), in one batch.
+ResultBatchIn Answer(const Assignment& a, std::optional<std::vector<std::uint32_t>> offsets = {},
+                     bool last = true) {
+  ResultBatchIn b = BatchHeader(a);
+  b.last = last;
+  for (std::uint32_t off : offsets ? *offsets : OffsetsOf(a)) {
+    b.samples.push_back(SampleFor(a.begin, off));
+  }
+  return b;
+}
+
+// A worker as the scheduler sees it: asks with credits and the count of jobs it has received,
+// and receives what the transport addressed to it.
+class FakeWorker {
+ public:
+  FakeWorker(std::string id, RecordingTransport& transport) : transport_(transport) {
+    info_.id = std::move(id);
+    info_.host = "testhost";
+    info_.build_version = "test";
+  }
+  const WorkerInfo& info() const { return info_; }
+  const std::string& id() const { return info_.id; }
+  std::uint64_t received() const { return received_; }
+  void set_received(std::uint64_t n) { received_ = n; }
+
+  // Sends a work request (reporting what it has received so far) and returns the assignments
+  // that reached it since it last looked, including those sent before this request.
+  std::vector<Assignment> Ask(Scheduler& scheduler, std::uint32_t credits, double now) {
+    scheduler.OnWorkRequest(info_, credits, received_, now);
+    return Inbox();
+  }
+  // Assignments addressed to this worker since the last look; they count as received.
+  std::vector<Assignment> Inbox() {
+    std::vector<Assignment> out;
+    for (; cursor_ < transport_.log.size(); ++cursor_) {
+      if (transport_.log[cursor_].worker_id == info_.id) out.push_back(transport_.log[cursor_]);
+    }
+    received_ += out.size();
+    return out;
+  }
+
+ private:
+  RecordingTransport& transport_;
+  WorkerInfo info_;
+  std::uint64_t received_ = 0;
+  std::size_t cursor_ = 0;
+};
+
+SchedulerOptions DefaultOptions() {
+  SchedulerOptions o;
+  o.lease_ms = kLeaseMs;
+  o.max_failures = kMaxFailures;
+  o.worker_timeout_s = kWorkerTimeoutS;
+  return o;
+}
+
+class SchedulerTest : public ::testing::Test {
+ protected:
+  SchedulerTest() {
+    OpenStore();
+    NewScheduler();
+  }
+
+  void OpenStore() {
+    store_ = std::make_unique<store::ResultsStore>(dir_.path() + "/results.db",
+                                                   store::ResultsStore::Access::kWrite);
+  }
+  void NewScheduler(SchedulerOptions options = DefaultOptions()) {
+    scheduler_.reset();
+    scheduler_ = std::make_unique<Scheduler>(*store_, transport_, options);
+  }
+  // A coordinator restart: scheduler and database connection gone, the file stays.
+  void Restart(SchedulerOptions options = DefaultOptions()) {
+    scheduler_.reset();
+    store_.reset();
+    OpenStore();
+    NewScheduler(options);
+  }
+
+  std::string SubmitOk(const std::string& text, double now) {
+    const SubmitResult r = scheduler_->Submit(text, "test.toml", now);
+    EXPECT_TRUE(r.ok) << r.error;
+    return r.sweep_id;
+  }
+
+  // Asks with kWorkerCredits and answers everything at once until no more work comes.
+  // Returns every assignment the worker got.
+  std::vector<Assignment> RunWorker(FakeWorker& worker, double& now) {
+    std::vector<Assignment> all;
+    for (int round = 0; round < kMaxRounds; ++round) {
+      const std::vector<Assignment> got = worker.Ask(*scheduler_, kWorkerCredits, now);
+      if (got.empty()) break;
+      for (const Assignment& a : got) scheduler_->OnResults(Answer(a), now);
+      all.insert(all.end(), got.begin(), got.end());
+      now += kRoundS;
+    }
+    return all;
+  }
+
+  std::optional<SweepProgress> ProgressOf(const std::string& id) const {
+    for (const SweepProgress& p : scheduler_->Progress()) {
+      if (p.id == id) return p;
+    }
+    return std::nullopt;
+  }
+
+  // idx -> stored tag field, for every stored point of the sweep (NaN if the tag is NULL);
+  // the number of rows the query returned in `rows`.
+  std::map<std::uint64_t, double> Stored(const std::string& id, std::size_t* rows = nullptr) {
+    std::map<std::uint64_t, double> out;
+    std::size_t n = 0;
+    const std::size_t idx_col = ColumnIndex("idx"), tag_col = ColumnIndex(kTagField);
+    store_->Query(id, {}, [&](const std::vector<store::ResultsStore::Cell>& cells) {
+      ++n;
+      if (!cells[idx_col]) return;
+      const auto idx = static_cast<std::uint64_t>(std::get<double>(*cells[idx_col]));
+      out[idx] = cells[tag_col] ? std::get<double>(*cells[tag_col])
+                                : std::numeric_limits<double>::quiet_NaN();
+    });
+    if (rows) *rows = n;
+    return out;
+  }
+
+  std::string StoredState(const std::string& id) {
+    const auto row = store_->Sweep(id);
+    return row ? row->state : "(no row)";
+  }
+
+  ScratchDir dir_;
+  std::unique_ptr<store::ResultsStore> store_;
+  RecordingTransport transport_;
+  std::unique_ptr<Scheduler> scheduler_;
+};
+
+std::set<std::uint64_t> JobsOf(const std::vector<Assignment>& assignments) {
+  std::set<std::uint64_t> jobs;
+  for (const Assignment& a : assignments) jobs.insert(a.job);
+  return jobs;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The test specs are cut as the comments above say (a guard for every count below).
+
+TEST(SchedulerSpecs, TestSpecIsEightJobsOfFourPoints) {
+  const spec::SweepSpec s = spec::ParseSpec(SpecText("plan"), "test.toml", {});
+  EXPECT_EQ(s.total_points, kTotal);
+  EXPECT_EQ(spec::JobSize(s), kJobSize);
+  EXPECT_EQ(spec::JobCount(s), kJobs);
+}
+
+// 1. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, InvalidSpecIsRejectedWithTheSpecErrorAndWritesNothing) {
+  std::string expected;
+  try {
+    spec::ParseSpec(kBadSpec, "bad.toml", DefaultOptions().limits);
+    FAIL() << "the test's bad spec parsed";
+  } catch (const spec::SpecError& e) {
+    expected = e.what();
+  }
+  FakeWorker w("w1", transport_);
+  w.Ask(*scheduler_, kWorkerCredits, 0.0);  // a worker is waiting: still nothing may be sent
+
+  const SubmitResult r = scheduler_->Submit(kBadSpec, "bad.toml", 0.0);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error, expected);
+  EXPECT_NE(r.error.find("robot.m"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.sweep_id.empty());
+  EXPECT_TRUE(store_->Sweeps().empty());
+  EXPECT_TRUE(scheduler_->Progress().empty());
+  EXPECT_FALSE(scheduler_->HasActiveSweeps());
+  EXPECT_TRUE(transport_.log.empty());
+}
+
+// 2. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, SubmitCreatesARunningSweepAndWaitsForAWorkerToAsk) {
+  const std::string text = SpecText("valid");
+  const SubmitResult r = scheduler_->Submit(text, "valid.toml", 0.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.total, kTotal);
+  EXPECT_EQ(r.jobs, kJobs);
+  EXPECT_TRUE(r.error.empty());
+
+  const std::vector<store::SweepRow> rows = store_->Sweeps();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].id, r.sweep_id);
+  EXPECT_EQ(rows[0].name, "valid");
+  EXPECT_EQ(rows[0].state, "running");
+  EXPECT_EQ(rows[0].total, kTotal);
+  EXPECT_EQ(rows[0].job_size, kJobSize);
+  EXPECT_EQ(rows[0].spec_text, text);
+
+  const auto p = ProgressOf(r.sweep_id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->state, "running");
+  EXPECT_EQ(p->total, kTotal);
+  EXPECT_EQ(p->done, 0u);
+  EXPECT_TRUE(scheduler_->HasActiveSweeps());
+  EXPECT_FALSE(scheduler_->IsFinished(r.sweep_id));
+
+  EXPECT_TRUE(transport_.log.empty()) << "nothing is sent before a worker asks";
+  scheduler_->Tick(kMargin);
+  EXPECT_TRUE(transport_.log.empty()) << "a tick with no worker sends nothing";
+
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> got = w.Ask(*scheduler_, 1, kMargin);
+  ASSERT_EQ(got.size(), 1u);
+  const Assignment& a = got[0];
+  EXPECT_EQ(a.worker_id, "w1");
+  EXPECT_EQ(a.sweep_id, r.sweep_id);
+  EXPECT_LT(a.job, kJobs);
+  EXPECT_EQ(a.attempt, 0u);
+  EXPECT_EQ(a.begin, a.job * kJobSize);
+  EXPECT_EQ(a.end, a.begin + kJobSize);
+  EXPECT_TRUE(a.offsets.empty());
+  EXPECT_EQ(a.spec_text, text);
+  EXPECT_EQ(a.lease_ms, kLeaseMs);
+  EXPECT_EQ(scheduler_->WorkersAlive(), 1u);
+}
+
+// 3. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, CreditsLimitAssignmentsAndInFlightJobsCountAgainstThem) {
+  SubmitOk(SpecText("credits"), 0.0);
+  FakeWorker w("w1", transport_);
+
+  scheduler_->OnWorkRequest(w.info(), 2, 0, 0.0);
+  ASSERT_EQ(transport_.log.size(), 2u);
+  EXPECT_NE(transport_.log[0].job, transport_.log[1].job);
+
+  // Same report again: both assignments are still in flight, so the 2 credits are used up.
+  scheduler_->OnWorkRequest(w.info(), 2, 0, 0.01);
+  EXPECT_EQ(transport_.log.size(), 2u);
+
+  // Both arrived; one slot free.
+  scheduler_->OnWorkRequest(w.info(), 1, 2, 0.02);
+  ASSERT_EQ(transport_.log.size(), 3u);
+  EXPECT_EQ(JobsOf(transport_.log).size(), 3u) << "three distinct jobs";
+
+  // Zero credits: nothing, however many it has received.
+  scheduler_->OnWorkRequest(w.info(), 0, 3, 0.03);
+  EXPECT_EQ(transport_.log.size(), 3u);
+}
+
+// 4. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, FullRunRecordsEveryPointOnceAndFinishesDone) {
+  const std::string id = SubmitOk(SpecText("full"), 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  // Answer like RunWorker, but make the last point of every job fall over, to check `failed`.
+  std::vector<Assignment> all;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const std::vector<Assignment> got = w.Ask(*scheduler_, kWorkerCredits, now);
+    if (got.empty()) break;
+    for (const Assignment& a : got) {
+      ResultBatchIn b = Answer(a);
+      b.samples.back().status = "falls";
+      scheduler_->OnResults(b, now);
+    }
+    all.insert(all.end(), got.begin(), got.end());
+    now += kRoundS;
+  }
+  EXPECT_EQ(all.size(), kJobs) << "each job assigned exactly once";
+  EXPECT_EQ(JobsOf(all).size(), kJobs);
+
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_TRUE(scheduler_->IsFinished(id));
+  EXPECT_FALSE(scheduler_->HasActiveSweeps());
+  const store::SweepCounts counts = store_->Counts(id);
+  EXPECT_EQ(counts.done, kTotal);
+  EXPECT_EQ(counts.failed, kJobs);
+
+  std::size_t rows = 0;
+  const std::map<std::uint64_t, double> stored = Stored(id, &rows);
+  EXPECT_EQ(rows, kTotal) << "one row per point";
+  ASSERT_EQ(stored.size(), kTotal);
+  for (std::uint64_t idx = 0; idx < kTotal; ++idx) {
+    ASSERT_TRUE(stored.count(idx)) << idx;
+    EXPECT_EQ(stored.at(idx), static_cast<double>(idx)) << "the answer recorded for point " << idx;
+  }
+
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->state, "done");
+  EXPECT_EQ(p->done, kTotal);
+  EXPECT_EQ(p->failed, kJobs);
+  EXPECT_EQ(p->duplicates, 0u);
+  EXPECT_EQ(p->quarantined_jobs, 0u);
+  EXPECT_TRUE(p->message.empty()) << p->message;
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  EXPECT_EQ(scheduler_->counters().reissued, 0u);
+  EXPECT_EQ(scheduler_->counters().malformed, 0u);
+}
+
+// 5. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, TheSameBatchTwiceIsRecordedOnceAndCountedAsDuplicates) {
+  const std::string id = SubmitOk(SpecText("dup"), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> got = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  const ResultBatchIn batch = Answer(got[0]);
+
+  scheduler_->OnResults(batch, 0.1);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+
+  scheduler_->OnResults(batch, 0.2);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+  std::size_t rows = 0;
+  EXPECT_EQ(Stored(id, &rows).size(), kJobSize);
+  EXPECT_EQ(rows, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, kJobSize);
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->done, kJobSize);
+  EXPECT_EQ(p->duplicates, kJobSize);
+  EXPECT_EQ(store_->Sweep(id)->duplicates, kJobSize);
+  EXPECT_EQ(scheduler_->counters().malformed, 0u);
+}
+
+// 6. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, JobsOfALostWorkerAreReissuedAndItsLateResultsAreDuplicates) {
+  const std::string id = SubmitOk(SpecText("lost"), 0.0);
+  FakeWorker a("worker-a", transport_), b("worker-b", transport_);
+  const std::vector<Assignment> held = a.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(held.size(), 2u);
+
+  scheduler_->OnWorkerLost("worker-a", 0.1);
+  EXPECT_EQ(scheduler_->counters().reissued, 2u);
+  EXPECT_EQ(scheduler_->WorkersAlive(), 0u);
+
+  double now = 0.2;
+  const std::vector<Assignment> by_b = RunWorker(b, now);
+  const std::set<std::uint64_t> b_jobs = JobsOf(by_b);
+  EXPECT_EQ(b_jobs.size(), kJobs) << "B ran every job, A's included";
+  for (const Assignment& h : held) {
+    EXPECT_TRUE(b_jobs.count(h.job)) << "job " << h.job << " of the lost worker";
+    for (const Assignment& x : by_b) {
+      if (x.job == h.job) {
+        EXPECT_EQ(x.attempt, h.attempt + 1) << "a re-issue is a new attempt";
+      }
+    }
+  }
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+
+  // A was only partitioned away: its results arrive late.
+  for (const Assignment& h : held) scheduler_->OnResults(Answer(h), now);
+  EXPECT_EQ(scheduler_->counters().duplicates, 2 * kJobSize);
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  std::size_t rows = 0;
+  Stored(id, &rows);
+  EXPECT_EQ(rows, kTotal);
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->done, kTotal);
+  EXPECT_EQ(p->duplicates, 2 * kJobSize);
+  EXPECT_EQ(p->state, "done");
+}
+
+// 7. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, AJobNotAnsweredWithinItsLeaseIsReissuedAfterTheDeadline) {
+  SubmitOk(SpecText("lease"), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> first = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(first.size(), 1u);
+
+  scheduler_->Tick(kLeaseS - kMargin);
+  EXPECT_EQ(scheduler_->counters().reissued, 0u) << "not before the deadline";
+
+  scheduler_->Tick(kLeaseS + kMargin);
+  EXPECT_EQ(scheduler_->counters().reissued, 1u);
+  EXPECT_EQ(scheduler_->WorkersAlive(), 1u) << "the lease, not the worker, expired";
+
+  // The next free slot gets the expired job again, before any untouched one.
+  const std::vector<Assignment> again = w.Ask(*scheduler_, 1, kLeaseS + 2 * kMargin);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].job, first[0].job);
+  EXPECT_EQ(again[0].attempt, first[0].attempt + 1);
+  EXPECT_TRUE(again[0].offsets.empty()) << "nothing of it was done";
+}
+
+// 8. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinishes) {
+  const std::string id = SubmitOk(SpecText("quarantine"), 0.0);
+  double now = 0.0;
+  std::optional<std::uint64_t> doomed;
+  for (std::uint32_t attempt = 0; attempt < kMaxFailures; ++attempt) {
+    FakeWorker crasher("crasher-" + std::to_string(attempt), transport_);
+    const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
+    ASSERT_EQ(got.size(), 1u);
+    if (!doomed) doomed = got[0].job;
+    EXPECT_EQ(got[0].job, *doomed) << "the failed job is retried first";
+    EXPECT_EQ(got[0].attempt, attempt);
+    scheduler_->OnWorkerLost(crasher.id(), now);
+    now += kRoundS;
+  }
+  EXPECT_EQ(scheduler_->counters().reissued, kMaxFailures - 1) << "the last failure quarantines";
+
+  FakeWorker good("good", transport_);
+  const std::vector<Assignment> rest = RunWorker(good, now);
+  EXPECT_EQ(rest.size(), kJobs - 1);
+  EXPECT_FALSE(JobsOf(rest).count(*doomed)) << "a quarantined job is never handed out again";
+
+  EXPECT_EQ(StoredState(id), "done");
+  const std::string message = store_->Sweep(id)->message;
+  EXPECT_NE(message.find("1 job"), std::string::npos) << message;
+  EXPECT_NE(message.find("quarantined"), std::string::npos) << message;
+  EXPECT_EQ(store_->Counts(id).done, kTotal - kJobSize);
+  EXPECT_TRUE(store_->DoneIndices(id, *doomed * kJobSize, (*doomed + 1) * kJobSize).empty());
+
+  const std::vector<store::QuarantinedJob> q = store_->Quarantined(id);
+  ASSERT_EQ(q.size(), 1u);
+  EXPECT_EQ(q[0].job, *doomed);
+  EXPECT_EQ(q[0].crashes, kMaxFailures);
+  EXPECT_FALSE(q[0].error.empty());
+
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->state, "done");
+  EXPECT_EQ(p->quarantined_jobs, 1u);
+  EXPECT_EQ(p->message, message);
+}
+
+// 9. ------------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, AWorkerSilentLongerThanTheTimeoutIsDroppedAndItsJobsReissued) {
+  // Leases far longer than the worker timeout, so only the timeout can re-issue anything.
+  SchedulerOptions options = DefaultOptions();
+  options.lease_ms = static_cast<std::uint32_t>(100 * kWorkerTimeoutS * 1000);
+  NewScheduler(options);
+  const std::string id = SubmitOk(SpecText("timeout"), 0.0);
+  FakeWorker a("silent", transport_), b("chatty", transport_);
+  const std::vector<Assignment> held = a.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(held.size(), 2u);
+
+  // B only says hello (no credits), just before each tick, so it is never silent for long.
+  b.Ask(*scheduler_, 0, kWorkerTimeoutS - 2 * kMargin);
+  scheduler_->Tick(kWorkerTimeoutS - kMargin);
+  EXPECT_EQ(scheduler_->WorkersAlive(), 2u) << "not silent long enough yet";
+  EXPECT_EQ(scheduler_->counters().reissued, 0u);
+
+  b.Ask(*scheduler_, 0, kWorkerTimeoutS);
+  scheduler_->Tick(kWorkerTimeoutS + kMargin);
+  EXPECT_EQ(scheduler_->WorkersAlive(), 1u) << "the silent worker is dropped";
+  EXPECT_EQ(scheduler_->counters().reissued, 2u);
+
+  const std::vector<Assignment> got = b.Ask(*scheduler_, 2, kWorkerTimeoutS + 2 * kMargin);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(JobsOf(got), JobsOf(held)) << "the dropped worker's jobs come first";
+  for (const Assignment& g : got) EXPECT_EQ(g.attempt, 1u);
+  for (const Assignment& g : got) scheduler_->OnResults(Answer(g), kWorkerTimeoutS + 3 * kMargin);
+
+  double now = kWorkerTimeoutS + 4 * kMargin;
+  RunWorker(b, now);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+}
+
+// 10. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, AfterARestartResumeAssignsOnlyTheUnfinishedWork) {
+  const std::string id = SubmitOk(SpecText("restart"), 0.0);
+  FakeWorker before("before", transport_);
+  const std::vector<Assignment> got = before.Ask(*scheduler_, 3, 0.0);
+  ASSERT_EQ(got.size(), 3u);
+  // Two jobs finished, the third half done (its worker still busy with it), when the
+  // coordinator goes down.
+  scheduler_->OnResults(Answer(got[0]), 0.1);
+  scheduler_->OnResults(Answer(got[1]), 0.1);
+  const std::vector<std::uint32_t> half = {0, 1};
+  scheduler_->OnResults(Answer(got[2], half, /*last=*/false), 0.1);
+  const std::set<std::uint64_t> finished = {got[0].job, got[1].job};
+  const std::uint64_t partial = got[2].job;
+  const std::uint64_t done_before = 2 * kJobSize + half.size();
+  ASSERT_EQ(store_->Counts(id).done, done_before);
+
+  Restart();
+  EXPECT_TRUE(scheduler_->Progress().empty()) << "nothing until Resume";
+  scheduler_->Resume(10.0);
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->state, "running");
+  EXPECT_EQ(p->done, done_before);
+  EXPECT_EQ(p->total, kTotal);
+  EXPECT_TRUE(scheduler_->HasActiveSweeps());
+  scheduler_->Resume(10.0);  // a second Resume adds nothing
+  EXPECT_EQ(scheduler_->Progress().size(), 1u);
+
+  FakeWorker after("after", transport_);
+  double now = 10.0;
+  const std::vector<Assignment> rest = RunWorker(after, now);
+  EXPECT_EQ(rest.size(), kJobs - finished.size());
+  for (const Assignment& a : rest) {
+    EXPECT_FALSE(finished.count(a.job)) << "finished job " << a.job << " reassigned";
+    if (a.job == partial) {
+      EXPECT_EQ(a.offsets, (std::vector<std::uint32_t>{2, 3})) << "only the missing points";
+    } else {
+      EXPECT_TRUE(a.offsets.empty()) << "job " << a.job;
+    }
+  }
+  EXPECT_TRUE(JobsOf(rest).count(partial));
+
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  EXPECT_EQ(store_->Sweep(id)->duplicates, 0u);
+  std::size_t rows = 0;
+  EXPECT_EQ(Stored(id, &rows).size(), kTotal);
+  EXPECT_EQ(rows, kTotal);
+}
+
+// 11. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, ResubmittingAFinishedSpecLinksEveryPointWithoutAssigningAJob) {
+  const std::string text = SpecText("reuse");
+  const std::string first = SubmitOk(text, 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  RunWorker(w, now);
+  ASSERT_EQ(StoredState(first), "done");
+  const std::size_t sent_before = transport_.log.size();
+
+  const std::string second = SubmitOk(text, now);
+  EXPECT_NE(second, first);
+  EXPECT_TRUE(w.Ask(*scheduler_, kWorkerCredits, now + kRoundS).empty());
+  EXPECT_EQ(transport_.log.size(), sent_before) << "no job assigned for stored points";
+
+  EXPECT_EQ(scheduler_->counters().reused, kTotal);
+  EXPECT_EQ(StoredState(second), "done");
+  EXPECT_TRUE(scheduler_->IsFinished(second));
+  EXPECT_EQ(store_->Counts(second).done, kTotal);
+  const std::map<std::uint64_t, double> stored = Stored(second);
+  ASSERT_EQ(stored.size(), kTotal);
+  for (const auto& [idx, tag] : stored) EXPECT_EQ(tag, static_cast<double>(idx));
+  const auto p = ProgressOf(second);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->done, kTotal);
+  EXPECT_EQ(p->duplicates, 0u);
+}
+
+TEST_F(SchedulerTest, ALargerSpecOverStoredPointsAssignsOnlyTheMissingOnes) {
+  const std::string first = SubmitOk(SpecText("small"), 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  RunWorker(w, now);
+  ASSERT_EQ(StoredState(first), "done");
+
+  // The same 8 lines with a fifth angle: each line (job) has 4 stored points and 1 new one.
+  const std::string wider = SpecText("wider", 10.0, "[5.0, 10.0, 15.0, 20.0, 25.0]");
+  const SubmitResult r = scheduler_->Submit(wider, "wider.toml", now);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.jobs, kJobs);
+  ASSERT_EQ(r.total, kTotal + kJobs);
+  const std::vector<Assignment> rest = RunWorker(w, now);
+  EXPECT_EQ(rest.size(), kJobs);
+  for (const Assignment& a : rest) {
+    EXPECT_EQ(a.sweep_id, r.sweep_id);
+    EXPECT_EQ(a.offsets, (std::vector<std::uint32_t>{4})) << "job " << a.job;
+  }
+  EXPECT_EQ(scheduler_->counters().reused, kTotal);
+  EXPECT_EQ(StoredState(r.sweep_id), "done");
+  EXPECT_EQ(store_->Counts(r.sweep_id).done, r.total);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+}
+
+// 12. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, OneWorkerAskingForOneJobAtATimeAlternatesBetweenSweeps) {
+  // Different masses: no point of one sweep is a point of the other, so nothing is reused.
+  const std::string one = SubmitOk(SpecText("one", 10.0), 0.0);
+  const std::string two = SubmitOk(SpecText("two", 12.0), 0.0);
+  FakeWorker w("w1", transport_);
+  std::vector<std::string> order;
+  constexpr int kAsks = 8;
+  for (int i = 0; i < kAsks; ++i) {
+    const std::vector<Assignment> got = w.Ask(*scheduler_, 1, 0.01 * i);
+    ASSERT_EQ(got.size(), 1u) << "ask " << i;
+    order.push_back(got[0].sweep_id);
+  }
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    EXPECT_NE(order[i], order[i - 1]) << "assignment " << i << " went to the same sweep";
+  }
+  EXPECT_EQ(std::count(order.begin(), order.end(), one), kAsks / 2);
+  EXPECT_EQ(std::count(order.begin(), order.end(), two), kAsks / 2);
+}
+
+// 13. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, MalformedResultsAreCountedAndIgnoredWithoutThrowing) {
+  const std::string id = SubmitOk(SpecText("malformed"), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> got = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  const Assignment& a = got[0];
+  const ResultBatchIn good = Answer(a);
+
+  auto expect_ignored = [&](const ResultBatchIn& bad, const std::string& what,
+                            std::uint64_t malformed, std::uint64_t stale) {
+    const SchedulerCounters before = scheduler_->counters();
+    EXPECT_NO_THROW(scheduler_->OnResults(bad, 0.1)) << what;
+    EXPECT_EQ(scheduler_->counters().malformed - before.malformed, malformed) << what;
+    EXPECT_EQ(scheduler_->counters().stale - before.stale, stale) << what;
+    EXPECT_EQ(store_->Counts(id).done, 0u) << what;
+    EXPECT_EQ(scheduler_->counters().reissued, 0u) << what << ": a bad batch fails no job";
+  };
+
+  ResultBatchIn b = good;
+  b.sweep_id = "no-such-sweep-000000";
+  expect_ignored(b, "unknown sweep", 0, 1);
+
+  b = good;
+  b.job = kJobs;
+  b.begin = kJobs * kJobSize;
+  expect_ignored(b, "job out of range", 1, 0);
+
+  b = good;
+  b.job = std::numeric_limits<std::uint64_t>::max();
+  expect_ignored(b, "huge job index", 1, 0);
+
+  b = good;
+  b.begin = a.begin + 1;
+  expect_ignored(b, "wrong begin", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, static_cast<std::uint32_t>(kJobSize))};
+  expect_ignored(b, "offset beyond the job", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, 0)};
+  b.samples[0].values.pop_back();
+  expect_ignored(b, "too few values", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, 0)};
+  b.samples[0].values.push_back(1.0);
+  expect_ignored(b, "too many values", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, 0, "exploded")};
+  expect_ignored(b, "unknown status", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, 0)};
+  b.samples[0].values[FieldIndex("ehat")] = std::numeric_limits<double>::quiet_NaN();
+  expect_ignored(b, "NaN value", 1, 0);
+
+  b = good;
+  b.samples = {SampleFor(a.begin, 0)};
+  b.samples[0].values[0] = std::numeric_limits<double>::infinity();
+  expect_ignored(b, "infinite value", 1, 0);
+
+  // Every sample bad, with last set: ignored, and not taken as "finished with points missing".
+  b = good;
+  for (ResultSample& s : b.samples) s.status = "exploded";
+  expect_ignored(b, "a whole batch of bad samples", kJobSize, 0);
+
+  // A mixed batch keeps its good samples.
+  b = good;
+  b.samples[1].status = "exploded";
+  b.last = false;
+  const std::uint64_t malformed_before = scheduler_->counters().malformed;
+  EXPECT_NO_THROW(scheduler_->OnResults(b, 0.2));
+  EXPECT_EQ(scheduler_->counters().malformed, malformed_before + 1);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize - 1);
+
+  // The good answer still completes the job, and nothing was stored twice.
+  scheduler_->OnResults(good, 0.3);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, kJobSize - 1);
+  EXPECT_TRUE(store_->DoneIndices(id, 0, a.begin).empty());
+  EXPECT_TRUE(store_->DoneIndices(id, a.end, kTotal).empty());
+}
+
+// 14. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, ACancelledSweepGetsNoMoreAssignments) {
+  const std::string doomed = SubmitOk(SpecText("doomed", 10.0), 0.0);
+  const std::string kept = SubmitOk(SpecText("kept", 12.0), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> first = w.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(first.size(), 2u);
+  ASSERT_EQ(std::count_if(first.begin(), first.end(),
+                          [&](const Assignment& a) { return a.sweep_id == doomed; }), 1);
+
+  std::string error;
+  EXPECT_TRUE(scheduler_->Cancel(doomed, error)) << error;
+  EXPECT_EQ(StoredState(doomed), "cancelled");
+  EXPECT_EQ(StoredState(kept), "running");
+
+  // Its in-flight job is not re-issued when its lease runs out.
+  scheduler_->Tick(kLeaseS + kMargin);
+  EXPECT_EQ(scheduler_->counters().reissued, 1u) << "only the kept sweep's expired job";
+
+  double now = kLeaseS + 2 * kMargin;
+  const std::vector<Assignment> rest = RunWorker(w, now);
+  EXPECT_FALSE(rest.empty());
+  for (const Assignment& a : rest) EXPECT_EQ(a.sweep_id, kept) << "job " << a.job;
+  EXPECT_EQ(StoredState(kept), "done");
+  EXPECT_EQ(StoredState(doomed), "cancelled");
+  EXPECT_EQ(store_->Counts(kept).done, kTotal);
+
+  error.clear();
+  EXPECT_FALSE(scheduler_->Cancel(doomed, error)) << "cancelled twice";
+  EXPECT_FALSE(error.empty());
+
+  error.clear();
+  EXPECT_FALSE(scheduler_->Cancel("nonexistent-123abc", error));
+  EXPECT_NE(error.find("nonexistent-123abc"), std::string::npos) << error;
+}
+
+// A sweep that has finished cannot be cancelled: "cancel" must not turn a complete result set
+// into a "cancelled" one, nor erase the message that names its quarantined jobs.
+TEST_F(SchedulerTest, CancelOfAFinishedSweepIsRefusedAndKeepsItDone) {
+  const std::string id = SubmitOk(SpecText("finished"), 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  RunWorker(w, now);
+  ASSERT_EQ(StoredState(id), "done");
+
+  std::string error;
+  EXPECT_FALSE(scheduler_->Cancel(id, error));
+  EXPECT_NE(error.find(id), std::string::npos) << error;
+  EXPECT_EQ(StoredState(id), "done");
+}
+
+// 15. -----------------------------------------------------------------------------------------
+
+TEST_F(SchedulerTest, AJobFinishedWithPointsMissingIsReissuedForTheMissingPointsOnly) {
+  const std::string id = SubmitOk(SpecText("missing"), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> first = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(first.size(), 1u);
+  const std::vector<std::uint32_t> some = {0, 2};
+  scheduler_->OnResults(Answer(first[0], some, /*last=*/true), 0.1);
+  EXPECT_EQ(scheduler_->counters().reissued, 1u);
+
+  const std::vector<Assignment> again = w.Ask(*scheduler_, 1, 0.2);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].job, first[0].job);
+  EXPECT_EQ(again[0].attempt, first[0].attempt + 1);
+  EXPECT_EQ(again[0].begin, first[0].begin);
+  EXPECT_EQ(again[0].end, first[0].end);
+  EXPECT_EQ(again[0].offsets, (std::vector<std::uint32_t>{1, 3}));
+
+  scheduler_->OnResults(Answer(again[0]), 0.3);
+  EXPECT_EQ(store_->DoneIndices(id, first[0].begin, first[0].end).size(), kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  // The job is done: the next ask gets a different one.
+  const std::vector<Assignment> next = w.Ask(*scheduler_, 1, 0.4);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_NE(next[0].job, first[0].job);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Found while writing the above.
+
+// A worker counts received_jobs over its whole life (worker_node.cc), so after a coordinator
+// restart (or after the scheduler dropped and re-admitted it) its first report is already
+// large. Assignments still in flight must count against its credits all the same.
+TEST_F(SchedulerTest, InFlightAccountingHoldsForAWorkerThatReceivedJobsFromAnEarlierCoordinator) {
+  SubmitOk(SpecText("veteran"), 0.0);
+  FakeWorker w("veteran", transport_);
+  constexpr std::uint64_t kReceivedEarlier = 5;  // jobs it got from the previous coordinator
+  scheduler_->OnWorkRequest(w.info(), 2, kReceivedEarlier, 0.0);
+  ASSERT_EQ(transport_.log.size(), 2u);
+  // Asked again before the two assignments arrived: no free slot.
+  scheduler_->OnWorkRequest(w.info(), 2, kReceivedEarlier, 0.01);
+  EXPECT_EQ(transport_.log.size(), 2u) << "in-flight assignments were not counted";
+}
+
+// A job quarantined after its workers were "lost" whose results then arrive after all (the
+// workers were only partitioned away) is complete: the sweep must not go on reporting it as
+// quarantined with its points missing.
+TEST_F(SchedulerTest, AQuarantinedJobWhoseResultsArriveLateIsNoLongerReportedMissing) {
+  const std::string id = SubmitOk(SpecText("late"), 0.0);
+  double now = 0.0;
+  std::vector<Assignment> lost;
+  for (std::uint32_t attempt = 0; attempt < kMaxFailures; ++attempt) {
+    FakeWorker crasher("partitioned-" + std::to_string(attempt), transport_);
+    const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
+    ASSERT_EQ(got.size(), 1u);
+    lost.push_back(got[0]);
+    scheduler_->OnWorkerLost(crasher.id(), now);
+  }
+  FakeWorker good("good", transport_);
+  RunWorker(good, now);
+  ASSERT_EQ(StoredState(id), "done");
+  ASSERT_EQ(ProgressOf(id)->quarantined_jobs, 1u);
+
+  scheduler_->OnResults(Answer(lost.back()), now);
+  ASSERT_EQ(store_->Counts(id).done, kTotal) << "the late results were recorded";
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->quarantined_jobs, 0u);
+  EXPECT_EQ(p->message.find("missing"), std::string::npos) << p->message;
+  EXPECT_EQ(store_->Sweep(id)->message.find("missing"), std::string::npos)
+      << store_->Sweep(id)->message;
+}
+
+}  // namespace
+}  // namespace hopsweep::coordinator

@@ -189,14 +189,14 @@ TEST(CompileFilterRejects, MissingValueOrOperator) {
 }
 
 TEST(CompileFilterRejects, UnterminatedString) {
-  EXPECT_EQ(ErrorOf("status = 'ok"), "unterminated string starting at position 9");
-  EXPECT_EQ(ErrorOf("status = \"ok'"), "unterminated string starting at position 9");
+  EXPECT_EQ(ErrorOf("status = 'ok"), "bad filter at position 9: unterminated string");
+  EXPECT_EQ(ErrorOf("status = \"ok'"), "bad filter at position 9: unterminated string");
 }
 
 TEST(CompileFilterRejects, StrayCharacter) {
-  EXPECT_EQ(ErrorOf("ehat < 1 ; "), "unexpected character ';' at position 9");
-  EXPECT_EQ(ErrorOf("ehat < 1 && k > 2"), "unexpected character '&' at position 9");
-  EXPECT_EQ(ErrorOf("ehat ! 1"), "'!' must be '!=' at position 5");
+  EXPECT_EQ(ErrorOf("ehat < 1 ; "), "bad filter at position 9: unexpected character \';\'");
+  EXPECT_EQ(ErrorOf("ehat < 1 && k > 2"), "bad filter at position 9: unexpected character \'&\'");
+  EXPECT_EQ(ErrorOf("ehat ! 1"), "bad filter at position 5: \'!\' must be \'!=\'");
   EXPECT_NE(ErrorOf("ehat < 1 -- comment").find("position"), std::string::npos);
 }
 
@@ -214,7 +214,7 @@ TEST(CompileFilterRejects, TrailingJunk) {
 }
 
 TEST(CompileFilterRejects, InjectionAttempts) {
-  EXPECT_EQ(ErrorOf("ehat < 1; DROP TABLE samples"), "unexpected character ';' at position 8");
+  EXPECT_EQ(ErrorOf("ehat < 1; DROP TABLE samples"), "bad filter at position 8: unexpected character \';\'");
   // 1=1 is not a comparison of a column.
   EXPECT_EQ(ErrorOf("status = 'x' or 1=1"),
             "bad filter at position 16: expected a column name, found '1'");
