@@ -166,7 +166,7 @@ SubmitResult Scheduler::Submit(const std::string& spec_text, const std::string& 
 
 bool Scheduler::Cancel(const std::string& sweep_id, std::string& error) {
   Sweep* sweep = Find(sweep_id);
-  if (!sweep) {
+  if (!sweep || sweep->row.state != "running") {
     error = store_.Sweep(sweep_id) ? "sweep " + sweep_id + " is not running"
                                    : "unknown sweep id " + sweep_id;
     return false;
@@ -192,7 +192,13 @@ bool Scheduler::Cancel(const std::string& sweep_id, std::string& error) {
 void Scheduler::OnWorkRequest(const WorkerInfo& info, std::uint32_t credits,
                               std::uint64_t received_jobs, double now) {
   auto& slot = workers_[info.id];
-  if (!slot) slot = std::make_unique<Worker>();
+  if (!slot) {
+    // A worker new to this coordinator (it restarted, or the worker came back) has received
+    // jobs from an earlier one: start the in-flight count from what it reports.
+    slot = std::make_unique<Worker>();
+    slot->assigned_total = received_jobs;
+    slot->received = received_jobs;
+  }
   Worker& worker = *slot;
   worker.info = info;
   worker.last_seen = now;
@@ -349,6 +355,7 @@ void Scheduler::OnResults(const ResultBatchIn& batch, double now) {
 
 void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
   Sweep::Job& job = sweep.jobs[j];
+  if (job.status == JobStatus::kQuarantined) --sweep.quarantined;  // its late results arrived
   if (auto it = workers_.find(job.worker); it != workers_.end()) {
     it->second->holding.erase({sweep.row.id, j});
   }

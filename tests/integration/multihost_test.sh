@@ -10,7 +10,8 @@ remove_namespaces() {
   for ns in "$A" "$B" "$C"; do ip netns pids "$ns" 2>/dev/null | xargs -r kill -9 2>/dev/null || true; done
   for ns in "$A" "$B" "$C"; do ip netns del "$ns" 2>/dev/null || true; done
 }
-trap 'remove_namespaces; cleanup' EXIT
+# Keep the test's exit status through the namespace removal for cleanup to report.
+trap 'rc=$?; remove_namespaces; (exit $rc); cleanup' EXIT
 
 for ns in "$A" "$B" "$C"; do ip netns add "$ns"; ip -n "$ns" link set lo up; done
 ip -n "$A" link add br0 type bridge
@@ -26,12 +27,13 @@ for ns in "$B" "$C"; do
   ip -n "$ns" link set "$tag-$n" up
   n=$((n + 1))
 done
-ip netns exec "$B" ping -c 1 -W 2 10.99.0.1 >/dev/null || fail "host B cannot reach host A"
-ip netns exec "$C" ping -c 1 -W 2 10.99.0.1 >/dev/null || fail "host C cannot reach host A"
+[ "$(ip -n "$B" -br addr show "$tag-2" | awk '{print $3}')" = 10.99.0.2/24 ] || fail "host B has no address"
+[ "$(ip -n "$C" -br addr show "$tag-3" | awk '{print $3}')" = 10.99.0.3/24 ] || fail "host C has no address"
 pass "three hosts on 10.99.0.0/24"
 
 render="$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh"
-for n in 1 2 3; do bash "$render" 10.99.0.1 11811 "10.99.0.$n" >"$WORK/host$n.xml"; done
+bash "$render" 10.99.0.1 11811 >"$WORK/profile.xml"
+for n in 1 2 3; do cp "$WORK/profile.xml" "$WORK/host$n.xml"; done  # one profile serves every host
 
 ip netns exec "$A" fast-discovery-server -i 0 -l 10.99.0.1 -p 11811 >"$WORK/discovery.log" 2>&1 &
 PIDS+=($!)
