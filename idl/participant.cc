@@ -86,6 +86,10 @@ fdds::Topic* Participant::TopicFor(const std::string& topic_name, fdds::TopicDat
     delete type;
     return it->second;
   }
+  // Type objects stay local (content filters need them) and are not sent in discovery: Fast
+  // DDS 2.9.1's discovery server crashes decoding a type object with a sequence member.
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
   fdds::TypeSupport support(type);
   support.register_type(participant_);
   fdds::Topic* topic =

@@ -31,12 +31,15 @@ done
 [ "$(ip -n "$C" -br addr show "$tag-3" | awk '{print $3}')" = 10.99.0.3/24 ] || fail "host C has no address"
 pass "three hosts on 10.99.0.0/24"
 
+# fast-discovery-server serves DDS domain 0 only; the namespaces are private, so 0 is safe here.
+export HOPSWEEP_DOMAIN=0
 render="$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh"
 bash "$render" 10.99.0.1 11811 >"$WORK/profile.xml"
 for n in 1 2 3; do cp "$WORK/profile.xml" "$WORK/host$n.xml"; done  # one profile serves every host
 
 ip netns exec "$A" fast-discovery-server -i 0 -l 10.99.0.1 -p 11811 >"$WORK/discovery.log" 2>&1 &
 PIDS+=($!)
+sleep 1  # let the server bind before its clients start announcing to it
 db="$WORK/results.db"
 ip netns exec "$A" "$HOPSWEEP_COORDINATOR" --db "$db" --dds-profile "$WORK/host1.xml" >"$WORK/coordinator.log" 2>&1 &
 PIDS+=($!)
@@ -46,7 +49,7 @@ ip netns exec "$C" "$HOPSWEEP_WORKER" --threads 1 --id worker-c --dds-profile "$
 PIDS+=($!)
 
 id=$(ip netns exec "$A" "$HOPSWEEP" submit "$HOPSWEEP_SOURCE_DIR/examples/paper-table1.toml" \
-       --dds-profile "$WORK/host1.xml" --timeout 30) || fail "submit over the discovery server failed"
+       --dds-profile "$WORK/host1.xml" --timeout 30) || { for f in "$WORK"/*.log; do echo "== $f"; tail -n 5 "$f"; done; fail "submit over the discovery server failed"; }
 wait_until 120 is_done "$db" "$id"
 check_exactly_once "$db" "$id" 732
 hosts=$(sql "$db" "SELECT group_concat(DISTINCT worker_id) FROM (SELECT worker_id FROM samples ORDER BY worker_id)")
