@@ -59,3 +59,8 @@ if(HOPSWEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build` puts the three programs in bin/ and the DDS profiles and systemd
+# units in share/hopsweep/ (deploy/systemd/*.service expect /usr/local/bin).
+install(TARGETS hopsweep hopsweep-coordinator hopsweep-worker RUNTIME DESTINATION bin)
+install(DIRECTORY deploy/dds deploy/systemd DESTINATION share/hopsweep)

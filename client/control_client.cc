@@ -18,6 +18,8 @@ namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
 
+constexpr auto kResendPeriod = std::chrono::milliseconds(1000);
+
 std::string NewClientId() {
   std::mt19937 rng(std::random_device{}());
   return "client-" + std::to_string(getpid()) + "-" + std::to_string(rng() % 100000);
@@ -72,6 +74,11 @@ ControlAnswer ControlClient::Request(const std::string& command, const std::stri
   std::map<std::uint32_t, std::string> chunks;
   std::optional<std::uint32_t> last_chunk;
   auto deadline = Clock::now() + timeout_;
+  // Matching is not symmetric: our reader may know the coordinator's writer before that writer
+  // knows our reader, and a reply sent in between is lost. So a request with no answer yet is
+  // sent again (same request id; the coordinator answers a repeat from its reply cache).
+  auto next_resend = Clock::now() + kResendPeriod;
+  bool got_any = false;
   while (Clock::now() < deadline) {
     msg::ControlReply reply;
     fdds::SampleInfo info;
@@ -81,7 +88,7 @@ ControlAnswer ControlClient::Request(const std::string& command, const std::stri
           reply.protocol_version() != msg::PROTOCOL_VERSION) {
         continue;
       }
-      got = true;
+      got = got_any = true;
       if (!reply.ok()) {
         answer.ok = false;
         answer.error = reply.error();
@@ -96,6 +103,10 @@ ControlAnswer ControlClient::Request(const std::string& command, const std::stri
       return answer;
     }
     if (got) deadline = Clock::now() + timeout_;  // a streaming reply keeps the wait alive
+    if (!got_any && Clock::now() > next_resend) {
+      request_writer_->write(&m);
+      next_resend = Clock::now() + kResendPeriod;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   throw CommandError("the coordinator did not answer '" + command + "' within " +

@@ -12,6 +12,8 @@ namespace {
 // Rows per query reply message: ~1000 rows of ~60 columns is ~0.5 MB of JSON, well inside
 // what one reliable DDS message carries; many small chunks would hit the message-rate limit.
 constexpr std::size_t kQueryChunkRows = 1000;
+// Answers kept for repeated requests; a client repeats within seconds, so a few hundred is ample.
+constexpr std::size_t kReplyCacheSize = 256;
 
 }  // namespace
 
@@ -107,6 +109,13 @@ void Coordinator::Handle(Event& event, double now) {
 }
 
 void Coordinator::HandleControl(const ControlEvent& c, double now) {
+  // A repeated request (the client resends until it hears back) gets the same answer again and
+  // is never carried out twice: a resent submit must not create a second sweep.
+  const std::string cache_key = c.client_id + "\n" + c.request_id;
+  if (auto it = reply_cache_.find(cache_key); it != reply_cache_.end()) {
+    edge_->Reply(it->second);
+    return;
+  }
   ControlReplyOut reply{c.client_id, c.request_id, true, "", 0, true, ""};
   if (c.command == "submit") {
     const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now);
@@ -146,12 +155,19 @@ void Coordinator::HandleControl(const ControlEvent& c, double now) {
         {"reissued_jobs", status.counters.reissued},
         {"reused_points", status.counters.reused}}.dump();
   } else if (c.command == "query") {
-    // Streams from its own read-only connection so a large query never stalls scheduling.
+    // Streams from its own read-only connection so a large query never stalls scheduling. A
+    // repeat runs it again; the client keeps each chunk once.
     queries_.emplace_back([this, c] { RunQuery(c); });
     return;
   } else {
     reply.ok = false;
     reply.error = "unknown command '" + c.command + "'";
+  }
+  reply_cache_[cache_key] = reply;
+  reply_order_.push_back(cache_key);
+  if (reply_order_.size() > kReplyCacheSize) {
+    reply_cache_.erase(reply_order_.front());
+    reply_order_.pop_front();
   }
   edge_->Reply(reply);
 }

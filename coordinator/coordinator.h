@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <memory>
 #include <string>
 #include <thread>
@@ -61,6 +62,8 @@ class Coordinator {
   std::unique_ptr<Scheduler> scheduler_;
   std::map<std::string, std::set<std::string>> workers_by_participant_;
   std::map<std::string, double> finished_published_;
+  std::map<std::string, ControlReplyOut> reply_cache_;
+  std::deque<std::string> reply_order_;
   std::thread loop_;
   std::vector<std::thread> queries_;
   std::atomic<bool> stop_{false};

@@ -17,8 +17,8 @@ packages=(
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # network namespaces for integration tests
-  iproute2 util-linux procps
+  # network namespaces for integration tests; bc for the benchmark scripts
+  iproute2 util-linux procps bc
 )
 
 missing=()

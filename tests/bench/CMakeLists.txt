@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(model_bench model_bench.cc)
 target_include_directories(model_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model_bench PRIVATE hopsweep_model benchmark::benchmark hopsweep_warnings)
+
+add_executable(inprocess_sweep inprocess_sweep.cc)
+target_include_directories(inprocess_sweep PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(inprocess_sweep PRIVATE hopsweep_worker hopsweep_warnings)
