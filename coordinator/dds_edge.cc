@@ -49,7 +49,9 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
   struct Results : fdds::DataReaderListener {
     explicit Results(DdsEdge& e) : edge(e) {}
     void on_data_available(fdds::DataReader* reader) override {
-      msg::ResultBatch m;
+      // Reused across calls: the generated constructors re-register every type, which costs
+      // more than decoding the message, so SampleRecords are made once and decoded into.
+      msg::ResultBatch& m = message;
       fdds::SampleInfo info;
       while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
@@ -73,6 +75,7 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
       }
     }
     DdsEdge& edge;
+    msg::ResultBatch message;
   } results;
 
   struct Controls : fdds::DataReaderListener {

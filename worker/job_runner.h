@@ -16,8 +16,10 @@
 
 namespace hopsweep::worker {
 
-// Results per message: ~128 samples x ~30 numbers is ~35 kB, one UDP-fragmented message.
-inline constexpr std::size_t kBatchSamples = 128;
+// Results per message: a whole job (<= 512 samples, ~120 kB). Fewer, larger messages cut the
+// coordinator's CPU per sample by a quarter against 128 (docs/benchmarks.md); the reliable
+// writer fragments them.
+inline constexpr std::size_t kBatchSamples = 512;
 
 using BatchSink = std::function<void(std::vector<coordinator::ResultSample>&& samples, bool last)>;
 

@@ -101,6 +101,9 @@ std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const Job& job) {
 
 void WorkerNode::ComputeLoop() {
   model::Workspace workspace;  // one SUNContext per thread, for the thread's lifetime
+  // One message per thread, reused: fastddsgen's constructors re-register every type, so a
+  // SampleRecord built per sample would cost more than the sample's DDS traffic.
+  msg::ResultBatch message;
   for (;;) {
     Job job;
     {
@@ -115,7 +118,7 @@ void WorkerNode::ComputeLoop() {
       const auto spec = SpecFor(job);
       RunJob(*spec, job.begin, std::min(job.end, job.begin + spec->total_points), job.offsets,
              workspace, [&](std::vector<coordinator::ResultSample>&& samples, bool last) {
-               msg::ResultBatch m;
+               msg::ResultBatch& m = message;
                m.protocol_version(msg::PROTOCOL_VERSION);
                m.worker_id(options_.worker_id);
                m.host(host_);
@@ -125,15 +128,14 @@ void WorkerNode::ComputeLoop() {
                m.attempt(job.attempt);
                m.begin(job.begin);
                m.last(last);
-               m.samples().reserve(samples.size());
-               for (auto& s : samples) {
-                 msg::SampleRecord r;
-                 r.offset(s.offset);
-                 r.status(std::move(s.status));
-                 r.message(std::move(s.message));
-                 r.values(std::move(s.values));
-                 r.wall_time_us(s.wall_time_us);
-                 m.samples().push_back(std::move(r));
+               m.samples().resize(samples.size());  // grows once; records are reused
+               for (std::size_t i = 0; i < samples.size(); ++i) {
+                 msg::SampleRecord& r = m.samples()[i];
+                 r.offset(samples[i].offset);
+                 r.status(std::move(samples[i].status));
+                 r.message(std::move(samples[i].message));
+                 r.values(std::move(samples[i].values));
+                 r.wall_time_us(samples[i].wall_time_us);
                }
                WaitForCoordinator();
                result_writer_->write(&m);

@@ -1,43 +1,51 @@
 #include "coordinator/spec/point_key.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace hopsweep::spec {
 namespace {
 
-void Append(std::string& out, const char* name, double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%s=%.17g;", name, value);
-  out += buffer;
+// Numbers enter the canonical encoding as their 8 IEEE-754 bytes: exact, and an order of
+// magnitude cheaper than any text form (every stored result needs its key).
+void Append(std::string& out, double value) {
+  char bytes[sizeof value];
+  std::memcpy(bytes, &value, sizeof value);
+  out.append(bytes, sizeof value);
 }
 
 }  // namespace
 
 std::string CanonicalPoint(const model::HopperParams& p, const model::GaitParams& gait) {
-  std::string out = "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
-  out += std::string(model::Name(p.model.kind)) + ";";
-  if (p.model.kind == model::ModelKind::kFull) out += std::string(model::Name(p.model.touchdown)) + ";";
-  const model::RobotParams& r = p.robot;
-  Append(out, "m", r.mass_kg);
-  Append(out, "k", r.stiffness_N_per_m);
-  Append(out, "L", r.leg_length_m);
-  if (p.model.kind == model::ModelKind::kFull) {
-    Append(out, "Ib", r.body_inertia_kg_m2);
-    Append(out, "Il", r.leg_inertia_kg_m2);
+  std::string out;
+  out.reserve(192);
+  out += "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
+  out += model::Name(p.model.kind);
+  out += ';';
+  const bool full = p.model.kind == model::ModelKind::kFull;
+  if (full) {
+    out += model::Name(p.model.touchdown);
+    out += ';';
   }
-  Append(out, "b", r.damping_N_s_per_m);
-  Append(out, "g", r.gravity_m_per_s2);
-  Append(out, "h", gait.apex_height_m);
-  Append(out, "theta0", gait.touchdown_angle_rad);
-  const model::MotorParams& m = p.motor;
-  Append(out, "km", m.torque_constant_Nm_per_A);
-  Append(out, "ge", m.transmission_rad_per_m);
-  Append(out, "r", m.resistance_ohm);
-  if (m.max_voltage_V) Append(out, "vmax", *m.max_voltage_V);
-  Append(out, "rtol", p.solver.rtol);
-  Append(out, "gait_tol", p.solver.gait_tol_rad);
-  out += std::string(model::Name(p.solver.integrator)) + ";" +
-         std::string(model::Name(p.solver.method));
+  out += model::Name(p.solver.integrator);
+  out += ';';
+  out += model::Name(p.solver.method);
+  out += ';';
+  const model::RobotParams& r = p.robot;
+  for (double v : {r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, r.damping_N_s_per_m,
+                   r.gravity_m_per_s2, gait.apex_height_m, gait.touchdown_angle_rad,
+                   p.motor.torque_constant_Nm_per_A, p.motor.transmission_rad_per_m,
+                   p.motor.resistance_ohm, p.solver.rtol, p.solver.gait_tol_rad}) {
+    Append(out, v);
+  }
+  if (full) {
+    Append(out, r.body_inertia_kg_m2);
+    Append(out, r.leg_inertia_kg_m2);
+  }
+  if (p.motor.max_voltage_V) {
+    out += 'V';
+    Append(out, *p.motor.max_voltage_V);
+  }
   return out;
 }
 

@@ -12,7 +12,10 @@
 
 namespace hopsweep::spec {
 
-// The canonical text that is hashed (also stored, so a key can be audited).
+// The canonical encoding that is hashed: "v<model version>;<model>;[<touchdown>;]<integrator>;
+// <method>;" then the IEEE-754 bytes (little-endian, as on every supported machine) of m, k, L, b,
+// g, h, theta0, k_m, g_e, r, rtol, gait_tol, then I_b, I_l for the full model, then 'V' and
+// V_max when the motor is limited. Exact: two points share it only if every input is equal.
 std::string CanonicalPoint(const model::HopperParams& params, const model::GaitParams& gait);
 
 // 16 lowercase hex digits of the 64-bit FNV-1a hash of CanonicalPoint().

@@ -156,12 +156,20 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
   Statement insert_sample = db_.Prepare(InsertSampleSql());
   Statement link = db_.Prepare("INSERT OR IGNORE INTO sweep_points(sweep_id, idx, key) VALUES(?,?,?)");
   const double now = Now();
+  std::vector<Value> param_values;
+  param_values.reserve(std::size(kParamColumns));
   for (const RecordedSample& r : samples) {
+    // Strings are bound without copies: r and `param_values` outlive each step.
     int i = 1;
-    insert_sample.Bind(i++, r.key);
-    for (const ParamColumn& c : kParamColumns) BindValue(insert_sample, i++, c.get(r.params, r.gait));
-    insert_sample.Bind(i, r.status);
-    insert_sample.Bind(i + 1, r.message);
+    insert_sample.BindStatic(i++, r.key);
+    param_values.clear();
+    for (const ParamColumn& c : kParamColumns) param_values.push_back(c.get(r.params, r.gait));
+    for (const Value& v : param_values) {
+      if (const std::string* t = std::get_if<std::string>(&v)) insert_sample.BindStatic(i++, *t);
+      else BindValue(insert_sample, i++, v);
+    }
+    insert_sample.BindStatic(i, r.status);
+    insert_sample.BindStatic(i + 1, r.message);
     i += 2;
     const auto fields = model::SampleFields();
     const bool has_gait = r.status == "ok" || r.status == "motor_saturates";
@@ -170,14 +178,14 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
       if (known) insert_sample.Bind(i++, r.values[f]);
       else insert_sample.BindNull(i++);
     }
-    insert_sample.Bind(i, r.provenance.worker_id);
-    insert_sample.Bind(i + 1, r.provenance.host);
-    insert_sample.Bind(i + 2, r.provenance.build_version);
+    insert_sample.BindStatic(i, r.provenance.worker_id);
+    insert_sample.BindStatic(i + 1, r.provenance.host);
+    insert_sample.BindStatic(i + 2, r.provenance.build_version);
     insert_sample.Bind(i + 3, static_cast<std::int64_t>(HOPSWEEP_MODEL_VERSION));
     insert_sample.Bind(i + 4, r.provenance.wall_time_us);
     insert_sample.Bind(i + 5, now);
     insert_sample.Run();
-    link.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(r.idx)).Bind(3, r.key);
+    link.BindStatic(1, sweep_id).Bind(2, static_cast<std::int64_t>(r.idx)).BindStatic(3, r.key);
     link.Run();
     if (db_.Changes() == 1) ++outcome.inserted;
     else ++outcome.duplicates;

@@ -56,6 +56,12 @@ Statement& Statement::Bind(int index, const std::string& value) {
   return *this;
 }
 
+Statement& Statement::BindStatic(int index, const std::string& value) {
+  db_->Check(sqlite3_bind_text(stmt_, index, value.c_str(), static_cast<int>(value.size()),
+                               SQLITE_STATIC), "bind");
+  return *this;
+}
+
 Statement& Statement::BindNull(int index) {
   db_->Check(sqlite3_bind_null(stmt_, index), "bind");
   return *this;

@@ -48,6 +48,8 @@ class Statement {
   Statement& Bind(int index, double value);
   Statement& Bind(int index, std::int64_t value);
   Statement& Bind(int index, const std::string& value);
+  // The text must stay alive and unchanged until the statement is stepped (no copy is made).
+  Statement& BindStatic(int index, const std::string& value);
   Statement& BindNull(int index);
   Statement& Bind(int index, std::optional<double> value) {
     return value ? Bind(index, *value) : BindNull(index);

@@ -31,7 +31,7 @@ rss_of() { awk '/VmHWM/ {print $2 / 1024}' "/proc/$1/status"; } # peak resident 
 read -r points base_s base_rate base_cpu < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$work/spec.toml")
 echo "in-process, 1 thread:  $points points in $base_s s = $base_rate samples/s (cpu $base_cpu s)"
 
-for n in 1 2; do
+for n in ${BENCH_WORKERS:-1 2}; do
   rm -f "$work"/r.db*
   "$coordinator" --db "$work/r.db" >"$work/c.log" 2>&1 & c=$!
   pids=()
@@ -49,10 +49,11 @@ for n in 1 2; do
   rate=$(echo "$points / $wall" | bc -l)
   printf "%d worker(s): %.2f s submit-to-done = %.0f samples/s = %.2fx in-process; steady %.0f samples/s; coordinator cpu %.2f s = %.1f%% of workers' %.2f s = %.1f us/sample; worker overhead over compute %.1f us/sample\n" \
     "$n" "$wall" "$rate" "$(echo "$rate / $base_rate" | bc -l)" "$(echo "$points / $span" | bc -l)" \
-    "$ccpu" "$(echo "100 * $ccpu / $wcpu" | bc -l)" "$wcpu" "$(echo "1e6 * $ccpu / $points" | bc -l)" \
-    "$(echo "1e6 * ($wcpu - $base_cpu) / $points" | bc -l)"
+    "$ccpu" "$(echo "100 * $ccpu / $wcpu" | bc -l)" "$wcpu" "$(echo "1000000 * $ccpu / $points" | bc -l)" \
+    "$(echo "1000000 * ($wcpu - $base_cpu) / $points" | bc -l)"
 done
 
+[ "${BENCH_1E6_SECONDS:-60}" -gt 0 ] || exit 0
 # 10^6 points: coordinator memory while the sweep runs (the grid is never materialised).
 cat >"$work/big.toml" <<'TOML'
 name = "bench-1e6"
