@@ -122,9 +122,10 @@ std::optional<ProgressUpdate> ControlClient::LatestProgress(const std::string& s
         m.protocol_version() != msg::PROTOCOL_VERSION) {
       continue;
     }
-    latest = ProgressUpdate{m.sweep_id(), m.name(), m.state(), m.total(), m.done(), m.failed(),
-                            m.duplicates(), m.quarantined_jobs(), m.workers_alive(),
-                            m.samples_per_s(), m.eta_s(), m.message()};
+    latest = ProgressUpdate{{m.sweep_id(), m.name(), m.state(), m.total(), m.done(), m.failed(),
+                             m.duplicates(), m.quarantined_jobs(), m.samples_per_s(), m.eta_s(),
+                             m.message()},
+                            m.workers_alive()};
   }
   return latest;
 }

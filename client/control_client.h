@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coordinator/scheduler.h"
 #include "idl/participant.h"
 
 // The CLI's side of the control topics: sends one request to the coordinator and collects
@@ -21,19 +22,10 @@ struct ControlAnswer {
   std::vector<std::string> bodies;  // JSON, one per chunk, in order
 };
 
+// A progress message: the coordinator's own SweepProgress, plus how many workers it sees.
 struct ProgressUpdate {
-  std::string sweep_id;
-  std::string name;
-  std::string state;
-  std::uint64_t total = 0;
-  std::uint64_t done = 0;
-  std::uint64_t failed = 0;
-  std::uint64_t duplicates = 0;
-  std::uint32_t quarantined_jobs = 0;
+  coordinator::SweepProgress sweep;
   std::uint32_t workers_alive = 0;
-  double samples_per_s = 0;
-  double eta_s = 0;
-  std::string message;
 };
 
 class ControlClient {

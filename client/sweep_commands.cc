@@ -162,9 +162,10 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
   }
   auto last_update = std::chrono::steady_clock::now();
   while (state == "running") {
-    if (auto p = client.LatestProgress(c.sweep_id)) {
-      state = p->state;
-      line = {p->done, p->total, p->failed, p->samples_per_s, p->eta_s, p->workers_alive};
+    if (auto update = client.LatestProgress(c.sweep_id)) {
+      const coordinator::SweepProgress& p = update->sweep;
+      state = p.state;
+      line = {p.done, p.total, p.failed, p.samples_per_s, p.eta_s, update->workers_alive};
       last_update = std::chrono::steady_clock::now();
       bar.Show(line, state != "running");
     } else if (std::chrono::steady_clock::now() - last_update > std::chrono::duration<double>(c.dds.timeout_s)) {

@@ -1,6 +1,8 @@
 #include "coordinator/scheduler.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/scratch_dir.h"
 #include <stdlib.h>
 
 #include <algorithm>
@@ -87,27 +89,7 @@ theta0 = 10.0
 // ---------------------------------------------------------------------------------------------
 // Scaffolding.
 
-// A fresh directory per test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = ::testing::TempDir() + "/hopsweep_scheduler_XXXXXX";
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    if (mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buffer.data();
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+using ScratchDir = hopsweep::testing::ScratchDir;  // tests/scratch_dir.h
 
 // The test seam: every assignment the scheduler sends, in order.
 class RecordingTransport : public JobTransport {

@@ -18,6 +18,7 @@
 #include "coordinator/spec/sweep_spec.h"
 #include "coordinator/store/sqlite.h"
 #include "coordinator/store/where_filter.h"
+#include "tests/scratch_dir.h"
 #include "tests/test_tolerances.h"
 #include "worker/model/sample_fields.h"
 
@@ -26,27 +27,7 @@ namespace {
 
 using hopsweep::testing::kRoundOff;
 
-// A fresh directory per test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = ::testing::TempDir() + "/hopsweep_store_XXXXXX";
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    if (mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buffer.data();
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+using ScratchDir = hopsweep::testing::ScratchDir;  // tests/scratch_dir.h
 
 std::size_t FieldIndex(const std::string& name) {
   const auto fields = model::SampleFields();
