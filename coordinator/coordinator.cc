@@ -1,6 +1,7 @@
 #include "coordinator/coordinator.h"
 
 #include <future>
+#include <pthread.h>
 #include <nlohmann/json.hpp>
 
 #include "coordinator/store/sweep_json.h"
@@ -35,7 +36,10 @@ Coordinator::~Coordinator() {
 
 void Coordinator::Start() {
   stop_ = false;
-  loop_ = std::thread([this] { Loop(); });
+  loop_ = std::thread([this] {
+    pthread_setname_np(pthread_self(), "hopsweep-loop");  // visible in top -H and /proc
+    Loop();
+  });
 }
 
 void Coordinator::Stop() {

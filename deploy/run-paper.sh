@@ -24,7 +24,10 @@ sqlite3 -header -column "$db" "SELECT s.model, s.h AS h_m, s.theta0_deg AS best_
 echo
 echo "== Fig. 3 continuous optima (Brent) beside the paper's formulas, full model"
 for h in 0.57 0.70; do
-  "$hopsweep" optimum --model full --h "$h" | grep -E "apex height|numeric optimum|e_hat at|prefactor-free|Eq. \(41\)|consistent|s = relative"
+  "$hopsweep" optimum --model full --h "$h" >"$db.optimum.txt"
+  grep -E "apex height|numeric optimum|e_hat at" "$db.optimum.txt"
+  grep -A1 -E "prefactor-free|Eq. \(41\)|consistent" "$db.optimum.txt" | grep -v -- "^--$"
+  rm -f "$db.optimum.txt"
   echo
 done
 echo "== Table 1: h = 0.7 m, L = 0.5 m, full model; s against the prefactor-free formula"
