@@ -1,5 +1,7 @@
 # hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
+add_subdirectory(analysis)
 add_library(hopsweep_client
+  analysis_commands.cc
   cli.cc
   control_client.cc
   curve_command.cc
@@ -17,7 +19,7 @@ add_library(hopsweep_client
 )
 target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep main.cc)

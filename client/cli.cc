@@ -87,6 +87,20 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   run_app->add_option("--lease", run.lease_s, "job lease before re-issue, s (default 30)");
   add_dds(run_app, run.dds);
 
+  AnalysisCommand analysis;
+  CLI::App* errors_app = app.add_subcommand(
+      "errors", "Table-1-style errors of the paper's formulas for every cell of a stored sweep");
+  errors_app->add_option("id", analysis.sweep_id, "sweep id")->required();
+  errors_app->add_option("--db", analysis.db, "results database")->required();
+  errors_app->add_option("--format", analysis.format, "table | csv | json");
+  errors_app->add_option("--by", analysis.by, "summarise per value of this column (e.g. h)");
+  CLI::App* fit_app = app.add_subcommand("fit", "Fit a correction factor to a stored sweep's optima");
+  fit_app->add_option("id", analysis.sweep_id, "sweep id")->required();
+  fit_app->add_option("--db", analysis.db, "results database")->required();
+  fit_app->add_option("--model", analysis.fit_model, "global | powerlaw (default global)");
+  fit_app->add_option("--solver", analysis.solver, "spqr | dense (default spqr, SuiteSparseQR)");
+  fit_app->add_flag("--json", analysis.json, "print JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -115,6 +129,8 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (cancel_app->parsed()) code = RunCancel(sweep, buffer);
     if (query_app->parsed()) code = RunQuery(sweep, buffer);
     if (run_app->parsed()) code = RunSweep(run, buffer);
+    if (errors_app->parsed()) code = RunErrors(analysis, buffer);
+    if (fit_app->parsed()) code = RunFit(analysis, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {

@@ -77,6 +77,21 @@ struct RunCommand {
 };
 
 int RunSweep(const RunCommand& command, std::ostream& out);
+
+// Analysis of a stored sweep, read from its database: per-cell optima against the paper's
+// formulas (errors) and correction-factor fits (fit).
+struct AnalysisCommand {
+  std::string sweep_id;
+  std::string db;
+  std::string format = "table";
+  std::string by;                 // errors: summarise per value of this parameter column
+  std::string fit_model = "global";
+  std::string solver = "spqr";
+  bool json = false;
+};
+
+int RunErrors(const AnalysisCommand& command, std::ostream& out);
+int RunFit(const AnalysisCommand& command, std::ostream& out);
 int RunCurve(const CurveCommand& command, std::ostream& out);
 int RunSample(const SampleCommand& command, std::ostream& out);
 int RunOptimum(const OptimumCommand& command, std::ostream& out);

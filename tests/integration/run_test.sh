@@ -33,3 +33,15 @@ pass "query and list read the database directly"
 grep -q "204 reused" "$WORK/run2.out" || fail "second run did not reuse the points: $(cat "$WORK/run2.out")"
 [ "$(sql "$db" "SELECT count(*) FROM samples")" = 204 ] || fail "samples were recomputed"
 pass "a repeated sweep reuses stored points"
+
+# Analysis reads the same database: per-cell optima against the formulas, and a global factor.
+"$HOPSWEEP" errors "$id" --db "$db" --format csv >"$WORK/errors.csv" || fail "errors failed"
+header=$(head -1 "$WORK/errors.csv")
+for column in model m k L h theta0_opt_deg ehat_min s_prefactor_free s_eq41 s_consistent s_fitted; do
+  echo ",$header," | grep -q ",$column," || fail "errors CSV lacks column $column: $header"
+done
+[ "$(($(wc -l <"$WORK/errors.csv") - 1))" = 4 ] || fail "expected 4 cells (2 models x 2 heights)"
+fit=$("$HOPSWEEP" fit "$id" --db "$db" --model global --json) || fail "fit failed"
+echo "$fit" | grep -q '"c":1\.[12]' || fail "global factor out of the expected 1.1-1.3: $fit"
+echo "$fit" | grep -q '"c_stderr":' || fail "no standard error: $fit"
+pass "errors table and global fit from the stored sweep: $(echo "$fit" | grep -o '"c":[0-9.]*')"

@@ -1,0 +1,10 @@
+# hopsweep_analysis: what the researcher runs sweeps for: per-cell optima of stored sweeps and
+# correction-factor fits, solved with SuiteSparseQR (a dense Eigen QR is the test reference).
+add_library(hopsweep_analysis
+  cell_optima.cc
+  fits.cc
+  least_squares.cc
+)
+target_include_directories(hopsweep_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_analysis
+  PUBLIC hopsweep_store Eigen3::Eigen SuiteSparse::SPQR PRIVATE hopsweep_warnings)

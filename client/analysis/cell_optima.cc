@@ -1,0 +1,100 @@
+#include "client/analysis/cell_optima.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hopsweep::analysis {
+namespace {
+
+struct GridPoint {
+  double theta_deg;
+  double ehat;
+};
+
+std::string CellText(const store::ResultsStore::Cell& cell) {
+  if (!cell) return "";
+  if (const double* d = std::get_if<double>(&*cell)) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.10g", *d);
+    return buffer;
+  }
+  return std::get<std::string>(*cell);
+}
+
+double Number(const store::ResultsStore::Cell& cell) {
+  return cell && std::holds_alternative<double>(*cell) ? std::get<double>(*cell) : 0.0;
+}
+
+}  // namespace
+
+std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id) {
+  const std::vector<std::string> columns = store::ResultsStore::QueryColumns();
+  auto index_of = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::vector<std::string> cell_columns = {"model", "touchdown", "m", "k", "L", "h", "Ib",
+                                                 "Il", "b", "g", "km", "ge", "r", "vmax",
+                                                 "rtol", "gait_tol", "integrator", "method"};
+  const std::size_t theta = index_of("theta0_deg"), ehat = index_of("ehat"),
+                    status = index_of("status"), feasible = index_of("feasible_stance"),
+                    vmax = index_of("vmax");
+  struct Cell {
+    CellOptimum info;
+    std::vector<GridPoint> points;
+  };
+  std::map<std::string, Cell> cells;
+  store.Query(sweep_id, {}, [&](const std::vector<store::ResultsStore::Cell>& row) {
+    std::string key;
+    for (const std::string& c : cell_columns) key += CellText(row[index_of(c)]) + "|";
+    Cell& cell = cells[key];
+    if (cell.info.cell.empty()) {
+      for (const std::string& c : cell_columns) cell.info.cell[c] = CellText(row[index_of(c)]);
+      cell.info.model = CellText(row[index_of("model")]);
+      cell.info.m = Number(row[index_of("m")]);
+      cell.info.k = Number(row[index_of("k")]);
+      cell.info.L = Number(row[index_of("L")]);
+      cell.info.h = Number(row[index_of("h")]);
+      cell.info.g = Number(row[index_of("g")]);
+      cell.info.motor_limited = row[vmax].has_value();
+    }
+    const std::string s = CellText(row[status]);
+    const bool gait = s == "ok" || s == "motor_saturates";
+    const bool usable = gait && (!cell.info.motor_limited || Number(row[feasible]) != 0.0);
+    if (usable) cell.points.push_back({Number(row[theta]), Number(row[ehat])});
+  });
+  std::vector<CellOptimum> out;
+  for (auto& [key, cell] : cells) {
+    auto& pts = cell.points;
+    if (pts.empty()) continue;
+    std::sort(pts.begin(), pts.end(), [](const GridPoint& a, const GridPoint& b) { return a.theta_deg < b.theta_deg; });
+    const std::size_t best = static_cast<std::size_t>(
+        std::min_element(pts.begin(), pts.end(), [](const GridPoint& a, const GridPoint& b) { return a.ehat < b.ehat; }) - pts.begin());
+    CellOptimum o = cell.info;
+    o.points = static_cast<int>(pts.size());
+    o.theta0_grid_deg = o.theta0_opt_deg = pts[best].theta_deg;
+    o.ehat_min = pts[best].ehat;
+    o.on_edge = best == 0 || best + 1 == pts.size();
+    if (!o.on_edge) {
+      // Parabola through the three points (x0, y0), (x1, y1), (x2, y2) around the best one.
+      const double x0 = pts[best - 1].theta_deg, x1 = pts[best].theta_deg, x2 = pts[best + 1].theta_deg;
+      const double y0 = pts[best - 1].ehat, y1 = pts[best].ehat, y2 = pts[best + 1].ehat;
+      const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
+      const double curvature = (d12 - d01) / (x2 - x0);  // a of y = a x^2 + b x + c
+      if (curvature > 0) {
+        const double slope = d01 - curvature * (x0 + x1);  // b
+        o.theta0_opt_deg = -slope / (2 * curvature);
+        const double d = o.theta0_opt_deg - x1;
+        o.ehat_min = y1 + (slope + 2 * curvature * x1) * d + curvature * d * d;
+      }
+      o.error_bound_deg = std::abs(o.theta0_opt_deg - o.theta0_grid_deg);
+    } else {
+      const double step = pts.size() > 1 ? std::abs(pts[1].theta_deg - pts[0].theta_deg) : 0.0;
+      o.error_bound_deg = step / 2;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace hopsweep::analysis

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coordinator/store/results_store.h"
+
+// Optimum of each cell (all parameters but theta0) of a stored theta0-grid sweep: the best grid
+// point, refined by the parabola through it and its two neighbours. With a voltage limit only
+// motor-feasible points (whole-stance test) count, as in the paper's Fig. 6.
+
+namespace hopsweep::analysis {
+
+struct CellOptimum {
+  std::map<std::string, std::string> cell;  // parameter column -> value as text (for output)
+  std::string model;
+  double m = 0, k = 0, L = 0, h = 0, g = 9.81;
+  double theta0_grid_deg = 0;   // best grid point
+  double theta0_opt_deg = 0;    // refined
+  double ehat_min = 0;          // J/m, at the refined point (parabola's minimum value)
+  double error_bound_deg = 0;   // |refined - grid best|, or half a grid step on an edge
+  bool on_edge = false;         // best point is the first or last feasible grid point
+  bool motor_limited = false;   // infeasible points were excluded
+  int points = 0;
+};
+
+// Reads every stored point of the sweep and returns one optimum per cell with a gait.
+std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id);
+
+}  // namespace hopsweep::analysis

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "client/analysis/least_squares.h"
+
+// Correction-factor fits of numeric optima against the paper's analytic form, each a least-
+// squares problem solved by a LeastSquaresSolver (SuiteSparseQR in production):
+//   global:   theta_num ~ c * theta_an, minimising the relative error (the paper's 1.2)
+//   powerlaw: log theta_num = log C + alpha log m + beta log k + gamma log h_d + delta log L
+// Standard errors come from sigma^2 (A^T A)^-1 with sigma^2 the residual variance.
+
+namespace hopsweep::analysis {
+
+class FitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FitPoint {
+  double theta_num_rad;  // numeric optimum
+  double theta_an_rad;   // prefactor-free (m g h_d / (k L^2))^(1/4)
+  double m_kg, k_N_per_m, h_d_m, L_m;
+};
+
+struct Fit {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  std::vector<double> stderrs;
+  std::vector<std::string> dropped;  // terms left out because their axis is constant, with why
+  long observations = 0;
+  double rms_relative_residual = 0;  // of theta_num
+  double max_abs_relative_residual = 0;
+};
+
+Fit FitGlobalFactor(std::span<const FitPoint> points, LeastSquaresSolver& solver);
+Fit FitPowerLaw(std::span<const FitPoint> points, LeastSquaresSolver& solver);
+
+// theta predicted by a fit at a point (for `predict`).
+double Predict(const Fit& fit, const FitPoint& point);
+
+}  // namespace hopsweep::analysis
