@@ -13,18 +13,7 @@ build=$1 src=$2 work=$3
 ip link set lo up
 export HOPSWEEP_DOMAIN=31
 hopsweep=$build/client/hopsweep coordinator=$build/coordinator/hopsweep-coordinator worker=$build/worker/hopsweep-worker
-cat >"$work/spec.toml" <<'TOML'
-name = "bench"
-model = "slip"
-[robot]
-m = { linspace = [8.0, 12.0, 10] }
-k = { linspace = [8000.0, 12000.0, 8] }
-L = 0.5
-h = [0.55, 0.60, 0.65, 0.70, 0.75]
-theta0 = { from = 5.0, to = 30.0, step = 0.25 }
-[solver]
-rtol = 1e-9
-TOML
+cp "$src/tests/integration/fault-sweep.toml" "$work/spec.toml"  # 40,400 SLIP points
 cpu_of() { awk '{print ($14 + $15) / 100}' "/proc/$1/stat"; }   # utime + stime, s (100 Hz ticks)
 rss_of() { awk '/VmHWM/ {print $2 / 1024}' "/proc/$1/status"; } # peak resident set, MB
 

@@ -92,20 +92,6 @@ check_same_values() {
   [ "$differ" = 0 ] || fail "$differ points differ between the faulty and the fault-free run"
 }
 
-# A spec of about 40k SLIP points: long enough (several seconds on two single-thread workers)
-# to inject a fault in the middle.
-write_big_spec() {
-  cat >"$1" <<'TOML'
-name = "fault-test"
-model = "slip"
-[robot]
-m = { linspace = [8.0, 12.0, 10] }
-k = { linspace = [8000.0, 12000.0, 8] }
-L = 0.5
-h = [0.55, 0.60, 0.65, 0.70, 0.75]
-theta0 = { from = 5.0, to = 30.0, step = 0.25 }
-[solver]
-rtol = 1e-9
-TOML
-}
+# The ~40k-point fault-injection spec (tests/integration/fault-sweep.toml).
+write_big_spec() { cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" "$1"; }
 BIG_TOTAL=40400
