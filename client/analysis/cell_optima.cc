@@ -29,13 +29,14 @@ double Number(const store::ResultsStore::Cell& cell) {
 }  // namespace
 
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id) {
-  const std::vector<std::string> columns = store::ResultsStore::QueryColumns();
-  auto index_of = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-  };
+  auto index_of = [](const std::string& name) { return store::ResultsStore::ColumnIndex(name); };
   const std::vector<std::string> cell_columns = {"model", "touchdown", "m", "k", "L", "h", "Ib",
                                                  "Il", "b", "g", "km", "ge", "r", "vmax",
                                                  "rtol", "gait_tol", "integrator", "method"};
+  std::vector<std::size_t> cell_index;  // looked up once, not per row
+  for (const std::string& c : cell_columns) cell_index.push_back(index_of(c));
+  const std::size_t model_col = index_of("model"), m_col = index_of("m"), k_col = index_of("k"),
+                    L_col = index_of("L"), h_col = index_of("h"), g_col = index_of("g");
   const std::size_t theta = index_of("theta0_deg"), ehat = index_of("ehat"),
                     status = index_of("status"), feasible = index_of("feasible_stance"),
                     vmax = index_of("vmax");
@@ -46,16 +47,18 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   std::map<std::string, Cell> cells;
   store.Query(sweep_id, {}, [&](const std::vector<store::ResultsStore::Cell>& row) {
     std::string key;
-    for (const std::string& c : cell_columns) key += CellText(row[index_of(c)]) + "|";
+    for (std::size_t i : cell_index) key += CellText(row[i]) + "|";
     Cell& cell = cells[key];
     if (cell.info.cell.empty()) {
-      for (const std::string& c : cell_columns) cell.info.cell[c] = CellText(row[index_of(c)]);
-      cell.info.model = CellText(row[index_of("model")]);
-      cell.info.m = Number(row[index_of("m")]);
-      cell.info.k = Number(row[index_of("k")]);
-      cell.info.L = Number(row[index_of("L")]);
-      cell.info.h = Number(row[index_of("h")]);
-      cell.info.g = Number(row[index_of("g")]);
+      for (std::size_t c = 0; c < cell_columns.size(); ++c) {
+        cell.info.cell[cell_columns[c]] = CellText(row[cell_index[c]]);
+      }
+      cell.info.model = CellText(row[model_col]);
+      cell.info.m = Number(row[m_col]);
+      cell.info.k = Number(row[k_col]);
+      cell.info.L = Number(row[L_col]);
+      cell.info.h = Number(row[h_col]);
+      cell.info.g = Number(row[g_col]);
       cell.info.motor_limited = row[vmax].has_value();
     }
     const std::string s = CellText(row[status]);

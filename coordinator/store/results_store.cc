@@ -1,6 +1,8 @@
 #include "coordinator/store/results_store.h"
 
+#include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "worker/model/sample_fields.h"
 
@@ -274,6 +276,13 @@ std::vector<std::string> ResultsStore::QueryColumns() {
   for (const model::SampleField& f : model::SampleFields()) names.emplace_back(f.name);
   for (const char* c : kProvenanceColumns) names.push_back(c);
   return names;
+}
+
+std::size_t ResultsStore::ColumnIndex(const std::string& name) {
+  const std::vector<std::string> columns = QueryColumns();
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::out_of_range("no query column " + name);
+  return static_cast<std::size_t>(it - columns.begin());
 }
 
 void ResultsStore::Query(const std::string& sweep_id, const SqlFilter& filter,

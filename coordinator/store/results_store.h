@@ -105,6 +105,8 @@ class ResultsStore {
 
   // Column names of Query rows, in order: idx, parameters, status, message, outputs, provenance.
   static std::vector<std::string> QueryColumns();
+  // Position of a column in QueryColumns(); throws std::out_of_range if there is none.
+  static std::size_t ColumnIndex(const std::string& name);
   // Calls `row` for each stored point of the sweep matching the filter, in grid order. Values
   // are strings (text columns) or numbers; nullopt for NULL.
   using Cell = std::optional<std::variant<double, std::string>>;

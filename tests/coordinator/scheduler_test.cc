@@ -98,21 +98,6 @@ class RecordingTransport : public JobTransport {
   std::vector<Assignment> log;
 };
 
-std::size_t FieldIndex(const std::string& name) {
-  const auto fields = model::SampleFields();
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i].name == name) return i;
-  }
-  throw std::runtime_error("no sample field " + name);
-}
-
-std::size_t ColumnIndex(const std::string& name) {
-  const std::vector<std::string> columns = store::ResultsStore::QueryColumns();
-  const auto it = std::find(columns.begin(), columns.end(), name);
-  if (it == columns.end()) throw std::runtime_error("no query column " + name);
-  return static_cast<std::size_t>(it - columns.begin());
-}
-
 // The output that tags a stored row with the point it answers: one the store keeps for every
 // status (not gait-only), so it is there for failed points too.
 constexpr const char* kTagField = "iterations";
@@ -124,8 +109,8 @@ std::vector<double> ValuesFor(std::uint64_t idx) {
   for (std::size_t f = 0; f < values.size(); ++f) {
     values[f] = static_cast<double>(idx) + static_cast<double>(f) / 1000.0;
   }
-  values[FieldIndex("ehat")] = static_cast<double>(idx);
-  values[FieldIndex(kTagField)] = static_cast<double>(idx);
+  values[model::SampleFieldIndex("ehat")] = static_cast<double>(idx);
+  values[model::SampleFieldIndex(kTagField)] = static_cast<double>(idx);
   return values;
 }
 
@@ -270,7 +255,7 @@ class SchedulerTest : public ::testing::Test {
   std::map<std::uint64_t, double> Stored(const std::string& id, std::size_t* rows = nullptr) {
     std::map<std::uint64_t, double> out;
     std::size_t n = 0;
-    const std::size_t idx_col = ColumnIndex("idx"), tag_col = ColumnIndex(kTagField);
+    const std::size_t idx_col = store::ResultsStore::ColumnIndex("idx"), tag_col = store::ResultsStore::ColumnIndex(kTagField);
     store_->Query(id, {}, [&](const std::vector<store::ResultsStore::Cell>& cells) {
       ++n;
       if (!cells[idx_col]) return;
@@ -810,7 +795,7 @@ TEST_F(SchedulerTest, MalformedResultsAreCountedAndIgnoredWithoutThrowing) {
 
   b = good;
   b.samples = {SampleFor(a.begin, 0)};
-  b.samples[0].values[FieldIndex("ehat")] = std::numeric_limits<double>::quiet_NaN();
+  b.samples[0].values[model::SampleFieldIndex("ehat")] = std::numeric_limits<double>::quiet_NaN();
   expect_ignored(b, "NaN value", 1, 0);
 
   b = good;

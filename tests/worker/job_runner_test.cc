@@ -53,12 +53,7 @@ TEST(JobRunner, WarmStartedValuesEqualColdSamples) {
   const spec::SweepSpec spec = Fig3();
   const Collected c = RunAll(spec, 40, 60);  // crosses from one theta0 line into the next at 51
   model::Workspace workspace;
-  const std::size_t ehat = [] {
-    for (std::size_t i = 0; i < model::SampleFields().size(); ++i) {
-      if (model::SampleFields()[i].name == "ehat") return i;
-    }
-    return std::size_t{0};
-  }();
+  const std::size_t ehat = model::SampleFieldIndex("ehat");
   for (const auto& s : c.samples) {
     const spec::Point p = spec::PointAt(spec, 40 + s.offset);
     const model::Sample cold = model::ComputeSample(p.params, p.gait, workspace);

@@ -1,6 +1,8 @@
 #include "worker/model/sample_fields.h"
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
 namespace hopsweep::model {
 namespace {
@@ -41,6 +43,13 @@ constexpr std::array kFields = {
 }  // namespace
 
 std::span<const SampleField> SampleFields() { return kFields; }
+
+std::size_t SampleFieldIndex(std::string_view name) {
+  for (std::size_t i = 0; i < kFields.size(); ++i) {
+    if (kFields[i].name == name) return i;
+  }
+  throw std::out_of_range("no sample field " + std::string(name));
+}
 
 bool HasGait(const Sample& s) {
   return s.status == SampleStatus::kOk || s.status == SampleStatus::kMotorSaturates;

@@ -22,6 +22,9 @@ struct SampleField {
 
 std::span<const SampleField> SampleFields();
 
+// Position of the field named `name` in SampleFields(); throws std::out_of_range if none.
+std::size_t SampleFieldIndex(std::string_view name);
+
 // True for statuses that carry a gait (ok and motor_saturates).
 bool HasGait(const Sample& sample);
 

@@ -29,21 +29,6 @@ using hopsweep::testing::kRoundOff;
 
 using ScratchDir = hopsweep::testing::ScratchDir;  // tests/scratch_dir.h
 
-std::size_t FieldIndex(const std::string& name) {
-  const auto fields = model::SampleFields();
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i].name == name) return i;
-  }
-  throw std::runtime_error("no sample field " + name);
-}
-
-std::size_t ColumnIndex(const std::string& name) {
-  const std::vector<std::string> columns = ResultsStore::QueryColumns();
-  const auto it = std::find(columns.begin(), columns.end(), name);
-  if (it == columns.end()) throw std::runtime_error("no query column " + name);
-  return static_cast<std::size_t>(it - columns.begin());
-}
-
 spec::SweepSpec Example(const std::string& name) {
   return spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + name, {});
 }
@@ -63,7 +48,7 @@ RecordedSample MakeSample(const spec::SweepSpec& spec, std::uint64_t idx,
   for (std::size_t f = 0; f < model::SampleFields().size(); ++f) {
     s.values.push_back(static_cast<double>(idx) + static_cast<double>(f) / 100.0);
   }
-  s.values[FieldIndex("ehat")] = ehat;
+  s.values[model::SampleFieldIndex("ehat")] = ehat;
   s.provenance = {"worker-7", "host-a", "0.1.0", 123.5};
   return s;
 }
@@ -220,7 +205,7 @@ TEST_F(ResultsStoreTest, LateDuplicateDoesNotOverwriteTheFirstResult) {
   EXPECT_EQ(store.Record("s", late).duplicates, 1u);
   const Rows rows = QueryAll(store, "s");
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(Number(rows[0][ColumnIndex("ehat")]), 4.0);
+  EXPECT_EQ(Number(rows[0][ResultsStore::ColumnIndex("ehat")]), 4.0);
 }
 
 TEST_F(ResultsStoreTest, DuplicatesAreCountedPerSweep) {
@@ -303,8 +288,8 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
   const Rows rows = QueryAll(store, "later");
   ASSERT_EQ(rows.size(), 21u);
   EXPECT_EQ(Number(rows[0][0]), 0.0);
-  EXPECT_NEAR(Number(rows[0][ColumnIndex("theta0_deg")]), 20.0, kRoundOff);
-  EXPECT_EQ(Number(rows[0][ColumnIndex("ehat")]), 130.0);  // fig3 index 30 = 20 deg
+  EXPECT_NEAR(Number(rows[0][ResultsStore::ColumnIndex("theta0_deg")]), 20.0, kRoundOff);
+  EXPECT_EQ(Number(rows[0][ResultsStore::ColumnIndex("ehat")]), 130.0);  // fig3 index 30 = 20 deg
 
   // Linking again links nothing new; the first sweep is untouched.
   EXPECT_EQ(store.LinkExisting("later", points), 0u);
@@ -361,17 +346,17 @@ TEST_F(ResultsStoreTest, QueryColumnsAreIdxParametersStatusOutputsProvenance) {
   const std::vector<std::string> columns = ResultsStore::QueryColumns();
   ASSERT_FALSE(columns.empty());
   EXPECT_EQ(columns[0], "idx");
-  const std::size_t status = ColumnIndex("status");
+  const std::size_t status = ResultsStore::ColumnIndex("status");
   EXPECT_EQ(columns[status + 1], "message");
-  EXPECT_LT(ColumnIndex("theta0_deg"), status);
-  EXPECT_LT(ColumnIndex("vmax"), status);
+  EXPECT_LT(ResultsStore::ColumnIndex("theta0_deg"), status);
+  EXPECT_LT(ResultsStore::ColumnIndex("vmax"), status);
   // Every sample field, in SampleFields() order, right after the message.
   const auto fields = model::SampleFields();
   for (std::size_t f = 0; f < fields.size(); ++f) {
     EXPECT_EQ(columns[status + 2 + f], fields[f].name);
   }
   EXPECT_EQ(columns.back(), "created_at");
-  EXPECT_NO_THROW(ColumnIndex("worker_id"));
+  EXPECT_NO_THROW(ResultsStore::ColumnIndex("worker_id"));
 }
 
 TEST_F(ResultsStoreTest, QueryReturnsRecordedValuesInGridOrder) {
@@ -391,35 +376,35 @@ TEST_F(ResultsStoreTest, QueryReturnsRecordedValuesInGridOrder) {
   EXPECT_EQ(Indices(rows), (std::vector<std::uint64_t>{0, 1, 150}));
 
   const auto& r0 = rows[0];
-  EXPECT_EQ(Text(r0[ColumnIndex("status")]), "motor_saturates");
-  EXPECT_EQ(Text(r0[ColumnIndex("model")]), "slip");
-  EXPECT_EQ(Text(r0[ColumnIndex("integrator")]), "arkode_erk");
-  EXPECT_NEAR(Number(r0[ColumnIndex("theta0_deg")]), 5.0, kRoundOff);  // degrees, not radians
-  EXPECT_EQ(Number(r0[ColumnIndex("h")]), 0.57);
-  EXPECT_EQ(Number(r0[ColumnIndex("ge")]), 20.0);
-  EXPECT_EQ(Number(r0[ColumnIndex("vmax")]), 48.0);
-  EXPECT_EQ(Number(r0[ColumnIndex("ehat")]), 7.25);
-  EXPECT_EQ(Number(r0[ColumnIndex("xdot0")]), 0.0 + FieldIndex("xdot0") / 100.0);
-  EXPECT_EQ(Text(r0[ColumnIndex("worker_id")]), "worker-7");
-  EXPECT_EQ(Text(r0[ColumnIndex("host")]), "host-a");
-  EXPECT_EQ(Number(r0[ColumnIndex("wall_time_us")]), 123.5);
-  EXPECT_EQ(Number(r0[ColumnIndex("model_version")]), HOPSWEEP_MODEL_VERSION);
+  EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("status")]), "motor_saturates");
+  EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("model")]), "slip");
+  EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("integrator")]), "arkode_erk");
+  EXPECT_NEAR(Number(r0[ResultsStore::ColumnIndex("theta0_deg")]), 5.0, kRoundOff);  // degrees, not radians
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("h")]), 0.57);
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("ge")]), 20.0);
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("vmax")]), 48.0);
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("ehat")]), 7.25);
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("xdot0")]), 0.0 + model::SampleFieldIndex("xdot0") / 100.0);
+  EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("worker_id")]), "worker-7");
+  EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("host")]), "host-a");
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("wall_time_us")]), 123.5);
+  EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("model_version")]), HOPSWEEP_MODEL_VERSION);
 
   const auto& r1 = rows[1];
-  EXPECT_EQ(Text(r1[ColumnIndex("status")]), "ok");
-  EXPECT_NEAR(Number(r1[ColumnIndex("theta0_deg")]), 5.25, kRoundOff);
-  EXPECT_EQ(Number(r1[ColumnIndex("ehat")]), 6.5);
+  EXPECT_EQ(Text(r1[ResultsStore::ColumnIndex("status")]), "ok");
+  EXPECT_NEAR(Number(r1[ResultsStore::ColumnIndex("theta0_deg")]), 5.25, kRoundOff);
+  EXPECT_EQ(Number(r1[ResultsStore::ColumnIndex("ehat")]), 6.5);
 
   // Index 150 is the unlimited motor: vmax is NULL. It fell: gait outputs are NULL, the
   // solver's statistics are kept.
   const auto& r150 = rows[2];
-  EXPECT_EQ(Text(r150[ColumnIndex("status")]), "falls");
-  EXPECT_EQ(Text(r150[ColumnIndex("message")]), "why: falls");
-  EXPECT_FALSE(r150[ColumnIndex("vmax")].has_value());
-  EXPECT_NEAR(Number(r150[ColumnIndex("theta0_deg")]), 5.0 + 49 * 0.25, kRoundOff);
-  EXPECT_FALSE(r150[ColumnIndex("ehat")].has_value());
-  EXPECT_FALSE(r150[ColumnIndex("xdot0")].has_value());
-  EXPECT_EQ(Number(r150[ColumnIndex("iterations")]), 150.0 + FieldIndex("iterations") / 100.0);
+  EXPECT_EQ(Text(r150[ResultsStore::ColumnIndex("status")]), "falls");
+  EXPECT_EQ(Text(r150[ResultsStore::ColumnIndex("message")]), "why: falls");
+  EXPECT_FALSE(r150[ResultsStore::ColumnIndex("vmax")].has_value());
+  EXPECT_NEAR(Number(r150[ResultsStore::ColumnIndex("theta0_deg")]), 5.0 + 49 * 0.25, kRoundOff);
+  EXPECT_FALSE(r150[ResultsStore::ColumnIndex("ehat")].has_value());
+  EXPECT_FALSE(r150[ResultsStore::ColumnIndex("xdot0")].has_value());
+  EXPECT_EQ(Number(r150[ResultsStore::ColumnIndex("iterations")]), 150.0 + model::SampleFieldIndex("iterations") / 100.0);
 }
 
 TEST_F(ResultsStoreTest, QueryOnlyReturnsTheSweepsOwnPoints) {
@@ -498,7 +483,7 @@ TEST_F(ResultsStoreTest, ReaderQueriesAfterTheWriterHasClosed) {
   const Rows rows = QueryAll(reader, "s");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(Number(rows[0][0]), 4.0);
-  EXPECT_EQ(Number(rows[0][ColumnIndex("ehat")]), 3.5);
+  EXPECT_EQ(Number(rows[0][ResultsStore::ColumnIndex("ehat")]), 3.5);
   ASSERT_EQ(reader.Sweeps().size(), 1u);
 }
 
