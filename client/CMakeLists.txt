@@ -1,5 +1,6 @@
 # hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
 add_subdirectory(analysis)
+add_subdirectory(plot)
 add_library(hopsweep_client
   analysis_commands.cc
   cli.cc
@@ -7,9 +8,13 @@ add_library(hopsweep_client
   curve_command.cc
   local_workers.cc
   optimum_command.cc
+  optimum_surface_command.cc
   plan_command.cc
+  plot_command.cc
+  predict_command.cc
   progress_bar.cc
   report.cc
+  report_command.cc
   result_printer.cc
   robot_options.cc
   run_command.cc
@@ -19,7 +24,7 @@ add_library(hopsweep_client
 )
 target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis hopsweep_plot CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep main.cc)

@@ -2,9 +2,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <set>
 
 #include "client/analysis/cell_optima.h"
+#include "client/analysis/fit_file.h"
 #include "client/analysis/fits.h"
+#include "client/analysis/surface_fit.h"
 #include "client/command_error.h"
 #include "client/commands.h"
 #include "client/result_printer.h"
@@ -132,17 +135,206 @@ int RunErrors(const AnalysisCommand& c, std::ostream& out) {
   return 0;
 }
 
+namespace {
+
+std::vector<analysis::CellOptimum> OfPhysics(std::vector<analysis::CellOptimum> optima, const std::string& physics) {
+  if (physics.empty()) return optima;
+  std::erase_if(optima, [&](const analysis::CellOptimum& o) { return o.model != physics; });
+  if (optima.empty()) throw model::ValidationError("physics", physics, "a physics model of this sweep (slip|full)");
+  return optima;
+}
+
+// The surface is fitted per physics model: --physics, else 'full' when present, else the only one.
+std::string SurfacePhysics(const std::vector<analysis::CellOptimum>& optima, const std::string& given) {
+  std::set<std::string> models;
+  for (const auto& o : optima) models.insert(o.model);
+  std::string all;
+  for (const auto& m : models) all += (all.empty() ? "" : "|") + m;
+  if (!given.empty()) {
+    if (!models.count(given)) throw model::ValidationError("physics", given, "one of " + all + " (models in this sweep)");
+    return given;
+  }
+  if (models.count("full")) return "full";
+  if (models.size() == 1) return *models.begin();
+  throw CommandError("this sweep has physics models " + all + ": choose one with --physics");
+}
+
+std::optional<double> ParseLambda(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v >= 0) || !std::isfinite(v)) throw model::ValidationError("lambda", text, "a number >= 0");
+  return v;
+}
+
+analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_fit_rad) {
+  const double num = o.theta0_opt_deg * kDeg;
+  return {o.model, o.m, o.k, o.L, o.h, o.theta0_opt_deg, theta_fit_rad / kDeg, (num - theta_fit_rad) / num};
+}
+
+void WriteFitOut(const AnalysisCommand& c, const analysis::FitFile& file) {
+  if (c.out.empty()) return;
+  try {
+    analysis::WriteFitFile(c.out, file);
+  } catch (const analysis::FitFileError& e) {
+    throw CommandError(e.what());
+  }
+}
+
+std::string Short(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+// Node table: a 2-D grid for one or two axes, else the first rows of the node list.
+void PrintNodes(const analysis::CorrectionSurface& s, std::ostream& out) {
+  const auto& axes = s.axes;
+  if (axes.empty()) {
+    out << "  one node (every axis constant): c = " << Short(s.correction[0]) << "\n";
+    return;
+  }
+  if (axes.size() <= 2) {
+    const auto& cols = axes.back().nodes;
+    const std::size_t rows = axes.size() == 2 ? axes[0].nodes.size() : 1;
+    out << "  " << (axes.size() == 2 ? axes[0].name + " \\ " + axes[1].name : axes[0].name);
+    for (double v : cols) out << "\t" << Short(v);
+    out << "\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+      out << "  " << (axes.size() == 2 ? Short(axes[0].nodes[r]) : "c");
+      for (std::size_t q = 0; q < cols.size(); ++q) out << "\t" << Short(s.correction[r * cols.size() + q]);
+      out << "\n";
+    }
+    return;
+  }
+  constexpr std::size_t kShownNodes = 12;
+  out << "  node";
+  for (const auto& a : axes) out << "\t" << a.name;
+  out << "\tc\n";
+  for (std::size_t i = 0; i < std::min(kShownNodes, s.correction.size()); ++i) {
+    out << "  " << i;
+    std::size_t rest = i;
+    std::vector<double> x(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      x[a] = axes[a].nodes[rest % axes[a].nodes.size()];
+      rest /= axes[a].nodes.size();
+    }
+    for (double v : x) out << "\t" << Short(v);
+    out << "\t" << Short(s.correction[i]) << "\n";
+  }
+  const auto [lo, hi] = std::minmax_element(s.correction.begin(), s.correction.end());
+  out << "  ... " << s.correction.size() << " nodes, c in [" << Short(*lo) << ", " << Short(*hi)
+      << "]; all of them with --json or --out\n";
+}
+
+int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
+  const std::string physics = SurfacePhysics(all, c.physics);
+  std::vector<analysis::SurfacePoint> points;
+  std::vector<const analysis::CellOptimum*> used;
+  for (const auto& o : all) {
+    const auto an = o.model == physics ? PrefactorFree(o) : std::nullopt;
+    if (!an) continue;
+    points.push_back({{o.m, o.k, o.L, o.h}, o.theta0_opt_deg * kDeg, *an});
+    used.push_back(&o);
+  }
+  analysis::SurfaceFitOptions options;
+  options.lambda = ParseLambda(c.lambda);
+  auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
+  analysis::SurfaceFit fit;
+  try {
+    fit = analysis::FitCorrectionSurface(points, *solver, options);
+  } catch (const analysis::FitError& e) {
+    throw CommandError(std::string("cannot fit surface: ") + e.what());
+  }
+  analysis::FitFile file;
+  file.fit = "surface";
+  file.sweep_id = c.sweep_id;
+  file.database = c.db;
+  file.solver = c.solver;
+  file.cells = fit.observations;
+  file.dropped_terms = fit.dropped;
+  file.surface = analysis::FitFileSurface{fit.surface, physics, fit.lambda, fit.lambda_from_gcv ? "gcv" : "given",
+                                          fit.gcv_score, fit.effective_dof, fit.loo_rms_relative};
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    file.residuals.push_back(Residual(*used[i], (1.0 + fit.residuals[i]) * points[i].theta_num_rad));
+  }
+  file.rms_relative_residual = fit.rms_relative_residual;
+  file.max_abs_relative_residual = fit.max_abs_relative_residual;
+  WriteFitOut(c, file);
+  if (c.json) {
+    ordered_json json = analysis::ToJson(file);
+    json["model"] = "surface";
+    json["trace_exact"] = fit.trace_exact;
+    json["loo_exact"] = fit.loo_exact;
+    out << json.dump() << "\n";
+    return 0;
+  }
+  char line[256];
+  out << "fit surface over " << fit.observations << " cells of physics model " << physics << " ("
+      << analysis::Name(SolverKind(c.solver)) << ")\n  axes:";
+  for (const auto& a : fit.surface.axes) {
+    out << " " << a.name << " (" << a.nodes.size() << " nodes, " << Short(a.nodes.front()) << ".." << Short(a.nodes.back()) << ")";
+  }
+  out << (fit.surface.axes.empty() ? " none" : "") << "\n";
+  for (const std::string& d : fit.dropped) out << "  not fitted: " << d << "\n";
+  if (fit.lambda_from_gcv) {
+    std::snprintf(line, sizeof line, "  lambda = %.3g, chosen by GCV over the %zu grid values in [%.0e, %.0e] with n - tr H >= 1 (GCV %.3g)\n", fit.lambda,
+                  fit.gcv_curve.size(), fit.gcv_curve.front()[0], fit.gcv_curve.back()[0], fit.gcv_score);
+  } else {
+    std::snprintf(line, sizeof line, "  lambda = %.3g, given (GCV %.3g)\n", fit.lambda, fit.gcv_score);
+  }
+  out << line;
+  std::snprintf(line, sizeof line, "  effective dof = %.3g of %zu nodes (%s)\n", fit.effective_dof, fit.surface.correction.size(),
+                fit.trace_exact ? "exact tr H" : "Hutchinson estimate of tr H");
+  out << line;
+  std::snprintf(line, sizeof line, "  relative residual of theta0,opt: rms %.3g %%, max %.3g %%; leave-one-out rms %.3g %% (%s)\n",
+                100 * fit.rms_relative_residual, 100 * fit.max_abs_relative_residual, 100 * fit.loo_rms_relative,
+                fit.loo_exact ? "exact" : "GCV approximation");
+  out << line;
+  PrintNodes(fit.surface, out);
+  return 0;
+}
+
+}  // namespace
+
 int RunFit(const AnalysisCommand& c, std::ostream& out) {
-  const auto points = FitPoints(LoadOptima(c));
+  if (c.fit_model != "global" && c.fit_model != "powerlaw" && c.fit_model != "surface") {
+    throw model::ValidationError("model", c.fit_model, "one of global|powerlaw|surface");
+  }
+  SolverKind(c.solver);
+  if (!c.lambda.empty() && c.fit_model != "surface") throw CommandError("--lambda applies to --model surface only");
+  const auto all = LoadOptima(c);
+  if (c.fit_model == "surface") return RunSurfaceFit(c, all, out);
+  const auto optima = OfPhysics(all, c.physics);
+  const auto points = FitPoints(optima);
   auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
   analysis::Fit fit;
   try {
     if (c.fit_model == "global") fit = analysis::FitGlobalFactor(points, *solver);
-    else if (c.fit_model == "powerlaw") fit = analysis::FitPowerLaw(points, *solver);
-    else throw model::ValidationError("model", c.fit_model, "one of global|powerlaw");
+    else fit = analysis::FitPowerLaw(points, *solver);
   } catch (const analysis::FitError& e) {
     throw CommandError(std::string("cannot fit ") + c.fit_model + ": " + e.what());
   }
+  analysis::FitFile file;
+  file.fit = c.fit_model;
+  file.sweep_id = c.sweep_id;
+  file.database = c.db;
+  file.solver = c.solver;
+  file.cells = fit.observations;
+  for (std::size_t j = 0; j < fit.names.size(); ++j) file.coefficients.push_back({fit.names[j], fit.values[j], fit.stderrs[j]});
+  file.dropped_terms = fit.dropped;
+  for (const auto& o : optima) {
+    const auto an = PrefactorFree(o);
+    if (an) file.residuals.push_back(Residual(o, analysis::Predict(fit, {0.0, *an, o.m, o.k, o.h - o.L, o.L})));
+  }
+  file.rms_relative_residual = fit.rms_relative_residual;
+  file.max_abs_relative_residual = fit.max_abs_relative_residual;
+  WriteFitOut(c, file);
   ordered_json json = {{"model", c.fit_model}, {"solver", std::string(analysis::Name(SolverKind(c.solver)))},
                        {"cells", fit.observations}};
   for (std::size_t j = 0; j < fit.names.size(); ++j) {

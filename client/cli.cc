@@ -28,6 +28,13 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       app.add_subcommand("optimum", "Find the energy-optimal theta0 beside the paper's formulas");
   AddRobotOptions(*optimum_app, optimum.robot);
   optimum_app->add_flag("--json", optimum.json, "print one JSON object");
+  AnalysisCommand optimum_surface;
+  optimum_app->add_option("id", optimum_surface.sweep_id,
+                          "a stored sweep: print its optimum surface instead (needs --db)");
+  optimum_app->add_option("--db", optimum_surface.db, "results database of the sweep ID");
+  optimum_app->add_option("--by", optimum_surface.by,
+                          "with ID: best cell per value of these columns, e.g. m,k");
+  optimum_app->add_option("--format", optimum_surface.format, "with ID: table | csv | json");
 
   CurveCommand curve;
   CLI::App* curve_app =
@@ -97,9 +104,39 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   CLI::App* fit_app = app.add_subcommand("fit", "Fit a correction factor to a stored sweep's optima");
   fit_app->add_option("id", analysis.sweep_id, "sweep id")->required();
   fit_app->add_option("--db", analysis.db, "results database")->required();
-  fit_app->add_option("--model", analysis.fit_model, "global | powerlaw (default global)");
+  fit_app->add_option("--model", analysis.fit_model, "global | powerlaw | surface (default global)");
   fit_app->add_option("--solver", analysis.solver, "spqr | dense (default spqr, SuiteSparseQR)");
+  fit_app->add_option("--lambda", analysis.lambda, "surface smoothing weight >= 0 (default: chosen by GCV)");
+  fit_app->add_option("--physics", analysis.physics, "only cells of this model, slip | full (surface default: full)");
+  fit_app->add_option("--out", analysis.out, "also write the fit file here (for predict, plot, report)");
   fit_app->add_flag("--json", analysis.json, "print JSON");
+
+  PlotCommand plot;
+  CLI::App* plot_app = app.add_subcommand("plot", "Draw one figure of a stored sweep to PNG or SVG");
+  plot_app->add_option("id", plot.sweep_id, "sweep id")->required();
+  plot_app->add_option("kind", plot.kind, "curves | optimum | errors | motor | surface | residuals")->required();
+  plot_app->add_option("--db", plot.db, "results database")->required();
+  plot_app->add_option("--out", plot.out, "output file, .png or .svg")->required();
+  plot_app->add_option("--fit", plot.fit_path, "fit file from hopsweep fit --out (surface, residuals)");
+  plot_app->add_option("--x", plot.x_axis, "heatmap x axis (cell column, e.g. m)");
+  plot_app->add_option("--y", plot.y_axis, "heatmap y axis (cell column, e.g. k)");
+  plot_app->add_option("--where", plot.where, "select cells, e.g. \"model = 'full'\"");
+  ReportCommand report;
+  CLI::App* report_app = app.add_subcommand("report", "Write a self-contained HTML report of a sweep");
+  report_app->add_option("id", report.sweep_id, "sweep id")->required();
+  report_app->add_option("--db", report.db, "results database")->required();
+  report_app->add_option("--out", report.out_dir, "output directory (index.html and CSVs)")->required();
+  report_app->add_option("--fit", report.fit_path, "fit file from hopsweep fit --out");
+
+  PredictCommand predict;
+  CLI::App* predict_app = app.add_subcommand("predict", "theta0,opt predicted by a fit file at one robot");
+  predict_app->add_option("--fit", predict.fit_path, "fit file written by `hopsweep fit --out`")->required();
+  predict_app->add_option("--m", predict.robot.mass_kg, "body mass, kg (default 10)");
+  predict_app->add_option("--k", predict.robot.stiffness_N_per_m, "leg stiffness, N/m (default 10000)");
+  predict_app->add_option("--L", predict.robot.leg_length_m, "leg rest length, m (default 0.5)");
+  predict_app->add_option("--h", predict.apex_height_m, "apex height, m, > L")->required();
+  predict_app->add_option("--g", predict.robot.gravity_m_per_s2, "gravity, m/s^2 (default 9.81)");
+  predict_app->add_flag("--json", predict.json, "print one JSON object");
 
   try {
     app.parse(argc, argv);
@@ -119,7 +156,11 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   try {
     int code = 0;
     if (sample_app->parsed()) code = RunSample(sample, buffer);
-    if (optimum_app->parsed()) code = RunOptimum(optimum, buffer);
+    if (optimum_app->parsed()) {
+      if (!optimum_surface.sweep_id.empty()) code = RunSweepOptima(optimum_surface, buffer);
+      else if (!optimum_surface.db.empty()) throw CommandError("--db needs a sweep ID: hopsweep optimum ID --db PATH");
+      else code = RunOptimum(optimum, buffer);
+    }
     if (curve_app->parsed()) code = RunCurve(curve, buffer);
     if (plan_app->parsed()) code = RunPlan(plan, buffer);
     if (submit_app->parsed()) code = RunSubmit(sweep, buffer);
@@ -131,6 +172,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (run_app->parsed()) code = RunSweep(run, buffer);
     if (errors_app->parsed()) code = RunErrors(analysis, buffer);
     if (fit_app->parsed()) code = RunFit(analysis, buffer);
+    if (plot_app->parsed()) code = RunPlot(plot, buffer);
+    if (report_app->parsed()) code = RunReport(report, buffer);
+    if (predict_app->parsed()) code = RunPredict(predict, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {

@@ -24,6 +24,7 @@ double MonotonicSeconds() {
 
 Coordinator::Coordinator(CoordinatorOptions options)
     : options_(std::move(options)), store_(options_.db_path, store::ResultsStore::Access::kWrite) {
+  store_.SetCommitInterval(options_.commit_interval_s);
   edge_ = std::make_unique<DdsEdge>(options_.dds, queue_);
   scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options_.scheduler);
   scheduler_->Resume(MonotonicSeconds());
@@ -87,11 +88,17 @@ void Coordinator::Loop() {
     }
     if (now - last_tick >= options_.tick_period_s) {
       scheduler_->Tick(now);
+      try {
+        store_.CommitIfDue();
+      } catch (const std::exception& e) {
+        fprintf(stderr, "hopsweep-coordinator: commit failed: %s\n", e.what());
+      }
       last_tick = now;
     }
     if (now - last_progress_ >= options_.progress_period_s) PublishProgress(now);
   }
   PublishProgress(MonotonicSeconds());
+  store_.Flush();
 }
 
 void Coordinator::Handle(Event& event, double now) {
@@ -99,7 +106,7 @@ void Coordinator::Handle(Event& event, double now) {
     workers_by_participant_[e->participant].insert(e->worker.id);
     scheduler_->OnWorkRequest(e->worker, e->credits, e->received_jobs, now);
   } else if (auto* r = std::get_if<ResultEvent>(&event)) {
-    scheduler_->OnResults(r->batch, now);
+    scheduler_->OnResults(std::move(r->batch), now);
   } else if (auto* lost = std::get_if<ParticipantLostEvent>(&event)) {
     auto it = workers_by_participant_.find(lost->participant);
     if (it == workers_by_participant_.end()) return;

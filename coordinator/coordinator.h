@@ -23,6 +23,7 @@ struct CoordinatorOptions {
   SchedulerOptions scheduler;
   double progress_period_s = 0.5;  // how often progress is published
   double tick_period_s = 0.1;      // lease and timeout checks
+  double commit_interval_s = 0.25; // result writes grouped per transaction (ResultsStore)
 };
 
 struct CoordinatorStatus {

@@ -68,8 +68,15 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
         b.begin = m.begin();
         b.last = m.last();
         b.samples.reserve(m.samples().size());
-        for (const msg::SampleRecord& r : m.samples()) {
-          b.samples.push_back({r.offset(), r.status(), r.message(), r.values(), r.wall_time_us()});
+        for (msg::SampleRecord& r : m.samples()) {  // moved out: the next take decodes anew
+          b.samples.push_back({r.offset(), std::move(r.status()), std::move(r.message()),
+                               std::move(r.values()), r.wall_time_us(), r.theta0_rad(),
+                               static_cast<SampleRole>(r.role())});
+        }
+        for (const msg::OptimumRecord& o : m.optima()) {
+          b.optima.push_back({o.offset(), o.status(), o.theta0_opt_rad(), o.theta0_unconstrained_rad(),
+                              o.theta0_crit_rad(), o.motor_constraint_active(), o.on_scan_edge(),
+                              o.samples()});
         }
         edge.queue_.Push(std::move(e));
       }

@@ -29,12 +29,32 @@ struct Assignment {
   std::uint32_t lease_ms = 0;
 };
 
+enum class SampleRole : std::uint8_t {
+  kGridPoint = 0,    // the point [begin + offset] of the grid
+  kEvaluation = 1,   // one of the samples an adaptive search took for cell [begin + offset]
+  kOptimum = 2,      // the sample at that search's optimum: what the cell's point records
+};
+
 struct ResultSample {
   std::uint32_t offset = 0;
   std::string status;
   std::string message;
   std::vector<double> values;  // model::SampleFields() order
   double wall_time_us = 0;
+  double theta0_rad = 0;       // the angle it was computed at
+  SampleRole role = SampleRole::kGridPoint;
+};
+
+// What an adaptive search found for one cell (theta0 = "optimize").
+struct SearchOutcome {
+  std::uint32_t offset = 0;
+  std::string status;                   // model::OptimumStatus name
+  double theta0_opt_rad = 0;
+  double theta0_unconstrained_rad = 0;
+  double theta0_crit_rad = 0;           // NaN: the motor never saturates in the range
+  bool motor_constraint_active = false;
+  bool on_scan_edge = false;
+  std::uint32_t samples = 0;
 };
 
 struct ResultBatchIn {
@@ -47,6 +67,7 @@ struct ResultBatchIn {
   std::uint64_t begin = 0;
   bool last = false;
   std::vector<ResultSample> samples;
+  std::vector<SearchOutcome> optima;  // adaptive jobs only
 };
 
 class JobTransport {

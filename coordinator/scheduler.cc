@@ -1,6 +1,7 @@
 #include "coordinator/scheduler.h"
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,6 +67,9 @@ struct Scheduler::Sweep {
     std::uint32_t remaining = 0;  // points without a stored result
     std::string worker;
     double deadline = 0;
+    // Content keys of the job's points while it is out (one hash per point, not two: computed
+    // for the reuse lookup, reused when the results arrive); emptied when the job completes.
+    std::vector<std::uint64_t> keys;
   };
   std::vector<Job> jobs;
   std::deque<std::uint64_t> pending;
@@ -213,16 +217,36 @@ void Scheduler::OnWorkRequest(const WorkerInfo& info, std::uint32_t credits,
 bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, Assignment& a) {
   const spec::JobRange range = spec::JobAt(sweep.spec, j);
   std::vector<std::uint64_t> done = store_.DoneIndices(sweep.row.id, range.begin, range.end);
-  if (done.size() < range.end - range.begin) {
+  std::vector<std::uint64_t>& keys = sweep.jobs[j].keys;
+  // An adaptive cell's samples are wherever its search went: nothing to look up beforehand.
+  const bool adaptive = sweep.spec.optimize.has_value();
+  // A point can only be stored already if its cell (theta0 line) is: one lookup per line
+  // instead of one per point spares a fresh sweep the reuse lookups altogether.
+  std::vector<bool> cell_stored(range.end - range.begin, false);
+  if (!adaptive) {
+    const bool need_keys = keys.size() != range.end - range.begin;
+    if (need_keys) keys.resize(range.end - range.begin);
+    struct Line { std::uint64_t first, hash; bool stored; };  // first: the cell's index
+    std::optional<Line> cell;
+    for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
+      const spec::Point p = spec::PointAt(sweep.spec, idx);
+      if (!cell || cell->first != p.cell) {
+        const std::uint64_t cell_hash = spec::CellHash(p.params, p.gait);
+        cell = {p.cell, cell_hash, store_.HasCell(cell_hash)};
+      }
+      if (need_keys) keys[idx - range.begin] = spec::PointHashInCell(cell->hash, p.params, p.gait);
+      cell_stored[idx - range.begin] = cell->stored;
+    }
+  }
+  if (!adaptive && done.size() < range.end - range.begin) {
     // Points an earlier sweep already computed are linked, not recomputed.
-    std::vector<std::pair<std::uint64_t, std::string>> missing;
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> missing;
     std::size_t d = 0;
     for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
       if (d < done.size() && done[d] == idx) { ++d; continue; }
-      const spec::Point p = spec::PointAt(sweep.spec, idx);
-      missing.push_back({idx, spec::PointKey(p.params, p.gait)});
+      if (cell_stored[idx - range.begin]) missing.push_back({idx, keys[idx - range.begin]});
     }
-    const std::uint64_t linked = store_.LinkExisting(sweep.row.id, missing);
+    const std::uint64_t linked = missing.empty() ? 0 : store_.LinkExisting(sweep.row.id, missing);
     if (linked > 0) {
       counters_.reused += linked;
       done = store_.DoneIndices(sweep.row.id, range.begin, range.end);
@@ -284,7 +308,7 @@ void Scheduler::Dispatch(Worker& worker, double now) {
   }
 }
 
-void Scheduler::OnResults(const ResultBatchIn& batch, double now) {
+void Scheduler::OnResults(ResultBatchIn batch, double now) {
   Sweep* sweep = Find(batch.sweep_id);
   if (!sweep) {
     const auto stored = store_.Sweep(batch.sweep_id);
@@ -310,28 +334,55 @@ void Scheduler::OnResults(const ResultBatchIn& batch, double now) {
   std::vector<store::RecordedSample> records;
   records.reserve(batch.samples.size());
   std::uint64_t failed = 0;
-  for (const ResultSample& s : batch.samples) {
+  const bool adaptive = spec->optimize.has_value();
+  const std::vector<std::uint64_t>* job_keys =
+      sweep && !adaptive && sweep->jobs[batch.job].keys.size() == range.end - range.begin
+          ? &sweep->jobs[batch.job].keys : nullptr;
+  std::optional<std::pair<std::uint64_t, std::uint64_t>> last_cell;  // (cell index, cell key)
+  for (ResultSample& s : batch.samples) {
     const bool ok_shape = s.offset < range.end - range.begin && s.values.size() == field_count &&
                           model::ParseSampleStatus(s.status).has_value() &&
                           std::all_of(s.values.begin(), s.values.end(),
                                       [](double v) { return std::isfinite(v); });
-    if (!ok_shape) { ++counters_.malformed; continue; }
+    // A grid sweep's samples are its points; an adaptive sweep's are a search's, at the angle
+    // the worker chose, which must lie in the search range.
+    constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+    const bool ok_role =
+        adaptive ? s.role != SampleRole::kGridPoint && std::isfinite(s.theta0_rad) &&
+                       s.theta0_rad > 0 && s.theta0_rad <= spec->optimize->to_deg * kDegToRad + 1e-9
+                 : s.role == SampleRole::kGridPoint;
+    if (!ok_shape || !ok_role) { ++counters_.malformed; continue; }
     const std::uint64_t idx = range.begin + s.offset;
-    const spec::Point p = spec::PointAt(*spec, idx);
+    spec::Point p = spec::PointAt(*spec, idx);
+    if (adaptive) p.gait.touchdown_angle_rad = s.theta0_rad;
     store::RecordedSample r;
     r.idx = idx;
-    r.key = spec::PointKey(p.params, p.gait);
+    r.evaluation = s.role == SampleRole::kEvaluation;
+    if (!last_cell || last_cell->first != p.cell) last_cell = {p.cell, spec::CellHash(p.params, p.gait)};
+    r.cell_key = last_cell->second;
+    r.key = job_keys ? (*job_keys)[s.offset] : spec::PointHashInCell(r.cell_key, p.params, p.gait);
     r.params = p.params;
     r.gait = p.gait;
-    r.status = s.status;
-    r.message = s.message;
-    r.values = s.values;
+    if (!r.evaluation && !HasGaitStatus(s.status)) ++failed;
+    r.status = std::move(s.status);
+    r.message = std::move(s.message);
+    r.values = std::move(s.values);
     r.provenance = {batch.worker_id, batch.host, batch.build_version, s.wall_time_us};
-    if (!HasGaitStatus(s.status)) ++failed;
     records.push_back(std::move(r));
+  }
+  std::vector<store::SearchRow> searches;
+  for (const SearchOutcome& o : batch.optima) {
+    if (!adaptive || o.offset >= range.end - range.begin) { ++counters_.malformed; continue; }
+    constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+    searches.push_back({range.begin + o.offset, o.status, o.theta0_opt_rad * kRadToDeg,
+                        o.theta0_unconstrained_rad * kRadToDeg,
+                        std::isfinite(o.theta0_crit_rad) ? std::optional(o.theta0_crit_rad * kRadToDeg)
+                                                         : std::nullopt,
+                        o.motor_constraint_active, o.on_scan_edge, o.samples, 0});
   }
   if (records.empty()) return;
   const store::ResultsStore::BatchOutcome outcome = store_.Record(batch.sweep_id, records);
+  if (!searches.empty()) store_.RecordSearches(batch.sweep_id, searches);
   counters_.duplicates += outcome.duplicates;
   if (!sweep) return;
   sweep->duplicates += outcome.duplicates;
@@ -361,6 +412,7 @@ void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
   }
   job.status = JobStatus::kDone;
   job.worker.clear();
+  std::vector<std::uint64_t>().swap(job.keys);
   MaybeFinish(sweep);
 }
 

@@ -71,7 +71,7 @@ class Scheduler {
   void OnWorkRequest(const WorkerInfo& worker, std::uint32_t credits, std::uint64_t received_jobs,
                      double now);
   // Validates the batch; a malformed one is counted and ignored, never thrown.
-  void OnResults(const ResultBatchIn& batch, double now);
+  void OnResults(ResultBatchIn batch, double now);
   void OnWorkerLost(const std::string& worker_id, double now);
   // Lease expiry, worker timeouts, dispatch to idle workers.
   void Tick(double now);

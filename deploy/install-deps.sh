@@ -9,6 +9,7 @@ packages=(
   build-essential cmake git pkg-config
   # science core
   libsundials-dev libsuitesparse-dev libeigen3-dev libboost-math-dev
+  libopenblas0-pthread  # optimised BLAS/LAPACK alternative: SPQR/CHOLMOD's dense kernels ~10x faster than netlib
   # DDS transport and its code generator
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # storage, specs, CLI, JSON

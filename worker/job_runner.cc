@@ -1,13 +1,91 @@
 #include "worker/job_runner.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 
+#include "worker/model/optimum.h"
 #include "worker/model/sample.h"
 #include "worker/model/sample_fields.h"
 #include "worker/model/validation_error.h"
 #include "worker/model/warm_start.h"
 
 namespace hopsweep::worker {
+
+namespace {
+
+coordinator::ResultSample Record(std::uint32_t offset, double theta0_rad, const model::Sample& sample,
+                                 double wall_time_us, coordinator::SampleRole role) {
+  coordinator::ResultSample record;
+  record.offset = offset;
+  record.theta0_rad = theta0_rad;
+  record.role = role;
+  record.wall_time_us = wall_time_us;
+  record.status = std::string(model::Name(sample.status));
+  record.message = sample.message;
+  const auto fields = model::SampleFields();
+  record.values.reserve(fields.size());
+  for (const model::SampleField& f : fields) record.values.push_back(f.get(sample));
+  return record;
+}
+
+// One cell of an adaptive sweep: the search's every sample, its optimum marked, and its outcome.
+void SearchCell(const spec::SweepSpec& spec, std::uint32_t offset, const spec::Point& point,
+                model::Workspace& workspace, std::vector<coordinator::ResultSample>& samples,
+                std::vector<coordinator::SearchOutcome>& optima) {
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  const spec::AdaptiveTheta0& o = *spec.optimize;
+  const std::size_t first = samples.size();
+  model::OptimumOptions options = model::AdaptiveOptimumOptions(
+      o.from_deg * kDegToRad, o.to_deg * kDegToRad, o.tol_deg * kDegToRad, o.scan_step_deg * kDegToRad);
+  auto start = std::chrono::steady_clock::now();
+  options.on_sample = [&](double theta0_rad, const model::Sample& sample) {
+    const auto now = std::chrono::steady_clock::now();
+    samples.push_back(Record(offset, theta0_rad, sample,
+                             std::chrono::duration<double, std::micro>(now - start).count(),
+                             coordinator::SampleRole::kEvaluation));
+    start = now;
+  };
+  coordinator::SearchOutcome outcome;
+  outcome.offset = offset;
+  outcome.theta0_crit_rad = std::numeric_limits<double>::quiet_NaN();
+  try {
+    model::Validate(point.params);
+    model::ValidateApexHeight(point.params, point.gait.apex_height_m);
+    const model::OptimumResult r = model::FindOptimum(point.params, point.gait.apex_height_m, workspace, options);
+    outcome.status = std::string(model::Name(r.status));
+    outcome.theta0_opt_rad = r.theta0_opt_rad;
+    outcome.theta0_unconstrained_rad = r.theta0_unconstrained_rad;
+    if (r.theta0_crit_stance_rad) outcome.theta0_crit_rad = *r.theta0_crit_stance_rad;
+    outcome.motor_constraint_active = r.motor_constraint_active;
+    outcome.on_scan_edge = r.minimum_on_scan_edge;
+    outcome.samples = static_cast<std::uint32_t>(r.samples);
+    if (r.status == model::OptimumStatus::kOk && samples.size() > first) {
+      samples.back().role = coordinator::SampleRole::kOptimum;  // at_optimum is evaluated last
+    }
+  } catch (const std::exception& e) {
+    // Validated before dispatch; a cell that still fails is reported, not fatal.
+    outcome.status = std::string(model::Name(model::OptimumStatus::kNoGait));
+    model::Sample failed;
+    failed.status = model::SampleStatus::kIntegratorFailed;
+    failed.message = e.what();
+    samples.push_back(Record(offset, point.gait.touchdown_angle_rad, failed, 0, coordinator::SampleRole::kEvaluation));
+  }
+  if (samples.size() > first && outcome.status != std::string(model::Name(model::OptimumStatus::kOk))) {
+    // No optimum: the cell's point records its best sample with a gait, or its first sample.
+    std::size_t best = first;
+    for (std::size_t i = first; i < samples.size(); ++i) {
+      const double e = samples[i].values[model::SampleFieldIndex("ehat")];
+      const double b = samples[best].values[model::SampleFieldIndex("ehat")];
+      const bool gait = samples[i].status == "ok" || samples[i].status == "motor_saturates";
+      if (gait && (std::isnan(b) || e < b)) best = i;
+    }
+    samples[best].role = coordinator::SampleRole::kOptimum;
+  }
+  optima.push_back(outcome);
+}
+
+}  // namespace
 
 void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
             std::span<const std::uint32_t> offsets, model::Workspace& workspace,
@@ -17,10 +95,24 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
     for (std::uint64_t i = 0; i < end - begin; ++i) all.push_back(static_cast<std::uint32_t>(i));
     offsets = all;
   }
+  if (spec.optimize) {
+    std::vector<coordinator::ResultSample> samples;
+    std::vector<coordinator::SearchOutcome> optima;
+    for (std::size_t n = 0; n < offsets.size(); ++n) {
+      if (cancelled && cancelled()) break;
+      SearchCell(spec, offsets[n], spec::PointAt(spec, begin + offsets[n]), workspace, samples, optima);
+      const bool last = n + 1 == offsets.size();
+      if (samples.size() >= kBatchSamples || last) {
+        sink(std::move(samples), std::move(optima), last);
+        samples.clear();
+        optima.clear();
+      }
+    }
+    return;
+  }
   std::vector<coordinator::ResultSample> batch;
   model::WarmStart warm;
   std::uint64_t cell = UINT64_MAX;
-  const auto fields = model::SampleFields();
   for (std::size_t n = 0; n < offsets.size(); ++n) {
     if (cancelled && cancelled()) break;
     const std::uint64_t idx = begin + offsets[n];
@@ -29,8 +121,6 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
       warm = model::WarmStart();  // a new theta0 line
       cell = point.cell;
     }
-    coordinator::ResultSample record;
-    record.offset = offsets[n];
     const auto start = std::chrono::steady_clock::now();
     model::Sample sample;
     try {
@@ -42,17 +132,14 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
       sample.status = model::SampleStatus::kIntegratorFailed;
       sample.message = e.what();
     }
-    record.wall_time_us =
+    const double wall_time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     if (model::HasGait(sample)) warm.Remember(point.gait.touchdown_angle_rad, sample.apex_speed_m_per_s);
-    record.status = std::string(model::Name(sample.status));
-    record.message = sample.message;
-    record.values.reserve(fields.size());
-    for (const model::SampleField& f : fields) record.values.push_back(f.get(sample));
-    batch.push_back(std::move(record));
+    batch.push_back(Record(offsets[n], point.gait.touchdown_angle_rad, sample, wall_time_us,
+                           coordinator::SampleRole::kGridPoint));
     const bool last = n + 1 == offsets.size();
     if (batch.size() >= kBatchSamples || last) {
-      sink(std::move(batch), last);
+      sink(std::move(batch), {}, last);
       batch.clear();
     }
   }

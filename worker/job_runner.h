@@ -10,7 +10,8 @@
 #include "worker/model/workspace.h"
 
 // Computes one job: the points [begin, end) of a sweep (or the listed offsets of it), in grid
-// order, each gait solve warm-started from the previous points of the same theta0 line.
+// order, each gait solve warm-started from the previous points of the same theta0 line. In an
+// adaptive sweep (theta0 = "optimize") each point is a cell whose optimum is searched for.
 // Results are handed out in batches; a sample that fails is a status in its record, never an
 // exception.
 
@@ -21,7 +22,10 @@ namespace hopsweep::worker {
 // writer fragments them.
 inline constexpr std::size_t kBatchSamples = 512;
 
-using BatchSink = std::function<void(std::vector<coordinator::ResultSample>&& samples, bool last)>;
+// One message's worth of results: samples, and for an adaptive job the searches' outcomes (in
+// the same batch as their samples, so a cell is recorded whole or not at all).
+using BatchSink = std::function<void(std::vector<coordinator::ResultSample>&& samples,
+                                     std::vector<coordinator::SearchOutcome>&& optima, bool last)>;
 
 void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
             std::span<const std::uint32_t> offsets, model::Workspace& workspace,

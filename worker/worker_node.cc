@@ -117,7 +117,8 @@ void WorkerNode::ComputeLoop() {
     try {
       const auto spec = SpecFor(job);
       RunJob(*spec, job.begin, std::min(job.end, job.begin + spec->total_points), job.offsets,
-             workspace, [&](std::vector<coordinator::ResultSample>&& samples, bool last) {
+             workspace, [&](std::vector<coordinator::ResultSample>&& samples,
+                            std::vector<coordinator::SearchOutcome>&& optima, bool last) {
                msg::ResultBatch& m = message;
                m.protocol_version(msg::PROTOCOL_VERSION);
                m.worker_id(options_.worker_id);
@@ -136,6 +137,21 @@ void WorkerNode::ComputeLoop() {
                  r.message(std::move(samples[i].message));
                  r.values(std::move(samples[i].values));
                  r.wall_time_us(samples[i].wall_time_us);
+                 r.theta0_rad(samples[i].theta0_rad);
+                 r.role(static_cast<std::uint8_t>(samples[i].role));
+               }
+               m.optima().resize(optima.size());
+               for (std::size_t i = 0; i < optima.size(); ++i) {
+                 const coordinator::SearchOutcome& o = optima[i];
+                 msg::OptimumRecord& r = m.optima()[i];
+                 r.offset(o.offset);
+                 r.status(o.status);
+                 r.theta0_opt_rad(o.theta0_opt_rad);
+                 r.theta0_unconstrained_rad(o.theta0_unconstrained_rad);
+                 r.theta0_crit_rad(o.theta0_crit_rad);
+                 r.motor_constraint_active(o.motor_constraint_active);
+                 r.on_scan_edge(o.on_scan_edge);
+                 r.samples(o.samples);
                }
                WaitForCoordinator();
                result_writer_->write(&m);

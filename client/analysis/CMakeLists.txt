@@ -2,8 +2,10 @@
 # correction-factor fits, solved with SuiteSparseQR (a dense Eigen QR is the test reference).
 add_library(hopsweep_analysis
   cell_optima.cc
+  fit_file.cc
   fits.cc
   least_squares.cc
+  surface_fit.cc
 )
 target_include_directories(hopsweep_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_analysis

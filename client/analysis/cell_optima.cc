@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+
+#include "coordinator/spec/sweep_spec.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -28,6 +31,12 @@ double Number(const store::ResultsStore::Cell& cell) {
 
 }  // namespace
 
+std::string ActiveConstraint(const CellOptimum& o) {
+  if (o.constraint_active) return "motor";
+  if (o.on_edge) return "range";
+  return "none";
+}
+
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id) {
   auto index_of = [](const std::string& name) { return store::ResultsStore::ColumnIndex(name); };
   const std::vector<std::string> cell_columns = {"model", "touchdown", "m", "k", "L", "h", "Ib",
@@ -43,7 +52,18 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   struct Cell {
     CellOptimum info;
     std::vector<GridPoint> points;
+    std::optional<GridPoint> best_any_gait;  // ignoring the motor
+    std::uint64_t idx = 0;                   // of the cell's first point
   };
+  // An adaptive sweep stores one point per cell, at the optimum its search found.
+  const std::map<std::uint64_t, store::SearchRow> searches = store.Searches(sweep_id);
+  double adaptive_tol_deg = 0;
+  if (!searches.empty()) {
+    const auto sweep = store.Sweep(sweep_id);
+    const spec::SweepSpec spec = spec::ParseSpec(sweep->spec_text, sweep->name, {UINT64_MAX, UINT64_MAX});
+    if (spec.optimize) adaptive_tol_deg = spec.optimize->tol_deg;
+  }
+  const std::size_t idx_col = index_of("idx");
   std::map<std::string, Cell> cells;
   store.Query(sweep_id, {}, [&](const std::vector<store::ResultsStore::Cell>& row) {
     std::string key;
@@ -60,15 +80,33 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
       cell.info.h = Number(row[h_col]);
       cell.info.g = Number(row[g_col]);
       cell.info.motor_limited = row[vmax].has_value();
+      cell.idx = static_cast<std::uint64_t>(Number(row[idx_col]));
     }
     const std::string s = CellText(row[status]);
     const bool gait = s == "ok" || s == "motor_saturates";
     const bool usable = gait && (!cell.info.motor_limited || Number(row[feasible]) != 0.0);
     if (usable) cell.points.push_back({Number(row[theta]), Number(row[ehat])});
+    if (gait && (!cell.best_any_gait || Number(row[ehat]) < cell.best_any_gait->ehat)) {
+      cell.best_any_gait = GridPoint{Number(row[theta]), Number(row[ehat])};
+    }
   });
   std::vector<CellOptimum> out;
   for (auto& [key, cell] : cells) {
     auto& pts = cell.points;
+    if (!searches.empty()) {
+      const auto it = searches.find(cell.idx);
+      if (it == searches.end() || it->second.status != "ok" || pts.empty()) continue;
+      CellOptimum o = cell.info;
+      o.adaptive = true;
+      o.points = static_cast<int>(it->second.samples);
+      o.theta0_grid_deg = o.theta0_opt_deg = pts[0].theta_deg;
+      o.ehat_min = pts[0].ehat;
+      o.error_bound_deg = adaptive_tol_deg;
+      o.on_edge = it->second.on_scan_edge;
+      o.constraint_active = it->second.motor_constraint_active;
+      out.push_back(o);
+      continue;
+    }
     if (pts.empty()) continue;
     std::sort(pts.begin(), pts.end(), [](const GridPoint& a, const GridPoint& b) { return a.theta_deg < b.theta_deg; });
     const std::size_t best = static_cast<std::size_t>(
@@ -78,6 +116,8 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
     o.theta0_grid_deg = o.theta0_opt_deg = pts[best].theta_deg;
     o.ehat_min = pts[best].ehat;
     o.on_edge = best == 0 || best + 1 == pts.size();
+    // The motor binds when the best point of all with a gait is one it cannot compensate.
+    o.constraint_active = o.motor_limited && cell.best_any_gait && cell.best_any_gait->ehat < o.ehat_min;
     if (!o.on_edge) {
       // Parabola through the three points (x0, y0), (x1, y1), (x2, y2) around the best one.
       const double x0 = pts[best - 1].theta_deg, x1 = pts[best].theta_deg, x2 = pts[best + 1].theta_deg;

@@ -23,10 +23,18 @@ struct CellOptimum {
   double error_bound_deg = 0;   // |refined - grid best|, or half a grid step on an edge
   bool on_edge = false;         // best point is the first or last feasible grid point
   bool motor_limited = false;   // infeasible points were excluded
-  int points = 0;
+  bool constraint_active = false;  // the motor binds: the optimum is theta0,crit, not e_hat's minimum
+  bool adaptive = false;        // found by a search (theta0 = "optimize"), not on a grid
+  int points = 0;               // grid points with a usable gait, or samples the search took
 };
 
-// Reads every stored point of the sweep and returns one optimum per cell with a gait.
+// Which constraint holds the optimum where it is: "none", "motor" (theta0,crit, Fig. 6), or
+// "range" (the minimum sits on the scanned range's edge).
+std::string ActiveConstraint(const CellOptimum& optimum);
+
+// Reads every stored point of the sweep and returns one optimum per cell with a gait. For an
+// adaptive sweep (theta0 = "optimize") each cell's stored point is its search's optimum; the
+// error bound is then the search tolerance.
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id);
 
 }  // namespace hopsweep::analysis

@@ -2,62 +2,113 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
 namespace hopsweep::spec {
 namespace {
 
-// Numbers enter the canonical encoding as their 8 IEEE-754 bytes: exact, and an order of
-// magnitude cheaper than any text form (every stored result needs its key).
-void Append(std::string& out, double value) {
-  char bytes[sizeof value];
-  std::memcpy(bytes, &value, sizeof value);
-  out.append(bytes, sizeof value);
-}
-
-}  // namespace
-
-std::string CanonicalPoint(const model::HopperParams& p, const model::GaitParams& gait) {
-  std::string out;
-  out.reserve(192);
-  out += "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
-  out += model::Name(p.model.kind);
-  out += ';';
+// The canonical encoding, written to any sink with Text(string_view) and Bytes(double): the
+// string form (CanonicalPoint, for tests and debugging) and the hash (PointHash, on the
+// coordinator's hot path, twice per point) are the same bytes by construction.
+template <class Sink>
+void EncodePoint(const model::HopperParams& p, const model::GaitParams& gait, Sink& out) {
+  static const std::string version = "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
+  out.Text(version);
+  out.Text(model::Name(p.model.kind));
+  out.Text(";");
   const bool full = p.model.kind == model::ModelKind::kFull;
   if (full) {
-    out += model::Name(p.model.touchdown);
-    out += ';';
+    out.Text(model::Name(p.model.touchdown));
+    out.Text(";");
   }
-  out += model::Name(p.solver.integrator);
-  out += ';';
-  out += model::Name(p.solver.method);
-  out += ';';
+  out.Text(model::Name(p.solver.integrator));
+  out.Text(";");
+  out.Text(model::Name(p.solver.method));
+  out.Text(";");
   const model::RobotParams& r = p.robot;
   for (double v : {r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, r.damping_N_s_per_m,
                    r.gravity_m_per_s2, gait.apex_height_m, gait.touchdown_angle_rad,
                    p.motor.torque_constant_Nm_per_A, p.motor.transmission_rad_per_m,
                    p.motor.resistance_ohm, p.solver.rtol, p.solver.gait_tol_rad}) {
-    Append(out, v);
+    out.Bytes(v);
   }
   if (full) {
-    Append(out, r.body_inertia_kg_m2);
-    Append(out, r.leg_inertia_kg_m2);
+    out.Bytes(r.body_inertia_kg_m2);
+    out.Bytes(r.leg_inertia_kg_m2);
   }
   if (p.motor.max_voltage_V) {
-    out += 'V';
-    Append(out, *p.motor.max_voltage_V);
+    out.Text("V");
+    out.Bytes(*p.motor.max_voltage_V);
   }
-  return out;
 }
 
-std::string PointKey(const model::HopperParams& params, const model::GaitParams& gait) {
+// Numbers enter the encoding as their 8 IEEE-754 bytes: exact, and an order of magnitude
+// cheaper than any text form.
+struct StringSink {
+  std::string out;
+  void Text(std::string_view text) { out.append(text); }
+  void Bytes(double value) {
+    char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    out.append(bytes, sizeof value);
+  }
+};
+
+struct Fnv1aSink {
   std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
-  for (unsigned char c : CanonicalPoint(params, gait)) {
+  void Text(std::string_view text) {
+    for (unsigned char c : text) Mix(c);
+  }
+  void Bytes(double value) {
+    unsigned char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    for (unsigned char c : bytes) Mix(c);
+  }
+  void Mix(unsigned char c) {
     hash ^= c;
     hash *= 1099511628211ull;  // FNV prime
   }
+};
+
+}  // namespace
+
+std::string CanonicalPoint(const model::HopperParams& params, const model::GaitParams& gait) {
+  StringSink sink;
+  sink.out.reserve(192);
+  EncodePoint(params, gait, sink);
+  return std::move(sink.out);
+}
+
+std::uint64_t Fnv1aOfCanonicalPoint(const model::HopperParams& params, const model::GaitParams& gait) {
+  Fnv1aSink sink;
+  EncodePoint(params, gait, sink);
+  return sink.hash;
+}
+
+std::uint64_t CellHash(const model::HopperParams& params, const model::GaitParams& gait) {
+  model::GaitParams line = gait;
+  line.touchdown_angle_rad = 0;  // a cell is a point without its theta0
+  return Fnv1aOfCanonicalPoint(params, line);
+}
+
+std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
+                              const model::GaitParams& gait) {
+  constexpr std::uint64_t kCellBits = 0xffff000000000000ull;
+  return (cell_hash & kCellBits) | (Fnv1aOfCanonicalPoint(params, gait) & ~kCellBits);
+}
+
+std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait) {
+  return PointHashInCell(CellHash(params, gait), params, gait);
+}
+
+std::string KeyText(std::uint64_t hash) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return hex;
+}
+
+std::string PointKey(const model::HopperParams& params, const model::GaitParams& gait) {
+  return KeyText(PointHash(params, gait));
 }
 
 }  // namespace hopsweep::spec

@@ -18,7 +18,24 @@ namespace hopsweep::spec {
 // V_max when the motor is limited. Exact: two points share it only if every input is equal.
 std::string CanonicalPoint(const model::HopperParams& params, const model::GaitParams& gait);
 
-// 16 lowercase hex digits of the 64-bit FNV-1a hash of CanonicalPoint().
+// FNV-1a 64 of CanonicalPoint().
+std::uint64_t Fnv1aOfCanonicalPoint(const model::HopperParams& params, const model::GaitParams& gait);
+
+// The key of the point's cell (the point without its theta0: Fnv1aOfCanonicalPoint with theta0 =
+// 0): what the store keys a theta0 line's shared parameters by.
+std::uint64_t CellHash(const model::HopperParams& params, const model::GaitParams& gait);
+
+// The point's content key, as the store keeps it (an INTEGER column, as its two's-complement
+// int64): the top 16 bits of its cell's hash, then the low 48 bits of its own. Still 64 bits of
+// content hash, but the points of one theta0 line sit side by side in the store's key index,
+// so a commit rewrites a few index pages per line instead of one page per sample.
+std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait);
+// The same, given CellHash() (computed once per line).
+std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
+                              const model::GaitParams& gait);
+
+// 16 lowercase hex digits of a hash, and of PointHash(): the key as people read it.
+std::string KeyText(std::uint64_t hash);
 std::string PointKey(const model::HopperParams& params, const model::GaitParams& gait);
 
 }  // namespace hopsweep::spec

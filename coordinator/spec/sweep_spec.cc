@@ -214,6 +214,27 @@ void ParseSolver(const Parser& parser, const toml::table& table, model::SolverOp
   }
 }
 
+void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta0& o) {
+  parser.RejectUnknownKeys(table, "optimize.", {"from", "to", "tol", "scan_step"});
+  auto number = [&](const char* key, double& value) {
+    if (auto n = table.get(key)) value = parser.Number(*n, std::string("optimize.") + key);
+  };
+  number("from", o.from_deg);
+  number("to", o.to_deg);
+  number("tol", o.tol_deg);
+  number("scan_step", o.scan_step_deg);
+  auto check = [&](const char* key, bool ok, const std::string& range) {
+    if (!ok) parser.Fail(*table.get(key), std::string("optimize.") + key, "out of range: " + range);
+  };
+  if (table.get("from")) check("from", o.from_deg > 0 && o.from_deg < 80, "0 < from < 80 deg");
+  if (table.get("to")) check("to", o.to_deg > o.from_deg && o.to_deg < 80, "from < to < 80 deg");
+  if (table.get("tol")) check("tol", o.tol_deg >= 1e-6 && o.tol_deg <= 1, "1e-6 <= tol <= 1 deg");
+  if (table.get("scan_step")) {
+    check("scan_step", o.scan_step_deg > o.tol_deg && o.scan_step_deg <= o.to_deg - o.from_deg,
+          "tol < scan_step <= to - from deg");
+  }
+}
+
 template <typename FailFn, typename LineFn>
 void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, LineFn line_of) {
   const Axis* theta = nullptr;
@@ -234,7 +255,9 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
       rows_have_h = rows_have_h && has;
     }
   }
-  if (!theta) fail(0, "robot.theta0", "missing: give the touchdown angles to sweep, deg");
+  if (!theta && !spec.optimize) {
+    fail(0, "robot.theta0", "missing: give the touchdown angles to sweep (deg), or \"optimize\"");
+  }
   if (!height && !rows_have_h) fail(0, "robot.h", "missing: give the apex height(s), m");
 
   std::uint64_t total = 1;
@@ -310,7 +333,8 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
       }
     }
     p.robot.leg_length_m = L;
-    const double theta_min = min_of(theta, 15.0) * kDegToRad;
+    // An adaptive search starts where flight begins, so only its largest angle must fly.
+    const double theta_min = (spec.optimize ? spec.optimize->to_deg : min_of(theta, 15.0)) * kDegToRad;
     try {
       model::Validate(p, model::GaitParams{h, theta_min});
     } catch (const model::ValidationError& e) {
@@ -331,7 +355,7 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
                     std::string(e.description()));
   }
   parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
-                                      "motor", "rows", "solver"});
+                                      "motor", "rows", "solver", "optimize"});
   SweepSpec spec;
   spec.source = source;
   spec.text = text;
@@ -386,10 +410,24 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
     for (const RobotKey& rk : kRobotKeys) {
       if (auto v = t->get(rk.key)) {
         const std::string key = std::string("robot.") + rk.key;
+        if (rk.param == AxisParam::kTheta0 && v->is_string()) {
+          if (parser.String(*v, key) != "optimize") {
+            parser.Fail(*v, key, "expected angles in deg, or \"optimize\" for an adaptive search");
+          }
+          spec.optimize = AdaptiveTheta0{};
+          continue;
+        }
         spec.axes.push_back({rk.param, key, parser.NumericAxis(*v, key), {}, {}});
       }
     }
   }
+  if (auto n = root.get("optimize")) {
+    const toml::table* t = n->as_table();
+    if (t == nullptr) parser.Fail(*n, "optimize", "expected an [optimize] table");
+    if (!spec.optimize) parser.Fail(*n, "optimize", "given, but robot.theta0 is not \"optimize\"");
+    ParseOptimize(parser, *t, *spec.optimize);
+  }
+  if (spec.optimize) spec.base_gait.touchdown_angle_rad = spec.optimize->from_deg * kDegToRad;
   if (auto n = root.get("solver")) {
     const toml::table* t = n->as_table();
     if (t == nullptr) parser.Fail(*n, "solver", "expected a [solver] table");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,15 @@ struct Axis {
   std::size_t size() const;
 };
 
+// `theta0 = "optimize"`: each cell is one point, whose optimum a worker searches for directly
+// (a coarse scan, then Brent; the motor constraint respected), storing every sample it took.
+struct AdaptiveTheta0 {
+  double from_deg = 5.0;        // search range
+  double to_deg = 35.0;
+  double tol_deg = 0.01;        // theta0,opt to about this
+  double scan_step_deg = 5.0;   // the bracketing scan
+};
+
 struct SweepSpec {
   std::string name;
   std::string source;       // file name for messages
@@ -43,6 +53,7 @@ struct SweepSpec {
   model::HopperParams base;      // values of every parameter that is not on an axis
   model::GaitParams base_gait;   // idem (theta0 in radians)
   std::vector<Axis> axes;        // only the axes with more than one value... or any given
+  std::optional<AdaptiveTheta0> optimize;  // set: no theta0 axis, one point per cell
   std::uint64_t total_points = 0;
 };
 

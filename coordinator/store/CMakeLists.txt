@@ -7,4 +7,4 @@ add_library(hopsweep_store
   where_filter.cc
 )
 target_include_directories(hopsweep_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_store PUBLIC hopsweep_model SQLite::SQLite3 nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_store PUBLIC hopsweep_model hopsweep_spec SQLite::SQLite3 nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)

@@ -2,32 +2,42 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
+#include <string_view>
+#include <tuple>
 
+#include "coordinator/spec/point_key.h"
 #include "worker/model/sample_fields.h"
 
 namespace hopsweep::store {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr int kSchemaVersion = 1;
+// 2: integer content keys; the parameters of a theta0 line stored once (cells) and provenance
+// once per worker (provenance), each sample row referring to them; the sample_rows view joins
+// them back into one row per sample.
+constexpr int kSchemaVersion = 2;
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-using Value = std::variant<double, std::string, std::monostate>;
+// Text values are the model's static names, so they are bound without copies.
+using Value = std::variant<double, std::string_view, std::monostate>;
 
 struct ParamColumn {
   const char* name;
   bool text;
+  // Parameters other than theta0 are the same along a theta0 line, so they are stored once per
+  // cell (the cells table) and each sample row refers to its cell; theta0 is in the row.
   Value (*get)(const model::HopperParams&, const model::GaitParams&);
 };
 
 // clang-format off
 const ParamColumn kParamColumns[] = {
-  {"model", true, [](const auto& p, const auto&) -> Value { return std::string(model::Name(p.model.kind)); }},
-  {"touchdown", true, [](const auto& p, const auto&) -> Value { return std::string(model::Name(p.model.touchdown)); }},
+  {"model", true, [](const auto& p, const auto&) -> Value { return model::Name(p.model.kind); }},
+  {"touchdown", true, [](const auto& p, const auto&) -> Value { return model::Name(p.model.touchdown); }},
   {"m", false, [](const auto& p, const auto&) -> Value { return p.robot.mass_kg; }},
   {"k", false, [](const auto& p, const auto&) -> Value { return p.robot.stiffness_N_per_m; }},
   {"L", false, [](const auto& p, const auto&) -> Value { return p.robot.leg_length_m; }},
@@ -45,39 +55,111 @@ const ParamColumn kParamColumns[] = {
      return std::monostate{}; }},
   {"rtol", false, [](const auto& p, const auto&) -> Value { return p.solver.rtol; }},
   {"gait_tol", false, [](const auto& p, const auto&) -> Value { return p.solver.gait_tol_rad; }},
-  {"integrator", true, [](const auto& p, const auto&) -> Value { return std::string(model::Name(p.solver.integrator)); }},
-  {"method", true, [](const auto& p, const auto&) -> Value { return std::string(model::Name(p.solver.method)); }},
+  {"integrator", true, [](const auto& p, const auto&) -> Value { return model::Name(p.solver.integrator); }},
+  {"method", true, [](const auto& p, const auto&) -> Value { return model::Name(p.solver.method); }},
 };
 // clang-format on
 
+// Query columns after the outputs. worker_id, host and build_version live once per worker in
+// the provenance table; each sample row refers to its worker's row.
 const char* kProvenanceColumns[] = {"worker_id", "host", "build_version", "model_version",
                                     "wall_time_us", "created_at"};
 
+bool IsCellColumn(const ParamColumn& c) { return std::string_view(c.name) != "theta0_deg"; }
+
+// Columns of a samples row as Record writes them, in order.
+std::vector<std::string> SampleRowColumns() {
+  std::vector<std::string> names = {"key", "cell", "theta0_deg", "status", "message"};
+  for (const model::SampleField& f : model::SampleFields()) names.emplace_back(f.name);
+  for (const char* c : {"provenance", "model_version", "wall_time_us", "created_at"}) names.emplace_back(c);
+  return names;
+}
+
+std::string CellsTableSql() {
+  std::string sql = "CREATE TABLE IF NOT EXISTS cells(id INTEGER PRIMARY KEY, cell_key INTEGER NOT NULL UNIQUE";
+  for (const ParamColumn& c : kParamColumns) {
+    if (IsCellColumn(c)) sql += std::string(",") + c.name + (c.text ? " TEXT" : " REAL");
+  }
+  return sql + ")";
+}
+
 std::string SamplesTableSql() {
-  std::string sql = "CREATE TABLE IF NOT EXISTS samples(key TEXT PRIMARY KEY";
-  for (const ParamColumn& c : kParamColumns) sql += std::string(",") + c.name + (c.text ? " TEXT" : " REAL");
-  sql += ",status TEXT NOT NULL,message TEXT";
+  // The key is a unique index, not the rowid: keys are hashes, in random order, and a table
+  // clustered on them rewrote most of its pages on every commit (3.5x the CPU per sample);
+  // rows appended in rowid order touch only the index pages.
+  std::string sql = "CREATE TABLE IF NOT EXISTS samples(key INTEGER NOT NULL UNIQUE, cell INTEGER NOT NULL,"
+                    "theta0_deg REAL,status TEXT NOT NULL,message TEXT";
   for (const model::SampleField& f : model::SampleFields()) sql += "," + std::string(f.name) + " REAL";
-  sql += ",worker_id TEXT,host TEXT,build_version TEXT,model_version INTEGER,wall_time_us REAL,"
-         "created_at REAL)";
+  sql += ",provenance INTEGER,model_version INTEGER,wall_time_us REAL,created_at REAL)";
   return sql;
 }
 
-std::string InsertSampleSql() {
-  std::string names = "key", marks = "?";
-  for (const ParamColumn& c : kParamColumns) { names += std::string(",") + c.name; marks += ",?"; }
-  names += ",status,message";
-  marks += ",?,?";
-  for (const model::SampleField& f : model::SampleFields()) { names += "," + std::string(f.name); marks += ",?"; }
-  for (const char* c : kProvenanceColumns) { names += std::string(",") + c; marks += ",?"; }
-  return "INSERT OR IGNORE INTO samples(" + names + ") VALUES(" + marks + ")";
+// Every sample with its parameters and provenance as one row, under the query column names:
+// what Query reads, and what a researcher opening the file in sqlite3 or pandas reads.
+std::string SampleRowsViewSql() {
+  std::string sql = "CREATE VIEW IF NOT EXISTS sample_rows AS SELECT s.key AS key";
+  for (const ParamColumn& c : kParamColumns) sql += std::string(",") + (IsCellColumn(c) ? "c." : "s.") + c.name;
+  sql += ",s.status,s.message";
+  for (const model::SampleField& f : model::SampleFields()) sql += ",s." + std::string(f.name);
+  sql += ",w.worker_id,w.host,w.build_version,s.model_version,s.wall_time_us,s.created_at "
+         "FROM samples s JOIN cells c ON c.id = s.cell LEFT JOIN provenance w ON w.id = s.provenance";
+  return sql;
+}
+
+// "(?a,?b,...),(...)" for `rows` rows of `columns` numbered parameters, starting at `first`,
+// with parameter 1 shared by every row when `shared_first` (the sweep id).
+std::string NumberedRows(std::size_t rows, std::size_t columns, bool shared_first) {
+  std::string sql;
+  int next = shared_first ? 2 : 1;
+  for (std::size_t r = 0; r < rows; ++r) {
+    sql += r == 0 ? "(" : ",(";
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (c > 0) sql += ",";
+      if (shared_first && c == 0) { sql += "?1"; continue; }
+      sql += "?" + std::to_string(next++);
+    }
+    sql += ")";
+  }
+  return sql;
+}
+
+std::string InsertSamplesSql(std::size_t rows) {
+  const std::vector<std::string> columns = SampleRowColumns();
+  std::string names;
+  for (const std::string& c : columns) names += (names.empty() ? "" : ",") + c;
+  return "INSERT OR IGNORE INTO samples(" + names + ") VALUES" +
+         NumberedRows(rows, columns.size(), false);
+}
+
+std::string InsertCellSql() {
+  std::string names = "cell_key", marks = "?";
+  for (const ParamColumn& c : kParamColumns) {
+    if (IsCellColumn(c)) { names += std::string(",") + c.name; marks += ",?"; }
+  }
+  return "INSERT OR IGNORE INTO cells(" + names + ") VALUES(" + marks + ")";
+}
+
+std::string LinkPointsSql(std::size_t rows, const std::string& table) {
+  return "INSERT OR IGNORE INTO " + table + "(sweep_id, idx, key) VALUES" + NumberedRows(rows, 3, true);
+}
+
+std::string LinkExistingSql(std::size_t rows) {
+  // The VALUES rows are (idx, key); only keys already in samples are linked.
+  std::string values;
+  for (std::size_t r = 0; r < rows; ++r) {
+    values += (r == 0 ? "(?" : ",(?") + std::to_string(2 + 2 * r) + ",?" + std::to_string(3 + 2 * r) + ")";
+  }
+  return "INSERT OR IGNORE INTO sweep_points(sweep_id, idx, key) SELECT ?1, v.column1, v.column2 "
+         "FROM (VALUES" + values + ") AS v WHERE EXISTS (SELECT 1 FROM samples s WHERE s.key = v.column2)";
 }
 
 void BindValue(Statement& s, int index, const Value& v) {
   if (const double* d = std::get_if<double>(&v)) s.Bind(index, *d);
-  else if (const std::string* t = std::get_if<std::string>(&v)) s.Bind(index, *t);
+  else if (const std::string_view* t = std::get_if<std::string_view>(&v)) s.BindStatic(index, *t);
   else s.BindNull(index);
 }
+
+std::int64_t KeyColumn(std::uint64_t key) { return static_cast<std::int64_t>(key); }
 
 }  // namespace
 
@@ -88,14 +170,37 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
   // the last transactions, which the coordinator then recomputes.
   db_.Execute("PRAGMA synchronous=NORMAL");
+  // 32 MiB of page cache (SQLite's default is 2 MiB): the key index is written at random
+  // places, and with the default cache its pages were read back from the OS on every commit.
+  db_.Execute("PRAGMA cache_size=-32768");
+  db_.Execute("PRAGMA wal_autocheckpoint=10000");
   db_.Execute("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT)");
   db_.Execute("INSERT OR IGNORE INTO meta VALUES('schema_version','" + std::to_string(kSchemaVersion) + "')");
+  {
+    Statement version = db_.Prepare("SELECT value FROM meta WHERE key = 'schema_version'");
+    version.Step();
+    if (version.Text(0) != std::to_string(kSchemaVersion)) {
+      throw StoreError(path + " has results schema version " + version.Text(0) + "; this build writes version " +
+                       std::to_string(kSchemaVersion) + ": give a new --db file");
+    }
+  }
   db_.Execute("CREATE TABLE IF NOT EXISTS sweeps(id TEXT PRIMARY KEY, name TEXT, spec TEXT, "
               "state TEXT, total INTEGER, job_size INTEGER, created_at REAL, finished_at REAL, "
               "duplicates INTEGER DEFAULT 0, message TEXT)");
+  db_.Execute(CellsTableSql());
   db_.Execute(SamplesTableSql());
+  db_.Execute(SampleRowsViewSql());
+  db_.Execute("CREATE TABLE IF NOT EXISTS provenance(id INTEGER PRIMARY KEY, worker_id TEXT NOT NULL, "
+              "host TEXT NOT NULL, build_version TEXT NOT NULL, UNIQUE(worker_id, host, build_version))");
   db_.Execute("CREATE TABLE IF NOT EXISTS sweep_points(sweep_id TEXT NOT NULL, idx INTEGER NOT "
-              "NULL, key TEXT NOT NULL, PRIMARY KEY(sweep_id, idx)) WITHOUT ROWID");
+              "NULL, key INTEGER NOT NULL, PRIMARY KEY(sweep_id, idx)) WITHOUT ROWID");
+  // Adaptive sweeps (theta0 = "optimize"): every sample a cell's search took, and its outcome.
+  db_.Execute("CREATE TABLE IF NOT EXISTS evaluations(sweep_id TEXT NOT NULL, idx INTEGER NOT NULL, "
+              "key INTEGER NOT NULL, PRIMARY KEY(sweep_id, idx, key)) WITHOUT ROWID");
+  db_.Execute("CREATE TABLE IF NOT EXISTS searches(sweep_id TEXT NOT NULL, idx INTEGER NOT NULL, "
+              "status TEXT, theta0_opt_deg REAL, theta0_unconstrained_deg REAL, theta0_crit_deg REAL, "
+              "motor_constraint_active INTEGER, on_scan_edge INTEGER, samples INTEGER, "
+              "PRIMARY KEY(sweep_id, idx)) WITHOUT ROWID");
   db_.Execute("CREATE TABLE IF NOT EXISTS quarantine(sweep_id TEXT, job INTEGER, crashes INTEGER,"
               " error TEXT, PRIMARY KEY(sweep_id, job))");
 }
@@ -109,6 +214,7 @@ void ResultsStore::CreateSweep(const SweepRow& s) {
       .Bind(7, s.created_at > 0 ? s.created_at : Now()).Bind(8, s.finished_at)
       .Bind(9, static_cast<std::int64_t>(s.duplicates)).Bind(10, s.message);
   st.Run();
+  Flush();  // visible to other connections (the CLI, pollers) at once
 }
 
 namespace {
@@ -149,72 +255,239 @@ void ResultsStore::SetState(const std::string& id, const std::string& state,
   Statement st = db_.Prepare("UPDATE sweeps SET state=?, message=?, finished_at=? WHERE id=?");
   st.Bind(1, state).Bind(2, message).Bind(3, state == "running" ? 0.0 : Now()).Bind(4, id);
   st.Run();
+  Flush();  // visible to other connections (the CLI, pollers) at once
+}
+
+ResultsStore::~ResultsStore() {
+  try {
+    Flush();
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "hopsweep: results not committed at close: %s\n", e.what());
+  }
+}
+
+void ResultsStore::SetCommitInterval(double seconds) { commit_interval_s_ = seconds; }
+
+void ResultsStore::Flush() {
+  if (!in_transaction_) return;
+  in_transaction_ = false;
+  db_.Execute("COMMIT");
+}
+
+void ResultsStore::CommitIfDue() {
+  if (in_transaction_ && Now() - transaction_opened_at_ >= commit_interval_s_) Flush();
+}
+
+ResultsStore::WriteScope::WriteScope(ResultsStore& store) : store_(store) {
+  if (store_.in_transaction_) return;
+  store_.db_.Execute("BEGIN IMMEDIATE");
+  store_.in_transaction_ = true;
+  store_.transaction_opened_at_ = Now();
+}
+
+ResultsStore::WriteScope::~WriteScope() {
+  if (done_ || !store_.in_transaction_) return;
+  // A failed write rolls back the whole open group; its points are recomputed.
+  store_.in_transaction_ = false;
+  sqlite3_exec(store_.db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void ResultsStore::WriteScope::Done() {
+  done_ = true;
+  store_.CommitIfDue();
+}
+
+Statement& ResultsStore::CachedStatement(StatementKind kind, std::size_t rows) {
+  auto it = statements_.find({kind, rows});
+  if (it != statements_.end()) return it->second;
+  std::string sql;
+  switch (kind) {
+    case StatementKind::kInsertSamples: sql = InsertSamplesSql(rows); break;
+    case StatementKind::kLinkPoints: sql = LinkPointsSql(rows, "sweep_points"); break;
+    case StatementKind::kLinkEvaluations: sql = LinkPointsSql(rows, "evaluations"); break;
+    case StatementKind::kLinkExisting: sql = LinkExistingSql(rows); break;
+    case StatementKind::kInsertCell: sql = InsertCellSql(); break;
+    case StatementKind::kSelectCell: sql = "SELECT id FROM cells WHERE cell_key = ?"; break;
+  }
+  return statements_.emplace(std::make_pair(kind, rows), db_.Prepare(sql)).first->second;
+}
+
+std::int64_t ResultsStore::ProvenanceId(const Provenance& p) {
+  const auto id = std::make_tuple(p.worker_id, p.host, p.build_version);
+  if (auto it = provenance_ids_.find(id); it != provenance_ids_.end()) return it->second;
+  Statement insert = db_.Prepare(
+      "INSERT OR IGNORE INTO provenance(worker_id, host, build_version) VALUES(?,?,?)");
+  insert.Bind(1, p.worker_id).Bind(2, p.host).Bind(3, p.build_version);
+  insert.Run();
+  Statement select = db_.Prepare(
+      "SELECT id FROM provenance WHERE worker_id = ? AND host = ? AND build_version = ?");
+  select.Bind(1, p.worker_id).Bind(2, p.host).Bind(3, p.build_version);
+  select.Step();
+  const std::int64_t row = select.Int(0);
+  provenance_ids_.emplace(id, row);
+  return row;
+}
+
+std::int64_t ResultsStore::CellId(const RecordedSample& sample) {
+  const model::HopperParams& params = sample.params;
+  const model::GaitParams& gait = sample.gait;
+  const std::uint64_t cell_key = sample.cell_key != 0 ? sample.cell_key : spec::CellHash(params, gait);
+  if (auto it = cell_ids_.find(cell_key); it != cell_ids_.end()) return it->second;
+  Statement& insert = CachedStatement(StatementKind::kInsertCell, 1);
+  insert.Bind(1, KeyColumn(cell_key));
+  int i = 2;
+  for (const ParamColumn& c : kParamColumns) {
+    if (IsCellColumn(c)) BindValue(insert, i++, c.get(params, gait));
+  }
+  insert.Run();
+  Statement& select = CachedStatement(StatementKind::kSelectCell, 1);
+  select.Bind(1, KeyColumn(cell_key));
+  select.Step();
+  const std::int64_t id = select.Int(0);
+  select.Reset();
+  cell_ids_.emplace(cell_key, id);
+  return id;
 }
 
 ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
                                                 std::span<const RecordedSample> samples) {
+  // Rows go in kRowsPerStatement at a time: SQLite's fixed cost per statement execution
+  // (halt, reset, journal bookkeeping) was a third of the coordinator's cost per sample when
+  // every row was its own INSERT (tests/bench/scheduler_bench, docs/benchmarks.md).
   BatchOutcome outcome;
-  Transaction tx(db_);
-  Statement insert_sample = db_.Prepare(InsertSampleSql());
-  Statement link = db_.Prepare("INSERT OR IGNORE INTO sweep_points(sweep_id, idx, key) VALUES(?,?,?)");
+  WriteScope scope(*this);
   const double now = Now();
-  std::vector<Value> param_values;
-  param_values.reserve(std::size(kParamColumns));
+  const auto fields = model::SampleFields();
+  const int row_width = static_cast<int>(SampleRowColumns().size());
+  std::vector<std::int64_t> provenance(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const bool same = i > 0 && samples[i].provenance.worker_id == samples[i - 1].provenance.worker_id &&
+                      samples[i].provenance.host == samples[i - 1].provenance.host &&
+                      samples[i].provenance.build_version == samples[i - 1].provenance.build_version;
+    provenance[i] = same ? provenance[i - 1] : ProvenanceId(samples[i].provenance);
+  }
+  for (std::size_t first = 0; first < samples.size(); first += kRowsPerStatement) {
+    const std::size_t rows = std::min(kRowsPerStatement, samples.size() - first);
+    Statement& insert = CachedStatement(StatementKind::kInsertSamples, rows);
+    for (std::size_t row = 0; row < rows; ++row) {
+      const RecordedSample& r = samples[first + row];
+      // Strings are bound without copies: `samples` outlives the step.
+      int i = 1 + static_cast<int>(row) * row_width;
+      insert.Bind(i++, KeyColumn(r.key));
+      insert.Bind(i++, CellId(r));
+      insert.Bind(i++, r.gait.touchdown_angle_rad * kRadToDeg);
+      insert.BindStatic(i++, r.status);
+      insert.BindStatic(i++, r.message);
+      const bool has_gait = r.status == "ok" || r.status == "motor_saturates";
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        const bool known = f < r.values.size() && (has_gait || !fields[f].gait_only);
+        if (known) insert.Bind(i++, r.values[f]);
+        else insert.BindNull(i++);
+      }
+      insert.Bind(i++, provenance[first + row]);
+      insert.Bind(i++, static_cast<std::int64_t>(HOPSWEEP_MODEL_VERSION));
+      insert.Bind(i++, r.provenance.wall_time_us);
+      insert.Bind(i++, now);
+    }
+    insert.Run();
+  }
+  // Grid points (and adaptive optima) link the sweep's point; a search's other samples are
+  // linked to the cell as its evaluations and are not counted as points.
+  std::vector<std::pair<std::int64_t, std::int64_t>> points, evaluations;
   for (const RecordedSample& r : samples) {
-    // Strings are bound without copies: r and `param_values` outlive each step.
-    int i = 1;
-    insert_sample.BindStatic(i++, r.key);
-    param_values.clear();
-    for (const ParamColumn& c : kParamColumns) param_values.push_back(c.get(r.params, r.gait));
-    for (const Value& v : param_values) {
-      if (const std::string* t = std::get_if<std::string>(&v)) insert_sample.BindStatic(i++, *t);
-      else BindValue(insert_sample, i++, v);
+    (r.evaluation ? evaluations : points).emplace_back(static_cast<std::int64_t>(r.idx), KeyColumn(r.key));
+  }
+  for (auto [list, kind] : {std::pair{&points, StatementKind::kLinkPoints},
+                            std::pair{&evaluations, StatementKind::kLinkEvaluations}}) {
+    for (std::size_t first = 0; first < list->size(); first += kRowsPerStatement) {
+      const std::size_t rows = std::min(kRowsPerStatement, list->size() - first);
+      Statement& link = CachedStatement(kind, rows);
+      link.BindStatic(1, sweep_id);
+      for (std::size_t row = 0; row < rows; ++row) {
+        link.Bind(2 + 2 * static_cast<int>(row), (*list)[first + row].first)
+            .Bind(3 + 2 * static_cast<int>(row), (*list)[first + row].second);
+      }
+      link.Run();
+      if (kind != StatementKind::kLinkPoints) continue;
+      const auto linked = static_cast<std::uint64_t>(db_.Changes());
+      outcome.inserted += linked;
+      outcome.duplicates += rows - linked;
     }
-    insert_sample.BindStatic(i, r.status);
-    insert_sample.BindStatic(i + 1, r.message);
-    i += 2;
-    const auto fields = model::SampleFields();
-    const bool has_gait = r.status == "ok" || r.status == "motor_saturates";
-    for (std::size_t f = 0; f < fields.size(); ++f) {
-      const bool known = f < r.values.size() && (has_gait || !fields[f].gait_only);
-      if (known) insert_sample.Bind(i++, r.values[f]);
-      else insert_sample.BindNull(i++);
-    }
-    insert_sample.BindStatic(i, r.provenance.worker_id);
-    insert_sample.BindStatic(i + 1, r.provenance.host);
-    insert_sample.BindStatic(i + 2, r.provenance.build_version);
-    insert_sample.Bind(i + 3, static_cast<std::int64_t>(HOPSWEEP_MODEL_VERSION));
-    insert_sample.Bind(i + 4, r.provenance.wall_time_us);
-    insert_sample.Bind(i + 5, now);
-    insert_sample.Run();
-    link.BindStatic(1, sweep_id).Bind(2, static_cast<std::int64_t>(r.idx)).BindStatic(3, r.key);
-    link.Run();
-    if (db_.Changes() == 1) ++outcome.inserted;
-    else ++outcome.duplicates;
   }
   if (outcome.duplicates > 0) {
     Statement dup = db_.Prepare("UPDATE sweeps SET duplicates = duplicates + ? WHERE id = ?");
     dup.Bind(1, static_cast<std::int64_t>(outcome.duplicates)).Bind(2, sweep_id);
     dup.Run();
   }
-  tx.Commit();
+  scope.Done();
   return outcome;
 }
 
-std::uint64_t ResultsStore::LinkExisting(
-    const std::string& sweep_id, std::span<const std::pair<std::uint64_t, std::string>> points) {
+void ResultsStore::RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches) {
+  WriteScope scope(*this);
+  Statement st = db_.Prepare("INSERT OR IGNORE INTO searches VALUES(?,?,?,?,?,?,?,?,?)");
+  for (const SearchRow& r : searches) {
+    st.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(r.idx)).Bind(3, r.status)
+        .Bind(4, r.theta0_opt_deg).Bind(5, r.theta0_unconstrained_deg).Bind(6, r.theta0_crit_deg)
+        .Bind(7, static_cast<std::int64_t>(r.motor_constraint_active))
+        .Bind(8, static_cast<std::int64_t>(r.on_scan_edge)).Bind(9, static_cast<std::int64_t>(r.samples));
+    st.Run();
+  }
+  scope.Done();
+}
+
+std::map<std::uint64_t, SearchRow> ResultsStore::Searches(const std::string& sweep_id) {
+  Statement st = db_.Prepare(
+      "SELECT idx, status, theta0_opt_deg, theta0_unconstrained_deg, theta0_crit_deg, "
+      "motor_constraint_active, on_scan_edge, samples, "
+      "(SELECT count(*) FROM evaluations e WHERE e.sweep_id = s.sweep_id AND e.idx = s.idx) "
+      "FROM searches s WHERE sweep_id = ? ORDER BY idx");
+  st.Bind(1, sweep_id);
+  std::map<std::uint64_t, SearchRow> rows;
+  while (st.Step()) {
+    SearchRow r;
+    r.idx = static_cast<std::uint64_t>(st.Int(0));
+    r.status = st.Text(1);
+    r.theta0_opt_deg = st.Double(2);
+    r.theta0_unconstrained_deg = st.Double(3);
+    r.theta0_crit_deg = st.IsNull(4) ? std::nullopt : std::optional(st.Double(4));
+    r.motor_constraint_active = st.Int(5) != 0;
+    r.on_scan_edge = st.Int(6) != 0;
+    r.samples = static_cast<std::uint32_t>(st.Int(7));
+    r.stored_evaluations = static_cast<std::uint32_t>(st.Int(8));
+    rows[r.idx] = r;
+  }
+  return rows;
+}
+
+std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id,
+                                         std::span<const std::pair<std::uint64_t, std::uint64_t>> points) {
   std::uint64_t linked = 0;
-  Transaction tx(db_);
-  Statement link = db_.Prepare(
-      "INSERT OR IGNORE INTO sweep_points(sweep_id, idx, key) "
-      "SELECT ?, ?, key FROM samples WHERE key = ?");
-  for (const auto& [idx, key] : points) {
-    link.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(idx)).Bind(3, key);
+  WriteScope scope(*this);
+  for (std::size_t first = 0; first < points.size(); first += kRowsPerStatement) {
+    const std::size_t rows = std::min(kRowsPerStatement, points.size() - first);
+    Statement& link = CachedStatement(StatementKind::kLinkExisting, rows);
+    link.BindStatic(1, sweep_id);
+    for (std::size_t row = 0; row < rows; ++row) {
+      const auto& [idx, key] = points[first + row];
+      link.Bind(2 + 2 * static_cast<int>(row), static_cast<std::int64_t>(idx))
+          .Bind(3 + 2 * static_cast<int>(row), KeyColumn(key));
+    }
     link.Run();
     linked += static_cast<std::uint64_t>(db_.Changes());
   }
-  tx.Commit();
+  scope.Done();
   return linked;
+}
+
+bool ResultsStore::HasCell(std::uint64_t cell_key) {
+  if (cell_ids_.count(cell_key) > 0) return true;
+  Statement& select = CachedStatement(StatementKind::kSelectCell, 1);
+  select.Bind(1, KeyColumn(cell_key));
+  const bool stored = select.Step();
+  if (stored) cell_ids_.emplace(cell_key, select.Int(0));
+  select.Reset();
+  return stored;
 }
 
 SweepCounts ResultsStore::Counts(const std::string& sweep_id) {
@@ -256,6 +529,7 @@ void ResultsStore::Quarantine(const std::string& sweep_id, const QuarantinedJob&
   st.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(job.job))
       .Bind(3, static_cast<std::int64_t>(job.crashes)).Bind(4, job.error);
   st.Run();
+  Flush();  // visible to other connections (the CLI, pollers) at once
 }
 
 std::vector<QuarantinedJob> ResultsStore::Quarantined(const std::string& sweep_id) {
@@ -292,7 +566,7 @@ void ResultsStore::Query(const std::string& sweep_id, const SqlFilter& filter,
     columns += (columns.empty() ? "" : ",") + (c == "idx" ? std::string("p.idx") : "s." + c);
   }
   std::string sql = "SELECT " + columns +
-                    " FROM sweep_points p JOIN samples s ON s.key = p.key WHERE p.sweep_id = ?";
+                    " FROM sweep_points p JOIN sample_rows s ON s.key = p.key WHERE p.sweep_id = ?";
   if (!filter.sql.empty()) sql += " AND (" + filter.sql + ")";
   sql += " ORDER BY p.idx";
   Statement st = db_.Prepare(sql);

@@ -2,6 +2,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <tuple>
+#include <unordered_map>
 #include <optional>
 #include <span>
 #include <variant>
@@ -51,13 +54,31 @@ struct Provenance {
 // grid, outputs from the worker.
 struct RecordedSample {
   std::uint64_t idx = 0;
-  std::string key;
+  std::uint64_t key = 0;       // spec::PointHash of the point
+  std::uint64_t cell_key = 0;  // spec::CellHash of the point; 0: the store computes it
   model::HopperParams params;
   model::GaitParams gait;
   std::string status;
   std::string message;
   std::vector<double> values;  // model::SampleFields() order
   Provenance provenance;
+  // One of an adaptive search's samples other than its optimum: stored and linked to the cell
+  // as an evaluation, not as the sweep's point idx.
+  bool evaluation = false;
+};
+
+// What the adaptive search of cell idx found (theta0 = "optimize"); the cell's point holds the
+// sample at theta0_opt.
+struct SearchRow {
+  std::uint64_t idx = 0;
+  std::string status;  // model::OptimumStatus name
+  double theta0_opt_deg = 0;
+  double theta0_unconstrained_deg = 0;
+  std::optional<double> theta0_crit_deg;
+  bool motor_constraint_active = false;
+  bool on_scan_edge = false;
+  std::uint32_t samples = 0;             // evaluated by the search
+  std::uint32_t stored_evaluations = 0;  // distinct samples stored for the cell (read back only)
 };
 
 struct QuarantinedJob {
@@ -76,6 +97,19 @@ class ResultsStore {
  public:
   enum class Access { kWrite, kRead };
   ResultsStore(const std::string& path, Access access);
+  ~ResultsStore();  // commits what is still open
+  ResultsStore(const ResultsStore&) = delete;
+  ResultsStore& operator=(const ResultsStore&) = delete;
+
+  // Group commit: result writes (Record, LinkExisting) share one transaction until it is this
+  // old, then the next write or CommitIfDue() commits it. 0 (the default) commits every call.
+  // The coordinator uses ~0.25 s: a commit rewrites every page the random content keys touched
+  // in the key index, so committing per result batch made the WAL writes the largest cost per
+  // sample. A crash loses at most the open group, whose points are then simply recomputed.
+  // Sweep rows, states and quarantine are committed at once.
+  void SetCommitInterval(double seconds);
+  void CommitIfDue();
+  void Flush();
 
   void CreateSweep(const SweepRow& sweep);
   std::vector<SweepRow> Sweeps();
@@ -89,8 +123,15 @@ class ResultsStore {
   BatchOutcome Record(const std::string& sweep_id, std::span<const RecordedSample> samples);
 
   // Links every (idx, key) whose key is already stored; returns how many were linked.
+  void RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches);
+  std::map<std::uint64_t, SearchRow> Searches(const std::string& sweep_id);  // by idx
+
+  // `points` are (idx, key) pairs.
   std::uint64_t LinkExisting(const std::string& sweep_id,
-                             std::span<const std::pair<std::uint64_t, std::string>> points);
+                             std::span<const std::pair<std::uint64_t, std::uint64_t>> points);
+
+  // Whether any sample of this cell (spec::CellHash) is stored: when not, none of its points is.
+  bool HasCell(std::uint64_t cell_key);
 
   SweepCounts Counts(const std::string& sweep_id);
   // Done points per job (job = idx / job_size), for resuming after a restart.
@@ -114,7 +155,34 @@ class ResultsStore {
              const std::function<void(const std::vector<Cell>&)>& row);
 
  private:
+  // Opens the group transaction if none is open; Done() commits it if it is due, and leaving
+  // the scope without Done() (an exception) rolls the group back.
+  class WriteScope {
+   public:
+    explicit WriteScope(ResultsStore& store);
+    ~WriteScope();
+    void Done();
+
+   private:
+    ResultsStore& store_;
+    bool done_ = false;
+  };
+  enum class StatementKind {
+    kInsertSamples, kLinkPoints, kLinkEvaluations, kLinkExisting, kInsertCell, kSelectCell
+  };
+  // Rows per multi-row INSERT on the write path (32 x 59 parameters, far below SQLite's limit).
+  static constexpr std::size_t kRowsPerStatement = 32;
+  Statement& CachedStatement(StatementKind kind, std::size_t rows);
+  std::int64_t ProvenanceId(const Provenance& provenance);
+  std::int64_t CellId(const RecordedSample& sample);
+
   Database db_;
+  double commit_interval_s_ = 0;
+  bool in_transaction_ = false;
+  double transaction_opened_at_ = 0;  // unix time, s
+  std::map<std::pair<StatementKind, std::size_t>, Statement> statements_;
+  std::map<std::tuple<std::string, std::string, std::string>, std::int64_t> provenance_ids_;
+  std::unordered_map<std::uint64_t, std::int64_t> cell_ids_;  // cell key -> cells.id
 };
 
 }  // namespace hopsweep::store

@@ -3,8 +3,11 @@
 namespace hopsweep::store {
 
 Database::Database(const std::string& path, Mode mode) {
-  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
-                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  // NOMUTEX: a connection is only ever used by one thread at a time (the coordinator's loop
+  // writes; queries open their own), so SQLite's per-call mutex is pure cost on the hot path.
+  const int flags = (mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
+                                             : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                    SQLITE_OPEN_NOMUTEX;
   const int code = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
   if (code != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code);
@@ -56,8 +59,8 @@ Statement& Statement::Bind(int index, const std::string& value) {
   return *this;
 }
 
-Statement& Statement::BindStatic(int index, const std::string& value) {
-  db_->Check(sqlite3_bind_text(stmt_, index, value.c_str(), static_cast<int>(value.size()),
+Statement& Statement::BindStatic(int index, std::string_view value) {
+  db_->Check(sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()),
                                SQLITE_STATIC), "bind");
   return *this;
 }

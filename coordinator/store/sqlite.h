@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 // Thin RAII over the SQLite C API: a connection and prepared statements, with every return
 // code checked in one place (StoreError carries SQLite's message).
@@ -49,7 +50,7 @@ class Statement {
   Statement& Bind(int index, std::int64_t value);
   Statement& Bind(int index, const std::string& value);
   // The text must stay alive and unchanged until the statement is stepped (no copy is made).
-  Statement& BindStatic(int index, const std::string& value);
+  Statement& BindStatic(int index, std::string_view value);
   Statement& BindNull(int index);
   Statement& Bind(int index, std::optional<double> value) {
     return value ? Bind(index, *value) : BindNull(index);

@@ -8,3 +8,12 @@ target_link_libraries(model_bench PRIVATE hopsweep_model benchmark::benchmark ho
 add_executable(inprocess_sweep inprocess_sweep.cc)
 target_include_directories(inprocess_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(inprocess_sweep PRIVATE hopsweep_worker hopsweep_warnings)
+
+add_executable(scheduler_bench scheduler_bench.cc)
+target_include_directories(scheduler_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(scheduler_bench PRIVATE hopsweep_coordinator hopsweep_warnings)
+
+# Correction-surface solvers (SPQR vs Eigen SparseQR vs CHOLMOD normal equations): build/tests/bench/fit_bench
+add_executable(fit_bench fit_bench.cc)
+target_include_directories(fit_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fit_bench PRIVATE hopsweep_analysis hopsweep_warnings)

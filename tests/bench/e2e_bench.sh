@@ -26,13 +26,20 @@ for n in ${BENCH_WORKERS:-1 2}; do
   pids=()
   for i in $(seq 1 "$n"); do "$worker" --threads 1 --id "b$i" >"$work/w$i.log" 2>&1 & pids+=($!); done
   sleep 1.5   # discovery
+  workers_cpu() { local t=0; for p in "${pids[@]}"; do t=$(echo "$t + $(cpu_of "$p")" | bc -l); done; echo "$t"; }
+  c0=$(cpu_of "$c") w0=$(workers_cpu)   # start-up (participants, discovery) is not the sweep's
   start=$(date +%s.%N)
   id=$("$hopsweep" submit "$work/spec.toml" --timeout 20)
   until [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ]; do sleep 0.05; done
   end=$(date +%s.%N)
-  wcpu=0; for p in "${pids[@]}"; do wcpu=$(echo "$wcpu + $(cpu_of "$p")" | bc -l); done
+  wcpu=$(workers_cpu)
   ccpu=$(cpu_of "$c")
+  printf "  during the sweep only (submit to done): coordinator cpu %.2f s = %.1f%% of workers' %.2f s = %.1f us/sample\n" \
+    "$(echo "$ccpu - $c0" | bc -l)" "$(echo "100 * ($ccpu - $c0) / ($wcpu - $w0)" | bc -l)" \
+    "$(echo "$wcpu - $w0" | bc -l)" "$(echo "1000000 * ($ccpu - $c0) / $points" | bc -l)"
   span=$(sqlite3 "$work/r.db" "SELECT max(created_at) - min(created_at) FROM samples")
+  # Coordinator CPU per thread (the loop thread is named hopsweep-loop; the rest are Fast DDS's).
+  for t in /proc/"$c"/task/*; do printf "%s:%s " "$(cat "$t/comm")" "$(awk '{print ($14 + $15) / 100}' "$t/stat")"; done; echo
   kill "${pids[@]}" "$c"; wait 2>/dev/null || true
   wall=$(echo "$end - $start" | bc -l)
   rate=$(echo "$points / $wall" | bc -l)

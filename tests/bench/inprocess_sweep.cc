@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
   for (std::uint64_t j = 0; j < spec::JobCount(sweep); ++j) {
     const spec::JobRange range = spec::JobAt(sweep, j);
     worker::RunJob(sweep, range.begin, range.end, {}, workspace,
-                   [&](std::vector<coordinator::ResultSample>&& batch, bool) { points += batch.size(); });
+                   [&](std::vector<coordinator::ResultSample>&& batch, std::vector<coordinator::SearchOutcome>&&, bool) {
+                     points += batch.size();
+                   });
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

@@ -16,7 +16,7 @@ pass "204 points stored exactly once"
 pass "no process left behind"
 
 # Provenance on every sample.
-missing=$(sql "$db" "SELECT count(*) FROM samples WHERE worker_id IS NULL OR worker_id = '' OR build_version = '' OR wall_time_us <= 0")
+missing=$(sql "$db" "SELECT count(*) FROM samples s LEFT JOIN provenance w ON w.id = s.provenance WHERE w.worker_id IS NULL OR w.worker_id = '' OR w.build_version = '' OR s.wall_time_us <= 0")
 [ "$missing" = 0 ] || fail "$missing samples without provenance"
 pass "provenance stored"
 

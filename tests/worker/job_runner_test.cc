@@ -4,6 +4,7 @@
 
 #include "coordinator/spec/job_plan.h"
 #include "tests/test_tolerances.h"
+#include "worker/model/optimum.h"
 #include "worker/model/sample.h"
 #include "worker/model/sample_fields.h"
 
@@ -16,6 +17,7 @@ spec::SweepSpec Fig3() {
 
 struct Collected {
   std::vector<coordinator::ResultSample> samples;
+  std::vector<coordinator::SearchOutcome> optima;
   std::vector<std::size_t> batch_sizes;
   int last_flags = 0;
 };
@@ -24,7 +26,8 @@ Collected RunAll(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t
               std::vector<std::uint32_t> offsets = {}) {
   Collected c;
   model::Workspace workspace;
-  RunJob(spec, begin, end, offsets, workspace, [&](std::vector<coordinator::ResultSample>&& batch, bool last) {
+  RunJob(spec, begin, end, offsets, workspace, [&](std::vector<coordinator::ResultSample>&& batch, std::vector<coordinator::SearchOutcome>&& optima, bool last) {
+    for (auto& o : optima) c.optima.push_back(o);
     c.batch_sizes.push_back(batch.size());
     c.last_flags += last ? 1 : 0;
     for (auto& s : batch) c.samples.push_back(std::move(s));
@@ -79,6 +82,46 @@ TEST(JobRunner, AFailingPointIsAStatusNotAnException) {
   ASSERT_EQ(c.samples.size(), 2u);
   EXPECT_EQ(c.samples[1].status, "falls");
   EXPECT_FALSE(c.samples[1].message.empty());
+}
+
+
+// An adaptive job: each cell's search returns every sample it took, the last one at the
+// optimum (marked), and an outcome whose angle is that sample's and is the optimum the science
+// core's FindOptimum finds with the same options.
+TEST(JobRunner, AdaptiveCellReturnsItsSearchSamplesAndTheOptimum) {
+  const spec::SweepSpec spec = spec::ParseSpec(
+      "name = \"a\"\nmodel = \"slip\"\n[robot]\nh = [0.57, 0.7]\ntheta0 = \"optimize\"\n"
+      "[optimize]\nfrom = 5.0\nto = 35.0\ntol = 0.01\n", "t", {});
+  const Collected c = RunAll(spec, 0, 2);
+  ASSERT_EQ(c.optima.size(), 2u);
+  EXPECT_EQ(c.last_flags, 1);
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  model::Workspace workspace;
+  for (const coordinator::SearchOutcome& o : c.optima) {
+    EXPECT_EQ(o.status, "ok");
+    std::vector<const coordinator::ResultSample*> cell, optimum;
+    for (const auto& s : c.samples) {
+      if (s.offset != o.offset) continue;
+      cell.push_back(&s);
+      if (s.role == coordinator::SampleRole::kOptimum) optimum.push_back(&s);
+    }
+    EXPECT_EQ(cell.size(), o.samples);
+    ASSERT_EQ(optimum.size(), 1u);
+    EXPECT_EQ(optimum[0]->theta0_rad, o.theta0_opt_rad);
+    for (const auto* s : cell) {
+      EXPECT_GE(s->theta0_rad, 5.0 * kDeg);
+      EXPECT_LE(s->theta0_rad, 35.0 * kDeg + 1e-12);
+    }
+    const spec::Point p = spec::PointAt(spec, o.offset);
+    const model::OptimumResult direct = model::FindOptimum(
+        p.params, p.gait.apex_height_m, workspace,
+        model::AdaptiveOptimumOptions(5.0 * kDeg, 35.0 * kDeg, 0.01 * kDeg, 5.0 * kDeg));
+    // Same search, same samples: equal to round-off of the warm-started gait solves (~1e-11).
+    EXPECT_NEAR(o.theta0_opt_rad, direct.theta0_opt_rad, 1e-9);
+    // And within the requested 0.01 deg of the science core's default, much tighter, search.
+    const model::OptimumResult tight = model::FindOptimum(p.params, p.gait.apex_height_m, workspace);
+    EXPECT_NEAR(o.theta0_opt_rad, tight.theta0_opt_rad, 0.01 * kDeg);
+  }
 }
 
 }  // namespace

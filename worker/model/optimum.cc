@@ -2,6 +2,7 @@
 
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -18,13 +19,15 @@ bool HasGait(const Sample& s) {
 // Samples along one theta0 line of a cell, each gait solve warm-started from its neighbours.
 class Line {
  public:
-  Line(const HopperParams& params, double apex_height_m, Workspace& workspace)
-      : params_(params), apex_height_m_(apex_height_m), workspace_(workspace) {}
+  Line(const HopperParams& params, double apex_height_m, Workspace& workspace,
+       const std::function<void(double, const Sample&)>& observer)
+      : params_(params), apex_height_m_(apex_height_m), workspace_(workspace), observer_(observer) {}
 
   Sample At(double theta0_rad) {
     const GaitParams gait{apex_height_m_, theta0_rad};
     Sample s = ComputeSample(params_, gait, workspace_, warm_.Guess(theta0_rad));
     ++count_;
+    if (observer_) observer_(theta0_rad, s);
     if (HasGait(s)) warm_.Remember(theta0_rad, s.apex_speed_m_per_s);
     return s;
   }
@@ -34,6 +37,7 @@ class Line {
   const HopperParams& params_;
   double apex_height_m_;
   Workspace& workspace_;
+  const std::function<void(double, const Sample&)>& observer_;
   WarmStart warm_;
   int count_ = 0;
 };
@@ -79,10 +83,24 @@ std::string_view Name(OptimumStatus status) {
   return "unknown";
 }
 
+OptimumOptions AdaptiveOptimumOptions(double from_rad, double to_rad, double tol_rad,
+                                      double scan_step_rad) {
+  OptimumOptions o;
+  o.theta_min_rad = from_rad;
+  o.theta_max_rad = to_rad;
+  o.scan_step_rad = scan_step_rad;
+  // Brent stops when the bracket is within ~2^(1-bits) * |theta| (Boost.Math): the bits that
+  // make that tol_rad at the top of the range; at least 8, at most double precision.
+  o.brent_bits = std::clamp(static_cast<int>(std::ceil(1.0 - std::log2(tol_rad / to_rad))), 8, 52);
+  o.crossing_tol_rad = tol_rad / 10.0;
+  o.touchdown_crossing = false;
+  return o;
+}
+
 OptimumResult FindOptimum(const HopperParams& params, double apex_height_m, Workspace& workspace,
                           const OptimumOptions& options) {
   OptimumResult result;
-  Line line(params, apex_height_m, workspace);
+  Line line(params, apex_height_m, workspace, options.on_sample);
 
   // Below acos(h/L) there is no flight phase; start a hair above it.
   const double ratio = apex_height_m / params.robot.leg_length_m;
@@ -128,9 +146,11 @@ OptimumResult FindOptimum(const HopperParams& params, double apex_height_m, Work
     result.theta0_crit_stance_rad = FindCrossing(
         line, scan, [v_max](const Sample& s) { return s.peak_voltage_V - v_max; },
         options.crossing_tol_rad);
-    result.theta0_crit_touchdown_rad = FindCrossing(
-        line, scan, [v_max](const Sample& s) { return s.touchdown_voltage_V - v_max; },
-        options.crossing_tol_rad);
+    if (options.touchdown_crossing) {
+      result.theta0_crit_touchdown_rad = FindCrossing(
+          line, scan, [v_max](const Sample& s) { return s.touchdown_voltage_V - v_max; },
+          options.crossing_tol_rad);
+    }
     const Sample& first = scan[0].sample;
     if (HasGait(first) && !first.feasible_stance) {
       result.status = OptimumStatus::kMotorInfeasible;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -23,7 +24,16 @@ struct OptimumOptions {
   int brent_bits = 24;
   // theta0,crit is located to this absolute tolerance, rad.
   double crossing_tol_rad = 1e-9;
+  // Whether to locate the touchdown-test crossing too (reported, never the constraint).
+  bool touchdown_crossing = true;
+  // Called with every sample the search evaluates, in order (adaptive sweeps store them all).
+  std::function<void(double theta0_rad, const Sample& sample)> on_sample;
 };
+
+// Options for an optimum to about `tol_rad` in theta0 over [from_rad, to_rad], as an adaptive
+// sweep asks (`theta0 = "optimize"`): Brent's bits from the tolerance, crossings to tol / 10.
+OptimumOptions AdaptiveOptimumOptions(double from_rad, double to_rad, double tol_rad,
+                                      double scan_step_rad);
 
 enum class OptimumStatus {
   kOk,

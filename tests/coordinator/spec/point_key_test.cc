@@ -48,17 +48,36 @@ TEST(PointKey, SamePointGivesTheSameSixteenHexDigitKey) {
   EXPECT_TRUE(IsLowerHex16(PointKey(Full(), Gait())));
 }
 
-TEST(PointKey, IsTheFnv1aHashOfTheCanonicalText) {
-  // An independent FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-  const std::string text = CanonicalPoint(Full(), Gait());
+// An independent FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
+std::uint64_t ReferenceFnv1a(const std::string& text) {
   std::uint64_t hash = 0xcbf29ce484222325ull;
   for (unsigned char c : text) {
     hash ^= c;
     hash *= 0x100000001b3ull;
   }
+  return hash;
+}
+
+TEST(PointKey, IsTheCellsTop16BitsThenThePointsLow48BitsOfFnv1a) {
+  model::GaitParams line = Gait();
+  line.touchdown_angle_rad = 0;
+  const std::uint64_t cell = ReferenceFnv1a(CanonicalPoint(Full(), line));
+  const std::uint64_t point = ReferenceFnv1a(CanonicalPoint(Full(), Gait()));
+  const std::uint64_t expected = (cell & 0xffff000000000000ull) | (point & 0x0000ffffffffffffull);
+  EXPECT_EQ(CellHash(Full(), Gait()), cell);
+  EXPECT_EQ(PointHash(Full(), Gait()), expected);
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(expected));
   EXPECT_EQ(PointKey(Full(), Gait()), std::string(hex));
+}
+
+TEST(PointKey, PointsOfOneCellShareTheTop16Bits) {
+  model::GaitParams a = Gait(), b = Gait();
+  a.touchdown_angle_rad = 0.1;
+  b.touchdown_angle_rad = 0.3;
+  EXPECT_EQ(PointHash(Slip(), a) >> 48, PointHash(Slip(), b) >> 48);
+  EXPECT_NE(PointHash(Slip(), a), PointHash(Slip(), b));
+  EXPECT_EQ(PointHashInCell(CellHash(Slip(), a), Slip(), a), PointHash(Slip(), a));
 }
 
 TEST(PointKey, CanonicalPointContainsTheModelVersion) {

@@ -260,7 +260,7 @@ theta0 = { linspace = [5.0, 30.0, 100] }
 TEST(SpecRejects, UnknownTopLevelKey) {
   EXPECT_EQ(ErrorOf("name = \"t\"\ncolour = \"red\"\n[robot]\nh = 0.57\ntheta0 = 10.0\n"),
             "t.toml:2: colour = \"red\": unknown key (allowed: name, description, model, "
-            "touchdown, robot, motor, rows, solver)");
+            "touchdown, robot, motor, rows, solver, optimize)");
 }
 
 TEST(SpecRejects, UnknownRobotKey) {
@@ -393,7 +393,7 @@ TEST(SpecRejects, SolverChoiceListIsNotSilentlyCutToItsFirstValue) {
 
 TEST(SpecRejects, MissingTheta0) {
   EXPECT_EQ(ErrorOf("name = \"t\"\n[robot]\nh = 0.57\n"),
-            "t.toml: robot.theta0: missing: give the touchdown angles to sweep, deg");
+            "t.toml: robot.theta0: missing: give the touchdown angles to sweep (deg), or \"optimize\"");
 }
 
 TEST(SpecRejects, MissingApexHeight) {
@@ -674,6 +674,54 @@ TEST(JobPlan, EstimatedSecondsCountsSamplesAndLines) {
   // 204 warm samples at 150 us plus 4 line starts at another 150 us.
   EXPECT_NEAR(EstimatedSeconds(fig3), (204 + 4) * 150e-6, kRoundOff);
   EXPECT_LT(EstimatedSeconds(fig3), EstimatedSeconds(LoadSpecFile(Example("paper-table1.toml"), {})));
+}
+
+}  // namespace
+}  // namespace hopsweep::spec
+
+namespace hopsweep::spec {
+namespace {
+
+// Adaptive sweeps (theta0 = "optimize"): one point per cell, one cell per job.
+constexpr const char* kAdaptive =
+    "name = \"a\"\n[robot]\nh = [0.6, 0.7]\nm = [5.0, 10.0, 20.0]\ntheta0 = \"optimize\"\n";
+
+TEST(AdaptiveSpec, HasOnePointPerCellAndOneCellPerJob) {
+  const SweepSpec spec = Parse(kAdaptive);
+  ASSERT_TRUE(spec.optimize.has_value());
+  EXPECT_EQ(spec.total_points, 6u);  // 2 h x 3 m, no theta0 axis
+  EXPECT_EQ(Theta0Count(spec), 1u);
+  EXPECT_EQ(JobSize(spec), 1u);
+  EXPECT_EQ(JobCount(spec), 6u);
+  // Defaults: the range and tolerance documented in docs/sweep-spec.md.
+  EXPECT_EQ(spec.optimize->from_deg, 5.0);
+  EXPECT_EQ(spec.optimize->to_deg, 35.0);
+  EXPECT_EQ(spec.optimize->tol_deg, 0.01);
+}
+
+TEST(AdaptiveSpec, OptimizeTableSetsRangeToleranceAndScan) {
+  const SweepSpec spec = Parse(std::string(kAdaptive) +
+                               "[optimize]\nfrom = 8.0\nto = 30.0\ntol = 0.05\nscan_step = 2.0\n");
+  EXPECT_EQ(spec.optimize->from_deg, 8.0);
+  EXPECT_EQ(spec.optimize->to_deg, 30.0);
+  EXPECT_EQ(spec.optimize->tol_deg, 0.05);
+  EXPECT_EQ(spec.optimize->scan_step_deg, 2.0);
+}
+
+TEST(AdaptiveSpec, BadOptimizeValuesNameTheKeyValueAndRange) {
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\ntol = 0.0\n"),
+            "t.toml:7: optimize.tol = 0: out of range: 1e-6 <= tol <= 1 deg");
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nfrom = 30.0\nto = 20.0\n"),
+            "t.toml:8: optimize.to = 20: out of range: from < to < 80 deg");
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nsteps = 3\n"),
+            "t.toml:7: optimize.steps = 3: unknown key (allowed: from, to, tol, scan_step)");
+}
+
+TEST(AdaptiveSpec, OtherStringsAndAnOrphanOptimizeTableAreRejected) {
+  EXPECT_EQ(ErrorOf("name = \"a\"\n[robot]\nh = 0.6\ntheta0 = \"best\"\n"),
+            "t.toml:4: robot.theta0 = \"best\": expected angles in deg, or \"optimize\" for an adaptive search");
+  EXPECT_EQ(ErrorOf("name = \"a\"\n[robot]\nh = 0.6\ntheta0 = 10.0\n[optimize]\ntol = 0.1\n"),
+            "t.toml:5: optimize = {...}: given, but robot.theta0 is not \"optimize\"");
 }
 
 }  // namespace

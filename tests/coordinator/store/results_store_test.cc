@@ -42,7 +42,7 @@ RecordedSample MakeSample(const spec::SweepSpec& spec, std::uint64_t idx,
   s.idx = idx;
   s.params = point.params;
   s.gait = point.gait;
-  s.key = spec::PointKey(point.params, point.gait);
+  s.key = spec::PointHash(point.params, point.gait);
   s.status = status;
   s.message = status == "ok" ? "" : "why: " + status;
   for (std::size_t f = 0; f < model::SampleFields().size(); ++f) {
@@ -273,10 +273,10 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
       "theta0 = { from = 20.0, to = 40.0, step = 0.5 }\n",
       "later.toml", {});
   store.CreateSweep(MakeSweep("later", later, 2000.0));
-  std::vector<std::pair<std::uint64_t, std::string>> points;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> points;
   for (std::uint64_t i = 0; i < later.total_points; ++i) {
     const spec::Point p = spec::PointAt(later, i);
-    points.emplace_back(i, spec::PointKey(p.params, p.gait));
+    points.emplace_back(i, spec::PointHash(p.params, p.gait));
   }
   EXPECT_EQ(store.LinkExisting("later", points), 21u);
   EXPECT_EQ(store.Counts("later").done, 21u);
@@ -298,7 +298,7 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
   // Recording one of the linked points is then a duplicate.
   const spec::Point p = spec::PointAt(later, 0);
   RecordedSample again = MakeSample(later, 0);
-  EXPECT_EQ(again.key, spec::PointKey(p.params, p.gait));
+  EXPECT_EQ(again.key, spec::PointHash(p.params, p.gait));
   const std::vector<RecordedSample> batch = {again};
   EXPECT_EQ(store.Record("later", batch).duplicates, 1u);
 }
@@ -306,8 +306,8 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
 TEST_F(ResultsStoreTest, LinkExistingIgnoresUnknownKeys) {
   ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
   store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
-  const std::vector<std::pair<std::uint64_t, std::string>> points = {{0, "0123456789abcdef"},
-                                                                     {1, "fedcba9876543210"}};
+  const std::vector<std::pair<std::uint64_t, std::uint64_t>> points = {{0, 0x0123456789abcdefull},
+                                                                       {1, 0xfedcba9876543210ull}};
   EXPECT_EQ(store.LinkExisting("s", points), 0u);
   EXPECT_EQ(store.Counts("s").done, 0u);
 }
@@ -510,7 +510,25 @@ TEST_F(ResultsStoreTest, DatabaseHasItsSchemaVersion) {
   Database db(DbPath(), Database::Mode::kReadOnly);
   Statement st = db.Prepare("SELECT value FROM meta WHERE key = 'schema_version'");
   ASSERT_TRUE(st.Step());
-  EXPECT_EQ(st.Text(0), "1");
+  EXPECT_EQ(st.Text(0), "2");
+}
+
+TEST_F(ResultsStoreTest, DatabaseOfAnotherSchemaVersionIsRefusedAndLeftAsItWas) {
+  {
+    Database db(DbPath(), Database::Mode::kReadWrite);
+    db.Execute("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT)");
+    db.Execute("INSERT INTO meta VALUES('schema_version', '1')");
+  }
+  try {
+    ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+    FAIL() << "a version-1 database was opened for writing";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 1"), std::string::npos) << e.what();
+  }
+  Database db(DbPath(), Database::Mode::kReadOnly);
+  Statement st = db.Prepare("SELECT count(*) FROM sqlite_master WHERE name = 'samples'");
+  ASSERT_TRUE(st.Step());
+  EXPECT_EQ(st.Int(0), 0);  // nothing was created in it
 }
 
 }  // namespace

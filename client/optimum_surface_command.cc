@@ -1,0 +1,91 @@
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "client/analysis/cell_optima.h"
+#include "client/command_error.h"
+#include "client/commands.h"
+#include "client/result_printer.h"
+#include "coordinator/store/results_store.h"
+#include "worker/model/validation_error.h"
+
+// `hopsweep optimum ID --db DB [--by COLUMNS]`: the optimum surface of a stored sweep. One row
+// per cell (every parameter but theta0), or with --by one row per value of those columns, the
+// best cell of each (minimising e_hat over theta0 and every column not listed).
+
+namespace hopsweep::client {
+namespace {
+
+const std::vector<std::string> kCellColumns = {"model", "m", "k", "L", "h", "Ib", "Il", "b",
+                                               "g", "km", "ge", "r", "vmax"};
+
+std::vector<std::string> SplitColumns(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item.empty()) continue;
+    if (std::find(kCellColumns.begin(), kCellColumns.end(), item) == kCellColumns.end()) {
+      std::string allowed;
+      for (const auto& c : kCellColumns) allowed += (allowed.empty() ? "" : ", ") + c;
+      throw model::ValidationError("by", item, "a list of cell columns from: " + allowed);
+    }
+    out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+int RunSweepOptima(const AnalysisCommand& c, std::ostream& out) {
+  const RowFormat format = ParseRowFormat(c.format);
+  const std::vector<std::string> by = SplitColumns(c.by);
+  if (c.db.empty()) throw CommandError("optimum ID reads the results database: give --db PATH");
+  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+  if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
+  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, c.sweep_id);
+  if (optima.empty()) throw CommandError("sweep " + c.sweep_id + " has no cell with a gait");
+
+  if (!by.empty()) {
+    // The best cell per value of the --by columns.
+    std::map<std::vector<std::string>, analysis::CellOptimum> best;
+    for (const auto& o : optima) {
+      std::vector<std::string> group;
+      for (const auto& col : by) group.push_back(o.cell.at(col));
+      auto it = best.find(group);
+      if (it == best.end() || o.ehat_min < it->second.ehat_min) best[group] = o;
+    }
+    optima.clear();
+    for (auto& [group, o] : best) optima.push_back(o);
+  }
+  std::vector<std::string> columns = kCellColumns;
+  for (const char* c2 : {"theta0_opt_deg", "ehat_min", "error_bound_deg", "on_edge",
+                         "active_constraint", "search", "points"}) {
+    columns.emplace_back(c2);
+  }
+  RowPrinter printer(format, columns, out);
+  for (const auto& o : optima) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (const auto& col : kCellColumns) {
+      const std::string& text = o.cell.at(col);
+      if (text.empty()) row.push_back(nullptr);
+      else if (col == "model") row.push_back(text);
+      else row.push_back(std::stod(text));
+    }
+    row.push_back(o.theta0_opt_deg);
+    row.push_back(o.ehat_min);
+    row.push_back(o.error_bound_deg);
+    row.push_back(o.on_edge ? "yes" : "no");
+    row.push_back(analysis::ActiveConstraint(o));
+    row.push_back(o.adaptive ? "adaptive" : "grid+parabola");
+    row.push_back(o.points);
+    printer.Row(row);
+  }
+  printer.Finish();
+  return 0;
+}
+
+}  // namespace hopsweep::client

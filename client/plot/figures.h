@@ -1,0 +1,69 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "client/plot/plot_data.h"
+
+// The figures hopsweep draws, as plain data, and one function each that renders it with PLplot
+// to a PNG or SVG file chosen by the file's extension. Text may use PLplot escapes (#gh = theta,
+// #d/#u = sub/superscript) or UTF-8. Each render writes to a temporary file next to `path` and
+// renames it, so a failure leaves no partial file. Throws PlotError on bad input.
+
+namespace hopsweep::plot {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  bool dashed = false;
+};
+
+// A marked point of a series (e.g. its optimum), drawn as a filled circle in the series' colour.
+struct PointMark {
+  std::size_t series = 0;  // index into LinePlot::series
+  double x = 0, y = 0;
+};
+
+// A vertical line across the plot (e.g. a critical angle), with a legend entry.
+struct VerticalLine {
+  double x = 0;
+  std::string label;
+};
+
+struct LinePlot {
+  std::string title, subtitle, x_label, y_label;
+  std::vector<Series> series;
+  std::vector<PointMark> points;
+  std::string points_label;          // legend entry for the marks ("optimum"); empty: none
+  std::vector<Interval> shaded;      // x-intervals shaded over the full height
+  std::string shaded_label;          // legend entry for them
+  std::vector<VerticalLine> markers;
+};
+
+struct ContourSet {
+  Grid field;                        // NaN-free; may be finer than the heatmap's grid
+  std::vector<double> levels;        // empty: 7 levels spread over the field's range
+  std::string label;                 // said in the subtitle
+};
+
+struct Heatmap {
+  std::string title, subtitle, x_label, y_label, z_label;
+  Grid field;                        // NaN cells are drawn grey ("no cell")
+  bool annotate = true;              // print each cell's value in it
+  std::string value_format = "%.3g"; // printf format of the annotation
+  std::optional<ContourSet> contours;
+};
+
+inline constexpr int kDefaultWidthPx = 1000;
+inline constexpr int kDefaultHeightPx = 680;
+
+void Render(const LinePlot& plot, const std::string& path, int width_px = kDefaultWidthPx,
+            int height_px = kDefaultHeightPx);
+void Render(const Heatmap& plot, const std::string& path, int width_px = kDefaultWidthPx,
+            int height_px = kDefaultHeightPx);
+
+// Position in [0, 1] of z on the heatmap's colour map (0 = lowest colour); z clamped.
+double ColourPosition(double z, double z_min, double z_max);
+
+}  // namespace hopsweep::plot

@@ -1,0 +1,126 @@
+// The coordinator's loop-thread cost per sample, without DDS: the real Scheduler and the real
+// SQLite store (a fresh file) on one thread, fed by an in-process worker that answers every
+// assignment at once with outputs shaped like real ones (non-integral doubles, status "ok").
+// It isolates what issue 3's "coordinator CPU" target spends outside Fast DDS.
+//   scheduler_bench SPEC [DB_DIR [COMMIT_INTERVAL_S]]  ->  prints "points cpu_seconds us_per_sample"
+// COMMIT_INTERVAL_S defaults to the coordinator's (CoordinatorOptions::commit_interval_s).
+// Run under `valgrind --tool=callgrind` for an instruction count that other load cannot move.
+#include <unistd.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coordinator/coordinator.h"
+#include "coordinator/job_transport.h"
+#include "coordinator/scheduler.h"
+#include "coordinator/store/results_store.h"
+#include "worker/model/sample_fields.h"
+
+namespace {
+
+using namespace hopsweep;
+
+class InboxTransport : public coordinator::JobTransport {
+ public:
+  void Assign(const coordinator::Assignment& assignment) override { inbox.push_back(assignment); }
+  std::vector<coordinator::Assignment> inbox;
+};
+
+// Batches as a worker sends them (worker/job_runner.h: up to 512 samples per message).
+constexpr std::size_t kBatchSamples = 512;
+
+coordinator::ResultSample FabricatedSample(std::uint64_t idx, std::uint32_t offset) {
+  coordinator::ResultSample s;
+  s.offset = offset;
+  s.status = "ok";
+  s.values.resize(model::SampleFields().size());
+  for (std::size_t f = 0; f < s.values.size(); ++f) {
+    s.values[f] = 1.0 + 0.37 * static_cast<double>(f) + 1e-6 * static_cast<double>(idx);
+  }
+  s.wall_time_us = 110.25;
+  return s;
+}
+
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SPEC [DB_DIR]\n", argv[0]);
+    return 2;
+  }
+  std::ifstream file(argv[1]);
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string dir = argc > 2 ? argv[2] : "/tmp";
+  const std::string db = dir + "/scheduler_bench_" + std::to_string(getpid()) + ".db";
+
+  std::uint64_t points = 0;
+  double cpu = 0;
+  {
+    store::ResultsStore results(db, store::ResultsStore::Access::kWrite);
+    results.SetCommitInterval(argc > 3 ? std::stod(argv[3]) : coordinator::CoordinatorOptions{}.commit_interval_s);
+    InboxTransport transport;
+    coordinator::Scheduler scheduler(results, transport, {});
+    const coordinator::WorkerInfo worker{"bench-worker", "bench-host", "bench-build", 1};
+    const double start = CpuSeconds();
+    double now = 1.0;
+    const coordinator::SubmitResult submitted = scheduler.Submit(text.str(), "bench", now);
+    if (!submitted.ok) {
+      std::fprintf(stderr, "spec rejected: %s\n", submitted.error.c_str());
+      return 2;
+    }
+    std::uint64_t received = 0;
+    while (!scheduler.IsFinished(submitted.sweep_id)) {
+      now += 0.001;
+      scheduler.OnWorkRequest(worker, 2, received, now);
+      scheduler.Tick(now);
+      results.CommitIfDue();
+      std::vector<coordinator::Assignment> jobs;
+      jobs.swap(transport.inbox);
+      if (jobs.empty()) break;
+      for (const coordinator::Assignment& a : jobs) {
+        ++received;
+        coordinator::ResultBatchIn header;
+        header.worker_id = a.worker_id;
+        header.host = worker.host;
+        header.build_version = worker.build_version;
+        header.sweep_id = a.sweep_id;
+        header.job = a.job;
+        header.attempt = a.attempt;
+        header.begin = a.begin;
+        coordinator::ResultBatchIn batch = header;
+        const std::uint64_t n = a.offsets.empty() ? a.end - a.begin : a.offsets.size();
+        for (std::uint64_t i = 0; i < n; ++i) {
+          const auto offset = static_cast<std::uint32_t>(a.offsets.empty() ? i : a.offsets[i]);
+          batch.samples.push_back(FabricatedSample(a.begin + offset, offset));
+          batch.last = i + 1 == n;
+          if (batch.samples.size() == kBatchSamples || batch.last) {
+            points += batch.samples.size();
+            scheduler.OnResults(std::move(batch), now);  // as the coordinator's loop hands it over
+            batch = header;
+          }
+        }
+      }
+    }
+    cpu = CpuSeconds() - start;
+    if (!scheduler.IsFinished(submitted.sweep_id)) {
+      std::fprintf(stderr, "sweep did not finish\n");
+      return 1;
+    }
+  }
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+  std::printf("%llu %.3f %.2f\n", static_cast<unsigned long long>(points), cpu,
+              1e6 * cpu / static_cast<double>(points));
+  return 0;
+}

@@ -1,0 +1,228 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client/cli.h"
+#include "coordinator/spec/point_key.h"
+#include "coordinator/spec/sweep_spec.h"
+#include "coordinator/store/results_store.h"
+#include "tests/scratch_dir.h"
+#include "tests/test_tolerances.h"
+#include "worker/model/analytic.h"
+#include "worker/model/sample_fields.h"
+
+// `hopsweep plot` and `hopsweep report` on small databases written here through ResultsStore,
+// with made-up but well-shaped results: e_hat a parabola in theta0 around 1.2 x the
+// prefactor-free optimum, and (Fig. 6 spec) a peak voltage rising with theta0.
+
+namespace hopsweep::client {
+namespace {
+
+using hopsweep::testing::kDeg;
+using hopsweep::testing::ScratchDir;
+namespace fs = std::filesystem;
+
+constexpr double kVoltsPerDeg = 2.0;  // made-up v_peak slope; V_max = 48 V is crossed at 24 deg
+constexpr double kVoltsAtZero = 0.0;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+// Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_gait" everywhere.
+void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true) {
+  const spec::SweepSpec spec = spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + spec_file, {});
+  store::ResultsStore store(db, store::ResultsStore::Access::kWrite);
+  store::SweepRow row;
+  row.id = id;
+  row.name = spec.name;
+  row.spec_text = spec.text;
+  row.state = "done";
+  row.total = spec.total_points;
+  row.job_size = 64;
+  row.created_at = 1000.0;
+  store.CreateSweep(row);
+  std::vector<store::RecordedSample> batch;
+  for (std::uint64_t idx = 0; idx < spec.total_points; ++idx) {
+    const spec::Point point = spec::PointAt(spec, idx);
+    store::RecordedSample s;
+    s.idx = idx;
+    s.params = point.params;
+    s.gait = point.gait;
+    s.key = spec::PointHash(point.params, point.gait);
+    const double theta_deg = point.gait.touchdown_angle_rad / kDeg;
+    const double opt_deg = model::kPrefactorEq41 * *model::PrefactorFreeOptimum(point.params.robot, point.gait.apex_height_m) / kDeg;
+    const double v_peak = kVoltsAtZero + kVoltsPerDeg * theta_deg;
+    const auto vmax = point.params.motor.max_voltage_V;
+    const bool saturates = vmax && v_peak > *vmax;
+    s.status = !gait ? "no_gait" : saturates ? "motor_saturates" : "ok";
+    s.message = s.status == "ok" ? "" : "made up";
+    s.values.assign(model::SampleFields().size(), 1.0);
+    s.values[model::SampleFieldIndex("ehat")] = 5.0 + 0.01 * (theta_deg - opt_deg) * (theta_deg - opt_deg);
+    s.values[model::SampleFieldIndex("v_peak")] = v_peak;
+    s.values[model::SampleFieldIndex("feasible_stance")] = saturates ? 0.0 : 1.0;
+    s.values[model::SampleFieldIndex("feasible_td")] = saturates ? 0.0 : 1.0;
+    s.provenance = {"worker-1", "host", "test", 1.0};
+    batch.push_back(s);
+  }
+  store.Record(id, batch);
+}
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "hopsweep");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+class PlotReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    db_ = dir_.path() + "/sweeps.db";
+    WriteSweep(db_, "t1", "paper-table1.toml");
+    WriteSweep(db_, "f6", "paper-fig6.toml");
+  }
+  ScratchDir dir_;
+  std::string db_;
+};
+
+TEST_F(PlotReportTest, EveryDataPlotKindWritesAPng) {
+  const std::vector<std::vector<std::string>> plots = {
+      {"plot", "t1", "curves", "--db", db_, "--out", dir_.path() + "/curves.png", "--where", "model = 'full'"},
+      {"plot", "t1", "optimum", "--db", db_, "--out", dir_.path() + "/optimum.png", "--where", "model = 'full'"},
+      {"plot", "t1", "errors", "--db", db_, "--out", dir_.path() + "/errors.svg", "--where", "model = 'slip'", "--x", "k", "--y", "m"},
+      {"plot", "f6", "motor", "--db", db_, "--out", dir_.path() + "/motor.png"}};
+  for (const auto& args : plots) {
+    const Result r = Cli(args);
+    ASSERT_EQ(r.code, 0) << args[2] << ": " << r.err;
+    EXPECT_NE(r.out.find("wrote"), std::string::npos);
+  }
+  EXPECT_EQ(ReadFile(dir_.path() + "/motor.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_NE(ReadFile(dir_.path() + "/errors.svg").find("<svg"), std::string::npos);
+}
+
+TEST_F(PlotReportTest, BadKindAxisOrUnfixedColumnExitsTwoAndWritesNothing) {
+  const std::string out = dir_.path() + "/bad.png";
+  Result r = Cli({"plot", "t1", "histogram", "--db", db_, "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("kind = histogram"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("curves|optimum|errors|motor|surface|residuals"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "optimum", "--db", db_, "--out", out, "--x", "mass", "--where", "model = 'full'"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--x = mass"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "optimum", "--db", db_, "--out", out});  // model takes two values
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("column model takes 2 values (full, slip)"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "motor", "--db", db_, "--out", out});  // no V_max in Table 1
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("vmax"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "curves", "--db", db_, "--out", dir_.path() + "/bad.jpg"});
+  EXPECT_EQ(r.code, 2);
+  r = Cli({"plot", "t1", "surface", "--db", db_, "--out", out});  // no --fit
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir_.path() + "/bad.jpg"));
+}
+
+TEST_F(PlotReportTest, SurfaceAndResidualsFromAHandWrittenFitFile) {
+  const std::string fit = dir_.path() + "/fit.json";
+  std::ofstream(fit) << R"({"format": "hopsweep-fit", "version": 1, "fit": "surface", "sweep_id": "t1",
+    "database": "x.db", "solver": "spqr", "against": "prefactor_free", "cells": 3, "coefficients": [],
+    "dropped_terms": ["L: constant"],
+    "surface": {"axes": [{"name": "m", "nodes": [5, 20, 30]}, {"name": "k", "nodes": [4000, 20000]}],
+                "physics_model": "full", "correction": [1.21, 1.20, 1.23, 1.22, 1.24, 1.23],
+                "lambda": 0.01, "lambda_chosen_by": "gcv", "gcv_score": 1e-5, "effective_dof": 4, "loo_rms_relative": 0.007},
+    "residuals": [{"model": "full", "m": 5, "k": 4000, "L": 0.5, "h": 0.7, "theta_num_deg": 21.9, "theta_fit_deg": 21.8, "relative": 0.004},
+                  {"model": "full", "m": 30, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 23.1, "theta_fit_deg": 23.2, "relative": -0.004},
+                  {"model": "full", "m": 20, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 20.8, "theta_fit_deg": 20.8, "relative": 0.0}],
+    "rms_relative_residual": 0.003, "max_abs_relative_residual": 0.004})";
+  for (const char* kind : {"surface", "residuals"}) {
+    const std::string out = dir_.path() + "/" + kind + ".png";
+    const Result r = Cli({"plot", "t1", kind, "--db", db_, "--fit", fit, "--out", out});
+    ASSERT_EQ(r.code, 0) << kind << ": " << r.err;
+    EXPECT_GT(fs::file_size(out), 5000u);  // a drawn page, not an empty one (see plot_test.cc)
+  }
+  // A fit of another sweep is refused.
+  const Result r = Cli({"plot", "f6", "surface", "--db", db_, "--fit", fit, "--out", dir_.path() + "/x.png"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is for sweep t1"), std::string::npos) << r.err;
+}
+
+TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
+  const std::string out = dir_.path() + "/report";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  for (const char* section : {"<h1>Sweep t1</h1>", "<h2>Spec</h2>", "<h2>Per-cell optima</h2>",
+                              "Errors of the paper", "<h3>Summary of s (%)</h3>", "<h3>global</h3>",
+                              "<h3>powerlaw</h3>", "<h2>Plots</h2>", "<h2>Correction surface</h2>"}) {
+    EXPECT_NE(html.find(section), std::string::npos) << section;
+  }
+  EXPECT_NE(html.find("paper-table1"), std::string::npos);       // the spec text, escaped
+  EXPECT_NE(html.find("&quot;slip&quot;"), std::string::npos);
+  // curves, optimum and errors for each of the two physics models, plus the surface and residuals.
+  EXPECT_GE(Count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), 6u);
+  EXPECT_EQ(Count(html, "http://") + Count(html, "https://") + Count(html, "src=\"http"), 0u);
+  EXPECT_EQ(Lines(ReadFile(out + "/optima.csv")), 13u);   // header + 12 cells
+  EXPECT_EQ(Lines(ReadFile(out + "/samples.csv")), 733u); // header + 732 points
+  const std::string errors = ReadFile(out + "/errors.csv");
+  EXPECT_EQ(Lines(errors), 13u);
+  EXPECT_NE(errors.find("s_eq41"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/.report-plots"));
+}
+
+TEST_F(PlotReportTest, MotorSweepReportShowsTheMotorPlot) {
+  const std::string out = dir_.path() + "/report6";
+  const Result r = Cli({"report", "f6", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("alt=\"motor-limited optimum"), std::string::npos);
+}
+
+TEST_F(PlotReportTest, SweepWithoutGaitCellsStillGetsAReport) {
+  // Its own database: a store keeps the first result of a point, and f6 has the same points.
+  const std::string db = dir_.path() + "/nogait.db";
+  WriteSweep(db, "none", "paper-fig6.toml", /*gait=*/false);
+  const std::string out = dir_.path() + "/empty";
+  const Result r = Cli({"report", "none", "--db", db, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("no cell with a gait"), std::string::npos);
+  EXPECT_EQ(Lines(ReadFile(out + "/samples.csv")), 203u);  // header + 202 points
+}
+
+TEST_F(PlotReportTest, UncreatableDirectoryExitsTwo) {
+  const std::string blocker = dir_.path() + "/file";
+  std::ofstream(blocker) << "x";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", blocker + "/sub"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot create report directory"), std::string::npos) << r.err;
+  EXPECT_EQ(Cli({"report", "nope", "--db", db_, "--out", dir_.path() + "/r"}).code, 2);
+  EXPECT_FALSE(fs::exists(dir_.path() + "/r"));
+}
+
+}  // namespace
+}  // namespace hopsweep::client
