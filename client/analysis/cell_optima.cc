@@ -31,6 +31,17 @@ double Number(const store::ResultsStore::Cell& cell) {
 
 }  // namespace
 
+std::optional<std::pair<double, double>> ParabolaMinimum(double x0, double y0, double x1, double y1,
+                                                         double x2, double y2) {
+  const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
+  const double curvature = (d12 - d01) / (x2 - x0);  // a of y = a x^2 + b x + c
+  if (!(curvature > 0)) return std::nullopt;
+  const double slope = d01 - curvature * (x0 + x1);  // b
+  const double x = -slope / (2 * curvature);
+  const double d = x - x1;
+  return std::pair{x, y1 + (slope + 2 * curvature * x1) * d + curvature * d * d};
+}
+
 std::string ActiveConstraint(const CellOptimum& o) {
   if (o.constraint_active) return "motor";
   if (o.on_edge) return "range";
@@ -119,16 +130,11 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
     // The motor binds when the best point of all with a gait is one it cannot compensate.
     o.constraint_active = o.motor_limited && cell.best_any_gait && cell.best_any_gait->ehat < o.ehat_min;
     if (!o.on_edge) {
-      // Parabola through the three points (x0, y0), (x1, y1), (x2, y2) around the best one.
-      const double x0 = pts[best - 1].theta_deg, x1 = pts[best].theta_deg, x2 = pts[best + 1].theta_deg;
-      const double y0 = pts[best - 1].ehat, y1 = pts[best].ehat, y2 = pts[best + 1].ehat;
-      const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
-      const double curvature = (d12 - d01) / (x2 - x0);  // a of y = a x^2 + b x + c
-      if (curvature > 0) {
-        const double slope = d01 - curvature * (x0 + x1);  // b
-        o.theta0_opt_deg = -slope / (2 * curvature);
-        const double d = o.theta0_opt_deg - x1;
-        o.ehat_min = y1 + (slope + 2 * curvature * x1) * d + curvature * d * d;
+      if (const auto vertex = ParabolaMinimum(pts[best - 1].theta_deg, pts[best - 1].ehat,
+                                              pts[best].theta_deg, pts[best].ehat,
+                                              pts[best + 1].theta_deg, pts[best + 1].ehat)) {
+        o.theta0_opt_deg = vertex->first;
+        o.ehat_min = vertex->second;
       }
       o.error_bound_deg = std::abs(o.theta0_opt_deg - o.theta0_grid_deg);
     } else {

@@ -28,6 +28,10 @@ struct CellOptimum {
   int points = 0;               // grid points with a usable gait, or samples the search took
 };
 
+// The vertex (x, y) of the parabola through three points, x0 < x1 < x2; none unless convex.
+std::optional<std::pair<double, double>> ParabolaMinimum(double x0, double y0, double x1, double y1,
+                                                         double x2, double y2);
+
 // Which constraint holds the optimum where it is: "none", "motor" (theta0,crit, Fig. 6), or
 // "range" (the minimum sits on the scanned range's edge).
 std::string ActiveConstraint(const CellOptimum& optimum);

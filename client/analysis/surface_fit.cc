@@ -2,6 +2,8 @@
 
 #include <Eigen/CholmodSupport>
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
+#include <cstdint>
 #include <cmath>
 #include <random>
 
@@ -202,11 +204,71 @@ class NormalSolver {
   Eigen::CholmodSupernodalLLT<SparseMatrix> cholmod_;
 };
 
-std::vector<double> DefaultLambdaGrid() {
+// Default lambda search: GCV at one lambda per two decades over 1e-8 .. 1e4 (7 factorisations),
+// then Brent's minimiser in log10 lambda between the best coarse value's feasible neighbours.
+constexpr double kCoarseLog10Min = -8, kCoarseLog10Max = 4, kCoarseLog10Step = 2;
+// Brent stops when the bracket, mapped to u in [0, 1], is narrower than ~2^(1 - bits) = 0.03:
+// 0.12 decades of the 4-decade bracket (GCV is flat at its minimum; a lambda 30 % off changes it
+// far less than the Hutchinson noise), or after this many evaluations.
+constexpr int kBrentBits = 6;
+constexpr std::uintmax_t kBrentMaxEvaluations = 6;
+
+std::vector<double> CoarseLambdaGrid() {
   std::vector<double> grid;
-  for (int e = -16; e <= 8; ++e) grid.push_back(std::pow(10.0, e / 2.0));  // 1e-8 .. 1e4
+  for (double e = kCoarseLog10Min; e <= kCoarseLog10Max; e += kCoarseLog10Step) grid.push_back(std::pow(10.0, e));
   return grid;
 }
+
+// Minimises GCV over lambda; every lambda tried is recorded in gcv_curve (sorted by lambda).
+class GcvSearch {
+ public:
+  GcvSearch(NormalSolver& normal, SurfaceFit& fit) : normal_(normal), fit_(fit) {}
+  const Evaluation& best() const { return best_; }
+
+  void Grid(const std::vector<double>& grid) {
+    for (double lambda : grid) Try(lambda);
+  }
+
+  // The coarse grid, then Brent between the feasible neighbours of its best value.
+  void CoarseThenBrent() {
+    const std::vector<double> grid = CoarseLambdaGrid();
+    std::vector<bool> ok;
+    for (double lambda : grid) ok.push_back(Try(lambda));
+    if (!best_.ok) return;
+    const auto b = static_cast<std::size_t>(std::find(grid.begin(), grid.end(), fit_.lambda) - grid.begin());
+    const double lo = std::log10(b > 0 && ok[b - 1] ? grid[b - 1] : grid[b]);
+    const double hi = std::log10(b + 1 < grid.size() && ok[b + 1] ? grid[b + 1] : grid[b]);
+    if (hi <= lo) return;
+    std::uintmax_t iterations = kBrentMaxEvaluations;
+    // Infeasible lambdas (too few residual dof) score as the worst value seen, so Brent moves away.
+    boost::math::tools::brent_find_minima(
+        [&](double u) {
+          const double lambda = std::pow(10.0, lo + u * (hi - lo));
+          return Try(lambda) ? last_gcv_ : worst_gcv_;
+        },
+        0.0, 1.0, kBrentBits, iterations);
+  }
+
+ private:
+  bool Try(double lambda) {
+    Evaluation e = normal_.At(lambda);
+    if (!e.ok) return false;
+    fit_.gcv_curve.push_back({lambda, e.gcv});
+    std::sort(fit_.gcv_curve.begin(), fit_.gcv_curve.end());
+    last_gcv_ = e.gcv;
+    worst_gcv_ = std::max(worst_gcv_, e.gcv);
+    if (!best_.ok || e.gcv < best_.gcv) {
+      best_ = std::move(e);
+      fit_.lambda = lambda;
+    }
+    return true;
+  }
+
+  NormalSolver& normal_;
+  SurfaceFit& fit_;
+  Evaluation best_;
+  double last_gcv_ = 0, worst_gcv_ = 0;
+};
 
 }  // namespace
 
@@ -327,15 +389,13 @@ SurfaceFit FitCorrectionSurface(std::span<const SurfacePoint> points, LeastSquar
     }
   } else {
     fit.lambda_from_gcv = true;
-    for (double lambda : options.lambda_grid.empty() ? DefaultLambdaGrid() : options.lambda_grid) {
-      Evaluation e = normal.At(lambda);
-      if (!e.ok) continue;
-      fit.gcv_curve.push_back({lambda, e.gcv});
-      if (!best.ok || e.gcv < best.gcv) {
-        best = std::move(e);
-        fit.lambda = lambda;
-      }
+    GcvSearch search(normal, fit);
+    if (options.lambda_grid.empty()) {
+      search.CoarseThenBrent();
+    } else {
+      search.Grid(options.lambda_grid);
     }
+    best = search.best();
     if (!best.ok) {
       throw FitError("no lambda of the GCV grid gives a determined surface (" + std::to_string(nodes) +
                      " nodes, " + std::to_string(n) + " cells)");

@@ -22,9 +22,11 @@
 // constant), and lambda -> infinity gives the best multilinear surface rather than the global
 // factor, which `fit --model global` already is.
 //
-// lambda is given or chosen by generalised cross-validation over a log grid,
+// lambda is given or chosen by generalised cross-validation (by default: one lambda per two decades
+// over 1e-8 .. 1e4, then at most 6 steps of Brent's minimiser in log10 lambda between the best
+// one's neighbours; or over a given grid),
 // GCV = n RSS / (n - tr H)^2, H = A (A^T A + lambda D^T D)^-1 A^T the data rows' hat matrix,
-// over the grid values leaving n - tr H >= 1 (near interpolation GCV is 0/0 and meaningless;
+// over the lambdas leaving n - tr H >= 1 (near interpolation GCV is 0/0 and meaningless;
 // with an estimated trace, 3 of its standard errors more). The scan solves the normal equations
 // it factors anyway; the reported surface is the LeastSquaresSolver's solve at the chosen lambda.
 // tr H and diag H are exact (dense inverse of the normal matrix) up to exact_trace_max_nodes
@@ -61,7 +63,7 @@ double Evaluate(const CorrectionSurface& surface, const std::array<double, 4>& x
 
 struct SurfaceFitOptions {
   std::optional<double> lambda;     // given (>= 0); empty: GCV over lambda_grid
-  std::vector<double> lambda_grid;  // empty: 10^-8 ... 10^4, two per decade
+  std::vector<double> lambda_grid;  // empty: coarse grid 10^-8, 10^-6, ..., 10^4, then Brent
   // Nodes per axis (by SurfacePoint index); empty: the distinct values of the data (an axis
   // whose values agree to 1e-12 relative is constant, dropped and reported).
   std::array<std::vector<double>, 4> nodes;
@@ -77,7 +79,7 @@ struct SurfaceFit {
   std::vector<double> loo_residuals;  // leave-one-out, same sign convention
   double lambda = 0;
   bool lambda_from_gcv = false;
-  std::vector<std::array<double, 2>> gcv_curve;  // (lambda, GCV) for each grid lambda tried
+  std::vector<std::array<double, 2>> gcv_curve;  // (lambda, GCV) for each lambda tried, by lambda
   double gcv_score = 0;
   double effective_dof = 0;  // tr H
   bool trace_exact = true;

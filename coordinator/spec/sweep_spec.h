@@ -43,7 +43,7 @@ struct AdaptiveTheta0 {
   double from_deg = 5.0;        // search range
   double to_deg = 35.0;
   double tol_deg = 0.01;        // theta0,opt to about this
-  double scan_step_deg = 5.0;   // the bracketing scan
+  double scan_step_deg = 7.5;   // the bracketing scan (tests/bench/adaptive_bench: 3x fewer samples than a grid)
 };
 
 struct SweepSpec {

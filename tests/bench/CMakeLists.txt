@@ -17,3 +17,8 @@ target_link_libraries(scheduler_bench PRIVATE hopsweep_coordinator hopsweep_warn
 add_executable(fit_bench fit_bench.cc)
 target_include_directories(fit_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fit_bench PRIVATE hopsweep_analysis hopsweep_warnings)
+
+# Adaptive optimum search vs a theta0 grid at the same accuracy: build/tests/bench/adaptive_bench
+add_executable(adaptive_bench adaptive_bench.cc)
+target_include_directories(adaptive_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(adaptive_bench PRIVATE hopsweep_analysis hopsweep_model hopsweep_warnings)

@@ -391,6 +391,61 @@ TEST_F(SchedulerTest, CreditsLimitAssignmentsAndInFlightJobsCountAgainstThem) {
 
 // 4. ------------------------------------------------------------------------------------------
 
+// An adaptive sweep (theta0 = "optimize"): each job is one cell; its search's samples come at
+// angles the worker chose. The optimum sample is the cell's point, the others are stored as its
+// evaluations and do not count as points; a grid-point sample on an adaptive sweep, or an angle
+// outside the search range, is malformed and ignored.
+TEST_F(SchedulerTest, AdaptiveCellsRecordTheOptimumAsThePointAndEveryEvaluation) {
+  const std::string id = SubmitOk(
+      "name = \"adaptive\"\nmodel = \"slip\"\n[robot]\nh = [0.6, 0.7]\ntheta0 = \"optimize\"\n", 0.0);
+  FakeWorker w("w1", transport_);
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  double now = 0.0;
+  int jobs = 0;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const std::vector<Assignment> got = w.Ask(*scheduler_, kWorkerCredits, now);
+    if (got.empty()) break;
+    for (const Assignment& a : got) {
+      ++jobs;
+      ASSERT_EQ(a.end - a.begin, 1u) << "one cell per job";
+      ResultBatchIn b = BatchHeader(a);
+      b.last = true;
+      for (double deg : {10.0, 20.0, 15.0, 16.0}) {
+        ResultSample s = SampleFor(a.begin, 0);
+        s.theta0_rad = deg * kDegToRad;
+        s.role = deg == 16.0 ? SampleRole::kOptimum : SampleRole::kEvaluation;
+        b.samples.push_back(s);
+      }
+      ResultSample grid = SampleFor(a.begin, 0);  // wrong role for this sweep
+      b.samples.push_back(grid);
+      ResultSample outside = SampleFor(a.begin, 0);
+      outside.role = SampleRole::kEvaluation;
+      outside.theta0_rad = 50.0 * kDegToRad;  // beyond the default 35 deg range
+      b.samples.push_back(outside);
+      b.optima.push_back({0, "ok", 16.0 * kDegToRad, 16.0 * kDegToRad,
+                          std::numeric_limits<double>::quiet_NaN(), false, false, 4});
+      scheduler_->OnResults(b, now);
+    }
+    now += kRoundS;
+  }
+  EXPECT_EQ(jobs, 2);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, 2u);
+  EXPECT_EQ(scheduler_->counters().malformed, 4u);  // two per cell
+  // The point of each cell is its optimum, at 16 deg.
+  store_->Query(id, {}, [&](const std::vector<store::ResultsStore::Cell>& row) {
+    EXPECT_NEAR(std::get<double>(*row[store::ResultsStore::ColumnIndex("theta0_deg")]), 16.0, 1e-12);
+  });
+  const auto searches = store_->Searches(id);
+  ASSERT_EQ(searches.size(), 2u);
+  for (const auto& [idx, row] : searches) {
+    EXPECT_EQ(row.status, "ok");
+    EXPECT_NEAR(row.theta0_opt_deg, 16.0, 1e-12);
+    EXPECT_FALSE(row.theta0_crit_deg.has_value());
+    EXPECT_EQ(row.stored_evaluations, 3u);  // 10, 20 and 15 deg; the optimum is the point
+  }
+}
+
 TEST_F(SchedulerTest, FullRunRecordsEveryPointOnceAndFinishesDone) {
   const std::string id = SubmitOk(SpecText("full"), 0.0);
   FakeWorker w("w1", transport_);

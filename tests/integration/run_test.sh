@@ -45,3 +45,30 @@ fit=$("$HOPSWEEP" fit "$id" --db "$db" --model global --json) || fail "fit faile
 echo "$fit" | grep -q '"c":1\.[12]' || fail "global factor out of the expected 1.1-1.3: $fit"
 echo "$fit" | grep -q '"c_stderr":' || fail "no standard error: $fit"
 pass "errors table and global fit from the stored sweep: $(echo "$fit" | grep -o '"c":[0-9.]*')"
+
+# An adaptive sweep (theta0 = "optimize"): one job per cell, the optimum searched by the workers;
+# it must agree with the science core's own search to the spec's tolerance.
+cat >"$WORK/adaptive.toml" <<'TOML'
+name = "adaptive"
+model = "full"
+[robot]
+h = [0.57, 0.70]
+theta0 = "optimize"
+[optimize]
+tol = 0.01
+TOML
+"$HOPSWEEP" run "$WORK/adaptive.toml" --workers 2 --db "$db" >"$WORK/run3.out" 2>>"$WORK/run.log" || fail "adaptive run exited $?"
+aid=$(sql "$db" "SELECT id FROM sweeps WHERE name = 'adaptive'")
+check_exactly_once "$db" "$aid" 2
+evaluations=$(sql "$db" "SELECT count(*) FROM evaluations WHERE sweep_id = '$aid'")
+[ "$evaluations" -ge 10 ] || fail "only $evaluations search samples stored"
+"$HOPSWEEP" optimum "$aid" --db "$db" --format csv >"$WORK/opt.csv" || fail "optimum ID failed"
+for h in 0.57 0.7; do
+  stored=$(awk -F, -v h="$h" 'NR > 1 && $5 == h {print $14}' "$WORK/opt.csv")
+  direct=$("$HOPSWEEP" optimum --model full --h "$h" --json | sed -E 's/.*"theta0_opt_deg":([^,]*).*/\1/')
+  # 0.01 deg: the spec's tolerance (the direct search is far tighter, ~1e-6 deg).
+  awk -v a="$stored" -v b="$direct" 'BEGIN { d = a - b; exit !(d < 0.01 && d > -0.01) }' ||
+    fail "h = $h: adaptive optimum $stored deg vs science core $direct deg"
+done
+grep -q ",adaptive," "$WORK/opt.csv" || fail "optimum ID does not say the cells were searched"
+pass "adaptive sweep: optima within 0.01 deg of the science core, $evaluations search samples stored"
