@@ -32,7 +32,10 @@ std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& c) {
   return optima;
 }
 
+// The paper's formulas predict e_hat's own minimum: a cell whose optimum the motor holds at
+// theta0,crit (Fig. 6) is not compared with them, nor fitted.
 std::optional<double> PrefactorFree(const analysis::CellOptimum& o) {
+  if (o.constraint_active) return std::nullopt;
   model::RobotParams robot;
   robot.mass_kg = o.m;
   robot.stiffness_N_per_m = o.k;
@@ -77,8 +80,8 @@ int RunErrors(const AnalysisCommand& c, std::ostream& out) {
                                    {"eq41", model::kPrefactorEq41},
                                    {"consistent", model::ConsistentPrefactor()}};
   if (fitted) formulas.push_back({"fitted", *fitted});
-  std::vector<std::string> columns = {"model", "m", "k", "L", "h", "theta0_opt_deg", "ehat_min",
-                                      "error_bound_deg", "on_edge"};
+  std::vector<std::string> columns = {"model", "m", "k", "L", "h", "ge", "vmax", "theta0_opt_deg",
+                                      "ehat_min", "error_bound_deg", "on_edge", "active_constraint"};
   for (const auto& f : formulas) {
     columns.push_back("theta0_" + f.name + "_deg");
     columns.push_back("s_" + f.name);
@@ -86,8 +89,13 @@ int RunErrors(const AnalysisCommand& c, std::ostream& out) {
   RowPrinter printer(format, columns, out);
   std::map<std::string, std::vector<std::vector<double>>> groups;  // --by value -> s per formula
   for (const auto& o : optima) {
-    ordered_json row = {o.model, o.m, o.k, o.L, o.h, o.theta0_opt_deg, o.ehat_min, o.error_bound_deg,
-                        o.on_edge ? "yes" : "no"};
+    auto number_or_null = [&](const std::string& column) -> ordered_json {
+      const std::string& text = o.cell.count(column) ? o.cell.at(column) : std::string();
+      return text.empty() ? ordered_json(nullptr) : ordered_json(std::stod(text));
+    };
+    ordered_json row = {o.model, o.m, o.k, o.L, o.h, number_or_null("ge"), number_or_null("vmax"),
+                        o.theta0_opt_deg, o.ehat_min, o.error_bound_deg, o.on_edge ? "yes" : "no",
+                        analysis::ActiveConstraint(o)};
     const auto an = PrefactorFree(o);
     std::vector<double> s_values;
     for (const auto& f : formulas) {
