@@ -291,7 +291,7 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   out << (fit.surface.axes.empty() ? " none" : "") << "\n";
   for (const std::string& d : fit.dropped) out << "  not fitted: " << d << "\n";
   if (fit.lambda_from_gcv) {
-    std::snprintf(line, sizeof line, "  lambda = %.3g, chosen by GCV over the %zu grid values in [%.0e, %.0e] with n - tr H >= 1 (GCV %.3g)\n", fit.lambda,
+    std::snprintf(line, sizeof line, "  lambda = %.3g, chosen by GCV, %zu lambda values tried in [%.0e, %.0e] with n - tr H >= 1 (GCV %.3g)\n", fit.lambda,
                   fit.gcv_curve.size(), fit.gcv_curve.front()[0], fit.gcv_curve.back()[0], fit.gcv_score);
   } else {
     std::snprintf(line, sizeof line, "  lambda = %.3g, given (GCV %.3g)\n", fit.lambda, fit.gcv_score);

@@ -62,16 +62,7 @@ std::string AllowedAxes(const std::vector<std::string>& names) {
   return s;
 }
 
-// Text of a stored value as cell_optima.cc writes it into CellOptimum::cell.
-std::string CellText(const store::ResultsStore::Cell& cell) {
-  if (!cell) return "";
-  if (const double* d = std::get_if<double>(&*cell)) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", *d);
-    return buffer;
-  }
-  return std::get<std::string>(*cell);
-}
+using analysis::CellText;  // the text CellOptimum::cell holds, so samples match their cell
 
 double Number(const store::ResultsStore::Cell& cell) {
   return cell && std::holds_alternative<double>(*cell) ? std::get<double>(*cell) : kNaN;

@@ -164,7 +164,8 @@ void Coordinator::HandleControl(const ControlEvent& c, double now) {
                               {"stale", status.counters.stale}}},
         {"duplicates", status.counters.duplicates},
         {"reissued_jobs", status.counters.reissued},
-        {"reused_points", status.counters.reused}}.dump();
+        {"reused_points", status.counters.reused},
+        {"resent_assignments", status.counters.resent}}.dump();
   } else if (c.command == "query") {
     // Streams from its own read-only connection so a large query never stalls scheduling. A
     // repeat runs it again; the client keeps each chunk once.

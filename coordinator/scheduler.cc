@@ -87,7 +87,12 @@ struct Scheduler::Worker {
   std::uint64_t assigned_total = 0;  // jobs sent to it by this coordinator
   std::uint64_t received = 0;        // jobs it says it has received
   double last_seen = 0;
-  std::set<std::pair<std::string, std::uint64_t>> holding;
+  // Jobs it holds, each with the assignment sent and when it was last sent.
+  struct Held {
+    Assignment assignment;
+    double sent_at = 0;
+  };
+  std::map<std::pair<std::string, std::uint64_t>, Held> holding;
 };
 
 Scheduler::Scheduler(store::ResultsStore& store, JobTransport& transport, SchedulerOptions options)
@@ -183,7 +188,7 @@ bool Scheduler::Cancel(const std::string& sweep_id, std::string& error) {
   }
   for (auto& [id, worker] : workers_) {
     for (auto it = worker->holding.begin(); it != worker->holding.end();) {
-      it = it->first == sweep_id ? worker->holding.erase(it) : std::next(it);
+      it = it->first.first == sweep_id ? worker->holding.erase(it) : std::next(it);
     }
   }
   store_.SetState(sweep_id, "cancelled", "cancelled with " + std::to_string(sweep->done) + " of " +
@@ -211,7 +216,22 @@ void Scheduler::OnWorkRequest(const WorkerInfo& info, std::uint32_t credits,
   const std::uint64_t in_flight =
       worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
   worker.credits = credits > in_flight ? credits - static_cast<std::uint32_t>(in_flight) : 0;
+  if (in_flight > 0) ResendUnreceived(worker, now);
   Dispatch(worker, now);
+}
+
+void Scheduler::ResendUnreceived(Worker& worker, double now) {
+  // The worker says it has received fewer jobs than were sent to it. Assignments are reliable
+  // but volatile: one written before the coordinator's writer had matched the worker's reader
+  // (a worker that just joined) is never delivered, and its job would wait out a whole lease.
+  // Jobs sent long enough ago to have arrived are sent again, unchanged; the worker ignores an
+  // assignment it already has (same sweep, job and attempt).
+  for (auto& [key, held] : worker.holding) {
+    if (now - held.sent_at < kResendAfterS) continue;
+    held.sent_at = now;
+    ++counters_.resent;
+    transport_.Assign(held.assignment);
+  }
 }
 
 bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, Assignment& a) {
@@ -297,7 +317,7 @@ void Scheduler::Dispatch(Worker& worker, double now) {
         job.status = JobStatus::kAssigned;
         job.worker = worker.info.id;
         job.deadline = now + options_.lease_ms / 1000.0;
-        worker.holding.insert({sweep->row.id, j});
+        worker.holding[{sweep->row.id, j}] = {a, now};
         ++worker.assigned_total;
         --worker.credits;
         transport_.Assign(a);
@@ -441,7 +461,8 @@ void Scheduler::OnWorkerLost(const std::string& worker_id, double now) {
   if (it == workers_.end()) return;
   const auto holding = it->second->holding;
   workers_.erase(it);
-  for (const auto& [sweep_id, j] : holding) {
+  for (const auto& [key, held] : holding) {
+    const auto& [sweep_id, j] = key;
     Sweep* sweep = Find(sweep_id);
     if (sweep && sweep->jobs[j].status == JobStatus::kAssigned && sweep->jobs[j].worker == worker_id) {
       FailJob(*sweep, j, "worker " + worker_id + " was lost while running it");

@@ -46,6 +46,7 @@ struct SchedulerCounters {
   std::uint64_t duplicates = 0;     // results for points already stored (harmless)
   std::uint64_t reissued = 0;       // jobs handed out again after a loss or expired lease
   std::uint64_t reused = 0;         // points linked from earlier sweeps instead of computed
+  std::uint64_t resent = 0;         // assignments sent again because the worker never got them
 };
 
 struct SubmitResult {
@@ -58,6 +59,10 @@ struct SubmitResult {
 
 class Scheduler {
  public:
+  // An assignment unacknowledged this long after it was sent is taken as lost: far above a
+  // loopback or LAN delivery (~1 ms), below the 2 s the DDS lease takes to notice a lost peer.
+  static constexpr double kResendAfterS = 1.0;
+
   Scheduler(store::ResultsStore& store, JobTransport& transport, SchedulerOptions options);
   ~Scheduler();
 
@@ -89,6 +94,7 @@ class Scheduler {
   Sweep* Find(const std::string& id);
   void AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now);
   void Dispatch(Worker& worker, double now);
+  void ResendUnreceived(Worker& worker, double now);
   bool PrepareJob(Sweep& sweep, std::uint64_t job, Assignment& assignment);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
   void CompleteJob(Sweep& sweep, std::uint64_t job);

@@ -82,6 +82,15 @@ WorkerNode::~WorkerNode() {
 void WorkerNode::Enqueue(Job job) {
   {
     std::lock_guard lock(mutex_);
+    auto id = std::make_tuple(job.sweep_id, job.job, job.attempt);
+    if (!seen_.insert(id).second) return;  // a re-sent copy of one we have
+    seen_order_.push_back(std::move(id));
+    // Far more than can be in flight at once (threads + 1): only re-sent copies come back.
+    constexpr std::size_t kRemembered = 4096;
+    if (seen_order_.size() > kRemembered) {
+      seen_.erase(seen_order_.front());
+      seen_order_.pop_front();
+    }
     queue_.push_back(std::move(job));
   }
   ++received_;

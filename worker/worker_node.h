@@ -4,6 +4,8 @@
 #include <condition_variable>
 #include <deque>
 #include <map>
+#include <set>
+#include <tuple>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -69,6 +71,10 @@ class WorkerNode {
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> ignored_{0};
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
+  // (sweep, job, attempt) of the latest assignments, oldest first: a coordinator that thinks an
+  // assignment was lost sends it again, and a copy already received is ignored.
+  std::set<std::tuple<std::string, std::uint64_t, std::uint32_t>> seen_;
+  std::deque<std::tuple<std::string, std::uint64_t, std::uint32_t>> seen_order_;
   std::unique_ptr<Listener> listener_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;

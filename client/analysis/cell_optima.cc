@@ -15,6 +15,8 @@ struct GridPoint {
   double ehat;
 };
 
+}  // namespace
+
 std::string CellText(const store::ResultsStore::Cell& cell) {
   if (!cell) return "";
   if (const double* d = std::get_if<double>(&*cell)) {
@@ -24,6 +26,8 @@ std::string CellText(const store::ResultsStore::Cell& cell) {
   }
   return std::get<std::string>(*cell);
 }
+
+namespace {
 
 double Number(const store::ResultsStore::Cell& cell) {
   return cell && std::holds_alternative<double>(*cell) ? std::get<double>(*cell) : 0.0;

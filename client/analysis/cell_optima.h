@@ -28,6 +28,9 @@ struct CellOptimum {
   int points = 0;               // grid points with a usable gait, or samples the search took
 };
 
+// A stored value as CellOptimum::cell holds it: numbers as %.10g, text as is, "" for NULL.
+std::string CellText(const store::ResultsStore::Cell& cell);
+
 // The vertex (x, y) of the parabola through three points, x0 < x1 < x2; none unless convex.
 std::optional<std::pair<double, double>> ParabolaMinimum(double x0, double y0, double x1, double y1,
                                                          double x2, double y2);

@@ -446,6 +446,29 @@ TEST_F(SchedulerTest, AdaptiveCellsRecordTheOptimumAsThePointAndEveryEvaluation)
   }
 }
 
+// An assignment the worker never received (written before the coordinator's writer had matched
+// the new worker's reader) is sent again, unchanged, once it is overdue; not before, and not
+// when the worker reports having it.
+TEST_F(SchedulerTest, AnAssignmentTheWorkerNeverReceivedIsSentAgainUnchanged) {
+  SubmitOk(SpecText("lost"), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> first = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(first.size(), 1u);
+  w.set_received(0);  // ...but it never arrived
+  EXPECT_TRUE(w.Ask(*scheduler_, 1, 0.5).empty()) << "not overdue yet: no copy, no new job";
+  const std::vector<Assignment> again = w.Ask(*scheduler_, 1, 0.5 + Scheduler::kResendAfterS);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].job, first[0].job);
+  EXPECT_EQ(again[0].attempt, first[0].attempt) << "a copy, not a re-issue";
+  EXPECT_EQ(scheduler_->counters().resent, 1u);
+  EXPECT_EQ(scheduler_->counters().reissued, 0u);
+  // Once it reports the job received, nothing more is re-sent.
+  w.set_received(1);
+  const std::vector<Assignment> later = w.Ask(*scheduler_, 1, 5.0);
+  for (const Assignment& a : later) EXPECT_NE(a.job, first[0].job);
+  EXPECT_EQ(scheduler_->counters().resent, 1u);
+}
+
 TEST_F(SchedulerTest, FullRunRecordsEveryPointOnceAndFinishesDone) {
   const std::string id = SubmitOk(SpecText("full"), 0.0);
   FakeWorker w("w1", transport_);

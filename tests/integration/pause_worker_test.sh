@@ -14,6 +14,10 @@ sleep 5
 kill -CONT "$paused"
 wait_until 180 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
+# The other worker may finish the whole sweep while this one is paused; the paused worker's late
+# results then arrive after "done" (it rediscovers the coordinator first): wait for them.
+has_duplicates() { [ "$(sql "$db" "SELECT duplicates FROM sweeps WHERE id = '$id'")" -gt 0 ]; }
+wait_until 30 has_duplicates
+check_exactly_once "$db" "$id" "$BIG_TOTAL"
 duplicates=$(sql "$db" "SELECT duplicates FROM sweeps WHERE id = '$id'")
-[ "$duplicates" -gt 0 ] || fail "no late result was counted as a duplicate"
 pass "paused worker's jobs re-issued; its $duplicates late results counted as duplicates"

@@ -115,7 +115,7 @@ TEST(JobRunner, AdaptiveCellReturnsItsSearchSamplesAndTheOptimum) {
     const spec::Point p = spec::PointAt(spec, o.offset);
     const model::OptimumResult direct = model::FindOptimum(
         p.params, p.gait.apex_height_m, workspace,
-        model::AdaptiveOptimumOptions(5.0 * kDeg, 35.0 * kDeg, 0.01 * kDeg, 5.0 * kDeg));
+        model::AdaptiveOptimumOptions(5.0 * kDeg, 35.0 * kDeg, 0.01 * kDeg, spec.optimize->scan_step_deg * kDeg));
     // Same search, same samples: equal to round-off of the warm-started gait solves (~1e-11).
     EXPECT_NEAR(o.theta0_opt_rad, direct.theta0_opt_rad, 1e-9);
     // And within the requested 0.01 deg of the science core's default, much tighter, search.
