@@ -81,17 +81,19 @@ void Coordinator::Loop() {
     if (event) {
       try {
         Handle(*event, now);
+      } catch (const store::StoreError& e) {
+        ReloadAfterStoreFailure(e.what(), now);
       } catch (const std::exception& e) {
-        // A message that trips the scheduler or the store must not take the process down.
+        // A message that trips the scheduler must not take the process down.
         fprintf(stderr, "hopsweep-coordinator: event failed: %s\n", e.what());
       }
     }
     if (now - last_tick >= options_.tick_period_s) {
-      scheduler_->Tick(now);
       try {
+        scheduler_->Tick(now);
         store_.CommitIfDue();
-      } catch (const std::exception& e) {
-        fprintf(stderr, "hopsweep-coordinator: commit failed: %s\n", e.what());
+      } catch (const store::StoreError& e) {
+        ReloadAfterStoreFailure(e.what(), now);
       }
       last_tick = now;
     }
@@ -99,6 +101,16 @@ void Coordinator::Loop() {
   }
   PublishProgress(MonotonicSeconds());
   store_.Flush();
+}
+
+void Coordinator::ReloadAfterStoreFailure(const std::string& what, double now) {
+  // A failed write rolled back results the scheduler had already counted, so its memory is no
+  // longer the database's: start it again from the database, exactly as after a restart. Workers
+  // keep asking; jobs whose points were lost are handed out again.
+  fprintf(stderr, "hopsweep-coordinator: results store write failed (%s); reloading from the database\n",
+          what.c_str());
+  scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options_.scheduler);
+  scheduler_->Resume(now);
 }
 
 void Coordinator::Handle(Event& event, double now) {

@@ -51,6 +51,7 @@ class Coordinator {
  private:
   void Loop();
   void Handle(Event& event, double now);
+  void ReloadAfterStoreFailure(const std::string& what, double now);
   void HandleControl(const ControlEvent& control, double now);
   void RunQuery(ControlEvent control);
   void PublishProgress(double now);

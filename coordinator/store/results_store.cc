@@ -271,7 +271,16 @@ void ResultsStore::SetCommitInterval(double seconds) { commit_interval_s_ = seco
 void ResultsStore::Flush() {
   if (!in_transaction_) return;
   in_transaction_ = false;
-  db_.Execute("COMMIT");
+  try {
+    db_.Execute("COMMIT");
+  } catch (const StoreError&) {
+    // A failed COMMIT can leave the transaction open: end it, so the next write starts clean
+    // (the group's points are computed again), and forget ids that were only in it.
+    sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+    cell_ids_.clear();
+    provenance_ids_.clear();
+    throw;
+  }
 }
 
 void ResultsStore::CommitIfDue() {
@@ -287,9 +296,12 @@ ResultsStore::WriteScope::WriteScope(ResultsStore& store) : store_(store) {
 
 ResultsStore::WriteScope::~WriteScope() {
   if (done_ || !store_.in_transaction_) return;
-  // A failed write rolls back the whole open group; its points are recomputed.
+  // A failed write rolls back the whole open group; its points are recomputed. Cells and
+  // provenance rows it created are gone with it, so their cached ids are forgotten too.
   store_.in_transaction_ = false;
   sqlite3_exec(store_.db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+  store_.cell_ids_.clear();
+  store_.provenance_ids_.clear();
 }
 
 void ResultsStore::WriteScope::Done() {
