@@ -32,26 +32,10 @@ std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& c) {
   return optima;
 }
 
-// The paper's formulas predict e_hat's own minimum: a cell whose optimum the motor holds at
-// theta0,crit (Fig. 6) is not compared with them, nor fitted.
-std::optional<double> PrefactorFree(const analysis::CellOptimum& o) {
-  if (o.constraint_active) return std::nullopt;
-  model::RobotParams robot;
-  robot.mass_kg = o.m;
-  robot.stiffness_N_per_m = o.k;
-  robot.leg_length_m = o.L;
-  robot.gravity_m_per_s2 = o.g;
-  return model::PrefactorFreeOptimum(robot, o.h);
-}
+using analysis::PrefactorFree;
 
 std::vector<analysis::FitPoint> FitPoints(const std::vector<analysis::CellOptimum>& optima) {
-  std::vector<analysis::FitPoint> points;
-  for (const auto& o : optima) {
-    const auto an = PrefactorFree(o);
-    if (!an) continue;  // h <= L: the paper's formulas do not apply
-    points.push_back({o.theta0_opt_deg * kDeg, *an, o.m, o.k, o.h - o.L, o.L});
-  }
-  return points;
+  return analysis::FitPointsOf(optima);
 }
 
 analysis::LeastSquaresSolver::Kind SolverKind(const std::string& name) {

@@ -136,6 +136,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   predict_app->add_option("--L", predict.robot.leg_length_m, "leg rest length, m (default 0.5)");
   predict_app->add_option("--h", predict.apex_height_m, "apex height, m, > L")->required();
   predict_app->add_option("--g", predict.robot.gravity_m_per_s2, "gravity, m/s^2 (default 9.81)");
+  predict_app->add_option("--km", predict.motor.torque_constant_Nm_per_A, "motor torque constant, N m/A (default 0.04)");
+  predict_app->add_option("--ge", predict.motor.transmission_rad_per_m, "transmission ratio, rad/m (default 50)");
+  predict_app->add_option("--r", predict.motor.resistance_ohm, "motor resistance, ohm (default 4)");
   predict_app->add_flag("--json", predict.json, "print one JSON object");
 
   try {

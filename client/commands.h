@@ -127,6 +127,7 @@ int RunReport(const ReportCommand& command, std::ostream& out);
 struct PredictCommand {
   std::string fit_path;
   model::RobotParams robot;       // m, k, L, g used; defaults: the paper's Sec. V robot
+  model::MotorParams motor;       // km, ge, r: used by a power law with motor terms
   double apex_height_m = 0.0;     // h, m, required, > L
   bool json = false;
 };

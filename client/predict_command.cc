@@ -22,7 +22,9 @@ int RunPredict(const PredictCommand& c, std::ostream& out) {
     throw CommandError(e.what());
   }
   const analysis::Prediction p = analysis::Predict(
-      file, {c.robot.mass_kg, c.robot.stiffness_N_per_m, c.robot.leg_length_m, c.apex_height_m, c.robot.gravity_m_per_s2});
+      file, {c.robot.mass_kg, c.robot.stiffness_N_per_m, c.robot.leg_length_m, c.apex_height_m,
+             c.robot.gravity_m_per_s2, c.motor.torque_constant_Nm_per_A, c.motor.transmission_rad_per_m,
+             c.motor.resistance_ohm});
   // Axes a surface was not fitted over (constant in its sweep) are not checked: the factor does
   // not depend on them there, but the prediction is an extrapolation in them; say so.
   std::vector<std::string> notes = file.dropped_terms;

@@ -169,16 +169,7 @@ std::string Csv(const std::vector<std::vector<std::string>>& rows) {
 }
 
 std::string FitsSection(const std::vector<analysis::CellOptimum>& optima) {
-  std::vector<analysis::FitPoint> points;  // as `hopsweep fit` builds them
-  for (const auto& o : optima) {
-    model::RobotParams robot;
-    robot.mass_kg = o.m;
-    robot.stiffness_N_per_m = o.k;
-    robot.leg_length_m = o.L;
-    robot.gravity_m_per_s2 = o.g;
-    const auto an = model::PrefactorFreeOptimum(robot, o.h);
-    if (an) points.push_back({o.theta0_opt_deg * kDeg, *an, o.m, o.k, o.h - o.L, o.L});
-  }
+  const std::vector<analysis::FitPoint> points = analysis::FitPointsOf(optima);  // as `hopsweep fit` builds them
   std::string html = "<h2>Correction-factor fits (SuiteSparseQR)</h2>\n" +
                      Note("Against the prefactor-free (m g h_d/(k L²))^(1/4), over " +
                           std::to_string(points.size()) + " cells; the paper's Eq. (41) uses 1.2.");

@@ -109,7 +109,9 @@ void Coordinator::ReloadAfterStoreFailure(const std::string& what, double now) {
   // keep asking; jobs whose points were lost are handed out again.
   fprintf(stderr, "hopsweep-coordinator: results store write failed (%s); reloading from the database\n",
           what.c_str());
-  scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options_.scheduler);
+  SchedulerOptions options = options_.scheduler;
+  options.first_attempt = static_cast<std::uint32_t>(++reloads_) << 20;  // far above any re-issue count
+  scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options);
   scheduler_->Resume(now);
 }
 

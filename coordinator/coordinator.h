@@ -52,6 +52,7 @@ class Coordinator {
   void Loop();
   void Handle(Event& event, double now);
   void ReloadAfterStoreFailure(const std::string& what, double now);
+  std::uint32_t reloads_ = 0;
   void HandleControl(const ControlEvent& control, double now);
   void RunQuery(ControlEvent control);
   void PublishProgress(double now);

@@ -90,7 +90,8 @@ struct Scheduler::Worker {
   // Jobs it holds, each with the assignment sent and when it was last sent.
   struct Held {
     Assignment assignment;
-    double sent_at = 0;
+    double first_sent_at = 0;
+    double sent_at = 0;  // last (re)sent
   };
   std::map<std::pair<std::string, std::uint64_t>, Held> holding;
 };
@@ -112,6 +113,7 @@ void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, doubl
   sweep->job_size = spec::JobSize(sweep->spec);
   sweep->job_count = spec::JobCount(sweep->spec);
   sweep->jobs.resize(sweep->job_count);
+  for (Sweep::Job& job : sweep->jobs) job.attempt = options_.first_attempt;
   const std::vector<std::uint32_t> done = store_.DoneCountsPerJob(row.id, sweep->job_size, sweep->job_count);
   std::set<std::uint64_t> quarantined;
   for (const store::QuarantinedJob& q : store_.Quarantined(row.id)) quarantined.insert(q.job);
@@ -216,21 +218,27 @@ void Scheduler::OnWorkRequest(const WorkerInfo& info, std::uint32_t credits,
   const std::uint64_t in_flight =
       worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
   worker.credits = credits > in_flight ? credits - static_cast<std::uint32_t>(in_flight) : 0;
-  if (in_flight > 0) ResendUnreceived(worker, now);
+  if (in_flight > 0) ResendUnreceived(worker, in_flight, now);
   Dispatch(worker, now);
 }
 
-void Scheduler::ResendUnreceived(Worker& worker, double now) {
+void Scheduler::ResendUnreceived(Worker& worker, std::uint64_t missing, double now) {
   // The worker says it has received fewer jobs than were sent to it. Assignments are reliable
   // but volatile: one written before the coordinator's writer had matched the worker's reader
   // (a worker that just joined) is never delivered, and its job would wait out a whole lease.
   // Jobs sent long enough ago to have arrived are sent again, unchanged; the worker ignores an
   // assignment it already has (same sweep, job and attempt).
+  // At most as many as are missing, oldest first: those sent before the writer had matched.
+  std::vector<Worker::Held*> overdue;
   for (auto& [key, held] : worker.holding) {
-    if (now - held.sent_at < kResendAfterS) continue;
-    held.sent_at = now;
+    if (now - held.sent_at >= kResendAfterS) overdue.push_back(&held);
+  }
+  std::sort(overdue.begin(), overdue.end(), [](auto* a, auto* b) { return a->first_sent_at < b->first_sent_at; });
+  if (overdue.size() > missing) overdue.resize(missing);
+  for (Worker::Held* held : overdue) {
+    held->sent_at = now;
     ++counters_.resent;
-    transport_.Assign(held.assignment);
+    transport_.Assign(held->assignment);
   }
 }
 
@@ -317,7 +325,7 @@ void Scheduler::Dispatch(Worker& worker, double now) {
         job.status = JobStatus::kAssigned;
         job.worker = worker.info.id;
         job.deadline = now + options_.lease_ms / 1000.0;
-        worker.holding[{sweep->row.id, j}] = {a, now};
+        worker.holding[{sweep->row.id, j}] = {a, now, now};
         ++worker.assigned_total;
         --worker.credits;
         transport_.Assign(a);
@@ -368,8 +376,10 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
     // the worker chose, which must lie in the search range.
     constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
     const bool ok_role =
-        adaptive ? s.role != SampleRole::kGridPoint && std::isfinite(s.theta0_rad) &&
-                       s.theta0_rad > 0 && s.theta0_rad <= spec->optimize->to_deg * kDegToRad + 1e-9
+        adaptive ? (s.role == SampleRole::kEvaluation || s.role == SampleRole::kOptimum) &&
+                       std::isfinite(s.theta0_rad) &&
+                       s.theta0_rad >= spec->optimize->from_deg * kDegToRad - 1e-9 &&
+                       s.theta0_rad <= spec->optimize->to_deg * kDegToRad + 1e-9
                  : s.role == SampleRole::kGridPoint;
     if (!ok_shape || !ok_role) { ++counters_.malformed; continue; }
     const std::uint64_t idx = range.begin + s.offset;
@@ -401,8 +411,7 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
                         o.motor_constraint_active, o.on_scan_edge, o.samples, 0});
   }
   if (records.empty()) return;
-  const store::ResultsStore::BatchOutcome outcome = store_.Record(batch.sweep_id, records);
-  if (!searches.empty()) store_.RecordSearches(batch.sweep_id, searches);
+  const store::ResultsStore::BatchOutcome outcome = store_.Record(batch.sweep_id, records, searches);
   counters_.duplicates += outcome.duplicates;
   if (!sweep) return;
   sweep->duplicates += outcome.duplicates;

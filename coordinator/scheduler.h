@@ -24,6 +24,9 @@ struct SchedulerOptions {
   std::uint32_t max_failures = 3;    // crashes + expired leases before quarantine
   double worker_timeout_s = 10.0;    // a worker silent this long is treated as lost
   spec::SpecLimits limits;
+  // Attempt number of a job's first assignment. A scheduler rebuilt inside a running coordinator
+  // starts elsewhere, so workers never take its assignments for copies of its predecessor's.
+  std::uint32_t first_attempt = 0;
 };
 
 struct SweepProgress {
@@ -94,7 +97,7 @@ class Scheduler {
   Sweep* Find(const std::string& id);
   void AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now);
   void Dispatch(Worker& worker, double now);
-  void ResendUnreceived(Worker& worker, double now);
+  void ResendUnreceived(Worker& worker, std::uint64_t missing, double now);
   bool PrepareJob(Sweep& sweep, std::uint64_t job, Assignment& assignment);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
   void CompleteJob(Sweep& sweep, std::uint64_t job);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "worker/model/optimum.h"
@@ -64,21 +65,33 @@ void SearchCell(const spec::SweepSpec& spec, std::uint32_t offset, const spec::P
       samples.back().role = coordinator::SampleRole::kOptimum;  // at_optimum is evaluated last
     }
   } catch (const std::exception& e) {
-    // Validated before dispatch; a cell that still fails is reported, not fatal.
+    // Validated before dispatch; a cell that still fails is reported, not fatal. No made-up
+    // sample is stored under a real point's key: the real sample at the range's start is.
+    std::fprintf(stderr, "hopsweep-worker: search of cell %u failed: %s\n", offset, e.what());
     outcome.status = std::string(model::Name(model::OptimumStatus::kNoGait));
-    model::Sample failed;
-    failed.status = model::SampleStatus::kIntegratorFailed;
-    failed.message = e.what();
-    samples.push_back(Record(offset, point.gait.touchdown_angle_rad, failed, 0, coordinator::SampleRole::kEvaluation));
   }
-  if (samples.size() > first && outcome.status != std::string(model::Name(model::OptimumStatus::kOk))) {
+  if (samples.size() == first) {
+    // The range holds no angle with flight, so the search took no sample: the cell's point
+    // records the real (failed) sample at the range's start.
+    const auto begin = std::chrono::steady_clock::now();
+    model::Sample s;
+    try {
+      s = model::ComputeSample(point.params, point.gait, workspace);
+    } catch (const std::exception& e) {
+      s.status = model::SampleStatus::kIntegratorFailed;
+      s.message = e.what();
+    }
+    samples.push_back(Record(offset, point.gait.touchdown_angle_rad, s,
+                             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count(),
+                             coordinator::SampleRole::kEvaluation));
+  }
+  if (outcome.status != std::string(model::Name(model::OptimumStatus::kOk))) {
     // No optimum: the cell's point records its best sample with a gait, or its first sample.
+    const std::size_t ehat = model::SampleFieldIndex("ehat");
+    auto has_gait = [&](std::size_t i) { return samples[i].status == "ok" || samples[i].status == "motor_saturates"; };
     std::size_t best = first;
     for (std::size_t i = first; i < samples.size(); ++i) {
-      const double e = samples[i].values[model::SampleFieldIndex("ehat")];
-      const double b = samples[best].values[model::SampleFieldIndex("ehat")];
-      const bool gait = samples[i].status == "ok" || samples[i].status == "motor_saturates";
-      if (gait && (std::isnan(b) || e < b)) best = i;
+      if (has_gait(i) && (!has_gait(best) || samples[i].values[ehat] < samples[best].values[ehat])) best = i;
     }
     samples[best].role = coordinator::SampleRole::kOptimum;
   }

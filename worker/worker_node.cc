@@ -45,7 +45,8 @@ class WorkerNode::Listener : public fdds::DataReaderListener {
         ++node_.ignored_;
         continue;
       }
-      node_.Enqueue(Job{m.sweep_id(), m.job(), m.attempt(), m.begin(), m.end(), m.offsets(),
+      node_.Enqueue(Job{dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix),
+                        m.sweep_id(), m.job(), m.attempt(), m.begin(), m.end(), m.offsets(),
                         m.spec_toml()});
     }
   }
@@ -82,7 +83,7 @@ WorkerNode::~WorkerNode() {
 void WorkerNode::Enqueue(Job job) {
   {
     std::lock_guard lock(mutex_);
-    auto id = std::make_tuple(job.sweep_id, job.job, job.attempt);
+    AssignmentId id{job.source, job.sweep_id, job.job, job.attempt};
     if (!seen_.insert(id).second) return;  // a re-sent copy of one we have
     seen_order_.push_back(std::move(id));
     // Far more than can be in flight at once (threads + 1): only re-sent copies come back.

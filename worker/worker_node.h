@@ -44,6 +44,7 @@ class WorkerNode {
 
  private:
   struct Job {
+    std::string source;  // the assigning coordinator's participant: attempts restart with it
     std::string sweep_id;
     std::uint64_t job = 0;
     std::uint32_t attempt = 0;
@@ -71,10 +72,12 @@ class WorkerNode {
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> ignored_{0};
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
-  // (sweep, job, attempt) of the latest assignments, oldest first: a coordinator that thinks an
-  // assignment was lost sends it again, and a copy already received is ignored.
-  std::set<std::tuple<std::string, std::uint64_t, std::uint32_t>> seen_;
-  std::deque<std::tuple<std::string, std::uint64_t, std::uint32_t>> seen_order_;
+  // The latest assignments, oldest first: a coordinator that thinks an assignment was lost sends
+  // it again, and a copy already received is ignored. A restarted coordinator numbers attempts
+  // from 0 again, so the key includes which coordinator sent it.
+  using AssignmentId = std::tuple<std::string, std::string, std::uint64_t, std::uint32_t>;
+  std::set<AssignmentId> seen_;  // (source, sweep, job, attempt)
+  std::deque<AssignmentId> seen_order_;
   std::unique_ptr<Listener> listener_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "coordinator/spec/sweep_spec.h"
+#include "worker/model/analytic.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -46,6 +47,32 @@ std::optional<std::pair<double, double>> ParabolaMinimum(double x0, double y0, d
   return std::pair{x, y1 + (slope + 2 * curvature * x1) * d + curvature * d * d};
 }
 
+std::optional<double> PrefactorFree(const CellOptimum& o) {
+  if (o.constraint_active) return std::nullopt;
+  model::RobotParams robot;
+  robot.mass_kg = o.m;
+  robot.stiffness_N_per_m = o.k;
+  robot.leg_length_m = o.L;
+  robot.gravity_m_per_s2 = o.g;
+  return model::PrefactorFreeOptimum(robot, o.h);
+}
+
+std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  auto motor = [](const CellOptimum& o, const char* column) {
+    const auto it = o.cell.find(column);
+    return it == o.cell.end() || it->second.empty() ? 1.0 : std::stod(it->second);
+  };
+  std::vector<FitPoint> points;
+  for (const auto& o : optima) {
+    const auto an = PrefactorFree(o);
+    if (!an) continue;
+    points.push_back({o.theta0_opt_deg * kDeg, *an, o.m, o.k, o.h - o.L, o.L, motor(o, "km"),
+                      motor(o, "ge"), motor(o, "r")});
+  }
+  return points;
+}
+
 std::string ActiveConstraint(const CellOptimum& o) {
   if (o.constraint_active) return "motor";
   if (o.on_edge) return "range";
@@ -72,11 +99,12 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   };
   // An adaptive sweep stores one point per cell, at the optimum its search found.
   const std::map<std::uint64_t, store::SearchRow> searches = store.Searches(sweep_id);
+  bool adaptive = false;
   double adaptive_tol_deg = 0;
-  if (!searches.empty()) {
-    const auto sweep = store.Sweep(sweep_id);
+  if (const auto sweep = store.Sweep(sweep_id)) {
     const spec::SweepSpec spec = spec::ParseSpec(sweep->spec_text, sweep->name, {UINT64_MAX, UINT64_MAX});
-    if (spec.optimize) adaptive_tol_deg = spec.optimize->tol_deg;
+    adaptive = spec.optimize.has_value();
+    if (adaptive) adaptive_tol_deg = spec.optimize->tol_deg;
   }
   const std::size_t idx_col = index_of("idx");
   std::map<std::string, Cell> cells;
@@ -108,7 +136,7 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   std::vector<CellOptimum> out;
   for (auto& [key, cell] : cells) {
     auto& pts = cell.points;
-    if (!searches.empty()) {
+    if (adaptive) {
       const auto it = searches.find(cell.idx);
       if (it == searches.end() || it->second.status != "ok" || pts.empty()) continue;
       CellOptimum o = cell.info;
@@ -116,7 +144,9 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
       o.points = static_cast<int>(it->second.samples);
       o.theta0_grid_deg = o.theta0_opt_deg = pts[0].theta_deg;
       o.ehat_min = pts[0].ehat;
-      o.error_bound_deg = adaptive_tol_deg;
+      // Brent (Boost.Math) stops with the minimum within about twice its tolerance; theta0,crit
+      // is located to a tenth of it.
+      o.error_bound_deg = it->second.motor_constraint_active ? adaptive_tol_deg / 10 : 2 * adaptive_tol_deg;
       o.on_edge = it->second.on_scan_edge;
       o.constraint_active = it->second.motor_constraint_active;
       out.push_back(o);

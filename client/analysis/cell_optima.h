@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "client/analysis/fits.h"
 #include "coordinator/store/results_store.h"
 
 // Optimum of each cell (all parameters but theta0) of a stored theta0-grid sweep: the best grid
@@ -28,6 +29,13 @@ struct CellOptimum {
   int points = 0;               // grid points with a usable gait, or samples the search took
 };
 
+// The paper's prefactor-free theta0 (rad) for a cell: none when h <= L (the formulas do not
+// apply) or when the motor holds the optimum at theta0,crit (they predict e_hat's own minimum).
+std::optional<double> PrefactorFree(const CellOptimum& optimum);
+
+// The cells the correction fits use, with their motors: every cell PrefactorFree applies to.
+std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima);
+
 // A stored value as CellOptimum::cell holds it: numbers as %.10g, text as is, "" for NULL.
 std::string CellText(const store::ResultsStore::Cell& cell);
 
@@ -41,7 +49,7 @@ std::string ActiveConstraint(const CellOptimum& optimum);
 
 // Reads every stored point of the sweep and returns one optimum per cell with a gait. For an
 // adaptive sweep (theta0 = "optimize") each cell's stored point is its search's optimum; the
-// error bound is then the search tolerance.
+// error bound is then twice the search tolerance (a tenth of it on theta0,crit).
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id);
 
 }  // namespace hopsweep::analysis

@@ -129,7 +129,8 @@ FitFile FitFileFromJson(const json& j, const std::string& where) {
   for (const FitCoefficient& c : f.coefficients) {
     const bool known = f.fit == "global" ? c.name == "c"
                        : f.fit == "powerlaw" && (c.name == "log_C" || c.name == "alpha_m" || c.name == "beta_k" ||
-                                                 c.name == "gamma_h_d" || c.name == "delta_L");
+                                                 c.name == "gamma_h_d" || c.name == "delta_L" ||
+                                                 c.name == "epsilon_km" || c.name == "zeta_ge" || c.name == "eta_r");
     if (!known) throw FitFileError(where + ": coefficient \"" + c.name + "\" does not belong to a " + f.fit + " fit");
   }
   for (const json& r : Array(j, "residuals", where)) {
@@ -176,7 +177,8 @@ Prediction Predict(const FitFile& f, const PredictInput& in) {
       fit.names.push_back(c.name);
       fit.values.push_back(c.value);
     }
-    theta = analysis::Predict(fit, {0.0, theta_an, in.m_kg, in.k_N_per_m, h_d, in.L_m});
+    theta = analysis::Predict(fit, {0.0, theta_an, in.m_kg, in.k_N_per_m, h_d, in.L_m, in.km_Nm_per_A,
+                                    in.ge_rad_per_m, in.r_ohm});
   }
   return {theta / kDeg, theta_an / kDeg, theta / theta_an};
 }

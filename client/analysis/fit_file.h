@@ -61,6 +61,7 @@ FitFile ReadFitFile(const std::string& path);                                   
 
 struct PredictInput {
   double m_kg = 10.0, k_N_per_m = 10000.0, L_m = 0.5, h_m = 0.57, g_m_per_s2 = 9.81;
+  double km_Nm_per_A = 0.04, ge_rad_per_m = 50.0, r_ohm = 4.0;  // used by power laws with motor terms
 };
 
 struct Prediction {

@@ -70,13 +70,20 @@ Fit FitPowerLaw(std::span<const FitPoint> points, LeastSquaresSolver& solver) {
   const Term terms[] = {{"alpha_m", [](const FitPoint& p) { return std::log(p.m_kg); }},
                         {"beta_k", [](const FitPoint& p) { return std::log(p.k_N_per_m); }},
                         {"gamma_h_d", [](const FitPoint& p) { return std::log(p.h_d_m); }},
-                        {"delta_L", [](const FitPoint& p) { return std::log(p.L_m); }}};
+                        {"delta_L", [](const FitPoint& p) { return std::log(p.L_m); }},
+                        {"epsilon_km", [](const FitPoint& p) { return std::log(p.km_Nm_per_A); }},
+                        {"zeta_ge", [](const FitPoint& p) { return std::log(p.ge_rad_per_m); }},
+                        {"eta_r", [](const FitPoint& p) { return std::log(p.r_ohm); }}};
   std::vector<std::vector<double>> columns = {std::vector<double>(points.size(), 1.0)};
   std::vector<std::string> names = {"log_C"};
   std::vector<std::string> dropped;
   for (const Term& t : terms) {
     std::vector<double> column;
     for (const FitPoint& p : points) column.push_back(t.value(p));
+    if (!std::all_of(column.begin(), column.end(), [](double v) { return std::isfinite(v); })) {
+      dropped.push_back(std::string(t.name) + ": its axis has values <= 0 (no logarithm)");
+      continue;
+    }
     const auto [lo, hi] = std::minmax_element(column.begin(), column.end());
     if (column.empty() || *hi - *lo <= kConstantAxis * std::max(1.0, std::abs(*hi))) {
       // A constant axis is collinear with the intercept: reported, not solved for.
@@ -101,7 +108,8 @@ double Predict(const Fit& fit, const FitPoint& p) {
     const std::string& n = fit.names[j];
     const double x = n == "log_C" ? 1.0 : n == "alpha_m" ? std::log(p.m_kg)
                    : n == "beta_k" ? std::log(p.k_N_per_m) : n == "gamma_h_d" ? std::log(p.h_d_m)
-                   : std::log(p.L_m);
+                   : n == "epsilon_km" ? std::log(p.km_Nm_per_A) : n == "zeta_ge" ? std::log(p.ge_rad_per_m)
+                   : n == "eta_r" ? std::log(p.r_ohm) : std::log(p.L_m);
     log_theta += fit.values[j] * x;
   }
   return std::exp(log_theta);

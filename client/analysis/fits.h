@@ -11,6 +11,7 @@
 // squares problem solved by a LeastSquaresSolver (SuiteSparseQR in production):
 //   global:   theta_num ~ c * theta_an, minimising the relative error (the paper's 1.2)
 //   powerlaw: log theta_num = log C + alpha log m + beta log k + gamma log h_d + delta log L
+//             (+ epsilon log k_m + zeta log g_e + eta log r when motors vary)
 // Standard errors come from sigma^2 (A^T A)^-1 with sigma^2 the residual variance.
 
 namespace hopsweep::analysis {
@@ -24,6 +25,9 @@ struct FitPoint {
   double theta_num_rad;  // numeric optimum
   double theta_an_rad;   // prefactor-free (m g h_d / (k L^2))^(1/4)
   double m_kg, k_N_per_m, h_d_m, L_m;
+  // The motor (torque constant N m/A, transmission rad/m, resistance ohm): power-law terms when
+  // they vary in the data; 1 (log 0) when not given, so a constant motor drops out.
+  double km_Nm_per_A = 1.0, ge_rad_per_m = 1.0, r_ohm = 1.0;
 };
 
 struct Fit {

@@ -91,10 +91,21 @@ std::uint64_t CellHash(const model::HopperParams& params, const model::GaitParam
   return Fnv1aOfCanonicalPoint(params, line);
 }
 
+std::uint64_t Fmix64(std::uint64_t h) {
+  // MurmurHash3's 64-bit finaliser (a bijection): FNV-1a's low bits depend only on the low bits
+  // of each byte, and a key keeps only the low 48 bits of the point's hash.
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
 std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
                               const model::GaitParams& gait) {
   constexpr std::uint64_t kCellBits = 0xffff000000000000ull;
-  return (cell_hash & kCellBits) | (Fnv1aOfCanonicalPoint(params, gait) & ~kCellBits);
+  return (cell_hash & kCellBits) | (Fmix64(Fnv1aOfCanonicalPoint(params, gait)) & ~kCellBits);
 }
 
 std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait) {

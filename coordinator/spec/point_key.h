@@ -25,8 +25,11 @@ std::uint64_t Fnv1aOfCanonicalPoint(const model::HopperParams& params, const mod
 // 0): what the store keys a theta0 line's shared parameters by.
 std::uint64_t CellHash(const model::HopperParams& params, const model::GaitParams& gait);
 
+// MurmurHash3's 64-bit finaliser, a bijection that mixes every bit into every other.
+std::uint64_t Fmix64(std::uint64_t h);
+
 // The point's content key, as the store keeps it (an INTEGER column, as its two's-complement
-// int64): the top 16 bits of its cell's hash, then the low 48 bits of its own. Still 64 bits of
+// int64): the top 16 bits of its cell's hash, then the low 48 bits of Fmix64 of its own. Still 64 bits of
 // content hash, but the points of one theta0 line sit side by side in the store's key index,
 // so a commit rewrites a few index pages per line instead of one page per sample.
 std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait);

@@ -19,6 +19,11 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 // them back into one row per sample.
 constexpr int kSchemaVersion = 2;
 
+// Monotonic, for the group-commit timer: a stepped wall clock must not stall commits.
+double Monotonic() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 double Now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -165,7 +170,18 @@ std::int64_t KeyColumn(std::uint64_t key) { return static_cast<std::int64_t>(key
 
 ResultsStore::ResultsStore(const std::string& path, Access access)
     : db_(path, access == Access::kRead ? Database::Mode::kReadOnly : Database::Mode::kReadWrite) {
-  if (access == Access::kRead) return;
+  if (access == Access::kRead) {
+    // A reader gets the same clear refusal of another schema as a writer.
+    Statement has_meta = db_.Prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+    if (!has_meta.Step()) throw StoreError(path + " is not a hopsweep results database (no meta table)");
+    Statement version = db_.Prepare("SELECT value FROM meta WHERE key = 'schema_version'");
+    if (!version.Step()) throw StoreError(path + " is not a hopsweep results database (no schema version)");
+    if (version.Text(0) != std::to_string(kSchemaVersion)) {
+      throw StoreError(path + " has results schema version " + version.Text(0) + "; this build reads version " +
+                       std::to_string(kSchemaVersion));
+    }
+    return;
+  }
   db_.Execute("PRAGMA journal_mode=WAL");
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
   // the last transactions, which the coordinator then recomputes.
@@ -284,14 +300,14 @@ void ResultsStore::Flush() {
 }
 
 void ResultsStore::CommitIfDue() {
-  if (in_transaction_ && Now() - transaction_opened_at_ >= commit_interval_s_) Flush();
+  if (in_transaction_ && Monotonic() - transaction_opened_at_ >= commit_interval_s_) Flush();
 }
 
 ResultsStore::WriteScope::WriteScope(ResultsStore& store) : store_(store) {
   if (store_.in_transaction_) return;
   store_.db_.Execute("BEGIN IMMEDIATE");
   store_.in_transaction_ = true;
-  store_.transaction_opened_at_ = Now();
+  store_.transaction_opened_at_ = Monotonic();
 }
 
 ResultsStore::WriteScope::~WriteScope() {
@@ -362,7 +378,8 @@ std::int64_t ResultsStore::CellId(const RecordedSample& sample) {
 }
 
 ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
-                                                std::span<const RecordedSample> samples) {
+                                                std::span<const RecordedSample> samples,
+                                                std::span<const SearchRow> searches) {
   // Rows go in kRowsPerStatement at a time: SQLite's fixed cost per statement execution
   // (halt, reset, journal bookkeeping) was a third of the coordinator's cost per sample when
   // every row was its own INSERT (tests/bench/scheduler_bench, docs/benchmarks.md).
@@ -431,6 +448,7 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
     dup.Bind(1, static_cast<std::int64_t>(outcome.duplicates)).Bind(2, sweep_id);
     dup.Run();
   }
+  if (!searches.empty()) RecordSearches(sweep_id, searches);  // joins this scope's transaction
   scope.Done();
   return outcome;
 }

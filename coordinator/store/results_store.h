@@ -120,7 +120,10 @@ class ResultsStore {
     std::uint64_t inserted = 0;
     std::uint64_t duplicates = 0;
   };
-  BatchOutcome Record(const std::string& sweep_id, std::span<const RecordedSample> samples);
+  // `searches`: the outcomes of an adaptive batch's cells, stored in the same transaction as
+  // their samples (a cell is never stored without its outcome).
+  BatchOutcome Record(const std::string& sweep_id, std::span<const RecordedSample> samples,
+                      std::span<const SearchRow> searches = {});
 
   // Links every (idx, key) whose key is already stored; returns how many were linked.
   void RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches);
@@ -170,7 +173,7 @@ class ResultsStore {
   enum class StatementKind {
     kInsertSamples, kLinkPoints, kLinkEvaluations, kLinkExisting, kInsertCell, kSelectCell
   };
-  // Rows per multi-row INSERT on the write path (32 x 59 parameters, far below SQLite's limit).
+  // Rows per multi-row INSERT on the write path (32 x 42 parameters, far below SQLite's limit).
   static constexpr std::size_t kRowsPerStatement = 32;
   Statement& CachedStatement(StatementKind kind, std::size_t rows);
   std::int64_t ProvenanceId(const Provenance& provenance);
@@ -179,7 +182,7 @@ class ResultsStore {
   Database db_;
   double commit_interval_s_ = 0;
   bool in_transaction_ = false;
-  double transaction_opened_at_ = 0;  // unix time, s
+  double transaction_opened_at_ = 0;  // steady clock, s
   std::map<std::pair<StatementKind, std::size_t>, Statement> statements_;
   std::map<std::tuple<std::string, std::string, std::string>, std::int64_t> provenance_ids_;
   std::unordered_map<std::uint64_t, std::int64_t> cell_ids_;  // cell key -> cells.id

@@ -72,7 +72,14 @@ Statement& Statement::BindNull(int index) {
 
 bool Statement::Step() {
   const int code = sqlite3_step(stmt_);
-  db_->Check(code, "step");
+  if (code != SQLITE_ROW && code != SQLITE_DONE) {
+    // Reset before throwing: a halted statement refuses every later bind (SQLITE_MISUSE), and
+    // the store keeps its hot statements prepared for the life of the connection.
+    const std::string message = sqlite3_errmsg(db_->get());
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+    throw StoreError("step: " + message);
+  }
   return code == SQLITE_ROW;
 }
 

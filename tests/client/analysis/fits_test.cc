@@ -54,8 +54,32 @@ TEST(PowerLaw, RecoversKnownExponentsAndDropsTheConstantLegLength) {
   EXPECT_NEAR(fit.values[2], -0.2, 1e-10);
   EXPECT_NEAR(fit.values[3], 0.25, 1e-10);
   EXPECT_NEAR(std::exp(fit.values[0]), 0.9, 1e-10);
-  ASSERT_EQ(fit.dropped.size(), 1u);  // L = 0.5 everywhere: reported, not solved for
+  // L = 0.5 everywhere and no motor given: reported, not solved for.
+  ASSERT_EQ(fit.dropped.size(), 4u);
   EXPECT_NE(fit.dropped[0].find("delta_L"), std::string::npos);
+  EXPECT_NE(fit.dropped[1].find("epsilon_km"), std::string::npos);
+}
+
+// When motors vary, their terms join the power law: theta ~ g_e^zeta r^eta is recovered.
+TEST(PowerLaw, RecoversMotorExponentsWhenMotorsVary) {
+  std::vector<FitPoint> points;
+  for (double m : {5.0, 20.0}) {
+    for (double k : {4000.0, 20000.0}) {
+      for (double ge : {20.0, 50.0, 80.0}) {
+        for (double r : {2.0, 4.0}) {
+          const double num = 0.9 * std::pow(m, 0.25) * std::pow(k, -0.25) * std::pow(ge, -0.1) * std::pow(r, 0.05);
+          points.push_back({num, 1.0, m, k, 0.2, 0.5, 0.04, ge, r});
+        }
+      }
+    }
+  }
+  auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
+  const Fit fit = FitPowerLaw(points, *solver);
+  ASSERT_EQ(fit.names, (std::vector<std::string>{"log_C", "alpha_m", "beta_k", "zeta_ge", "eta_r"}));
+  EXPECT_NEAR(fit.values[3], -0.1, 1e-10);  // exact data: round-off only
+  EXPECT_NEAR(fit.values[4], 0.05, 1e-10);
+  FitPoint probe = points[5];
+  EXPECT_NEAR(Predict(fit, probe), probe.theta_num_rad, 1e-12);
 }
 
 TEST(PowerLaw, SpqrAndDenseReferenceAgree) {

@@ -62,13 +62,31 @@ TEST(PointKey, IsTheCellsTop16BitsThenThePointsLow48BitsOfFnv1a) {
   model::GaitParams line = Gait();
   line.touchdown_angle_rad = 0;
   const std::uint64_t cell = ReferenceFnv1a(CanonicalPoint(Full(), line));
-  const std::uint64_t point = ReferenceFnv1a(CanonicalPoint(Full(), Gait()));
+  const std::uint64_t point = Fmix64(ReferenceFnv1a(CanonicalPoint(Full(), Gait())));
   const std::uint64_t expected = (cell & 0xffff000000000000ull) | (point & 0x0000ffffffffffffull);
   EXPECT_EQ(CellHash(Full(), Gait()), cell);
   EXPECT_EQ(PointHash(Full(), Gait()), expected);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(expected));
   EXPECT_EQ(PointKey(Full(), Gait()), std::string(hex));
+}
+
+// Why the finaliser is there: flipping any one input bit must flip about half of the low 48
+// output bits the key keeps (FNV-1a alone leaves bit k untouched by input bits above k).
+TEST(PointKey, Fmix64SpreadsEveryInputBitOverTheKeptLow48Bits) {
+  EXPECT_EQ(Fmix64(0), 0u);
+  double flipped = 0;
+  int trials = 0;
+  for (std::uint64_t x = 1; x < 200; ++x) {
+    const std::uint64_t base = Fmix64(x * 0x9e3779b97f4a7c15ull);
+    for (int bit = 0; bit < 64; ++bit) {
+      const std::uint64_t other = Fmix64((x * 0x9e3779b97f4a7c15ull) ^ (1ull << bit));
+      flipped += __builtin_popcountll((base ^ other) & 0xffffffffffffull);
+      ++trials;
+    }
+  }
+  // 24 of 48 expected; 12,736 trials put the mean within ~0.04 bits of it by chance.
+  EXPECT_NEAR(flipped / trials, 24.0, 0.5);
 }
 
 TEST(PointKey, PointsOfOneCellShareTheTop16Bits) {

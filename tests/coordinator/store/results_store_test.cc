@@ -533,3 +533,52 @@ TEST_F(ResultsStoreTest, DatabaseOfAnotherSchemaVersionIsRefusedAndLeftAsItWas) 
 
 }  // namespace
 }  // namespace hopsweep::store
+
+namespace hopsweep::store {
+namespace {
+
+// A statement whose step failed is reset, so the same prepared statement works again: the store
+// keeps its hot statements for the life of the connection.
+TEST(Statement, AFailedStepLeavesTheStatementUsable) {
+  testing::ScratchDir dir;
+  Database db(dir.path() + "/s.db", Database::Mode::kReadWrite);
+  db.Execute("CREATE TABLE t(x INTEGER UNIQUE)");
+  Statement insert = db.Prepare("INSERT INTO t(x) VALUES(?)");
+  insert.Bind(1, std::int64_t{1});
+  insert.Run();
+  insert.Bind(1, std::int64_t{1});
+  EXPECT_THROW(insert.Run(), StoreError);  // UNIQUE constraint
+  insert.Bind(1, std::int64_t{2});         // SQLITE_MISUSE here if the failed step was not reset
+  EXPECT_NO_THROW(insert.Run());
+  Statement count = db.Prepare("SELECT count(*) FROM t");
+  ASSERT_TRUE(count.Step());
+  EXPECT_EQ(count.Int(0), 2);
+}
+
+TEST(ResultsStoreRead, ADatabaseOfAnotherSchemaIsRefusedWithItsVersion) {
+  testing::ScratchDir dir;
+  const std::string path = dir.path() + "/old.db";
+  {
+    Database db(path, Database::Mode::kReadWrite);
+    db.Execute("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT)");
+    db.Execute("INSERT INTO meta VALUES('schema_version', '1')");
+    db.Execute("CREATE TABLE unrelated(x)");
+  }
+  try {
+    ResultsStore store(path, ResultsStore::Access::kRead);
+    FAIL() << "a version-1 database was opened for reading";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 1"), std::string::npos) << e.what();
+  }
+  const std::string other = dir.path() + "/other.db";
+  { Database db(other, Database::Mode::kReadWrite); db.Execute("CREATE TABLE unrelated(x)"); }
+  try {
+    ResultsStore store(other, ResultsStore::Access::kRead);
+    FAIL() << "a database without hopsweep's meta table was opened";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a hopsweep results database"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hopsweep::store
