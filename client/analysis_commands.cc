@@ -231,7 +231,11 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   for (const auto& o : all) {
     const auto an = o.model == physics ? PrefactorFree(o) : std::nullopt;
     if (!an) continue;
-    points.push_back({{o.m, o.k, o.L, o.h}, o.theta0_opt_deg * kDeg, *an});
+    auto motor = [&](const char* column) {
+      const auto it = o.cell.find(column);
+      return it == o.cell.end() || it->second.empty() ? 0.0 : std::stod(it->second);
+    };
+    points.push_back({{o.m, o.k, o.L, o.h, motor("km"), motor("ge"), motor("r")}, o.theta0_opt_deg * kDeg, *an});
     used.push_back(&o);
   }
   analysis::SurfaceFitOptions options;

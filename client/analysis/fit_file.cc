@@ -40,7 +40,7 @@ FitFileSurface SurfaceFromJson(const json& s, const std::string& where) {
     SurfaceAxis axis;
     axis.name = String(a, "name", where + ": surface axis");
     const auto it = std::find(kSurfaceAxisNames.begin(), kSurfaceAxisNames.end(), axis.name);
-    if (it == kSurfaceAxisNames.end()) throw FitFileError(where + ": unknown surface axis \"" + axis.name + "\" (m|k|L|h)");
+    if (it == kSurfaceAxisNames.end()) throw FitFileError(where + ": unknown surface axis \"" + axis.name + "\" (m|k|L|h|km|ge|r)");
     axis.index = static_cast<int>(it - kSurfaceAxisNames.begin());
     for (const json& v : Array(a, "nodes", where + ": axis " + axis.name)) {
       if (!v.is_number()) throw FitFileError(where + ": axis " + axis.name + " has a non-numeric node");
@@ -170,7 +170,8 @@ Prediction Predict(const FitFile& f, const PredictInput& in) {
   const double theta_an = std::pow(in.m_kg * in.g_m_per_s2 * h_d / (in.k_N_per_m * in.L_m * in.L_m), 0.25);
   double theta = 0;
   if (f.fit == "surface") {
-    theta = Evaluate(f.surface->surface, {in.m_kg, in.k_N_per_m, in.L_m, in.h_m}) * theta_an;
+    theta = Evaluate(f.surface->surface, {in.m_kg, in.k_N_per_m, in.L_m, in.h_m, in.km_Nm_per_A,
+                                          in.ge_rad_per_m, in.r_ohm}) * theta_an;
   } else {
     Fit fit;
     for (const FitCoefficient& c : f.coefficients) {

@@ -27,9 +27,9 @@ constexpr double kMinResidualDof = 1.0;
 
 using Triplet = Eigen::Triplet<double, long>;
 
-struct Stencil {
-  std::array<long, 16> column{};
-  std::array<double, 16> weight{};
+struct Stencil {  // 2^axes corners of a multilinear cell
+  std::array<long, std::size_t{1} << kSurfaceAxes> column{};
+  std::array<double, std::size_t{1} << kSurfaceAxes> weight{};
   int count = 0;
 };
 
@@ -63,7 +63,7 @@ bool Locate(const std::vector<double>& nodes, double v, long& j, double& t) {
 
 // Multilinear weights of x; index of the first axis out of range, or -1.
 int MakeStencil(const std::vector<SurfaceAxis>& axes, const std::vector<long>& stride,
-                const std::array<double, 4>& x, Stencil& s) {
+                const SurfaceCoordinates& x, Stencil& s) {
   s.count = 1;
   s.column[0] = 0;
   s.weight[0] = 1.0;
@@ -96,7 +96,7 @@ std::string Text(double v) {
 std::vector<SurfaceAxis> ChooseAxes(std::span<const SurfacePoint> points, const SurfaceFitOptions& o,
                                     std::vector<std::string>& dropped) {
   std::vector<SurfaceAxis> axes;
-  for (int a = 0; a < 4; ++a) {
+  for (int a = 0; a < static_cast<int>(kSurfaceAxes); ++a) {
     const std::string name = kSurfaceAxisNames[static_cast<std::size_t>(a)];
     std::vector<double> nodes = o.nodes[static_cast<std::size_t>(a)];
     if (!nodes.empty()) {
@@ -272,7 +272,7 @@ class GcvSearch {
 
 }  // namespace
 
-double Evaluate(const CorrectionSurface& surface, const std::array<double, 4>& x) {
+double Evaluate(const CorrectionSurface& surface, const SurfaceCoordinates& x) {
   Stencil s;
   const int bad = MakeStencil(surface.axes, Strides(surface.axes), x, s);
   if (bad >= 0) {

@@ -37,11 +37,14 @@
 
 namespace hopsweep::analysis {
 
-// Axes a surface can have, in this order; names as in the sweep's columns.
-inline constexpr std::array<const char*, 4> kSurfaceAxisNames = {"m", "k", "L", "h"};
+// Axes a surface can have, in this order; names as in the sweep's columns: the robot (m, k, L,
+// apex height h) and its motor (torque constant km, transmission ge, resistance r).
+inline constexpr std::size_t kSurfaceAxes = 7;
+inline constexpr std::array<const char*, kSurfaceAxes> kSurfaceAxisNames = {"m", "k", "L", "h", "km", "ge", "r"};
+using SurfaceCoordinates = std::array<double, kSurfaceAxes>;
 
 struct SurfacePoint {
-  std::array<double, 4> x;  // m kg, k N/m, L m, h m (the apex height, not h_d)
+  SurfaceCoordinates x;  // m kg, k N/m, L m, h m (apex, not h_d), km N m/A, ge rad/m, r ohm
   double theta_num_rad;     // numeric optimum, > 0
   double theta_an_rad;      // prefactor-free (m g h_d / (k L^2))^(1/4), > 0
 };
@@ -59,14 +62,14 @@ struct CorrectionSurface {
 
 // c(x) by multilinear interpolation; x is indexed like SurfacePoint::x. A coordinate outside its
 // axis' node range throws model::ValidationError naming the axis, the value and the range.
-double Evaluate(const CorrectionSurface& surface, const std::array<double, 4>& x);
+double Evaluate(const CorrectionSurface& surface, const SurfaceCoordinates& x);
 
 struct SurfaceFitOptions {
   std::optional<double> lambda;     // given (>= 0); empty: GCV over lambda_grid
   std::vector<double> lambda_grid;  // empty: coarse grid 10^-8, 10^-6, ..., 10^4, then Brent
   // Nodes per axis (by SurfacePoint index); empty: the distinct values of the data (an axis
   // whose values agree to 1e-12 relative is constant, dropped and reported).
-  std::array<std::vector<double>, 4> nodes;
+  std::array<std::vector<double>, kSurfaceAxes> nodes;
   long exact_trace_max_nodes = 500;  // above: Hutchinson estimate of tr H
   int hutchinson_probes = 32;        // relative std of tr H <= sqrt(2 / (probes tr H))
   unsigned seed = 4;                 // of the Rademacher probes

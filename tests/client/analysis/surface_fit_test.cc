@@ -66,6 +66,29 @@ CorrectionSurface NodeSurface(double (*factor)(double, double)) {
 // Data generated from the multilinear interpolant of node values is exactly representable.
 double Interpolated(double m, double k) { return Evaluate(NodeSurface(SmoothFactor), {m, k, kL, kH}); }
 
+// Motors are surface axes too: with g_e varying, the node values at lambda -> 0 are each cell's
+// own theta_num / theta_an, and the motor axis is kept while the constant ones are dropped.
+TEST(SurfaceFit, AVaryingMotorIsASurfaceAxis) {
+  std::vector<SurfacePoint> points;
+  for (double m : {5.0, 20.0, 30.0}) {
+    for (double ge : {20.0, 50.0}) {
+      const double an = ThetaAn(m, 10000.0, kL, kH);
+      points.push_back({{m, 10000.0, kL, kH, 0.04, ge, 4.0}, (1.2 + 0.001 * ge + 0.002 * m) * an, an});
+    }
+  }
+  auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
+  SurfaceFitOptions o;
+  o.lambda = 0.0;
+  const SurfaceFit fit = FitCorrectionSurface(points, *solver, o);
+  ASSERT_EQ(fit.surface.axes.size(), 2u);
+  EXPECT_EQ(fit.surface.axes[0].name, "m");
+  EXPECT_EQ(fit.surface.axes[1].name, "ge");
+  for (const SurfacePoint& p : points) {
+    // As many nodes as cells: interpolation, to round-off.
+    EXPECT_NEAR(Evaluate(fit.surface, p.x), p.theta_num_rad / p.theta_an_rad, kSolverAgreement);
+  }
+}
+
 TEST(SurfaceFit, RecoversAnExactNodeSurfaceFromOffNodeData) {
   const auto points = Scattered(200, Interpolated, 0.0, 1);
   auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
@@ -214,9 +237,10 @@ TEST(SurfaceFit, AConstantAxisIsDroppedAndReported) {
   ASSERT_EQ(fit.surface.axes.size(), 2u);
   EXPECT_EQ(fit.surface.axes[0].name, "m");
   EXPECT_EQ(fit.surface.axes[1].name, "k");
-  ASSERT_EQ(fit.dropped.size(), 2u);
+  ASSERT_EQ(fit.dropped.size(), 5u);  // L, h, and the motor axes these points leave at 0
   EXPECT_NE(fit.dropped[0].find("L: constant 0.5"), std::string::npos) << fit.dropped[0];
   EXPECT_NE(fit.dropped[1].find("h: constant 0.7"), std::string::npos) << fit.dropped[1];
+  EXPECT_NE(fit.dropped[2].find("km: constant"), std::string::npos) << fit.dropped[2];
 }
 
 TEST(SurfaceFit, AnUnderdeterminedDesignIsAFitError) {
