@@ -182,6 +182,11 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
     }
     return;
   }
+  // 16 KiB pages (set before the first table; no-op on an existing file): every WAL frame is a
+  // write system call, and on this VM the calls, not the bytes, were half the coordinator's
+  // kernel time (scheduler_bench: 4.7 -> 4.0 us/sample, 10.5k -> 2.7k pwrite calls per 40k
+  // samples). Larger pages cost little write amplification because keys cluster by theta0 line.
+  db_.Execute("PRAGMA page_size=16384");
   db_.Execute("PRAGMA journal_mode=WAL");
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
   // the last transactions, which the coordinator then recomputes.
