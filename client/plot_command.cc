@@ -186,7 +186,35 @@ plot::Series Curve(const std::vector<SamplePoint>& points, std::string label) {
   return s;
 }
 
-plot::LinePlot Curves(const PlotCommand& c, const SweepData& data, bool motor) {
+// For the motor plot: the voltage-limited cells and the cells of the same robot with another
+// motor (Fig. 6 sets the limited optimum beside the unlimited one); other robots would only
+// crowd the plot and sit under a shading that is not theirs.
+std::vector<analysis::CellOptimum> MotorCells(const std::vector<analysis::CellOptimum>& optima) {
+  auto robot = [](const analysis::CellOptimum& o) {
+    std::string key;
+    for (const char* col : {"model", "m", "k", "L", "h", "Ib", "Il", "b", "g"}) {
+      key += (o.cell.count(col) ? o.cell.at(col) : "") + "|";
+    }
+    return key;
+  };
+  std::set<std::string> limited;
+  for (const auto& o : optima) {
+    if (o.cell.count("vmax") && !o.cell.at("vmax").empty()) limited.insert(robot(o));
+  }
+  std::vector<analysis::CellOptimum> out;
+  for (const auto& o : optima) {
+    if (limited.count(robot(o))) out.push_back(o);
+  }
+  return out.empty() ? optima : out;
+}
+
+plot::LinePlot Curves(const PlotCommand& c, const SweepData& all, bool motor) {
+  SweepData motor_data;
+  if (motor) {
+    motor_data.optima = MotorCells(all.optima);
+    motor_data.samples = all.samples;
+  }
+  const SweepData& data = motor ? motor_data : all;
   if (data.optima.size() > kMaxCurves) {
     throw CommandError("plot " + c.kind + ": " + std::to_string(data.optima.size()) +
                        " cells selected, at most " + std::to_string(kMaxCurves) +
