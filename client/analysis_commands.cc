@@ -23,20 +23,7 @@ namespace {
 using nlohmann::ordered_json;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& c) {
-  if (c.db.empty()) throw CommandError("analysis reads the results database: give --db PATH");
-  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
-  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, c.sweep_id);
-  if (optima.empty()) throw CommandError("sweep " + c.sweep_id + " has no cell with a gait");
-  return optima;
-}
-
 using analysis::PrefactorFree;
-
-std::vector<analysis::FitPoint> FitPoints(const std::vector<analysis::CellOptimum>& optima) {
-  return analysis::FitPointsOf(optima);
-}
 
 analysis::LeastSquaresSolver::Kind SolverKind(const std::string& name) {
   if (name == "spqr") return analysis::LeastSquaresSolver::Kind::kSuiteSparseQR;
@@ -46,10 +33,19 @@ analysis::LeastSquaresSolver::Kind SolverKind(const std::string& name) {
 
 }  // namespace
 
+std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& c) {
+  if (c.db.empty()) throw CommandError("analysis reads the results database: give --db PATH");
+  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+  if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
+  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, c.sweep_id);
+  if (optima.empty()) throw CommandError("sweep " + c.sweep_id + " has no cell with a gait");
+  return optima;
+}
+
 int RunErrors(const AnalysisCommand& c, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);
   const auto optima = LoadOptima(c);
-  const auto points = FitPoints(optima);
+  const auto points = analysis::FitPointsOf(optima);
   std::optional<double> fitted;
   if (points.size() >= 2) {
     auto solver = analysis::LeastSquaresSolver::Create(analysis::LeastSquaresSolver::Kind::kSuiteSparseQR);
@@ -231,11 +227,9 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   for (const auto& o : all) {
     const auto an = o.model == physics ? PrefactorFree(o) : std::nullopt;
     if (!an) continue;
-    auto motor = [&](const char* column) {
-      const auto it = o.cell.find(column);
-      return it == o.cell.end() || it->second.empty() ? 0.0 : std::stod(it->second);
-    };
-    points.push_back({{o.m, o.k, o.L, o.h, motor("km"), motor("ge"), motor("r")}, o.theta0_opt_deg * kDeg, *an});
+    using analysis::CellNumber;
+    points.push_back({{o.m, o.k, o.L, o.h, CellNumber(o, "km", 0.0), CellNumber(o, "ge", 0.0), CellNumber(o, "r", 0.0)},
+                      o.theta0_opt_deg * kDeg, *an});
     used.push_back(&o);
   }
   analysis::SurfaceFitOptions options;
@@ -307,7 +301,7 @@ int RunFit(const AnalysisCommand& c, std::ostream& out) {
   const auto all = LoadOptima(c);
   if (c.fit_model == "surface") return RunSurfaceFit(c, all, out);
   const auto optima = OfPhysics(all, c.physics);
-  const auto points = FitPoints(optima);
+  const auto points = analysis::FitPointsOf(optima);
   auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
   analysis::Fit fit;
   try {

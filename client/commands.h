@@ -4,6 +4,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "client/analysis/cell_optima.h"
 #include "client/robot_options.h"
 
 // The `hopsweep` subcommands of the science core. Each returns the process exit code and
@@ -94,6 +95,8 @@ struct AnalysisCommand {
 };
 
 int RunErrors(const AnalysisCommand& command, std::ostream& out);
+// Per-cell optima of the stored sweep c.sweep_id in c.db; CommandError naming what is missing.
+std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& command);
 // hopsweep optimum ID --db DB [--by m,k,...]: the stored sweep's optimum surface.
 int RunSweepOptima(const AnalysisCommand& command, std::ostream& out);
 int RunFit(const AnalysisCommand& command, std::ostream& out);

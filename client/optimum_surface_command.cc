@@ -43,11 +43,7 @@ std::vector<std::string> SplitColumns(const std::string& list) {
 int RunSweepOptima(const AnalysisCommand& c, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);
   const std::vector<std::string> by = SplitColumns(c.by);
-  if (c.db.empty()) throw CommandError("optimum ID reads the results database: give --db PATH");
-  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
-  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, c.sweep_id);
-  if (optima.empty()) throw CommandError("sweep " + c.sweep_id + " has no cell with a gait");
+  std::vector<analysis::CellOptimum> optima = LoadOptima(c);
 
   if (!by.empty()) {
     // The best cell per value of the --by columns.

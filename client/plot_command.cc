@@ -208,28 +208,23 @@ std::vector<analysis::CellOptimum> MotorCells(const std::vector<analysis::CellOp
   return out.empty() ? optima : out;
 }
 
-plot::LinePlot Curves(const PlotCommand& c, const SweepData& all, bool motor) {
-  SweepData motor_data;
-  if (motor) {
-    motor_data.optima = MotorCells(all.optima);
-    motor_data.samples = all.samples;
-  }
-  const SweepData& data = motor ? motor_data : all;
-  if (data.optima.size() > kMaxCurves) {
-    throw CommandError("plot " + c.kind + ": " + std::to_string(data.optima.size()) +
+plot::LinePlot Curves(const PlotCommand& c, const SweepData& data, bool motor) {
+  const std::vector<analysis::CellOptimum> cells = motor ? MotorCells(data.optima) : data.optima;
+  if (cells.size() > kMaxCurves) {
+    throw CommandError("plot " + c.kind + ": " + std::to_string(cells.size()) +
                        " cells selected, at most " + std::to_string(kMaxCurves) +
                        " curves fit one plot; narrow them with --where");
   }
-  const std::vector<std::string> varying = Varying(data.optima);
+  const std::vector<std::string> varying = Varying(cells);
   plot::LinePlot plot;
   plot.title = motor ? "Motor-limited optimum (cf. paper Fig. 6)" : "Energy per metre along #gh#d0#u (cf. paper Fig. 3)";
-  const std::string fixed = Fixed(data.optima[0], varying, motor);
+  const std::string fixed = Fixed(cells[0], varying, motor);
   plot.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed);
   plot.x_label = "touchdown angle #gh#d0#u (deg)";
   plot.y_label = "energy per metre ê (J/m)";
   plot.points_label = motor ? "optimum (motor-feasible)" : "optimum (refined)";
   plot.shaded_label = "motor saturates (V > V#dmax#u)";
-  for (const auto& o : data.optima) {
+  for (const auto& o : cells) {
     const std::vector<SamplePoint>& points = data.samples.at(Key(o.cell));
     plot::Series s = Curve(points, CellLabel(o, varying));
     if (s.x.empty()) continue;
@@ -257,7 +252,7 @@ plot::LinePlot Curves(const PlotCommand& c, const SweepData& all, bool motor) {
       if (crit && std::abs(*crit - i.from) <= step / 2) i.from = *crit;
       plot.shaded.push_back(i);
     }
-    const std::string tag = plot.series.size() > 1 || data.optima.size() > 1 ? " (" + s.label + ")" : "";
+    const std::string tag = plot.series.size() > 1 || cells.size() > 1 ? " (" + s.label + ")" : "";
     if (crit) plot.markers.push_back({*crit, "#gh#d0,crit#u simulated = " + Format("%.2f°", *crit) + tag});
     model::RobotParams robot;
     robot.mass_kg = o.m;
@@ -277,7 +272,7 @@ plot::LinePlot Curves(const PlotCommand& c, const SweepData& all, bool motor) {
   if (plot.series.empty()) throw CommandError("plot " + c.kind + ": no selected sample has a gait");
   if (motor && plot.shaded.empty() && plot.markers.empty()) {
     bool limited = false;
-    for (const auto& o : data.optima) limited = limited || std::isfinite(AxisValue(o, "vmax"));
+    for (const auto& o : cells) limited = limited || std::isfinite(AxisValue(o, "vmax"));
     if (!limited) {
       throw CommandError("plot motor: no selected cell has a voltage limit (column vmax is empty); "
                          "the motor plot needs a sweep with V_max");

@@ -57,18 +57,19 @@ std::optional<double> PrefactorFree(const CellOptimum& o) {
   return model::PrefactorFreeOptimum(robot, o.h);
 }
 
+double CellNumber(const CellOptimum& o, const std::string& column, double unset) {
+  const auto it = o.cell.find(column);
+  return it == o.cell.end() || it->second.empty() ? unset : std::stod(it->second);
+}
+
 std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  auto motor = [](const CellOptimum& o, const char* column) {
-    const auto it = o.cell.find(column);
-    return it == o.cell.end() || it->second.empty() ? 1.0 : std::stod(it->second);
-  };
   std::vector<FitPoint> points;
   for (const auto& o : optima) {
     const auto an = PrefactorFree(o);
     if (!an) continue;
-    points.push_back({o.theta0_opt_deg * kDeg, *an, o.m, o.k, o.h - o.L, o.L, motor(o, "km"),
-                      motor(o, "ge"), motor(o, "r")});
+    points.push_back({o.theta0_opt_deg * kDeg, *an, o.m, o.k, o.h - o.L, o.L, CellNumber(o, "km", 1.0),
+                      CellNumber(o, "ge", 1.0), CellNumber(o, "r", 1.0)});
   }
   return points;
 }

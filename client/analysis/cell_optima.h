@@ -33,6 +33,9 @@ struct CellOptimum {
 // apply) or when the motor holds the optimum at theta0,crit (they predict e_hat's own minimum).
 std::optional<double> PrefactorFree(const CellOptimum& optimum);
 
+// A numeric cell column of an optimum (e.g. "km", "vmax"); `unset` when the column is empty.
+double CellNumber(const CellOptimum& optimum, const std::string& column, double unset);
+
 // The cells the correction fits use, with their motors: every cell PrefactorFree applies to.
 std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima);
 

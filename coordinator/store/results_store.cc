@@ -392,7 +392,7 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
   WriteScope scope(*this);
   const double now = Now();
   const auto fields = model::SampleFields();
-  const int row_width = static_cast<int>(SampleRowColumns().size());
+  static const int row_width = static_cast<int>(SampleRowColumns().size());
   std::vector<std::int64_t> provenance(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const bool same = i > 0 && samples[i].provenance.worker_id == samples[i - 1].provenance.worker_id &&
@@ -427,27 +427,11 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
   }
   // Grid points (and adaptive optima) link the sweep's point; a search's other samples are
   // linked to the cell as its evaluations and are not counted as points.
-  std::vector<std::pair<std::int64_t, std::int64_t>> points, evaluations;
-  for (const RecordedSample& r : samples) {
-    (r.evaluation ? evaluations : points).emplace_back(static_cast<std::int64_t>(r.idx), KeyColumn(r.key));
-  }
-  for (auto [list, kind] : {std::pair{&points, StatementKind::kLinkPoints},
-                            std::pair{&evaluations, StatementKind::kLinkEvaluations}}) {
-    for (std::size_t first = 0; first < list->size(); first += kRowsPerStatement) {
-      const std::size_t rows = std::min(kRowsPerStatement, list->size() - first);
-      Statement& link = CachedStatement(kind, rows);
-      link.BindStatic(1, sweep_id);
-      for (std::size_t row = 0; row < rows; ++row) {
-        link.Bind(2 + 2 * static_cast<int>(row), (*list)[first + row].first)
-            .Bind(3 + 2 * static_cast<int>(row), (*list)[first + row].second);
-      }
-      link.Run();
-      if (kind != StatementKind::kLinkPoints) continue;
-      const auto linked = static_cast<std::uint64_t>(db_.Changes());
-      outcome.inserted += linked;
-      outcome.duplicates += rows - linked;
-    }
-  }
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> points, evaluations;
+  for (const RecordedSample& r : samples) (r.evaluation ? evaluations : points).emplace_back(r.idx, r.key);
+  outcome.inserted = LinkRows(StatementKind::kLinkPoints, sweep_id, points);
+  outcome.duplicates = points.size() - outcome.inserted;
+  LinkRows(StatementKind::kLinkEvaluations, sweep_id, evaluations);
   if (outcome.duplicates > 0) {
     Statement dup = db_.Prepare("UPDATE sweeps SET duplicates = duplicates + ? WHERE id = ?");
     dup.Bind(1, static_cast<std::int64_t>(outcome.duplicates)).Bind(2, sweep_id);
@@ -495,22 +479,29 @@ std::map<std::uint64_t, SearchRow> ResultsStore::Searches(const std::string& swe
   return rows;
 }
 
-std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id,
-                                         std::span<const std::pair<std::uint64_t, std::uint64_t>> points) {
-  std::uint64_t linked = 0;
-  WriteScope scope(*this);
-  for (std::size_t first = 0; first < points.size(); first += kRowsPerStatement) {
-    const std::size_t rows = std::min(kRowsPerStatement, points.size() - first);
-    Statement& link = CachedStatement(StatementKind::kLinkExisting, rows);
+std::uint64_t ResultsStore::LinkRows(StatementKind kind, const std::string& sweep_id,
+                                     std::span<const std::pair<std::uint64_t, std::uint64_t>> rows) {
+  // (sweep_id, idx, key) rows, kRowsPerStatement per execution; returns the rows inserted.
+  std::uint64_t changed = 0;
+  for (std::size_t first = 0; first < rows.size(); first += kRowsPerStatement) {
+    const std::size_t count = std::min(kRowsPerStatement, rows.size() - first);
+    Statement& link = CachedStatement(kind, count);
     link.BindStatic(1, sweep_id);
-    for (std::size_t row = 0; row < rows; ++row) {
-      const auto& [idx, key] = points[first + row];
+    for (std::size_t row = 0; row < count; ++row) {
+      const auto& [idx, key] = rows[first + row];
       link.Bind(2 + 2 * static_cast<int>(row), static_cast<std::int64_t>(idx))
           .Bind(3 + 2 * static_cast<int>(row), KeyColumn(key));
     }
     link.Run();
-    linked += static_cast<std::uint64_t>(db_.Changes());
+    changed += static_cast<std::uint64_t>(db_.Changes());
   }
+  return changed;
+}
+
+std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id,
+                                         std::span<const std::pair<std::uint64_t, std::uint64_t>> points) {
+  WriteScope scope(*this);
+  const std::uint64_t linked = LinkRows(StatementKind::kLinkExisting, sweep_id, points);
   scope.Done();
   return linked;
 }

@@ -176,6 +176,8 @@ class ResultsStore {
   // Rows per multi-row INSERT on the write path (32 x 42 parameters, far below SQLite's limit).
   static constexpr std::size_t kRowsPerStatement = 32;
   Statement& CachedStatement(StatementKind kind, std::size_t rows);
+  std::uint64_t LinkRows(StatementKind kind, const std::string& sweep_id,
+                         std::span<const std::pair<std::uint64_t, std::uint64_t>> rows);
   std::int64_t ProvenanceId(const Provenance& provenance);
   std::int64_t CellId(const RecordedSample& sample);
 

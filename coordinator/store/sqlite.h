@@ -75,21 +75,5 @@ class Statement {
   sqlite3_stmt* stmt_;
 };
 
-// BEGIN IMMEDIATE ... COMMIT, rolled back if the scope is left by an exception.
-class Transaction {
- public:
-  explicit Transaction(Database& db) : db_(db) { db_.Execute("BEGIN IMMEDIATE"); }
-  ~Transaction() {
-    if (!committed_) sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
-  }
-  void Commit() {
-    db_.Execute("COMMIT");
-    committed_ = true;
-  }
-
- private:
-  Database& db_;
-  bool committed_ = false;
-};
 
 }  // namespace hopsweep::store
