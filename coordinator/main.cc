@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-failures", options.scheduler.max_failures, "failures before quarantine");
   app.add_option("--worker-timeout", options.scheduler.worker_timeout_s, "silent worker timeout, s");
   app.add_option("--max-points", options.scheduler.limits.max_points, "largest grid accepted");
+  app.add_option("--commit-interval", options.commit_interval_s,
+                 "seconds of results grouped into one database transaction")
+      ->check(CLI::Range(0.0, 10.0));
   CLI11_PARSE(app, argc, argv);
 
   // Signals are taken by sigwait on this thread, never by a handler.

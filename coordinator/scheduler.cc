@@ -8,7 +8,7 @@
 #include <random>
 
 #include "coordinator/spec/job_plan.h"
-#include "coordinator/spec/point_key.h"
+#include "coordinator/spec/point_cursor.h"
 #include "coordinator/spec/spec_error.h"
 #include "worker/model/sample_fields.h"
 
@@ -254,15 +254,13 @@ bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, Assignment& a) {
   if (!adaptive) {
     const bool need_keys = keys.size() != range.end - range.begin;
     if (need_keys) keys.resize(range.end - range.begin);
-    struct Line { std::uint64_t first, hash; bool stored; };  // first: the cell's index
+    struct Line { std::uint64_t first; bool stored; };  // first: the cell's index
     std::optional<Line> cell;
+    spec::PointCursor points(sweep.spec);
     for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
-      const spec::Point p = spec::PointAt(sweep.spec, idx);
-      if (!cell || cell->first != p.cell) {
-        const std::uint64_t cell_hash = spec::CellHash(p.params, p.gait);
-        cell = {p.cell, cell_hash, store_.HasCell(cell_hash)};
-      }
-      if (need_keys) keys[idx - range.begin] = spec::PointHashInCell(cell->hash, p.params, p.gait);
+      const spec::Point& p = points.At(idx);
+      if (!cell || cell->first != p.cell) cell = {p.cell, store_.HasCell(points.cell_hash())};
+      if (need_keys) keys[idx - range.begin] = points.point_hash();
       cell_stored[idx - range.begin] = cell->stored;
     }
   }
@@ -366,7 +364,7 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
   const std::vector<std::uint64_t>* job_keys =
       sweep && !adaptive && sweep->jobs[batch.job].keys.size() == range.end - range.begin
           ? &sweep->jobs[batch.job].keys : nullptr;
-  std::optional<std::pair<std::uint64_t, std::uint64_t>> last_cell;  // (cell index, cell key)
+  spec::PointCursor points(*spec);
   for (ResultSample& s : batch.samples) {
     const bool ok_shape = s.offset < range.end - range.begin && s.values.size() == field_count &&
                           model::ParseSampleStatus(s.status).has_value() &&
@@ -383,16 +381,17 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
                  : s.role == SampleRole::kGridPoint;
     if (!ok_shape || !ok_role) { ++counters_.malformed; continue; }
     const std::uint64_t idx = range.begin + s.offset;
-    spec::Point p = spec::PointAt(*spec, idx);
-    if (adaptive) p.gait.touchdown_angle_rad = s.theta0_rad;
+    const spec::Point& p = points.At(idx);
     store::RecordedSample r;
     r.idx = idx;
     r.evaluation = s.role == SampleRole::kEvaluation;
-    if (!last_cell || last_cell->first != p.cell) last_cell = {p.cell, spec::CellHash(p.params, p.gait)};
-    r.cell_key = last_cell->second;
-    r.key = job_keys ? (*job_keys)[s.offset] : spec::PointHashInCell(r.cell_key, p.params, p.gait);
+    r.cell_key = points.cell_hash();
+    r.key = adaptive  ? points.point_hash(s.theta0_rad)
+            : job_keys ? (*job_keys)[s.offset]
+                       : points.point_hash();
     r.params = p.params;
     r.gait = p.gait;
+    if (adaptive) r.gait.touchdown_angle_rad = s.theta0_rad;
     if (!r.evaluation && !HasGaitStatus(s.status)) ++failed;
     r.status = std::move(s.status);
     r.message = std::move(s.message);

@@ -13,7 +13,10 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${HOPSWEEP_IDL_OUT}
   COMMAND ${FASTDDSGEN} -typeobject -replace -cs -d ${HOPSWEEP_IDL_OUT}
           ${CMAKE_CURRENT_SOURCE_DIR}/hopsweep.idl
+  COMMAND ${CMAKE_COMMAND} -DFILE=${HOPSWEEP_IDL_OUT}/hopsweep.cxx
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/drop_per_object_type_registration.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hopsweep.idl
+          ${CMAKE_CURRENT_SOURCE_DIR}/drop_per_object_type_registration.cmake
   COMMENT "fastddsgen hopsweep.idl"
   VERBATIM)
 

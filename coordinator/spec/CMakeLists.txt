@@ -4,6 +4,7 @@ find_package(tomlplusplus REQUIRED)
 add_library(hopsweep_spec
   axis_values.cc
   job_plan.cc
+  point_cursor.cc
   point_key.cc
   sweep_spec.cc
 )

@@ -7,9 +7,10 @@
 namespace hopsweep::spec {
 namespace {
 
-// The canonical encoding, written to any sink with Text(string_view) and Bytes(double): the
-// string form (CanonicalPoint, for tests and debugging) and the hash (PointHash, on the
-// coordinator's hot path, twice per point) are the same bytes by construction.
+// The canonical encoding, written to any sink with Text(string_view), Bytes(double) and
+// Theta0(double): the string form (CanonicalPoint, for tests and debugging), the hash
+// (PointHash) and the split form LineKeys hashes along a theta0 line are the same bytes by
+// construction.
 template <class Sink>
 void EncodePoint(const model::HopperParams& p, const model::GaitParams& gait, Sink& out) {
   static const std::string version = "v" + std::to_string(HOPSWEEP_MODEL_VERSION) + ";";
@@ -27,8 +28,11 @@ void EncodePoint(const model::HopperParams& p, const model::GaitParams& gait, Si
   out.Text(";");
   const model::RobotParams& r = p.robot;
   for (double v : {r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, r.damping_N_s_per_m,
-                   r.gravity_m_per_s2, gait.apex_height_m, gait.touchdown_angle_rad,
-                   p.motor.torque_constant_Nm_per_A, p.motor.transmission_rad_per_m,
+                   r.gravity_m_per_s2, gait.apex_height_m}) {
+    out.Bytes(v);
+  }
+  out.Theta0(gait.touchdown_angle_rad);
+  for (double v : {p.motor.torque_constant_Nm_per_A, p.motor.transmission_rad_per_m,
                    p.motor.resistance_ohm, p.solver.rtol, p.solver.gait_tol_rad}) {
     out.Bytes(v);
   }
@@ -52,6 +56,7 @@ struct StringSink {
     std::memcpy(bytes, &value, sizeof value);
     out.append(bytes, sizeof value);
   }
+  void Theta0(double value) { Bytes(value); }
 };
 
 struct Fnv1aSink {
@@ -64,11 +69,25 @@ struct Fnv1aSink {
     std::memcpy(bytes, &value, sizeof value);
     for (unsigned char c : bytes) Mix(c);
   }
+  void Theta0(double value) { Bytes(value); }
   void Mix(unsigned char c) {
     hash ^= c;
     hash *= 1099511628211ull;  // FNV prime
   }
 };
+
+// Hashes the bytes before theta0 and keeps the ones after it, so that each point of a line
+// costs only theta0 and that tail (LineKeys).
+struct SplitSink {
+  Fnv1aSink head;
+  StringSink tail;
+  bool after_theta0 = false;
+  void Text(std::string_view text) { after_theta0 ? tail.Text(text) : head.Text(text); }
+  void Bytes(double value) { after_theta0 ? tail.Bytes(value) : head.Bytes(value); }
+  void Theta0(double) { after_theta0 = true; }
+};
+
+constexpr std::uint64_t kCellBits = 0xffff000000000000ull;
 
 }  // namespace
 
@@ -104,12 +123,30 @@ std::uint64_t Fmix64(std::uint64_t h) {
 
 std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
                               const model::GaitParams& gait) {
-  constexpr std::uint64_t kCellBits = 0xffff000000000000ull;
   return (cell_hash & kCellBits) | (Fmix64(Fnv1aOfCanonicalPoint(params, gait)) & ~kCellBits);
 }
 
 std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait) {
   return PointHashInCell(CellHash(params, gait), params, gait);
+}
+
+LineKeys::LineKeys(const model::HopperParams& params, const model::GaitParams& gait) {
+  SplitSink sink;
+  EncodePoint(params, gait, sink);
+  head_state_ = sink.head.hash;
+  tail_ = std::move(sink.tail.out);
+  cell_hash_ = Fnv1a(0.0);
+}
+
+std::uint64_t LineKeys::Fnv1a(double theta0_rad) const {
+  Fnv1aSink sink{head_state_};
+  sink.Bytes(theta0_rad);
+  sink.Text(tail_);
+  return sink.hash;
+}
+
+std::uint64_t LineKeys::PointHash(double theta0_rad) const {
+  return (cell_hash_ & kCellBits) | (Fmix64(Fnv1a(theta0_rad)) & ~kCellBits);
 }
 
 std::string KeyText(std::uint64_t hash) {

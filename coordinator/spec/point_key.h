@@ -37,6 +37,23 @@ std::uint64_t PointHash(const model::HopperParams& params, const model::GaitPara
 std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
                               const model::GaitParams& gait);
 
+// The keys of the points of one theta0 line (a cell), from their theta0 alone: the encoding's
+// bytes before theta0 are hashed once per line. Equal to CellHash() and PointHash() of the
+// same point, bit for bit; the coordinator computes one key per point it schedules.
+class LineKeys {
+ public:
+  // Any point of the line: its theta0 is ignored.
+  LineKeys(const model::HopperParams& params, const model::GaitParams& gait);
+  std::uint64_t cell_hash() const { return cell_hash_; }
+  std::uint64_t PointHash(double theta0_rad) const;
+
+ private:
+  std::uint64_t Fnv1a(double theta0_rad) const;
+  std::uint64_t head_state_ = 0;  // FNV-1a state after the bytes before theta0
+  std::string tail_;              // the bytes after it
+  std::uint64_t cell_hash_ = 0;
+};
+
 // 16 lowercase hex digits of a hash, and of PointHash(): the key as people read it.
 std::string KeyText(std::uint64_t hash);
 std::string PointKey(const model::HopperParams& params, const model::GaitParams& gait);

@@ -478,6 +478,11 @@ Point PointAt(const SweepSpec& spec, std::uint64_t index) {
   return point;
 }
 
+void MoveAlongLine(const SweepSpec& spec, std::uint64_t index, Point& point) {
+  const Axis& theta0 = spec.axes.back();
+  ApplyAxisValue(theta0, static_cast<std::size_t>(index % theta0.size()), point.params, point.gait);
+}
+
 std::uint64_t Theta0Count(const SweepSpec& spec) {
   if (!spec.axes.empty() && spec.axes.back().param == AxisParam::kTheta0) {
     return spec.axes.back().size();

@@ -80,4 +80,8 @@ Point PointAt(const SweepSpec& spec, std::uint64_t index);
 // Number of theta0 values per cell (the innermost radix); 1 when theta0 is fixed.
 std::uint64_t Theta0Count(const SweepSpec& spec);
 
+// Moves `point`, a point of cell index / Theta0Count(spec), to point `index` of the same cell:
+// only theta0 changes. Needs Theta0Count(spec) > 1.
+void MoveAlongLine(const SweepSpec& spec, std::uint64_t index, Point& point);
+
 }  // namespace hopsweep::spec

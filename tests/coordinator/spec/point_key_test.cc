@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "coordinator/spec/point_cursor.h"
 #include "coordinator/spec/sweep_spec.h"
 #include "tests/test_tolerances.h"
 
@@ -219,6 +220,50 @@ TEST(PointKey, SamePointInTwoSpecsHasOneKey) {
   // The full-model line of Fig. 3 shares nothing with the SLIP spec.
   const Point full = PointAt(fig3, 102);
   EXPECT_EQ(fig3_keys.count(PointKey(full.params, full.gait)), 0u);
+}
+
+// LineKeys hashes a line's shared bytes once; its keys must be PointHash's, bit for bit, or a
+// coordinator would stop recognising the points earlier sweeps stored.
+TEST(LineKeys, EqualCellHashAndPointHashForEveryKindOfPoint) {
+  std::vector<std::pair<model::HopperParams, model::GaitParams>> points = {{Slip(), Gait()}, {Full(), Gait()}};
+  for (const Change& change : EveryResultChangingParameter()) {
+    for (model::HopperParams base : {Slip(), Full()}) {
+      model::GaitParams g = Gait();
+      change.apply(base, g);
+      points.emplace_back(base, g);
+    }
+  }
+  for (const auto& [params, gait] : points) {
+    const LineKeys keys(params, gait);
+    EXPECT_EQ(keys.cell_hash(), CellHash(params, gait));
+    for (double theta0_deg : {0.0, 5.0, 17.25, 35.0}) {
+      model::GaitParams g = gait;
+      g.touchdown_angle_rad = theta0_deg * kDeg;
+      EXPECT_EQ(keys.PointHash(g.touchdown_angle_rad), PointHash(params, g)) << CanonicalPoint(params, g);
+    }
+  }
+}
+
+// The cursor walks a job's points without PointAt per point; it must give PointAt's points and
+// keys, across cell boundaries, for lines with a theta0 axis and for specs without one.
+TEST(PointCursor, GivesPointAtsPointsAndKeysAcrossCells) {
+  const std::vector<std::string> specs = {
+      "name = \"a\"\nmodel = [\"slip\", \"full\"]\n[robot]\nm = [9.0, 10.0]\nh = [0.57, 0.7]\n"
+      "theta0 = { from = 10.0, to = 12.0, step = 0.5 }\n",
+      "name = \"b\"\nmodel = \"slip\"\n[robot]\nk = [9000.0, 10000.0, 11000.0]\nh = 0.6\ntheta0 = 15.0\n",
+  };
+  for (const std::string& text : specs) {
+    const SweepSpec spec = ParseSpec(text, "cursor.toml", {});
+    PointCursor cursor(spec);
+    for (std::uint64_t i = 0; i < spec.total_points; ++i) {
+      const Point& got = cursor.At(i);
+      const Point want = PointAt(spec, i);
+      EXPECT_EQ(got.cell, want.cell) << i;
+      EXPECT_EQ(CanonicalPoint(got.params, got.gait), CanonicalPoint(want.params, want.gait)) << i;
+      EXPECT_EQ(cursor.cell_hash(), CellHash(want.params, want.gait)) << i;
+      EXPECT_EQ(cursor.point_hash(), PointHash(want.params, want.gait)) << i;
+    }
+  }
 }
 
 }  // namespace
