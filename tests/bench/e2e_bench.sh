@@ -2,54 +2,105 @@
 # End-to-end sweep benchmark (issue 3 §8), against the in-process single-thread rate measured in
 # the same run. Needs root (private network namespace). Usage, from the repository root:
 #   bash tests/bench/e2e_bench.sh [BUILD_DIR]      (default build/)
+# Environment:
+#   BENCH_REPS=3            repetitions; each one measures the baseline again, right before the
+#                           sweeps it is compared with (this machine's speed drifts by 10-20 %
+#                           from minute to minute), and the summary gives the median of each ratio
+#   BENCH_RTOL=1e-10        also run the same grid at this rtol (the default solver tolerance;
+#                           the spec's own is 1e-9); empty to skip
+#   BENCH_1E6_SECONDS=60    how long to run the 10^6-point memory check; 0 to skip
+# CPU times come from /proc/PID/task/*/schedstat (nanoseconds on the CPU), not from the 10 ms
+# ticks of /proc/PID/stat, which were +-4 % of the coordinator's total here.
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/hopsweep-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-exec unshare -n bash -s "$build" "$src" "$work" <<'INNER'
+exec env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" \
+  BENCH_1E6_SECONDS="${BENCH_1E6_SECONDS:-60}" unshare -n bash -s "$build" "$src" "$work" <<'INNER'
 set -euo pipefail
 build=$1 src=$2 work=$3
 ip link set lo up
 export HOPSWEEP_DOMAIN=31
 hopsweep=$build/client/hopsweep coordinator=$build/coordinator/hopsweep-coordinator worker=$build/worker/hopsweep-worker
-cp "$src/tests/integration/fault-sweep.toml" "$work/spec.toml"  # 40,400 SLIP points
-cpu_of() { awk '{print ($14 + $15) / 100}' "/proc/$1/stat"; }   # utime + stime, s (100 Hz ticks)
-rss_of() { awk '/VmHWM/ {print $2 / 1024}' "/proc/$1/status"; } # peak resident set, MB
+started=()
+cleanup() { for p in "${started[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT
 
-read -r points base_s base_rate base_cpu < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$work/spec.toml")
-echo "in-process, 1 thread:  $points points in $base_s s = $base_rate samples/s (cpu $base_cpu s)"
+cpu_ns() {  # CPU time of every thread of a process, ns
+  local t=0 x
+  for x in /proc/"$1"/task/*/schedstat; do t=$((t + $(cut -d' ' -f1 "$x" 2>/dev/null || echo 0))); done
+  echo "$t"
+}
+rss_of() { awk '/VmHWM/ {print $2 / 1024}' "/proc/$1/status"; }  # peak resident set, MB
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
-for n in ${BENCH_WORKERS:-1 2}; do
+# One sweep on a running coordinator and n single-thread workers. Prints
+#   wall_s steady_per_s coordinator_cpu_s workers_cpu_s
+# wall: submit (a new client process, ~0.2-0.5 s of it DDS discovery) to done; steady: first
+# to last stored result; CPU: submit to done only (start-up is a service's fixed cost).
+sweep() {
+  local spec=$1 n=$2 c pids=() i id start end c0 c1 w0 w1
   rm -f "$work"/r.db*
-  "$coordinator" --db "$work/r.db" >"$work/c.log" 2>&1 & c=$!
-  pids=()
-  for i in $(seq 1 "$n"); do "$worker" --threads 1 --id "b$i" >"$work/w$i.log" 2>&1 & pids+=($!); done
+  "$coordinator" --db "$work/r.db" >"$work/c.log" 2>&1 & c=$!; started+=("$c")
+  for i in $(seq 1 "$n"); do
+    "$worker" --threads 1 --id "b$i" >"$work/w$i.log" 2>&1 & pids+=($!); started+=($!)
+  done
   sleep 1.5   # discovery
-  workers_cpu() { local t=0; for p in "${pids[@]}"; do t=$(echo "$t + $(cpu_of "$p")" | bc -l); done; echo "$t"; }
-  c0=$(cpu_of "$c") w0=$(workers_cpu)   # start-up (participants, discovery) is not the sweep's
+  workers_ns() { local t=0 p; for p in "${pids[@]}"; do t=$((t + $(cpu_ns "$p"))); done; echo "$t"; }
+  c0=$(cpu_ns "$c") w0=$(workers_ns)
   start=$(date +%s.%N)
-  id=$("$hopsweep" submit "$work/spec.toml" --timeout 20)
-  until [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ]; do sleep 0.05; done
+  id=$("$hopsweep" submit "$spec" --timeout 20)
+  until [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ]; do sleep 0.02; done
   end=$(date +%s.%N)
-  wcpu=$(workers_cpu)
-  ccpu=$(cpu_of "$c")
-  printf "  during the sweep only (submit to done): coordinator cpu %.2f s = %.1f%% of workers' %.2f s = %.1f us/sample\n" \
-    "$(echo "$ccpu - $c0" | bc -l)" "$(echo "100 * ($ccpu - $c0) / ($wcpu - $w0)" | bc -l)" \
-    "$(echo "$wcpu - $w0" | bc -l)" "$(echo "1000000 * ($ccpu - $c0) / $points" | bc -l)"
+  c1=$(cpu_ns "$c") w1=$(workers_ns)
+  local span
   span=$(sqlite3 "$work/r.db" "SELECT max(created_at) - min(created_at) FROM samples")
-  # Coordinator CPU per thread (the loop thread is named hopsweep-loop; the rest are Fast DDS's).
-  for t in /proc/"$c"/task/*; do printf "%s:%s " "$(cat "$t/comm")" "$(awk '{print ($14 + $15) / 100}' "$t/stat")"; done; echo
-  kill "${pids[@]}" "$c"; wait 2>/dev/null || true
-  wall=$(echo "$end - $start" | bc -l)
-  rate=$(echo "$points / $wall" | bc -l)
-  printf "%d worker(s): %.2f s submit-to-done = %.0f samples/s = %.2fx in-process; steady %.0f samples/s; coordinator cpu %.2f s = %.1f%% of workers' %.2f s = %.1f us/sample; worker overhead over compute %.1f us/sample\n" \
-    "$n" "$wall" "$rate" "$(echo "$rate / $base_rate" | bc -l)" "$(echo "$points / $span" | bc -l)" \
-    "$ccpu" "$(echo "100 * $ccpu / $wcpu" | bc -l)" "$wcpu" "$(echo "1000000 * $ccpu / $points" | bc -l)" \
-    "$(echo "1000000 * ($wcpu - $base_cpu) / $points" | bc -l)"
+  kill "${pids[@]}" "$c"; wait "${pids[@]}" "$c" 2>/dev/null || true
+  awk -v s="$start" -v e="$end" -v span="$span" -v c=$((c1 - c0)) -v w=$((w1 - w0)) 'BEGIN {printf "%.3f %.3f %.4f %.4f\n", e - s, span, c / 1e9, w / 1e9}'
+}
+
+# `hopsweep run SPEC --workers n`, the whole command (coordinator, workers, discovery, exit).
+run_command() {
+  local spec=$1 n=$2 start end
+  rm -f "$work"/run.db*
+  start=$(date +%s.%N)
+  "$hopsweep" run "$spec" --workers "$n" --db "$work/run.db" >"$work/run.log" 2>&1
+  end=$(date +%s.%N)
+  awk -v s="$start" -v e="$end" 'BEGIN {printf "%.3f\n", e - s}'
+}
+
+specs=("$work/spec.toml")
+cp "$src/tests/integration/fault-sweep.toml" "$work/spec.toml"  # 40,400 SLIP points, rtol 1e-9
+if [ -n "$BENCH_RTOL" ]; then
+  sed "s/^rtol = .*/rtol = $BENCH_RTOL/" "$work/spec.toml" >"$work/spec-rtol.toml"
+  grep -q "^rtol = $BENCH_RTOL" "$work/spec-rtol.toml"
+  specs+=("$work/spec-rtol.toml")
+fi
+
+for spec in "${specs[@]}"; do
+  rtol=$(awk -F' = ' '/^rtol/ {print $2}' "$spec")
+  echo "== $(basename "$spec"): rtol $rtol"
+  : >"$work/ratios"
+  for rep in $(seq 1 "$BENCH_REPS"); do
+    read -r points base_s base_rate _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
+    read -r w1 s1 c1 k1 < <(sweep "$spec" 1)
+    read -r w2 s2 c2 k2 < <(sweep "$spec" 2)
+    r2=$(run_command "$spec" 2)
+    awk -v rep="$rep" -v n="$points" -v b="$base_s" -v w1="$w1" -v c1="$c1" -v k1="$k1" \
+        -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v r2="$r2" 'BEGIN {
+      printf "rep %d: in-process %.0f/s | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
+        rep, n / b, b / w1, 100 * c1 / k1, 1e6 * c1 / n, b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n,
+        1e6 * (k2 - b) / n, r2, b / r2
+      print b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n, b / r2, 100 * c1 / k1 > "/dev/stderr"
+    }' 2>>"$work/ratios"
+  done
+  for col in 1 2 3 4 5 6; do cut -d' ' -f"$col" "$work/ratios" | median; done | paste -sd' ' | awk '{
+    printf "median of %s: 2 workers %.2fx submit-to-done, %.2fx steady; coordinator %.2f%% of the workers (%.2f us/sample), %.2f%% with 1 worker; hopsweep run --workers 2 %.2fx\n",
+      "'"$BENCH_REPS"' reps", $1, $2, $3, $4, $6, $5 }'
 done
 
-[ "${BENCH_1E6_SECONDS:-60}" -gt 0 ] || exit 0
+[ "$BENCH_1E6_SECONDS" -gt 0 ] || exit 0
 # 10^6 points: coordinator memory while the sweep runs (the grid is never materialised).
 cat >"$work/big.toml" <<'TOML'
 name = "bench-1e6"
@@ -64,16 +115,15 @@ theta0 = { from = 5.0, to = 29.75, step = 0.05 }
 rtol = 1e-9
 TOML
 rm -f "$work"/r.db*
-"$coordinator" --db "$work/r.db" >"$work/c.log" 2>&1 & c=$!
+"$coordinator" --db "$work/r.db" >"$work/c.log" 2>&1 & c=$!; started+=("$c")
 pids=()
-for i in 1 2; do "$worker" --threads 1 --id "m$i" >"$work/m$i.log" 2>&1 & pids+=($!); done
+for i in 1 2; do "$worker" --threads 1 --id "m$i" >"$work/m$i.log" 2>&1 & pids+=($!); started+=($!); done
 sleep 1.5
 id=$("$hopsweep" submit "$work/big.toml" --timeout 20)
-for s in $(seq 1 "${BENCH_1E6_SECONDS:-60}"); do
+for s in $(seq 1 "$BENCH_1E6_SECONDS"); do
   sleep 1
   [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ] && break
 done
 done_points=$(sqlite3 "$work/r.db" "SELECT count(*) FROM sweep_points WHERE sweep_id='$id'")
 printf "10^6-point sweep: coordinator peak RSS %.1f MB after %s of 1000000 points\n" "$(rss_of "$c")" "$done_points"
-kill "${pids[@]}" "$c"; wait 2>/dev/null || true
 INNER
