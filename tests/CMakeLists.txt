@@ -64,6 +64,7 @@ hopsweep_add_integration_test(bad_spec 19)
 hopsweep_add_integration_test(malformed 21)
 hopsweep_add_integration_test(client 23)
 hopsweep_add_integration_test(multihost 25)
+hopsweep_add_integration_test(disk_full 27)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -16,7 +16,7 @@ build=$(cd "${1:-build}" && pwd)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/hopsweep-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-exec env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" \
+env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" \
   BENCH_1E6_SECONDS="${BENCH_1E6_SECONDS:-60}" unshare -n bash -s "$build" "$src" "$work" <<'INNER'
 set -euo pipefail
 build=$1 src=$2 work=$3
