@@ -423,7 +423,7 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
       insert.Bind(i++, r.provenance.wall_time_us);
       insert.Bind(i++, now);
     }
-    insert.Run();
+    insert.RunToBeRebound();
   }
   // Grid points (and adaptive optima) link the sweep's point; a search's other samples are
   // linked to the cell as its evaluations and are not counted as points.
@@ -492,7 +492,7 @@ std::uint64_t ResultsStore::LinkRows(StatementKind kind, const std::string& swee
       link.Bind(2 + 2 * static_cast<int>(row), static_cast<std::int64_t>(idx))
           .Bind(3 + 2 * static_cast<int>(row), KeyColumn(key));
     }
-    link.Run();
+    link.RunToBeRebound();
     changed += static_cast<std::uint64_t>(db_.Changes());
   }
   return changed;

@@ -21,10 +21,8 @@ Database::Database(const std::string& path, Mode mode) {
 
 Database::~Database() { sqlite3_close(db_); }
 
-void Database::Check(int code, const char* what) const {
-  if (code != SQLITE_OK && code != SQLITE_ROW && code != SQLITE_DONE) {
-    throw StoreError(std::string(what) + ": " + sqlite3_errmsg(db_));
-  }
+void Database::Fail(const char* what) const {
+  throw StoreError(std::string(what) + ": " + sqlite3_errmsg(db_));
 }
 
 void Database::Execute(const std::string& sql) {
@@ -41,16 +39,6 @@ Statement Database::Prepare(const std::string& sql) {
   sqlite3_stmt* stmt = nullptr;
   Check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr), "prepare");
   return Statement(*this, stmt);
-}
-
-Statement& Statement::Bind(int index, double value) {
-  db_->Check(sqlite3_bind_double(stmt_, index, value), "bind");
-  return *this;
-}
-
-Statement& Statement::Bind(int index, std::int64_t value) {
-  db_->Check(sqlite3_bind_int64(stmt_, index, value), "bind");
-  return *this;
 }
 
 Statement& Statement::Bind(int index, const std::string& value) {
@@ -86,6 +74,11 @@ bool Statement::Step() {
 void Statement::Run() {
   Step();
   Reset();
+}
+
+void Statement::RunToBeRebound() {
+  Step();
+  sqlite3_reset(stmt_);
 }
 
 void Statement::Reset() {

@@ -32,7 +32,11 @@ class Database {
   Statement Prepare(const std::string& sql);
   std::int64_t Changes() const { return sqlite3_changes64(db_); }
   sqlite3* get() const { return db_; }
-  void Check(int code, const char* what) const;
+  // Inline: the write path checks ~45 bind calls per sample.
+  void Check(int code, const char* what) const {
+    if (code != SQLITE_OK && code != SQLITE_ROW && code != SQLITE_DONE) [[unlikely]] Fail(what);
+  }
+  [[noreturn]] void Fail(const char* what) const;
 
  private:
   sqlite3* db_ = nullptr;
@@ -46,8 +50,14 @@ class Statement {
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
 
-  Statement& Bind(int index, double value);
-  Statement& Bind(int index, std::int64_t value);
+  Statement& Bind(int index, double value) {
+    db_->Check(sqlite3_bind_double(stmt_, index, value), "bind");
+    return *this;
+  }
+  Statement& Bind(int index, std::int64_t value) {
+    db_->Check(sqlite3_bind_int64(stmt_, index, value), "bind");
+    return *this;
+  }
   Statement& Bind(int index, const std::string& value);
   // The text must stay alive and unchanged until the statement is stepped (no copy is made).
   Statement& BindStatic(int index, std::string_view value);
@@ -60,6 +70,10 @@ class Statement {
   bool Step();
   // Steps a statement that returns no rows, then resets it for the next use.
   void Run();
+  // Run() for a cached statement whose every parameter is bound again before its next run: the
+  // old bindings are left in place instead of cleared (clearing ~1,300 parameters per 32-row
+  // INSERT was 3% of the coordinator's instructions per sample).
+  void RunToBeRebound();
   void Reset();
 
   double Double(int column) const { return sqlite3_column_double(stmt_, column); }
