@@ -35,6 +35,7 @@ hopsweep_add_test(client/report_command LIBS hopsweep_client)
 hopsweep_add_test(coordinator/spec/sweep_spec LIBS hopsweep_spec)
 hopsweep_add_test(coordinator/spec/point_key LIBS hopsweep_spec)
 hopsweep_add_test(coordinator/store/results_store LIBS hopsweep_store hopsweep_spec)
+hopsweep_add_test(coordinator/store/row_source_table LIBS hopsweep_store)
 hopsweep_add_test(coordinator/store/where_filter LIBS hopsweep_store)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
 

@@ -2,6 +2,7 @@
 find_package(SQLite3 REQUIRED)
 add_library(hopsweep_store
   results_store.cc
+  row_source_table.cc
   sweep_json.cc
   sqlite.cc
   where_filter.cc

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "coordinator/spec/point_key.h"
+#include "coordinator/store/row_source_table.h"
 #include "worker/model/sample_fields.h"
 
 namespace hopsweep::store {
@@ -111,30 +112,63 @@ std::string SampleRowsViewSql() {
   return sql;
 }
 
-// "(?a,?b,...),(...)" for `rows` rows of `columns` numbered parameters, starting at `first`,
-// with parameter 1 shared by every row when `shared_first` (the sweep id).
-std::string NumberedRows(std::size_t rows, std::size_t columns, bool shared_first) {
-  std::string sql;
-  int next = shared_first ? 2 : 1;
-  for (std::size_t r = 0; r < rows; ++r) {
-    sql += r == 0 ? "(" : ",(";
-    for (std::size_t c = 0; c < columns; ++c) {
-      if (c > 0) sql += ",";
-      if (shared_first && c == 0) { sql += "?1"; continue; }
-      sql += "?" + std::to_string(next++);
-    }
-    sql += ")";
+std::int64_t KeyColumn(std::uint64_t key) { return static_cast<std::int64_t>(key); }
+
+constexpr const char* kSampleRowsTable = "hopsweep_sample_rows";
+
+std::string InsertSamplesSql() {
+  const std::vector<std::string> columns = SampleRowColumns();
+  std::string names, values;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    names += (c ? "," : "") + columns[c];
+    values += (c ? ",c" : "c") + std::to_string(c);
   }
-  return sql;
+  return "INSERT OR IGNORE INTO samples(" + names + ") SELECT " + values + " FROM " + kSampleRowsTable + "(?1)";
 }
 
-std::string InsertSamplesSql(std::size_t rows) {
-  const std::vector<std::string> columns = SampleRowColumns();
-  std::string names;
-  for (const std::string& c : columns) names += (names.empty() ? "" : ",") + c;
-  return "INSERT OR IGNORE INTO samples(" + names + ") VALUES" +
-         NumberedRows(rows, columns.size(), false);
-}
+// The rows Record inserts, in SampleRowColumns() order, read by SQLite from the batch itself.
+class SampleRows : public RowSource {
+ public:
+  SampleRows(std::span<const RecordedSample> samples, std::span<const std::int64_t> provenance,
+             std::span<const std::int64_t> cells, double created_at)
+      : samples_(samples), provenance_(provenance), cells_(cells), created_at_(created_at),
+        fields_(model::SampleFields()), has_gait_(samples.size()) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      has_gait_[i] = samples[i].status == "ok" || samples[i].status == "motor_saturates";
+    }
+  }
+  std::size_t RowCount() const override { return samples_.size(); }
+  void Column(std::size_t row, int column, sqlite3_context* out) const override {
+    const RecordedSample& r = samples_[row];
+    const int f = column - kFirstField;
+    const int field_count = static_cast<int>(fields_.size());
+    if (f >= 0 && f < field_count) {
+      const bool known = static_cast<std::size_t>(f) < r.values.size() && (has_gait_[row] || !fields_[f].gait_only);
+      if (known) sqlite3_result_double(out, r.values[f]);
+      else sqlite3_result_null(out);
+      return;
+    }
+    switch (column < kFirstField ? column : column - field_count) {  // the columns after the fields: 5..8
+      case 0: sqlite3_result_int64(out, KeyColumn(r.key)); break;
+      case 1: sqlite3_result_int64(out, cells_[row]); break;
+      case 2: sqlite3_result_double(out, r.gait.touchdown_angle_rad * kRadToDeg); break;
+      case 3: sqlite3_result_text(out, r.status.data(), static_cast<int>(r.status.size()), SQLITE_STATIC); break;
+      case 4: sqlite3_result_text(out, r.message.data(), static_cast<int>(r.message.size()), SQLITE_STATIC); break;
+      case 5: sqlite3_result_int64(out, provenance_[row]); break;
+      case 6: sqlite3_result_int64(out, HOPSWEEP_MODEL_VERSION); break;
+      case 7: sqlite3_result_double(out, r.provenance.wall_time_us); break;
+      default: sqlite3_result_double(out, created_at_); break;
+    }
+  }
+
+ private:
+  static constexpr int kFirstField = 5;  // key, cell, theta0_deg, status, message, then the fields
+  std::span<const RecordedSample> samples_;
+  std::span<const std::int64_t> provenance_, cells_;
+  double created_at_;
+  std::span<const model::SampleField> fields_;
+  std::vector<char> has_gait_;  // per row: outputs that need a gait are stored
+};
 
 std::string InsertCellSql() {
   std::string names = "cell_key", marks = "?";
@@ -144,19 +178,29 @@ std::string InsertCellSql() {
   return "INSERT OR IGNORE INTO cells(" + names + ") VALUES(" + marks + ")";
 }
 
-std::string LinkPointsSql(std::size_t rows, const std::string& table) {
-  return "INSERT OR IGNORE INTO " + table + "(sweep_id, idx, key) VALUES" + NumberedRows(rows, 3, true);
+constexpr const char* kLinkRowsTable = "hopsweep_link_rows";
+
+// (idx, key) rows linked to sweep ?2: all of them, or (`only_stored`) those whose key is in
+// samples already, i.e. a point an earlier sweep computed.
+std::string LinkRowsSql(const std::string& table, bool only_stored) {
+  std::string sql = "INSERT OR IGNORE INTO " + table + "(sweep_id, idx, key) SELECT ?2, v.c0, v.c1 FROM " +
+                    kLinkRowsTable + "(?1) AS v";
+  if (only_stored) sql += " WHERE EXISTS (SELECT 1 FROM samples s WHERE s.key = v.c1)";
+  return sql;
 }
 
-std::string LinkExistingSql(std::size_t rows) {
-  // The VALUES rows are (idx, key); only keys already in samples are linked.
-  std::string values;
-  for (std::size_t r = 0; r < rows; ++r) {
-    values += (r == 0 ? "(?" : ",(?") + std::to_string(2 + 2 * r) + ",?" + std::to_string(3 + 2 * r) + ")";
+// (idx, key) pairs as rows c0, c1.
+class LinkRowSource : public RowSource {
+ public:
+  explicit LinkRowSource(std::span<const std::pair<std::uint64_t, std::uint64_t>> rows) : rows_(rows) {}
+  std::size_t RowCount() const override { return rows_.size(); }
+  void Column(std::size_t row, int column, sqlite3_context* out) const override {
+    sqlite3_result_int64(out, column == 0 ? static_cast<std::int64_t>(rows_[row].first) : KeyColumn(rows_[row].second));
   }
-  return "INSERT OR IGNORE INTO sweep_points(sweep_id, idx, key) SELECT ?1, v.column1, v.column2 "
-         "FROM (VALUES" + values + ") AS v WHERE EXISTS (SELECT 1 FROM samples s WHERE s.key = v.column2)";
-}
+
+ private:
+  std::span<const std::pair<std::uint64_t, std::uint64_t>> rows_;
+};
 
 void BindValue(Statement& s, int index, const Value& v) {
   if (const double* d = std::get_if<double>(&v)) s.Bind(index, *d);
@@ -164,7 +208,6 @@ void BindValue(Statement& s, int index, const Value& v) {
   else s.BindNull(index);
 }
 
-std::int64_t KeyColumn(std::uint64_t key) { return static_cast<std::int64_t>(key); }
 
 }  // namespace
 
@@ -186,6 +229,8 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
   // write system call, and on this VM the calls, not the bytes, were half the coordinator's
   // kernel time (scheduler_bench: 4.7 -> 4.0 us/sample, 10.5k -> 2.7k pwrite calls per 40k
   // samples). Larger pages cost little write amplification because keys cluster by theta0 line.
+  RegisterRowSourceTable(db_.get(), kSampleRowsTable, static_cast<int>(SampleRowColumns().size()));
+  RegisterRowSourceTable(db_.get(), kLinkRowsTable, 2);
   db_.Execute("PRAGMA page_size=16384");
   db_.Execute("PRAGMA journal_mode=WAL");
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
@@ -330,19 +375,19 @@ void ResultsStore::WriteScope::Done() {
   store_.CommitIfDue();
 }
 
-Statement& ResultsStore::CachedStatement(StatementKind kind, std::size_t rows) {
-  auto it = statements_.find({kind, rows});
+Statement& ResultsStore::CachedStatement(StatementKind kind) {
+  auto it = statements_.find(kind);
   if (it != statements_.end()) return it->second;
   std::string sql;
   switch (kind) {
-    case StatementKind::kInsertSamples: sql = InsertSamplesSql(rows); break;
-    case StatementKind::kLinkPoints: sql = LinkPointsSql(rows, "sweep_points"); break;
-    case StatementKind::kLinkEvaluations: sql = LinkPointsSql(rows, "evaluations"); break;
-    case StatementKind::kLinkExisting: sql = LinkExistingSql(rows); break;
+    case StatementKind::kInsertSamples: sql = InsertSamplesSql(); break;
+    case StatementKind::kLinkPoints: sql = LinkRowsSql("sweep_points", false); break;
+    case StatementKind::kLinkEvaluations: sql = LinkRowsSql("evaluations", false); break;
+    case StatementKind::kLinkExisting: sql = LinkRowsSql("sweep_points", true); break;
     case StatementKind::kInsertCell: sql = InsertCellSql(); break;
     case StatementKind::kSelectCell: sql = "SELECT id FROM cells WHERE cell_key = ?"; break;
   }
-  return statements_.emplace(std::make_pair(kind, rows), db_.Prepare(sql)).first->second;
+  return statements_.emplace(kind, db_.Prepare(sql)).first->second;
 }
 
 std::int64_t ResultsStore::ProvenanceId(const Provenance& p) {
@@ -366,14 +411,14 @@ std::int64_t ResultsStore::CellId(const RecordedSample& sample) {
   const model::GaitParams& gait = sample.gait;
   const std::uint64_t cell_key = sample.cell_key != 0 ? sample.cell_key : spec::CellHash(params, gait);
   if (auto it = cell_ids_.find(cell_key); it != cell_ids_.end()) return it->second;
-  Statement& insert = CachedStatement(StatementKind::kInsertCell, 1);
+  Statement& insert = CachedStatement(StatementKind::kInsertCell);
   insert.Bind(1, KeyColumn(cell_key));
   int i = 2;
   for (const ParamColumn& c : kParamColumns) {
     if (IsCellColumn(c)) BindValue(insert, i++, c.get(params, gait));
   }
   insert.Run();
-  Statement& select = CachedStatement(StatementKind::kSelectCell, 1);
+  Statement& select = CachedStatement(StatementKind::kSelectCell);
   select.Bind(1, KeyColumn(cell_key));
   select.Step();
   const std::int64_t id = select.Int(0);
@@ -385,14 +430,13 @@ std::int64_t ResultsStore::CellId(const RecordedSample& sample) {
 ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
                                                 std::span<const RecordedSample> samples,
                                                 std::span<const SearchRow> searches) {
-  // Rows go in kRowsPerStatement at a time: SQLite's fixed cost per statement execution
-  // (halt, reset, journal bookkeeping) was a third of the coordinator's cost per sample when
-  // every row was its own INSERT (tests/bench/scheduler_bench, docs/benchmarks.md).
+  // A whole batch per statement: SQLite's fixed cost per statement execution (halt, reset,
+  // journal bookkeeping) was a third of the coordinator's cost per sample when every row was its
+  // own INSERT, and binding each value as a parameter a quarter of what was left
+  // (tests/bench/scheduler_bench, docs/benchmarks.md).
   BatchOutcome outcome;
   WriteScope scope(*this);
   const double now = Now();
-  const auto fields = model::SampleFields();
-  static const int row_width = static_cast<int>(SampleRowColumns().size());
   std::vector<std::int64_t> provenance(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const bool same = i > 0 && samples[i].provenance.worker_id == samples[i - 1].provenance.worker_id &&
@@ -400,31 +444,14 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
                       samples[i].provenance.build_version == samples[i - 1].provenance.build_version;
     provenance[i] = same ? provenance[i - 1] : ProvenanceId(samples[i].provenance);
   }
-  for (std::size_t first = 0; first < samples.size(); first += kRowsPerStatement) {
-    const std::size_t rows = std::min(kRowsPerStatement, samples.size() - first);
-    Statement& insert = CachedStatement(StatementKind::kInsertSamples, rows);
-    for (std::size_t row = 0; row < rows; ++row) {
-      const RecordedSample& r = samples[first + row];
-      // Strings are bound without copies: `samples` outlives the step.
-      int i = 1 + static_cast<int>(row) * row_width;
-      insert.Bind(i++, KeyColumn(r.key));
-      insert.Bind(i++, CellId(r));
-      insert.Bind(i++, r.gait.touchdown_angle_rad * kRadToDeg);
-      insert.BindStatic(i++, r.status);
-      insert.BindStatic(i++, r.message);
-      const bool has_gait = r.status == "ok" || r.status == "motor_saturates";
-      for (std::size_t f = 0; f < fields.size(); ++f) {
-        const bool known = f < r.values.size() && (has_gait || !fields[f].gait_only);
-        if (known) insert.Bind(i++, r.values[f]);
-        else insert.BindNull(i++);
-      }
-      insert.Bind(i++, provenance[first + row]);
-      insert.Bind(i++, static_cast<std::int64_t>(HOPSWEEP_MODEL_VERSION));
-      insert.Bind(i++, r.provenance.wall_time_us);
-      insert.Bind(i++, now);
-    }
-    insert.RunToBeRebound();
-  }
+  std::vector<std::int64_t> cells(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) cells[i] = CellId(samples[i]);
+  // One INSERT reads the whole batch from memory (SampleRows); strings are passed without
+  // copies, since `samples` outlives the statement.
+  const SampleRows rows(samples, provenance, cells, now);
+  Statement& insert = CachedStatement(StatementKind::kInsertSamples);
+  insert.BindRowSource(1, &rows);
+  insert.RunToBeRebound();
   // Grid points (and adaptive optima) link the sweep's point; a search's other samples are
   // linked to the cell as its evaluations and are not counted as points.
   std::vector<std::pair<std::uint64_t, std::uint64_t>> points, evaluations;
@@ -481,21 +508,13 @@ std::map<std::uint64_t, SearchRow> ResultsStore::Searches(const std::string& swe
 
 std::uint64_t ResultsStore::LinkRows(StatementKind kind, const std::string& sweep_id,
                                      std::span<const std::pair<std::uint64_t, std::uint64_t>> rows) {
-  // (sweep_id, idx, key) rows, kRowsPerStatement per execution; returns the rows inserted.
-  std::uint64_t changed = 0;
-  for (std::size_t first = 0; first < rows.size(); first += kRowsPerStatement) {
-    const std::size_t count = std::min(kRowsPerStatement, rows.size() - first);
-    Statement& link = CachedStatement(kind, count);
-    link.BindStatic(1, sweep_id);
-    for (std::size_t row = 0; row < count; ++row) {
-      const auto& [idx, key] = rows[first + row];
-      link.Bind(2 + 2 * static_cast<int>(row), static_cast<std::int64_t>(idx))
-          .Bind(3 + 2 * static_cast<int>(row), KeyColumn(key));
-    }
-    link.RunToBeRebound();
-    changed += static_cast<std::uint64_t>(db_.Changes());
-  }
-  return changed;
+  // (sweep_id, idx, key) rows, in one statement; returns the rows inserted.
+  if (rows.empty()) return 0;
+  const LinkRowSource source(rows);
+  Statement& link = CachedStatement(kind);
+  link.BindRowSource(1, &source).BindStatic(2, sweep_id);
+  link.RunToBeRebound();
+  return static_cast<std::uint64_t>(db_.Changes());
 }
 
 std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id,
@@ -508,7 +527,7 @@ std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id,
 
 bool ResultsStore::HasCell(std::uint64_t cell_key) {
   if (cell_ids_.count(cell_key) > 0) return true;
-  Statement& select = CachedStatement(StatementKind::kSelectCell, 1);
+  Statement& select = CachedStatement(StatementKind::kSelectCell);
   select.Bind(1, KeyColumn(cell_key));
   const bool stored = select.Step();
   if (stored) cell_ids_.emplace(cell_key, select.Int(0));

@@ -173,9 +173,7 @@ class ResultsStore {
   enum class StatementKind {
     kInsertSamples, kLinkPoints, kLinkEvaluations, kLinkExisting, kInsertCell, kSelectCell
   };
-  // Rows per multi-row INSERT on the write path (32 x 42 parameters, far below SQLite's limit).
-  static constexpr std::size_t kRowsPerStatement = 32;
-  Statement& CachedStatement(StatementKind kind, std::size_t rows);
+  Statement& CachedStatement(StatementKind kind);
   std::uint64_t LinkRows(StatementKind kind, const std::string& sweep_id,
                          std::span<const std::pair<std::uint64_t, std::uint64_t>> rows);
   std::int64_t ProvenanceId(const Provenance& provenance);
@@ -185,7 +183,7 @@ class ResultsStore {
   double commit_interval_s_ = 0;
   bool in_transaction_ = false;
   double transaction_opened_at_ = 0;  // steady clock, s
-  std::map<std::pair<StatementKind, std::size_t>, Statement> statements_;
+  std::map<StatementKind, Statement> statements_;
   std::map<std::tuple<std::string, std::string, std::string>, std::int64_t> provenance_ids_;
   std::unordered_map<std::uint64_t, std::int64_t> cell_ids_;  // cell key -> cells.id
 };

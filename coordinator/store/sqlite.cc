@@ -1,5 +1,7 @@
 #include "coordinator/store/sqlite.h"
 
+#include "coordinator/store/row_source_table.h"
+
 namespace hopsweep::store {
 
 Database::Database(const std::string& path, Mode mode) {
@@ -50,6 +52,11 @@ Statement& Statement::Bind(int index, const std::string& value) {
 Statement& Statement::BindStatic(int index, std::string_view value) {
   db_->Check(sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()),
                                SQLITE_STATIC), "bind");
+  return *this;
+}
+
+Statement& Statement::BindRowSource(int index, const RowSource* source) {
+  db_->Check(store::BindRowSource(stmt_, index, source), "bind");
   return *this;
 }
 

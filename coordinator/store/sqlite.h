@@ -19,6 +19,7 @@ class StoreError : public std::runtime_error {
 };
 
 class Statement;
+class RowSource;
 
 class Database {
  public:
@@ -62,6 +63,8 @@ class Statement {
   // The text must stay alive and unchanged until the statement is stepped (no copy is made).
   Statement& BindStatic(int index, std::string_view value);
   Statement& BindNull(int index);
+  // `source` must outlive the statement's run (row_source_table.h).
+  Statement& BindRowSource(int index, const RowSource* source);
   Statement& Bind(int index, std::optional<double> value) {
     return value ? Bind(index, *value) : BindNull(index);
   }

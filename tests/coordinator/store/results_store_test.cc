@@ -389,6 +389,7 @@ TEST_F(ResultsStoreTest, QueryReturnsRecordedValuesInGridOrder) {
   EXPECT_EQ(Text(r0[ResultsStore::ColumnIndex("host")]), "host-a");
   EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("wall_time_us")]), 123.5);
   EXPECT_EQ(Number(r0[ResultsStore::ColumnIndex("model_version")]), HOPSWEEP_MODEL_VERSION);
+  EXPECT_GT(Number(r0[ResultsStore::ColumnIndex("created_at")]), 1577836800.0);  // Unix time, after 2020
 
   const auto& r1 = rows[1];
   EXPECT_EQ(Text(r1[ResultsStore::ColumnIndex("status")]), "ok");
