@@ -17,10 +17,10 @@
 
 namespace hopsweep::worker {
 
-// Results per message: a whole job (<= 512 samples, ~120 kB). Fewer, larger messages cut the
-// coordinator's CPU per sample by a quarter against 128 (docs/benchmarks.md); the reliable
-// writer fragments them.
-inline constexpr std::size_t kBatchSamples = 512;
+// Results per message: a whole job (<= 2048 samples, ~650 kB). Fewer, larger messages cut the
+// coordinator's CPU per sample: by a quarter from 128 to 512, and by another ~9% from 512 to
+// 2048 (docs/benchmarks.md). The reliable writer fragments them.
+inline constexpr std::size_t kBatchSamples = 2048;
 
 // One message's worth of results: samples, and for an adaptive job the searches' outcomes (in
 // the same batch as their samples, so a cell is recorded whole or not at all).

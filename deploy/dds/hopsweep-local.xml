@@ -8,6 +8,9 @@
       <transport_descriptor>
         <transport_id>hopsweep_shm</transport_id>
         <type>SHM</type>
+        <!-- 4 MiB (default 512 KiB): a result batch is up to ~650 kB, and a full segment drops
+             fragments that the reliable writer must then send again. -->
+        <segment_size>4194304</segment_size>
       </transport_descriptor>
       <transport_descriptor>
         <!-- UDP on the loopback interface only: nothing leaves this machine. -->

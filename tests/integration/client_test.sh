@@ -42,5 +42,8 @@ wait_until 20 test "$(sweep_state "$db" "$big")" = cancelled
 sleep 1
 before=$(done_points "$db" "$big")
 sleep 2
-[ "$(done_points "$db" "$big")" -le $((before + 1100)) ] || fail "cancelled sweep kept being scheduled"
+# Jobs already handed out still land (2 workers x 2 jobs of 20 lines x 101 points); nothing
+# else may: two workers store ~30k points in 2 s.
+in_flight=$((2 * 2 * 2020))
+[ "$(done_points "$db" "$big")" -le $((before + in_flight)) ] || fail "cancelled sweep kept being scheduled"
 pass "cancel stops a running sweep"

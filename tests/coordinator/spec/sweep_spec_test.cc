@@ -640,18 +640,19 @@ TEST(JobPlan, ManyShapesArePartitionedIntoWholeLines) {
 
 TEST(JobPlan, LargeSweepJobsAreNearTheTarget) {
   const SweepSpec spec = SpecWithLines(1000, 51);
-  // 512 / 51 = 10 lines per job.
-  EXPECT_EQ(JobSize(spec), 510u);
-  EXPECT_EQ(JobCount(spec), 100u);
+  // 2048 / 51 = 40 lines per job.
+  static_assert(kTargetJobPoints == 2048);
+  EXPECT_EQ(JobSize(spec), 2040u);
+  EXPECT_EQ(JobCount(spec), 25u);
   const JobRange last = JobAt(spec, JobCount(spec) - 1);
   EXPECT_EQ(last.end, spec.total_points);
 }
 
 TEST(JobPlan, LastJobIsClippedToTheGrid) {
-  const SweepSpec spec = SpecWithLines(1001, 51);  // 1001 lines, 10 per job
-  EXPECT_EQ(JobCount(spec), 101u);
-  const JobRange last = JobAt(spec, 100);
-  EXPECT_EQ(last.begin, 100u * 510u);
+  const SweepSpec spec = SpecWithLines(1001, 51);  // 1001 lines, 40 per job
+  EXPECT_EQ(JobCount(spec), 26u);
+  const JobRange last = JobAt(spec, 25);
+  EXPECT_EQ(last.begin, 25u * 2040u);
   EXPECT_EQ(last.end, 1001u * 51u);
 }
 
@@ -664,8 +665,8 @@ h = 0.57
 theta0 = { linspace = [5.0, 30.0, 100] }
 )";
   const SweepSpec spec = Parse(text);
-  EXPECT_EQ(JobSize(spec), 500u);
-  EXPECT_EQ(JobCount(spec), 200'000u);
+  EXPECT_EQ(JobSize(spec), 2000u);  // 20 lines of 100
+  EXPECT_EQ(JobCount(spec), 50'000u);
   ExpectJobsPartitionTheGrid(spec);
 }
 
