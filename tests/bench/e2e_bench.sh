@@ -24,7 +24,7 @@ ip link set lo up
 export HOPSWEEP_DOMAIN=31
 hopsweep=$build/client/hopsweep coordinator=$build/coordinator/hopsweep-coordinator worker=$build/worker/hopsweep-worker
 started=()
-cleanup() { for p in "${started[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+cleanup() { for p in "${started[@]}"; do kill -9 "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }  # SIGKILL: a worker told to stop (SIGTERM) would wait up to 30 s for the coordinator it lost
 trap cleanup EXIT
 
 cpu_ns() {  # CPU time of every thread of a process, ns
@@ -37,8 +37,9 @@ median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (
 
 # One sweep on a running coordinator and n single-thread workers. Prints
 #   wall_s steady_per_s coordinator_cpu_s workers_cpu_s
-# wall: submit (a new client process, ~0.2-0.5 s of it DDS discovery) to done; steady: first
-# to last stored result; CPU: submit to done only (start-up is a service's fixed cost).
+# wall: submit (a new client process, 0.2-0.9 s of it DDS discovery) to done; accepted: the
+# coordinator's own created_at to finished_at; steady: first to last stored result; CPU: submit
+# to done only (start-up is a service's fixed cost).
 sweep() {
   local spec=$1 n=$2 c pids=() i id start end c0 c1 w0 w1
   rm -f "$work"/r.db*
@@ -51,13 +52,16 @@ sweep() {
   c0=$(cpu_ns "$c") w0=$(workers_ns)
   start=$(date +%s.%N)
   id=$("$hopsweep" submit "$spec" --timeout 20)
-  until [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ]; do sleep 0.02; done
-  end=$(date +%s.%N)
+  # Polled slowly: each poll is a new sqlite3 process, and at 50 polls/s those took ~20 % of a
+  # core from the workers. The end time is the coordinator's own finished_at, not the poll's.
+  until [ "$(sqlite3 "$work/r.db" "SELECT state FROM sweeps WHERE id='$id'")" = done ]; do sleep 0.25; done
+  read -r accepted end < <(sqlite3 -separator ' ' "$work/r.db" "SELECT created_at, finished_at FROM sweeps WHERE id='$id'")
   c1=$(cpu_ns "$c") w1=$(workers_ns)
   local span
   span=$(sqlite3 "$work/r.db" "SELECT max(created_at) - min(created_at) FROM samples")
   kill "${pids[@]}" "$c"; wait "${pids[@]}" "$c" 2>/dev/null || true
-  awk -v s="$start" -v e="$end" -v span="$span" -v c=$((c1 - c0)) -v w=$((w1 - w0)) 'BEGIN {printf "%.3f %.3f %.4f %.4f\n", e - s, span, c / 1e9, w / 1e9}'
+  awk -v s="$start" -v a="$accepted" -v e="$end" -v span="$span" -v c=$((c1 - c0)) -v w=$((w1 - w0)) \
+    'BEGIN {printf "%.3f %.3f %.4f %.4f %.3f\n", e - s, span, c / 1e9, w / 1e9, e - a}'
 }
 
 # `hopsweep run SPEC --workers n`, the whole command (coordinator, workers, discovery, exit).
@@ -84,20 +88,20 @@ for spec in "${specs[@]}"; do
   : >"$work/ratios"
   for rep in $(seq 1 "$BENCH_REPS"); do
     read -r points base_s base_rate _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
-    read -r w1 s1 c1 k1 < <(sweep "$spec" 1)
-    read -r w2 s2 c2 k2 < <(sweep "$spec" 2)
+    read -r w1 s1 c1 k1 _ < <(sweep "$spec" 1)
+    read -r w2 s2 c2 k2 a2 < <(sweep "$spec" 2)
     r2=$(run_command "$spec" 2)
     awk -v rep="$rep" -v n="$points" -v b="$base_s" -v w1="$w1" -v c1="$c1" -v k1="$k1" \
-        -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v r2="$r2" 'BEGIN {
-      printf "rep %d: in-process %.0f/s | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
-        rep, n / b, b / w1, 100 * c1 / k1, 1e6 * c1 / n, b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n,
+        -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v a2="$a2" -v r2="$r2" 'BEGIN {
+      printf "rep %d: in-process %.0f/s | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
+        rep, n / b, b / w1, 100 * c1 / k1, 1e6 * c1 / n, b / w2, b / a2, b / s2, 100 * c2 / k2, 1e6 * c2 / n,
         1e6 * (k2 - b) / n, r2, b / r2
-      print b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n, b / r2, 100 * c1 / k1 > "/dev/stderr"
+      print b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n, b / r2, 100 * c1 / k1, b / a2 > "/dev/stderr"
     }' 2>>"$work/ratios"
   done
-  for col in 1 2 3 4 5 6; do cut -d' ' -f"$col" "$work/ratios" | median; done | paste -sd' ' | awk '{
-    printf "median of %s: 2 workers %.2fx submit-to-done, %.2fx steady; coordinator %.2f%% of the workers (%.2f us/sample), %.2f%% with 1 worker; hopsweep run --workers 2 %.2fx\n",
-      "'"$BENCH_REPS"' reps", $1, $2, $3, $4, $6, $5 }'
+  for col in 1 2 3 4 5 6 7; do cut -d' ' -f"$col" "$work/ratios" | median; done | paste -sd' ' | awk '{
+    printf "median of %s: 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady; coordinator %.2f%% of the workers (%.2f us/sample), %.2f%% with 1 worker; hopsweep run --workers 2 %.2fx\n",
+      "'"$BENCH_REPS"' reps", $1, $7, $2, $3, $4, $6, $5 }'
 done
 
 [ "$BENCH_1E6_SECONDS" -gt 0 ] || exit 0

@@ -31,8 +31,8 @@ class InboxTransport : public coordinator::JobTransport {
   std::vector<coordinator::Assignment> inbox;
 };
 
-// Batches as a worker sends them (worker/job_runner.h: up to 512 samples per message).
-constexpr std::size_t kBatchSamples = 512;
+// Batches as a worker sends them (worker/job_runner.h: up to 2048 samples per message).
+constexpr std::size_t kBatchSamples = 2048;
 
 coordinator::ResultSample FabricatedSample(std::uint64_t idx, std::uint32_t offset) {
   coordinator::ResultSample s;
