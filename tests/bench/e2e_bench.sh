@@ -8,6 +8,9 @@
 #                           from minute to minute), and the summary gives the median of each ratio
 #   BENCH_RTOL=1e-10        also run the same grid at this rtol (the default solver tolerance;
 #                           the spec's own is 1e-9); empty to skip
+#   BENCH_LARGE=1           also run the grid with 4x the masses (161,600 points, rtol 1e-9): the
+#                           fixed start of a sweep (client discovery, the first job) weighs a
+#                           quarter as much; 0 to skip
 #   BENCH_1E6_SECONDS=60    how long to run the 10^6-point memory check; 0 to skip
 # CPU times come from /proc/PID/task/*/schedstat (nanoseconds on the CPU), not from the 10 ms
 # ticks of /proc/PID/stat, which were +-4 % of the coordinator's total here.
@@ -16,7 +19,7 @@ build=$(cd "${1:-build}" && pwd)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/hopsweep-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" \
+env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" BENCH_LARGE="${BENCH_LARGE:-1}" \
   BENCH_1E6_SECONDS="${BENCH_1E6_SECONDS:-60}" unshare -n bash -s "$build" "$src" "$work" <<'INNER'
 set -euo pipefail
 build=$1 src=$2 work=$3
@@ -80,6 +83,11 @@ if [ -n "$BENCH_RTOL" ]; then
   sed "s/^rtol = .*/rtol = $BENCH_RTOL/" "$work/spec.toml" >"$work/spec-rtol.toml"
   grep -q "^rtol = $BENCH_RTOL" "$work/spec-rtol.toml"
   specs+=("$work/spec-rtol.toml")
+fi
+if [ "$BENCH_LARGE" = 1 ]; then
+  sed 's/^m = { linspace = \[8.0, 12.0, 10\] }/m = { linspace = [8.0, 12.0, 40] }/' "$work/spec.toml" >"$work/spec-large.toml"
+  grep -q "^m = { linspace = \[8.0, 12.0, 40\] }" "$work/spec-large.toml"
+  specs+=("$work/spec-large.toml")
 fi
 
 for spec in "${specs[@]}"; do
