@@ -296,13 +296,13 @@ int RunFit(const AnalysisCommand& c, std::ostream& out) {
   if (c.fit_model != "global" && c.fit_model != "powerlaw" && c.fit_model != "surface") {
     throw model::ValidationError("model", c.fit_model, "one of global|powerlaw|surface");
   }
-  SolverKind(c.solver);
+  const analysis::LeastSquaresSolver::Kind solver_kind = SolverKind(c.solver);
   if (!c.lambda.empty() && c.fit_model != "surface") throw CommandError("--lambda applies to --model surface only");
   const auto all = LoadOptima(c);
   if (c.fit_model == "surface") return RunSurfaceFit(c, all, out);
   const auto optima = OfPhysics(all, c.physics);
   const auto points = analysis::FitPointsOf(optima);
-  auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
+  auto solver = analysis::LeastSquaresSolver::Create(solver_kind);
   analysis::Fit fit;
   try {
     if (c.fit_model == "global") fit = analysis::FitGlobalFactor(points, *solver);
@@ -318,14 +318,15 @@ int RunFit(const AnalysisCommand& c, std::ostream& out) {
   file.cells = fit.observations;
   for (std::size_t j = 0; j < fit.names.size(); ++j) file.coefficients.push_back({fit.names[j], fit.values[j], fit.stderrs[j]});
   file.dropped_terms = fit.dropped;
+  // points holds, in order, the cells PrefactorFree accepts: the fitted ones, motor terms included.
+  std::size_t fitted = 0;
   for (const auto& o : optima) {
-    const auto an = PrefactorFree(o);
-    if (an) file.residuals.push_back(Residual(o, analysis::Predict(fit, {0.0, *an, o.m, o.k, o.h - o.L, o.L})));
+    if (PrefactorFree(o)) file.residuals.push_back(Residual(o, analysis::Predict(fit, points[fitted++])));
   }
   file.rms_relative_residual = fit.rms_relative_residual;
   file.max_abs_relative_residual = fit.max_abs_relative_residual;
   WriteFitOut(c, file);
-  ordered_json json = {{"model", c.fit_model}, {"solver", std::string(analysis::Name(SolverKind(c.solver)))},
+  ordered_json json = {{"model", c.fit_model}, {"solver", std::string(analysis::Name(solver_kind))},
                        {"cells", fit.observations}};
   for (std::size_t j = 0; j < fit.names.size(); ++j) {
     json[fit.names[j]] = fit.values[j];

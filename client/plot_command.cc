@@ -75,9 +75,7 @@ std::string Key(const std::map<std::string, std::string>& cell) {
 }
 
 double AxisValue(const analysis::CellOptimum& o, const std::string& axis) {
-  const auto it = o.cell.find(axis);
-  if (it == o.cell.end() || it->second.empty()) return kNaN;
-  return std::stod(it->second);
+  return analysis::CellNumber(o, axis, kNaN);
 }
 
 std::string Format(const char* format, double value) {

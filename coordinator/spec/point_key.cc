@@ -121,13 +121,8 @@ std::uint64_t Fmix64(std::uint64_t h) {
   return h;
 }
 
-std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
-                              const model::GaitParams& gait) {
-  return (cell_hash & kCellBits) | (Fmix64(Fnv1aOfCanonicalPoint(params, gait)) & ~kCellBits);
-}
-
 std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait) {
-  return PointHashInCell(CellHash(params, gait), params, gait);
+  return LineKeys(params, gait).PointHash(gait.touchdown_angle_rad);
 }
 
 LineKeys::LineKeys(const model::HopperParams& params, const model::GaitParams& gait) {

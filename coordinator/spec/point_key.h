@@ -33,13 +33,10 @@ std::uint64_t Fmix64(std::uint64_t h);
 // content hash, but the points of one theta0 line sit side by side in the store's key index,
 // so a commit rewrites a few index pages per line instead of one page per sample.
 std::uint64_t PointHash(const model::HopperParams& params, const model::GaitParams& gait);
-// The same, given CellHash() (computed once per line).
-std::uint64_t PointHashInCell(std::uint64_t cell_hash, const model::HopperParams& params,
-                              const model::GaitParams& gait);
 
 // The keys of the points of one theta0 line (a cell), from their theta0 alone: the encoding's
 // bytes before theta0 are hashed once per line. Equal to CellHash() and PointHash() of the
-// same point, bit for bit; the coordinator computes one key per point it schedules.
+// same point, bit for bit (PointHash is one LineKeys); the coordinator keeps one per line.
 class LineKeys {
  public:
   // Any point of the line: its theta0 is ignored.

@@ -451,7 +451,7 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
   const SampleRows rows(samples, provenance, cells, now);
   Statement& insert = CachedStatement(StatementKind::kInsertSamples);
   insert.BindRowSource(1, &rows);
-  insert.RunToBeRebound();
+  insert.Run();
   // Grid points (and adaptive optima) link the sweep's point; a search's other samples are
   // linked to the cell as its evaluations and are not counted as points.
   std::vector<std::pair<std::uint64_t, std::uint64_t>> points, evaluations;
@@ -513,7 +513,7 @@ std::uint64_t ResultsStore::LinkRows(StatementKind kind, const std::string& swee
   const LinkRowSource source(rows);
   Statement& link = CachedStatement(kind);
   link.BindRowSource(1, &source).BindStatic(2, sweep_id);
-  link.RunToBeRebound();
+  link.Run();
   return static_cast<std::uint64_t>(db_.Changes());
 }
 

@@ -83,11 +83,6 @@ void Statement::Run() {
   Reset();
 }
 
-void Statement::RunToBeRebound() {
-  Step();
-  sqlite3_reset(stmt_);
-}
-
 void Statement::Reset() {
   sqlite3_reset(stmt_);
   sqlite3_clear_bindings(stmt_);

@@ -33,7 +33,7 @@ class Database {
   Statement Prepare(const std::string& sql);
   std::int64_t Changes() const { return sqlite3_changes64(db_); }
   sqlite3* get() const { return db_; }
-  // Inline: the write path checks ~45 bind calls per sample.
+  // Inline: it runs after every bind and step.
   void Check(int code, const char* what) const {
     if (code != SQLITE_OK && code != SQLITE_ROW && code != SQLITE_DONE) [[unlikely]] Fail(what);
   }
@@ -73,10 +73,6 @@ class Statement {
   bool Step();
   // Steps a statement that returns no rows, then resets it for the next use.
   void Run();
-  // Run() for a cached statement whose every parameter is bound again before its next run: the
-  // old bindings are left in place instead of cleared (clearing ~1,300 parameters per 32-row
-  // INSERT was 3% of the coordinator's instructions per sample).
-  void RunToBeRebound();
   void Reset();
 
   double Double(int column) const { return sqlite3_column_double(stmt_, column); }

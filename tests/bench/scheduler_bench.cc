@@ -17,6 +17,7 @@
 
 #include "coordinator/coordinator.h"
 #include "coordinator/job_transport.h"
+#include "worker/job_runner.h"
 #include "coordinator/scheduler.h"
 #include "coordinator/store/results_store.h"
 #include "worker/model/sample_fields.h"
@@ -31,8 +32,8 @@ class InboxTransport : public coordinator::JobTransport {
   std::vector<coordinator::Assignment> inbox;
 };
 
-// Batches as a worker sends them (worker/job_runner.h: up to 2048 samples per message).
-constexpr std::size_t kBatchSamples = 2048;
+// Batches as a worker sends them: up to worker::kBatchSamples per message.
+using worker::kBatchSamples;
 
 coordinator::ResultSample FabricatedSample(std::uint64_t idx, std::uint32_t offset) {
   coordinator::ResultSample s;

@@ -14,7 +14,4 @@ wait_until 180 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
 pass "sweep completed after a worker was killed; every point stored once"
 
-"$HOPSWEEP" run "$WORK/spec.toml" --workers 2 --db "$WORK/clean.db" --domain $((HOPSWEEP_DOMAIN + 1)) \
-  >/dev/null 2>"$WORK/clean.log" || fail "fault-free run failed"
-check_same_values "$db" "$WORK/clean.db" "$BIG_TOTAL"
-pass "values equal the fault-free run"
+check_matches_fault_free_run "$WORK/spec.toml" "$db" "$BIG_TOTAL"

@@ -92,6 +92,16 @@ check_same_values() {
   [ "$differ" = 0 ] || fail "$differ points differ between the faulty and the fault-free run"
 }
 
+# check_matches_fault_free_run SPEC DB TOTAL: runs SPEC again with `hopsweep run` on a domain
+# of its own, fault-free, and checks DB's values against it (check_same_values).
+check_matches_fault_free_run() {
+  local spec=$1 db=$2 total=$3
+  "$HOPSWEEP" run "$spec" --workers 2 --db "$WORK/clean.db" --domain $((HOPSWEEP_DOMAIN + 1)) \
+    >/dev/null 2>"$WORK/clean.log" || fail "fault-free run failed"
+  check_same_values "$db" "$WORK/clean.db" "$total"
+  pass "values equal the fault-free run"
+}
+
 # The ~40k-point fault-injection spec (tests/integration/fault-sweep.toml).
 write_big_spec() { cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" "$1"; }
 BIG_TOTAL=40400

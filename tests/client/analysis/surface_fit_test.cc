@@ -53,6 +53,14 @@ SurfaceFitOptions OnNodes(std::optional<double> lambda) {
   return o;
 }
 
+// A fit through SuiteSparseQR with the fit's own nodes and a given smoothing weight.
+SurfaceFit FitWithLambda(const std::vector<SurfacePoint>& points, double lambda) {
+  auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
+  SurfaceFitOptions o;
+  o.lambda = lambda;
+  return FitCorrectionSurface(points, *solver, o);
+}
+
 // The node surface of a factor function: its values at the nodes.
 CorrectionSurface NodeSurface(double (*factor)(double, double)) {
   CorrectionSurface s;
@@ -76,10 +84,7 @@ TEST(SurfaceFit, AVaryingMotorIsASurfaceAxis) {
       points.push_back({{m, 10000.0, kL, kH, 0.04, ge, 4.0}, (1.2 + 0.001 * ge + 0.002 * m) * an, an});
     }
   }
-  auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
-  SurfaceFitOptions o;
-  o.lambda = 0.0;
-  const SurfaceFit fit = FitCorrectionSurface(points, *solver, o);
+  const SurfaceFit fit = FitWithLambda(points, 0.0);
   ASSERT_EQ(fit.surface.axes.size(), 2u);
   EXPECT_EQ(fit.surface.axes[0].name, "m");
   EXPECT_EQ(fit.surface.axes[1].name, "ge");
@@ -230,10 +235,7 @@ TEST(SurfaceFit, HutchinsonTraceAgreesWithTheExactTrace) {
 
 TEST(SurfaceFit, AConstantAxisIsDroppedAndReported) {
   const auto points = Scattered(50, SmoothFactor, 0.0, 9);  // L and h constant
-  auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
-  SurfaceFitOptions o;
-  o.lambda = 1.0;
-  const SurfaceFit fit = FitCorrectionSurface(points, *solver, o);
+  const SurfaceFit fit = FitWithLambda(points, 1.0);
   ASSERT_EQ(fit.surface.axes.size(), 2u);
   EXPECT_EQ(fit.surface.axes[0].name, "m");
   EXPECT_EQ(fit.surface.axes[1].name, "k");

@@ -96,7 +96,7 @@ TEST(PointKey, PointsOfOneCellShareTheTop16Bits) {
   b.touchdown_angle_rad = 0.3;
   EXPECT_EQ(PointHash(Slip(), a) >> 48, PointHash(Slip(), b) >> 48);
   EXPECT_NE(PointHash(Slip(), a), PointHash(Slip(), b));
-  EXPECT_EQ(PointHashInCell(CellHash(Slip(), a), Slip(), a), PointHash(Slip(), a));
+  EXPECT_EQ(LineKeys(Slip(), b).PointHash(a.touchdown_angle_rad), PointHash(Slip(), a));
 }
 
 TEST(PointKey, CanonicalPointContainsTheModelVersion) {
