@@ -74,10 +74,14 @@ int LocalWorkers::Alive() {
   return alive;
 }
 
-void LocalWorkers::Stop() {
+void LocalWorkers::SignalStop() {
   for (pid_t pid : pids_) {
     if (pid > 0) kill(pid, SIGTERM);
   }
+}
+
+void LocalWorkers::Stop() {
+  SignalStop();
   const auto deadline = std::chrono::steady_clock::now() + kStopGrace;
   while (Alive() > 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

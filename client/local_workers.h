@@ -19,6 +19,9 @@ class LocalWorkers {
 
   // Processes still running.
   int Alive();
+  // SIGTERM to every worker, without waiting.
+  void SignalStop();
+  // SIGTERM, then waits for them to exit (SIGKILL after a grace period).
   void Stop();
 
  private:

@@ -20,7 +20,8 @@ ProgressBar::ProgressBar() : tty_(isatty(STDERR_FILENO) != 0) {}
 void ProgressBar::Show(const ProgressLine& p, bool final) {
   const double now =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  if (!final && !tty_ && now - last_print_ < 2.0) return;
+  // A terminal is redrawn at most 10 times a second, a log written every 2 s.
+  if (!final && now - last_print_ < (tty_ ? 0.1 : 2.0)) return;
   last_print_ = now;
   constexpr int kWidth = 30;
   const double fraction = p.total ? static_cast<double>(p.done) / static_cast<double>(p.total) : 0.0;

@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -46,9 +47,13 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   options.scheduler.limits.max_points = c.max_points;
   options.scheduler.lease_ms = static_cast<std::uint32_t>(c.lease_s * 1000);
   const auto started = std::chrono::steady_clock::now();
-  coordinator::Coordinator coordinator(options);
-  coordinator.Start();
+  // The workers first: their processes load and create their participants while this one opens
+  // the database and creates the coordinator's; a worker that starts before the coordinator
+  // simply discovers it a moment later.
   LocalWorkers workers(c.workers, c.threads_per_worker, options.dds.domain_id, c.dds.profile);
+  auto coordinator_owner = std::make_unique<coordinator::Coordinator>(options);
+  coordinator::Coordinator& coordinator = *coordinator_owner;
+  coordinator.Start();
 
   const coordinator::SubmitResult submitted = coordinator.Submit(text.str(), c.spec_path);
   if (!submitted.ok) throw CommandError(submitted.error);
@@ -71,13 +76,18 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
     if (workers.Alive() == 0) {
       throw CommandError("every worker process exited before the sweep finished (see their messages above)");
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // A status is one hop through the coordinator's queue: polling often costs nothing and
+    // ends the command within 20 ms of the sweep.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const coordinator::CoordinatorStatus final_status = coordinator.Status();
+  // Both sides shut down at once (each takes ~0.15 s, mostly Fast DDS tearing down its
+  // participant): the workers have nothing left to deliver, and the coordinator has stored it all.
+  workers.SignalStop();
+  coordinator_owner.reset();
   workers.Stop();
-  coordinator.Stop();
 
   char line[512];
   std::snprintf(line, sizeof line,

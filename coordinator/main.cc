@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "coordinator/coordinator.h"
+#include "idl/participant.h"
 
 // hopsweep-coordinator: schedules sweeps for the workers on the DDS domain and records their
 // results in one SQLite file. Runs until SIGTERM or SIGINT; restart it on the same --db and
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     coordinator.Stop();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hopsweep-coordinator: %s\n", e.what());
-    return 1;
+    return hopsweep::dds::FinishProcess(1);
   }
-  return 0;
+  return hopsweep::dds::FinishProcess(0);
 }

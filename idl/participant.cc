@@ -1,6 +1,9 @@
 #include "idl/participant.h"
 
+#include <atomic>
+#include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <set>
@@ -26,6 +29,8 @@ void LoadProfiles(const std::string& file) {
   }
   loaded.insert(file);
 }
+
+std::atomic<int> live_participants{0};
 
 }  // namespace
 
@@ -73,11 +78,21 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
     factory->delete_participant(participant_);
     throw DdsError("cannot create DDS publisher/subscriber for " + name);
   }
+  ++live_participants;
 }
 
 Participant::~Participant() {
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  --live_participants;
+}
+
+int FinishProcess(int code) {
+  if (live_participants.load() != 0) return code;
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 fdds::Topic* Participant::TopicFor(const std::string& topic_name, fdds::TopicDataType* type) {

@@ -73,6 +73,15 @@ class Participant {
   int domain_id_ = 0;
 };
 
+// What main() returns, ending the process early when no Participant is left: then it flushes
+// stdout and stderr and calls std::_Exit(code), skipping static destructors. Fast DDS 2.9's
+// factory teardown at exit (RTPSDomain::stopAll) sleeps a fixed 100 ms even with every
+// participant already deleted, and each worker, coordinator and `hopsweep` command paid it
+// (`hopsweep run` waits for its workers, so it paid it twice). Our own resources (databases,
+// participants) are all closed by their owners before main() returns. With a participant
+// still alive it only returns `code`, for the normal exit.
+int FinishProcess(int code);
+
 // Guid prefix of the participant that wrote a sample / that discovery reports, as text: ties a
 // worker's messages to its participant so a lost participant names its worker.
 std::string ParticipantKey(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);

@@ -8,7 +8,8 @@
 #include "worker/worker_node.h"
 
 // hopsweep-worker: computes sweep jobs for the coordinator on the DDS domain until SIGTERM or
-// SIGINT, then finishes the jobs it holds and exits.
+// SIGINT, then finishes the jobs it holds and exits. The signal is
+// taken by a thread of its own (sigwait), which tells the node to stop at once.
 int main(int argc, char** argv) {
   hopsweep::worker::WorkerOptions options;
   options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -24,24 +25,29 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by every thread created below
-  std::atomic<bool> stop{false};
-  std::thread waiter([&] {
-    int signal = 0;
-    sigwait(&signals, &signal);
-    stop = true;
-  });
   int code = 0;
   try {
     hopsweep::worker::WorkerNode node(options);
+    std::atomic<bool> signalled{false};
+    std::thread waiter([&] {
+      int signal = 0;
+      sigwait(&signals, &signal);
+      signalled = true;
+      node.Stop();
+    });
+    struct ReleaseWaiter {  // however Run() ends, the waiter is gone before the node
+      std::thread& thread;
+      const std::atomic<bool>& signalled;
+      ~ReleaseWaiter() {
+        if (!signalled) pthread_kill(thread.native_handle(), SIGTERM);
+        thread.join();
+      }
+    } release{waiter, signalled};
     std::fprintf(stderr, "hopsweep-worker %s: ready, %d threads\n", node.id().c_str(), options.threads);
-    node.Run(stop);
+    node.Run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hopsweep-worker: %s\n", e.what());
     code = 1;
   }
-  if (!stop) {
-    pthread_kill(waiter.native_handle(), SIGTERM);
-  }
-  waiter.join();
-  return code;
+  return hopsweep::dds::FinishProcess(code);
 }

@@ -50,6 +50,22 @@ class WorkerNode::Listener : public fdds::DataReaderListener {
                         m.spec_toml()});
     }
   }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change > 0) node_.Wake();
+  }
+
+ private:
+  WorkerNode& node_;
+};
+
+// A coordinator that has just matched is asked for work at once: waiting for the next request
+// period cost every fresh `hopsweep run` up to 0.2 s of both workers' time.
+class WorkerNode::MatchListener : public fdds::DataWriterListener {
+ public:
+  explicit MatchListener(WorkerNode& node) : node_(node) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
+    if (status.current_count_change > 0) node_.Wake();
+  }
 
  private:
   WorkerNode& node_;
@@ -59,9 +75,11 @@ WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)), ho
   if (options_.threads < 1) options_.threads = 1;
   if (options_.worker_id.empty()) options_.worker_id = DefaultWorkerId(host_);
   listener_ = std::make_unique<Listener>(*this);
+  match_listener_ = std::make_unique<MatchListener>(*this);
   participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker " + options_.worker_id);
   dds::Participant& p = *participant_;
-  request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
+  request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()),
+                                   match_listener_.get());
   result_writer_ = p.CreateWriter(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()));
   // Only this worker's assignments reach it (the filter runs on the writer side when it can).
   p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()),
@@ -174,6 +192,7 @@ void WorkerNode::ComputeLoop() {
     {
       std::lock_guard lock(mutex_);
       --running_;
+      wake_ = true;  // ask for the next job now
     }
     job_done_.notify_all();
   }
@@ -209,19 +228,36 @@ void WorkerNode::RequestWork() {
   request_writer_->write(&m);
 }
 
-void WorkerNode::Run(const std::atomic<bool>& stop) {
-  const auto period = std::chrono::duration<double>(options_.request_period_s);
-  while (!stop) {
-    RequestWork();
-    std::unique_lock lock(mutex_);
-    // Ask again as soon as a job finishes, or after the period.
-    job_done_.wait_for(lock, period);
-  }
-  // SIGTERM: finish what was handed to us, publish it, then leave.
+void WorkerNode::Wake() {
   {
-    std::unique_lock lock(mutex_);
-    job_done_.wait(lock, [&] { return queue_.empty() && running_ == 0; });
+    std::lock_guard lock(mutex_);
+    wake_ = true;
   }
+  job_done_.notify_all();
+}
+
+void WorkerNode::Stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  job_done_.notify_all();
+}
+
+void WorkerNode::Run() {
+  const auto period = std::chrono::duration<double>(options_.request_period_s);
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    wake_ = false;
+    lock.unlock();
+    RequestWork();
+    lock.lock();
+    // Ask again as soon as a job finishes or a coordinator appears, or after the period.
+    job_done_.wait_for(lock, period, [&] { return stop_ || wake_; });
+  }
+  // Stop(): finish what was handed to us, publish it, then leave.
+  job_done_.wait(lock, [&] { return queue_.empty() && running_ == 0; });
+  lock.unlock();
   result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
 }
 

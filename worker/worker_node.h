@@ -36,8 +36,10 @@ class WorkerNode {
   WorkerNode(const WorkerNode&) = delete;
   WorkerNode& operator=(const WorkerNode&) = delete;
 
-  // Serves until `stop` is set, then finishes the jobs it already has and returns.
-  void Run(const std::atomic<bool>& stop);
+  // Serves until Stop(), then finishes the jobs it already has and returns.
+  void Run();
+  // From any thread (a signal handler's thread): Run() stops asking for work at once.
+  void Stop();
 
   const std::string& id() const { return options_.worker_id; }
   std::uint64_t ignored_messages() const { return ignored_; }
@@ -54,10 +56,12 @@ class WorkerNode {
     std::string spec_text;
   };
   class Listener;
+  class MatchListener;
 
   void Enqueue(Job job);
   void ComputeLoop();
   void RequestWork();
+  void Wake();
   void WaitForCoordinator();
   std::shared_ptr<const spec::SweepSpec> SpecFor(const Job& job);
 
@@ -69,6 +73,8 @@ class WorkerNode {
   std::deque<Job> queue_;
   int running_ = 0;
   bool draining_ = false;
+  bool stop_ = false;
+  bool wake_ = false;  // a coordinator just matched: ask for work now, not at the next period
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> ignored_{0};
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
@@ -79,6 +85,7 @@ class WorkerNode {
   std::set<AssignmentId> seen_;  // (source, sweep, job, attempt)
   std::deque<AssignmentId> seen_order_;
   std::unique_ptr<Listener> listener_;
+  std::unique_ptr<MatchListener> match_listener_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;

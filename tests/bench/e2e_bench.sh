@@ -96,20 +96,26 @@ for spec in "${specs[@]}"; do
   : >"$work/ratios"
   for rep in $(seq 1 "$BENCH_REPS"); do
     read -r points base_s base_rate _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
+    # The machine's own two-core scaling, the ceiling for two workers: two copies of the
+    # baseline at once, one per core.
+    taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair0" &
+    taskset -c 1 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair1"
+    wait
+    pair_s=$(cat "$work/pair0" "$work/pair1" | awk '$2 > m {m = $2} END {print m}')
     read -r w1 s1 c1 k1 _ < <(sweep "$spec" 1)
     read -r w2 s2 c2 k2 a2 < <(sweep "$spec" 2)
     r2=$(run_command "$spec" 2)
     awk -v rep="$rep" -v n="$points" -v b="$base_s" -v w1="$w1" -v c1="$c1" -v k1="$k1" \
-        -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v a2="$a2" -v r2="$r2" 'BEGIN {
-      printf "rep %d: in-process %.0f/s | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
-        rep, n / b, b / w1, 100 * c1 / k1, 1e6 * c1 / n, b / w2, b / a2, b / s2, 100 * c2 / k2, 1e6 * c2 / n,
+        -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v a2="$a2" -v r2="$r2" -v p="$pair_s" 'BEGIN {
+      printf "rep %d: in-process %.0f/s, two copies at once %.2fx | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
+        rep, n / b, 2 * b / p, b / w1, 100 * c1 / k1, 1e6 * c1 / n, b / w2, b / a2, b / s2, 100 * c2 / k2, 1e6 * c2 / n,
         1e6 * (k2 - b) / n, r2, b / r2
-      print b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n, b / r2, 100 * c1 / k1, b / a2 > "/dev/stderr"
+      print b / w2, b / s2, 100 * c2 / k2, 1e6 * c2 / n, b / r2, 100 * c1 / k1, b / a2, 2 * b / p > "/dev/stderr"
     }' 2>>"$work/ratios"
   done
-  for col in 1 2 3 4 5 6 7; do cut -d' ' -f"$col" "$work/ratios" | median; done | paste -sd' ' | awk '{
-    printf "median of %s: 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady; coordinator %.2f%% of the workers (%.2f us/sample), %.2f%% with 1 worker; hopsweep run --workers 2 %.2fx\n",
-      "'"$BENCH_REPS"' reps", $1, $7, $2, $3, $4, $6, $5 }'
+  for col in 1 2 3 4 5 6 7 8; do cut -d' ' -f"$col" "$work/ratios" | median; done | paste -sd' ' | awk '{
+    printf "median of %s: 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady; coordinator %.2f%% of the workers (%.2f us/sample), %.2f%% with 1 worker; hopsweep run --workers 2 %.2fx; two in-process copies at once %.2fx\n",
+      "'"$BENCH_REPS"' reps", $1, $7, $2, $3, $4, $6, $5, $8 }'
 done
 
 [ "$BENCH_1E6_SECONDS" -gt 0 ] || exit 0
