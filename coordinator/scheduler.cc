@@ -51,7 +51,6 @@ std::string NewSweepId(const std::string& name) {
   return clean + "-" + suffix;
 }
 
-bool HasGaitStatus(const std::string& status) { return status == "ok" || status == "motor_saturates"; }
 
 }  // namespace
 
@@ -366,8 +365,9 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
           ? &sweep->jobs[batch.job].keys : nullptr;
   spec::PointCursor points(*spec);
   for (ResultSample& s : batch.samples) {
+    const std::optional<model::SampleStatus> status = model::ParseSampleStatus(s.status);
     const bool ok_shape = s.offset < range.end - range.begin && s.values.size() == field_count &&
-                          model::ParseSampleStatus(s.status).has_value() &&
+                          status.has_value() &&
                           std::all_of(s.values.begin(), s.values.end(),
                                       [](double v) { return std::isfinite(v); });
     // A grid sweep's samples are its points; an adaptive sweep's are a search's, at the angle
@@ -392,11 +392,11 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
     r.params = p.params;
     r.gait = p.gait;
     if (adaptive) r.gait.touchdown_angle_rad = s.theta0_rad;
-    if (!r.evaluation && !HasGaitStatus(s.status)) ++failed;
-    r.status = std::move(s.status);
+    if (!r.evaluation && !model::HasGait(*status)) ++failed;
+    r.status = *status;
     r.message = std::move(s.message);
     r.values = std::move(s.values);
-    r.provenance = {batch.worker_id, batch.host, batch.build_version, s.wall_time_us};
+    r.wall_time_us = s.wall_time_us;
     records.push_back(std::move(r));
   }
   std::vector<store::SearchRow> searches;
@@ -410,7 +410,8 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
                         o.motor_constraint_active, o.on_scan_edge, o.samples, 0});
   }
   if (records.empty()) return;
-  const store::ResultsStore::BatchOutcome outcome = store_.Record(batch.sweep_id, records, searches);
+  const store::ResultsStore::BatchOutcome outcome = store_.Record(
+      batch.sweep_id, {batch.worker_id, batch.host, batch.build_version}, records, searches);
   counters_.duplicates += outcome.duplicates;
   if (!sweep) return;
   sweep->duplicates += outcome.duplicates;

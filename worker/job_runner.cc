@@ -88,7 +88,10 @@ void SearchCell(const spec::SweepSpec& spec, std::uint32_t offset, const spec::P
   if (outcome.status != std::string(model::Name(model::OptimumStatus::kOk))) {
     // No optimum: the cell's point records its best sample with a gait, or its first sample.
     const std::size_t ehat = model::SampleFieldIndex("ehat");
-    auto has_gait = [&](std::size_t i) { return samples[i].status == "ok" || samples[i].status == "motor_saturates"; };
+    auto has_gait = [&](std::size_t i) {
+      const auto status = model::ParseSampleStatus(samples[i].status);
+      return status && model::HasGait(*status);
+    };
     std::size_t best = first;
     for (std::size_t i = first; i < samples.size(); ++i) {
       if (has_gait(i) && (!has_gait(best) || samples[i].values[ehat] < samples[best].values[ehat])) best = i;

@@ -129,21 +129,17 @@ std::string InsertSamplesSql() {
 // The rows Record inserts, in SampleRowColumns() order, read by SQLite from the batch itself.
 class SampleRows : public RowSource {
  public:
-  SampleRows(std::span<const RecordedSample> samples, std::span<const std::int64_t> provenance,
+  SampleRows(std::span<const RecordedSample> samples, std::int64_t provenance,
              std::span<const std::int64_t> cells, double created_at)
       : samples_(samples), provenance_(provenance), cells_(cells), created_at_(created_at),
-        fields_(model::SampleFields()), has_gait_(samples.size()) {
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      has_gait_[i] = samples[i].status == "ok" || samples[i].status == "motor_saturates";
-    }
-  }
+        fields_(model::SampleFields()) {}
   std::size_t RowCount() const override { return samples_.size(); }
   void Column(std::size_t row, int column, sqlite3_context* out) const override {
     const RecordedSample& r = samples_[row];
     const int f = column - kFirstField;
     const int field_count = static_cast<int>(fields_.size());
     if (f >= 0 && f < field_count) {
-      const bool known = static_cast<std::size_t>(f) < r.values.size() && (has_gait_[row] || !fields_[f].gait_only);
+      const bool known = static_cast<std::size_t>(f) < r.values.size() && (!fields_[f].gait_only || model::HasGait(r.status));
       if (known) sqlite3_result_double(out, r.values[f]);
       else sqlite3_result_null(out);
       return;
@@ -152,11 +148,15 @@ class SampleRows : public RowSource {
       case 0: sqlite3_result_int64(out, KeyColumn(r.key)); break;
       case 1: sqlite3_result_int64(out, cells_[row]); break;
       case 2: sqlite3_result_double(out, r.gait.touchdown_angle_rad * kRadToDeg); break;
-      case 3: sqlite3_result_text(out, r.status.data(), static_cast<int>(r.status.size()), SQLITE_STATIC); break;
+      case 3: {
+        const std::string_view status = model::Name(r.status);  // static storage
+        sqlite3_result_text(out, status.data(), static_cast<int>(status.size()), SQLITE_STATIC);
+        break;
+      }
       case 4: sqlite3_result_text(out, r.message.data(), static_cast<int>(r.message.size()), SQLITE_STATIC); break;
-      case 5: sqlite3_result_int64(out, provenance_[row]); break;
+      case 5: sqlite3_result_int64(out, provenance_); break;
       case 6: sqlite3_result_int64(out, HOPSWEEP_MODEL_VERSION); break;
-      case 7: sqlite3_result_double(out, r.provenance.wall_time_us); break;
+      case 7: sqlite3_result_double(out, r.wall_time_us); break;
       default: sqlite3_result_double(out, created_at_); break;
     }
   }
@@ -164,10 +164,10 @@ class SampleRows : public RowSource {
  private:
   static constexpr int kFirstField = 5;  // key, cell, theta0_deg, status, message, then the fields
   std::span<const RecordedSample> samples_;
-  std::span<const std::int64_t> provenance_, cells_;
+  std::int64_t provenance_;
+  std::span<const std::int64_t> cells_;
   double created_at_;
   std::span<const model::SampleField> fields_;
-  std::vector<char> has_gait_;  // per row: outputs that need a gait are stored
 };
 
 std::string InsertCellSql() {
@@ -427,7 +427,7 @@ std::int64_t ResultsStore::CellId(const RecordedSample& sample) {
   return id;
 }
 
-ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
+ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id, const Provenance& provenance,
                                                 std::span<const RecordedSample> samples,
                                                 std::span<const SearchRow> searches) {
   // A whole batch per statement: SQLite's fixed cost per statement execution (halt, reset,
@@ -437,18 +437,12 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id,
   BatchOutcome outcome;
   WriteScope scope(*this);
   const double now = Now();
-  std::vector<std::int64_t> provenance(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const bool same = i > 0 && samples[i].provenance.worker_id == samples[i - 1].provenance.worker_id &&
-                      samples[i].provenance.host == samples[i - 1].provenance.host &&
-                      samples[i].provenance.build_version == samples[i - 1].provenance.build_version;
-    provenance[i] = same ? provenance[i - 1] : ProvenanceId(samples[i].provenance);
-  }
+  const std::int64_t provenance_id = ProvenanceId(provenance);
   std::vector<std::int64_t> cells(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) cells[i] = CellId(samples[i]);
   // One INSERT reads the whole batch from memory (SampleRows); strings are passed without
   // copies, since `samples` outlives the statement.
-  const SampleRows rows(samples, provenance, cells, now);
+  const SampleRows rows(samples, provenance_id, cells, now);
   Statement& insert = CachedStatement(StatementKind::kInsertSamples);
   insert.BindRowSource(1, &rows);
   insert.Run();

@@ -13,6 +13,7 @@
 
 #include "coordinator/store/sqlite.h"
 #include "worker/model/params.h"
+#include "worker/model/sample.h"
 
 // The results database: one SQLite file (WAL mode) holding sweeps, samples and which grid
 // points of which sweep each sample answers. The coordinator is its only writer and writes in
@@ -43,11 +44,11 @@ struct SweepCounts {
   std::uint64_t failed = 0;  // of those, statuses without a gait (falls, no gait, integrator)
 };
 
+// Who computed a batch: one per result message, stored once per worker (provenance table).
 struct Provenance {
   std::string worker_id;
   std::string host;
   std::string build_version;
-  double wall_time_us = 0;
 };
 
 // One computed point, as the coordinator records it: parameters from its own decoding of the
@@ -58,10 +59,10 @@ struct RecordedSample {
   std::uint64_t cell_key = 0;  // spec::CellHash of the point; 0: the store computes it
   model::HopperParams params;
   model::GaitParams gait;
-  std::string status;
+  model::SampleStatus status = model::SampleStatus::kOk;
   std::string message;
   std::vector<double> values;  // model::SampleFields() order
-  Provenance provenance;
+  double wall_time_us = 0;     // the worker's time for this sample
   // One of an adaptive search's samples other than its optimum: stored and linked to the cell
   // as an evaluation, not as the sweep's point idx.
   bool evaluation = false;
@@ -122,8 +123,8 @@ class ResultsStore {
   };
   // `searches`: the outcomes of an adaptive batch's cells, stored in the same transaction as
   // their samples (a cell is never stored without its outcome).
-  BatchOutcome Record(const std::string& sweep_id, std::span<const RecordedSample> samples,
-                      std::span<const SearchRow> searches = {});
+  BatchOutcome Record(const std::string& sweep_id, const Provenance& provenance,
+                      std::span<const RecordedSample> samples, std::span<const SearchRow> searches = {});
 
   // Links every (idx, key) whose key is already stored; returns how many were linked.
   void RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches);

@@ -3,9 +3,10 @@
 # the same run. Needs root (private network namespace). Usage, from the repository root:
 #   bash tests/bench/e2e_bench.sh [BUILD_DIR]      (default build/)
 # Environment:
-#   BENCH_REPS=3            repetitions; each one measures the baseline again, right before the
-#                           sweeps it is compared with (this machine's speed drifts by 10-20 %
-#                           from minute to minute), and the summary gives the median of each ratio
+#   BENCH_REPS=3            repetitions; each one measures the baseline again, at its start and
+#                           at its end, and divides by their mean (this machine's speed drifts
+#                           by 10-20 % from minute to minute); the summary gives the median of
+#                           each ratio
 #   BENCH_RTOL=1e-10        also run the same grid at this rtol (the default solver tolerance;
 #                           the spec's own is 1e-9); empty to skip
 #   BENCH_LARGE=1           also run the grid with 4x the masses (161,600 points, rtol 1e-9): the
@@ -95,7 +96,11 @@ for spec in "${specs[@]}"; do
   echo "== $(basename "$spec"): rtol $rtol"
   : >"$work/ratios"
   for rep in $(seq 1 "$BENCH_REPS"); do
-    read -r points base_s base_rate _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
+    # The baseline is measured at both ends of the repetition and averaged: this machine's
+    # speed drifts within a minute, and every ratio below divides by it. The whole command
+    # comes first, next to the first baseline.
+    read -r points base_a _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
+    r2=$(run_command "$spec" 2)
     # The machine's own two-core scaling, the ceiling for two workers: two copies of the
     # baseline at once, one per core.
     taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair0" &
@@ -104,7 +109,9 @@ for spec in "${specs[@]}"; do
     pair_s=$(cat "$work/pair0" "$work/pair1" | awk '$2 > m {m = $2} END {print m}')
     read -r w1 s1 c1 k1 _ < <(sweep "$spec" 1)
     read -r w2 s2 c2 k2 a2 < <(sweep "$spec" 2)
-    r2=$(run_command "$spec" 2)
+    read -r _ base_b _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
+    base_s=$(awk -v a="$base_a" -v b="$base_b" 'BEGIN {print (a + b) / 2}')
+    echo "rep $rep: baseline $base_a s at the start, $base_b s at the end"
     awk -v rep="$rep" -v n="$points" -v b="$base_s" -v w1="$w1" -v c1="$c1" -v k1="$k1" \
         -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v a2="$a2" -v r2="$r2" -v p="$pair_s" 'BEGIN {
       printf "rep %d: in-process %.0f/s, two copies at once %.2fx | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",

@@ -45,7 +45,8 @@ std::size_t Count(const std::string& text, const std::string& what) {
 
 std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
-// Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_gait" everywhere.
+// Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_periodic_gait"
+// everywhere.
 void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true) {
   const spec::SweepSpec spec = spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + spec_file, {});
   store::ResultsStore store(db, store::ResultsStore::Access::kWrite);
@@ -71,17 +72,18 @@ void WriteSweep(const std::string& db, const std::string& id, const std::string&
     const double v_peak = kVoltsAtZero + kVoltsPerDeg * theta_deg;
     const auto vmax = point.params.motor.max_voltage_V;
     const bool saturates = vmax && v_peak > *vmax;
-    s.status = !gait ? "no_gait" : saturates ? "motor_saturates" : "ok";
-    s.message = s.status == "ok" ? "" : "made up";
+    s.status = !gait ? model::SampleStatus::kNoPeriodicGait
+               : saturates ? model::SampleStatus::kMotorSaturates : model::SampleStatus::kOk;
+    s.message = s.status == model::SampleStatus::kOk ? "" : "made up";
     s.values.assign(model::SampleFields().size(), 1.0);
     s.values[model::SampleFieldIndex("ehat")] = 5.0 + 0.01 * (theta_deg - opt_deg) * (theta_deg - opt_deg);
     s.values[model::SampleFieldIndex("v_peak")] = v_peak;
     s.values[model::SampleFieldIndex("feasible_stance")] = saturates ? 0.0 : 1.0;
     s.values[model::SampleFieldIndex("feasible_td")] = saturates ? 0.0 : 1.0;
-    s.provenance = {"worker-1", "host", "test", 1.0};
+    s.wall_time_us = 1.0;
     batch.push_back(s);
   }
-  store.Record(id, batch);
+  store.Record(id, {"worker-1", "host", "test"}, batch);
 }
 
 struct Result {

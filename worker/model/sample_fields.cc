@@ -51,9 +51,11 @@ std::size_t SampleFieldIndex(std::string_view name) {
   throw std::out_of_range("no sample field " + std::string(name));
 }
 
-bool HasGait(const Sample& s) {
-  return s.status == SampleStatus::kOk || s.status == SampleStatus::kMotorSaturates;
+bool HasGait(SampleStatus status) {
+  return status == SampleStatus::kOk || status == SampleStatus::kMotorSaturates;
 }
+
+bool HasGait(const Sample& s) { return HasGait(s.status); }
 
 std::optional<SampleStatus> ParseSampleStatus(std::string_view name) {
   for (SampleStatus status : {SampleStatus::kOk, SampleStatus::kNoPeriodicGait, SampleStatus::kFalls,

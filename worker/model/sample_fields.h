@@ -26,6 +26,7 @@ std::span<const SampleField> SampleFields();
 std::size_t SampleFieldIndex(std::string_view name);
 
 // True for statuses that carry a gait (ok and motor_saturates).
+bool HasGait(SampleStatus status);
 bool HasGait(const Sample& sample);
 
 // Rebuilds a sample's status from its name; nullopt for an unknown name.

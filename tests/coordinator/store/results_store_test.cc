@@ -33,6 +33,9 @@ spec::SweepSpec Example(const std::string& name) {
   return spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + name, {});
 }
 
+// Who computed the test batches.
+const Provenance kWorker{"worker-7", "host-a", "0.1.0"};
+
 // Point `idx` of `spec`, as the coordinator records it, with made-up outputs: every field is
 // idx + field / 100, and ehat is `ehat`.
 RecordedSample MakeSample(const spec::SweepSpec& spec, std::uint64_t idx,
@@ -43,13 +46,13 @@ RecordedSample MakeSample(const spec::SweepSpec& spec, std::uint64_t idx,
   s.params = point.params;
   s.gait = point.gait;
   s.key = spec::PointHash(point.params, point.gait);
-  s.status = status;
+  s.status = *model::ParseSampleStatus(status);
   s.message = status == "ok" ? "" : "why: " + status;
   for (std::size_t f = 0; f < model::SampleFields().size(); ++f) {
     s.values.push_back(static_cast<double>(idx) + static_cast<double>(f) / 100.0);
   }
   s.values[model::SampleFieldIndex("ehat")] = ehat;
-  s.provenance = {"worker-7", "host-a", "0.1.0", 123.5};
+  s.wall_time_us = 123.5;
   return s;
 }
 
@@ -158,7 +161,7 @@ TEST_F(ResultsStoreTest, SweepsSurviveReopening) {
     ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
     store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
     const std::vector<RecordedSample> batch = {MakeSample(fig3_, 0), MakeSample(fig3_, 1)};
-    store.Record("s", batch);
+    store.Record("s", kWorker, batch);
   }
   ResultsStore again(DbPath(), ResultsStore::Access::kWrite);
   ASSERT_TRUE(again.Sweep("s").has_value());
@@ -174,12 +177,12 @@ TEST_F(ResultsStoreTest, RecordIsExactlyOnce) {
   std::vector<RecordedSample> batch;
   for (std::uint64_t i = 0; i < 10; ++i) batch.push_back(MakeSample(fig3_, i));
 
-  const ResultsStore::BatchOutcome first = store.Record("s", batch);
+  const ResultsStore::BatchOutcome first = store.Record("s", kWorker, batch);
   EXPECT_EQ(first.inserted, 10u);
   EXPECT_EQ(first.duplicates, 0u);
   EXPECT_EQ(store.Sweep("s")->duplicates, 0u);
 
-  const ResultsStore::BatchOutcome second = store.Record("s", batch);
+  const ResultsStore::BatchOutcome second = store.Record("s", kWorker, batch);
   EXPECT_EQ(second.inserted, 0u);
   EXPECT_EQ(second.duplicates, 10u);
   EXPECT_EQ(store.Sweep("s")->duplicates, 10u);
@@ -189,7 +192,7 @@ TEST_F(ResultsStoreTest, RecordIsExactlyOnce) {
   // A batch half new, half old.
   std::vector<RecordedSample> mixed;
   for (std::uint64_t i = 5; i < 15; ++i) mixed.push_back(MakeSample(fig3_, i));
-  const ResultsStore::BatchOutcome third = store.Record("s", mixed);
+  const ResultsStore::BatchOutcome third = store.Record("s", kWorker, mixed);
   EXPECT_EQ(third.inserted, 5u);
   EXPECT_EQ(third.duplicates, 5u);
   EXPECT_EQ(store.Sweep("s")->duplicates, 15u);
@@ -201,8 +204,8 @@ TEST_F(ResultsStoreTest, LateDuplicateDoesNotOverwriteTheFirstResult) {
   store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
   const std::vector<RecordedSample> first = {MakeSample(fig3_, 3, "ok", 4.0)};
   const std::vector<RecordedSample> late = {MakeSample(fig3_, 3, "ok", 9.0)};
-  store.Record("s", first);
-  EXPECT_EQ(store.Record("s", late).duplicates, 1u);
+  store.Record("s", kWorker, first);
+  EXPECT_EQ(store.Record("s", kWorker, late).duplicates, 1u);
   const Rows rows = QueryAll(store, "s");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(Number(rows[0][ResultsStore::ColumnIndex("ehat")]), 4.0);
@@ -213,10 +216,10 @@ TEST_F(ResultsStoreTest, DuplicatesAreCountedPerSweep) {
   store.CreateSweep(MakeSweep("a", fig3_, 1000.0));
   store.CreateSweep(MakeSweep("b", fig3_, 2000.0));
   const std::vector<RecordedSample> batch = {MakeSample(fig3_, 0), MakeSample(fig3_, 1)};
-  store.Record("a", batch);
-  store.Record("a", batch);
+  store.Record("a", kWorker, batch);
+  store.Record("a", kWorker, batch);
   // The same samples for another sweep are new points of that sweep, not duplicates.
-  const ResultsStore::BatchOutcome b = store.Record("b", batch);
+  const ResultsStore::BatchOutcome b = store.Record("b", kWorker, batch);
   EXPECT_EQ(b.inserted, 2u);
   EXPECT_EQ(b.duplicates, 0u);
   EXPECT_EQ(store.Sweep("a")->duplicates, 2u);
@@ -230,7 +233,7 @@ TEST_F(ResultsStoreTest, CountsDoneAndFailed) {
                                              "no_periodic_gait", "integrator_failed", "ok"};
   std::vector<RecordedSample> batch;
   for (std::size_t i = 0; i < statuses.size(); ++i) batch.push_back(MakeSample(fig3_, i, statuses[i]));
-  store.Record("s", batch);
+  store.Record("s", kWorker, batch);
   const SweepCounts counts = store.Counts("s");
   EXPECT_EQ(counts.done, 7u);
   EXPECT_EQ(counts.failed, 3u);  // falls, no_periodic_gait, integrator_failed
@@ -244,7 +247,7 @@ TEST_F(ResultsStoreTest, DoneCountsPerJobAndDoneIndices) {
   store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
   std::vector<RecordedSample> batch;
   for (std::uint64_t i : {0u, 1u, 2u, 50u, 51u, 52u, 150u}) batch.push_back(MakeSample(fig3_, i));
-  store.Record("s", batch);
+  store.Record("s", kWorker, batch);
 
   EXPECT_EQ(store.DoneCountsPerJob("s", 51, 4), (std::vector<std::uint32_t>{4, 2, 1, 0}));
   EXPECT_EQ(store.DoneCountsPerJob("s", 102, 2), (std::vector<std::uint32_t>{6, 1}));
@@ -265,7 +268,7 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
   store.CreateSweep(MakeSweep("fig3", fig3_, 1000.0));
   std::vector<RecordedSample> line;  // Fig. 3's SLIP line at h = 0.57: theta0 5 to 30 deg
   for (std::uint64_t i = 0; i < 51; ++i) line.push_back(MakeSample(fig3_, i, "ok", 100.0 + i));
-  store.Record("fig3", line);
+  store.Record("fig3", kWorker, line);
 
   // A second sweep over the same robot, theta0 20 to 40 deg: 20 to 30 deg are already stored.
   const spec::SweepSpec later = spec::ParseSpec(
@@ -300,7 +303,7 @@ TEST_F(ResultsStoreTest, LinkExistingReusesSamplesWithTheSameKey) {
   RecordedSample again = MakeSample(later, 0);
   EXPECT_EQ(again.key, spec::PointHash(p.params, p.gait));
   const std::vector<RecordedSample> batch = {again};
-  EXPECT_EQ(store.Record("later", batch).duplicates, 1u);
+  EXPECT_EQ(store.Record("later", kWorker, batch).duplicates, 1u);
 }
 
 TEST_F(ResultsStoreTest, LinkExistingIgnoresUnknownKeys) {
@@ -366,8 +369,8 @@ TEST_F(ResultsStoreTest, QueryReturnsRecordedValuesInGridOrder) {
   const std::vector<RecordedSample> one = {MakeSample(fig6_, 150, "falls", 0.0),
                                            MakeSample(fig6_, 1, "ok", 6.5)};
   const std::vector<RecordedSample> two = {MakeSample(fig6_, 0, "motor_saturates", 7.25)};
-  store.Record("s", one);
-  store.Record("s", two);
+  store.Record("s", kWorker, one);
+  store.Record("s", kWorker, two);
 
   const std::vector<std::string> columns = ResultsStore::QueryColumns();
   const Rows rows = QueryAll(store, "s");
@@ -414,8 +417,8 @@ TEST_F(ResultsStoreTest, QueryOnlyReturnsTheSweepsOwnPoints) {
   store.CreateSweep(MakeSweep("b", fig6_, 2000.0));
   const std::vector<RecordedSample> a = {MakeSample(fig3_, 0), MakeSample(fig3_, 102)};
   const std::vector<RecordedSample> b = {MakeSample(fig6_, 7)};
-  store.Record("a", a);
-  store.Record("b", b);
+  store.Record("a", kWorker, a);
+  store.Record("b", kWorker, b);
   EXPECT_EQ(Indices(QueryAll(store, "a")), (std::vector<std::uint64_t>{0, 102}));
   EXPECT_EQ(Indices(QueryAll(store, "b")), (std::vector<std::uint64_t>{7}));
   EXPECT_TRUE(QueryAll(store, "c").empty());
@@ -429,7 +432,7 @@ TEST_F(ResultsStoreTest, QueryWithACompiledFilter) {
     batch.push_back(MakeSample(fig3_, i, i == 3 ? "falls" : "ok", 1.0 + static_cast<double>(i)));
   }
   batch.push_back(MakeSample(fig3_, 102, "ok", 2.5));  // full model
-  store.Record("s", batch);
+  store.Record("s", kWorker, batch);
   const std::vector<std::string> columns = ResultsStore::QueryColumns();
 
   EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("ehat < 4", columns))),
@@ -456,7 +459,7 @@ TEST_F(ResultsStoreTest, ReaderQueriesWhileTheWriterIsOpen) {
   ResultsStore writer(DbPath(), ResultsStore::Access::kWrite);
   writer.CreateSweep(MakeSweep("s", fig3_, 1000.0));
   const std::vector<RecordedSample> first = {MakeSample(fig3_, 0), MakeSample(fig3_, 1)};
-  writer.Record("s", first);
+  writer.Record("s", kWorker, first);
 
   ResultsStore reader(DbPath(), ResultsStore::Access::kRead);
   EXPECT_EQ(QueryAll(reader, "s").size(), 2u);
@@ -464,7 +467,7 @@ TEST_F(ResultsStoreTest, ReaderQueriesWhileTheWriterIsOpen) {
 
   // The writer goes on; a new read sees the new rows.
   const std::vector<RecordedSample> second = {MakeSample(fig3_, 2)};
-  writer.Record("s", second);
+  writer.Record("s", kWorker, second);
   EXPECT_EQ(QueryAll(reader, "s").size(), 3u);
   EXPECT_EQ(reader.Counts("s").done, 3u);
 
@@ -478,7 +481,7 @@ TEST_F(ResultsStoreTest, ReaderQueriesAfterTheWriterHasClosed) {
     ResultsStore writer(DbPath(), ResultsStore::Access::kWrite);
     writer.CreateSweep(MakeSweep("s", fig3_, 1000.0));
     const std::vector<RecordedSample> batch = {MakeSample(fig3_, 4, "ok", 3.5)};
-    writer.Record("s", batch);
+    writer.Record("s", kWorker, batch);
   }
   ResultsStore reader(DbPath(), ResultsStore::Access::kRead);
   const Rows rows = QueryAll(reader, "s");
