@@ -83,11 +83,18 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const coordinator::CoordinatorStatus final_status = coordinator.Status();
-  // Both sides shut down at once (each takes ~0.15 s, mostly Fast DDS tearing down its
-  // participant): the workers have nothing left to deliver, and the coordinator has stored it all.
-  workers.SignalStop();
-  coordinator_owner.reset();
-  workers.Stop();
+  if (last.done == last.total) {
+    // Every point is stored, so nothing a worker still holds is needed (only a re-issued
+    // copy can be): both sides shut down at once, each mostly Fast DDS tearing down.
+    workers.SignalStop();
+    coordinator_owner.reset();
+    workers.Stop();
+  } else {
+    // Cancelled, or finished with quarantined jobs' points missing: late results are still
+    // recorded, so the workers finish and deliver before the coordinator goes.
+    workers.Stop();
+    coordinator_owner.reset();
+  }
 
   char line[512];
   std::snprintf(line, sizeof line,

@@ -149,6 +149,7 @@ void Coordinator::HandleControl(const ControlEvent& c, double now) {
     reply.body = nlohmann::json{{"sweep_id", r.sweep_id}, {"total", r.total}, {"jobs", r.jobs}}.dump();
   } else if (c.command == "cancel") {
     reply.ok = scheduler_->Cancel(c.sweep_id, reply.error);
+    if (reply.ok) PublishProgress(now);  // workers drop its jobs as soon as they hear
   } else if (c.command == "list") {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const store::SweepRow& s : store_.Sweeps()) {

@@ -192,10 +192,13 @@ bool Scheduler::Cancel(const std::string& sweep_id, std::string& error) {
       it = it->first.first == sweep_id ? worker->holding.erase(it) : std::next(it);
     }
   }
-  store_.SetState(sweep_id, "cancelled", "cancelled with " + std::to_string(sweep->done) + " of " +
-                                             std::to_string(sweep->row.total) + " points done");
+  sweep->row.state = "cancelled";
+  sweep->row.message = "cancelled with " + std::to_string(sweep->done) + " of " +
+                       std::to_string(sweep->row.total) + " points done";
+  store_.SetState(sweep_id, sweep->row.state, sweep->row.message);
   round_robin_.erase(std::remove(round_robin_.begin(), round_robin_.end(), sweep_id), round_robin_.end());
-  sweeps_.erase(sweep_id);
+  // Kept, like a finished sweep, so its end is reported (progress, `hopsweep run`) and workers
+  // hear of it and drop its jobs; its late results are still recorded exactly once.
   return true;
 }
 
@@ -499,6 +502,9 @@ void Scheduler::Tick(double now) {
 }
 
 void Scheduler::MaybeFinish(Sweep& sweep) {
+  // A cancelled sweep stays cancelled whatever arrives late. A done one is finished again: late
+  // results of a quarantined job change its message.
+  if (sweep.row.state == "cancelled") return;
   for (const Sweep::Job& job : sweep.jobs) {
     if (job.status == JobStatus::kPending || job.status == JobStatus::kAssigned) return;
   }

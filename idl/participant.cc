@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -89,6 +90,7 @@ Participant::~Participant() {
 
 int FinishProcess(int code) {
   if (live_participants.load() != 0) return code;
+  fdds::Log::Flush();  // Fast DDS's own log queue, drained by the teardown skipped here
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);

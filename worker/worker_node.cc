@@ -1,5 +1,6 @@
 #include "worker/worker_node.h"
 
+#include <algorithm>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <random>
 #include <unistd.h>
@@ -14,8 +15,11 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-// Up to 30 s (300 x 100 ms) for a coordinator to match before a result batch is written.
+// Up to 30 s (300 x 100 ms) for a coordinator to match before a result batch is written; 2 s
+// once told to stop, so a worker whose coordinator has gone for good (the end of `hopsweep
+// run`) still exits promptly. Results not written are the coordinator's lease to re-issue.
 constexpr int kMatchWaitSteps = 300;
+constexpr int kMatchWaitStepsStopping = 20;
 
 std::string HostName() {
   char name[256] = {};
@@ -58,6 +62,24 @@ class WorkerNode::Listener : public fdds::DataReaderListener {
   WorkerNode& node_;
 };
 
+// The coordinator's progress names the sweeps that have ended (any state but "running").
+class WorkerNode::ProgressListener : public fdds::DataReaderListener {
+ public:
+  explicit ProgressListener(WorkerNode& node) : node_(node) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    msg::Progress m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && m.protocol_version() == msg::PROTOCOL_VERSION && m.state() != "running") {
+        node_.OnSweepEnded(m.sweep_id());
+      }
+    }
+  }
+
+ private:
+  WorkerNode& node_;
+};
+
 // A coordinator that has just matched is asked for work at once: waiting for the next request
 // period cost every fresh `hopsweep run` up to 0.2 s of both workers' time.
 class WorkerNode::MatchListener : public fdds::DataWriterListener {
@@ -76,6 +98,7 @@ WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)), ho
   if (options_.worker_id.empty()) options_.worker_id = DefaultWorkerId(host_);
   listener_ = std::make_unique<Listener>(*this);
   match_listener_ = std::make_unique<MatchListener>(*this);
+  progress_listener_ = std::make_unique<ProgressListener>(*this);
   participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker " + options_.worker_id);
   dds::Participant& p = *participant_;
   request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()),
@@ -84,6 +107,7 @@ WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)), ho
   // Only this worker's assignments reach it (the filter runs on the writer side when it can).
   p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()),
                  listener_.get(), "worker_id = %0", {"'" + options_.worker_id + "'"});
+  p.CreateReader(p.TopicFor(dds::kProgressTopic, new msg::ProgressPubSubType()), progress_listener_.get());
   for (int i = 0; i < options_.threads; ++i) threads_.emplace_back([this] { ComputeLoop(); });
 }
 
@@ -101,6 +125,7 @@ WorkerNode::~WorkerNode() {
 void WorkerNode::Enqueue(Job job) {
   {
     std::lock_guard lock(mutex_);
+    if (ended_sweeps_.count(job.sweep_id)) return;  // sent before its end reached us
     AssignmentId id{job.source, job.sweep_id, job.job, job.attempt};
     if (!seen_.insert(id).second) return;  // a re-sent copy of one we have
     seen_order_.push_back(std::move(id));
@@ -142,6 +167,7 @@ void WorkerNode::ComputeLoop() {
       queue_.pop_front();
       ++running_;
     }
+    bool stopped = false;  // the sweep ended while this job ran
     try {
       const auto spec = SpecFor(job);
       RunJob(*spec, job.begin, std::min(job.end, job.begin + spec->total_points), job.offsets,
@@ -183,7 +209,13 @@ void WorkerNode::ComputeLoop() {
                }
                WaitForCoordinator();
                result_writer_->write(&m);
-             });
+             },
+             [&] { return stopped = SweepEnded(job.sweep_id); });
+      if (stopped) {
+        std::fprintf(stderr, "hopsweep-worker %s: stopped job %llu of %s: the sweep has ended\n",
+                     options_.worker_id.c_str(), static_cast<unsigned long long>(job.job),
+                     job.sweep_id.c_str());
+      }
     } catch (const std::exception& e) {
       // A spec this build cannot read: the job is left to the coordinator's lease.
       std::fprintf(stderr, "hopsweep-worker: skipped job %llu of %s: %s\n",
@@ -205,6 +237,10 @@ void WorkerNode::WaitForCoordinator() {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     result_writer_->get_publication_matched_status(status);
     if (status.current_count > 0) return;
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_ && i >= kMatchWaitStepsStopping) return;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
 }
@@ -226,6 +262,35 @@ void WorkerNode::RequestWork() {
   m.credits(static_cast<std::uint32_t>(credits));
   m.received_jobs(received_);
   request_writer_->write(&m);
+}
+
+void WorkerNode::OnSweepEnded(const std::string& sweep_id) {
+  std::size_t dropped = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (!ended_sweeps_.insert(sweep_id).second) return;  // heard already (it is repeated for ~5 s)
+    ended_order_.push_back(sweep_id);
+    constexpr std::size_t kRemembered = 256;  // sweeps end a few at a time
+    if (ended_order_.size() > kRemembered) {
+      ended_sweeps_.erase(ended_order_.front());
+      ended_order_.pop_front();
+    }
+    const auto kept = std::remove_if(queue_.begin(), queue_.end(),
+                                     [&](const Job& j) { return j.sweep_id == sweep_id; });
+    dropped = static_cast<std::size_t>(queue_.end() - kept);
+    queue_.erase(kept, queue_.end());
+    wake_ = true;  // the freed capacity asks for other work
+  }
+  job_done_.notify_all();
+  if (dropped > 0) {
+    std::fprintf(stderr, "hopsweep-worker %s: dropped %zu queued job(s) of %s: the sweep has ended\n",
+                 options_.worker_id.c_str(), dropped, sweep_id.c_str());
+  }
+}
+
+bool WorkerNode::SweepEnded(const std::string& sweep_id) {
+  std::lock_guard lock(mutex_);
+  return ended_sweeps_.count(sweep_id) != 0;
 }
 
 void WorkerNode::Wake() {

@@ -17,7 +17,9 @@
 
 // A worker process: asks the coordinator for jobs (credits = free capacity, so it never
 // hoards), computes them on N threads with one SUNDIALS context each, and publishes result
-// batches. It knows nothing of leases or retries; a coordinator restart is invisible to it
+// batches. When the coordinator's progress says a sweep has ended (cancelled, or done while
+// this worker still held a re-issued copy), its queued jobs are dropped and its running ones
+// stop at the next point, their unsent samples discarded. It knows nothing of leases or retries; a coordinator restart is invisible to it
 // beyond a pause, because it keeps asking and DDS rediscovers the new coordinator.
 
 namespace hopsweep::worker {
@@ -57,11 +59,14 @@ class WorkerNode {
   };
   class Listener;
   class MatchListener;
+  class ProgressListener;
 
   void Enqueue(Job job);
   void ComputeLoop();
   void RequestWork();
   void Wake();
+  void OnSweepEnded(const std::string& sweep_id);
+  bool SweepEnded(const std::string& sweep_id);
   void WaitForCoordinator();
   std::shared_ptr<const spec::SweepSpec> SpecFor(const Job& job);
 
@@ -84,8 +89,11 @@ class WorkerNode {
   using AssignmentId = std::tuple<std::string, std::string, std::uint64_t, std::uint32_t>;
   std::set<AssignmentId> seen_;  // (source, sweep, job, attempt)
   std::deque<AssignmentId> seen_order_;
+  std::set<std::string> ended_sweeps_;  // the latest, oldest first in ended_order_
+  std::deque<std::string> ended_order_;
   std::unique_ptr<Listener> listener_;
   std::unique_ptr<MatchListener> match_listener_;
+  std::unique_ptr<ProgressListener> progress_listener_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;

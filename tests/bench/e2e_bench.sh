@@ -103,9 +103,9 @@ for spec in "${specs[@]}"; do
     r2=$(run_command "$spec" 2)
     # The machine's own two-core scaling, the ceiling for two workers: two copies of the
     # baseline at once, one per core.
-    taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair0" &
+    taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair0" & pair=$!
     taskset -c 1 "$build/tests/bench/inprocess_sweep" "$spec" >"$work/pair1"
-    wait
+    wait "$pair"
     pair_s=$(cat "$work/pair0" "$work/pair1" | awk '$2 > m {m = $2} END {print m}')
     read -r w1 s1 c1 k1 _ < <(sweep "$spec" 1)
     read -r w2 s2 c2 k2 a2 < <(sweep "$spec" 2)

@@ -940,6 +940,27 @@ TEST_F(SchedulerTest, ACancelledSweepGetsNoMoreAssignments) {
   EXPECT_NE(error.find("nonexistent-123abc"), std::string::npos) << error;
 }
 
+// A cancelled sweep is still reported, as cancelled, so `hopsweep run` ends and workers hear of
+// it (they drop its jobs); results that arrive late are recorded but do not make it "done".
+TEST_F(SchedulerTest, ACancelledSweepIsReportedAsCancelledAndLateResultsDoNotFinishIt) {
+  const std::string id = SubmitOk(SpecText("doomed", 10.0), 0.0);
+  FakeWorker w("w1", transport_);
+  const std::vector<Assignment> held = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(held.size(), 1u);
+  std::string error;
+  ASSERT_TRUE(scheduler_->Cancel(id, error)) << error;
+  const auto p = ProgressOf(id);
+  ASSERT_TRUE(p) << "a cancelled sweep vanished from the progress report";
+  EXPECT_EQ(p->state, "cancelled");
+  EXPECT_NE(p->message.find("cancelled with 0 of"), std::string::npos) << p->message;
+
+  scheduler_->OnResults(Answer(held[0]), 1.0);
+  EXPECT_GT(store_->Counts(id).done, 0u) << "late results are still recorded";
+  EXPECT_EQ(ProgressOf(id)->done, store_->Counts(id).done);
+  EXPECT_EQ(ProgressOf(id)->state, "cancelled");
+  EXPECT_EQ(StoredState(id), "cancelled");
+}
+
 // A sweep that has finished cannot be cancelled: "cancel" must not turn a complete result set
 // into a "cancelled" one, nor erase the message that names its quarantined jobs.
 TEST_F(SchedulerTest, CancelOfAFinishedSweepIsRefusedAndKeepsItDone) {

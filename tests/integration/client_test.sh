@@ -37,13 +37,19 @@ pass "unknown ids and bad filters are clear errors"
 
 write_big_spec "$WORK/big.toml"
 big=$("$HOPSWEEP" submit "$WORK/big.toml" --timeout 20)
+wait_until 20 at_least "$db" "$big" 1  # the workers are busy with it
 "$HOPSWEEP" cancel "$big" --timeout 20 | grep -q "cancelled $big" || fail "cancel"
-wait_until 20 test "$(sweep_state "$db" "$big")" = cancelled
+at_cancel=$(done_points "$db" "$big")
+is_cancelled() { [ "$(sweep_state "$db" "$big")" = cancelled ]; }
+wait_until 20 is_cancelled
+# The workers hear of the end from the coordinator's progress: each drops its queued job and
+# stops its running one at the next point, discarding the samples it had not sent.
+wait_until 10 grep -q "of $big: the sweep has ended" "$WORK/w1.log" "$WORK/w2.log"
 sleep 1
 before=$(done_points "$db" "$big")
 sleep 2
-# Jobs already handed out still land (2 workers x 2 jobs of 20 lines x 101 points); nothing
-# else may: two workers store ~30k points in 2 s.
-in_flight=$((2 * 2 * 2020))
-[ "$(done_points "$db" "$big")" -le $((before + in_flight)) ] || fail "cancelled sweep kept being scheduled"
+[ "$(done_points "$db" "$big")" = "$before" ] || fail "cancelled sweep kept being stored"
+# What landed after the cancel was already sent: at most one job (20 lines of 101 points) per
+# worker. Without the workers stopping, their queued jobs (2 per worker) landed too.
+[ "$before" -le $((at_cancel + 2 * 2020)) ] || fail "cancelled sweep: $((before - at_cancel)) points after the cancel"
 pass "cancel stops a running sweep"

@@ -72,3 +72,21 @@ for h in 0.57 0.7; do
 done
 grep -q ",adaptive," "$WORK/opt.csv" || fail "optimum ID does not say the cells were searched"
 pass "adaptive sweep: optima within 0.01 deg of the science core, $evaluations search samples stored"
+
+# A run whose sweep is cancelled from another shell ends at once, says so (exit 3) and leaves
+# no process behind; before, it waited for a sweep that no longer reported progress.
+write_big_spec "$WORK/big.toml"
+"$HOPSWEEP" run "$WORK/big.toml" --workers 1 --db "$WORK/cancel.db" --domain "$HOPSWEEP_DOMAIN" \
+  >"$WORK/run4.out" 2>>"$WORK/run.log" &
+run=$!
+PIDS+=("$run")
+has_points() { [ "$(sql "$WORK/cancel.db" "SELECT count(*) FROM sweep_points" 2>/dev/null || echo 0)" -gt 0 ]; }
+wait_until 30 has_points
+bid=$(sql "$WORK/cancel.db" "SELECT id FROM sweeps")
+"$HOPSWEEP" cancel "$bid" --timeout 20 | grep -q "cancelled $bid" || fail "cancel of a hopsweep run's sweep"
+code=0
+wait "$run" || code=$?
+[ "$code" = 3 ] || fail "hopsweep run of a cancelled sweep exited $code, expected 3"
+grep -q "^state      cancelled" "$WORK/run4.out" || fail "summary: $(cat "$WORK/run4.out")"
+! pgrep -f "hopsweep-worker.*--id local-$run-" >/dev/null || fail "a worker outlived the cancelled run"
+pass "a run cancelled from another shell ends with exit 3 and nothing left running"
