@@ -66,9 +66,6 @@ struct Scheduler::Sweep {
     std::uint32_t remaining = 0;  // points without a stored result
     std::string worker;
     double deadline = 0;
-    // Content keys of the job's points while it is out (one hash per point, not two: computed
-    // for the reuse lookup, reused when the results arrive); emptied when the job completes.
-    std::vector<std::uint64_t> keys;
   };
   std::vector<Job> jobs;
   std::deque<std::uint64_t> pending;
@@ -247,32 +244,22 @@ void Scheduler::ResendUnreceived(Worker& worker, std::uint64_t missing, double n
 bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, Assignment& a) {
   const spec::JobRange range = spec::JobAt(sweep.spec, j);
   std::vector<std::uint64_t> done = store_.DoneIndices(sweep.row.id, range.begin, range.end);
-  std::vector<std::uint64_t>& keys = sweep.jobs[j].keys;
   // An adaptive cell's samples are wherever its search went: nothing to look up beforehand.
   const bool adaptive = sweep.spec.optimize.has_value();
-  // A point can only be stored already if its cell (theta0 line) is: one lookup per line
-  // instead of one per point spares a fresh sweep the reuse lookups altogether.
-  std::vector<bool> cell_stored(range.end - range.begin, false);
-  if (!adaptive) {
-    const bool need_keys = keys.size() != range.end - range.begin;
-    if (need_keys) keys.resize(range.end - range.begin);
+  if (!adaptive && done.size() < range.end - range.begin) {
+    // Points an earlier sweep already computed are linked, not recomputed. A point can only be
+    // stored already if its cell (theta0 line) is: one lookup per line instead of one per point
+    // spares a fresh sweep the reuse lookups, and its keys, altogether.
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> missing;
     struct Line { std::uint64_t first; bool stored; };  // first: the cell's index
     std::optional<Line> cell;
     spec::PointCursor points(sweep.spec);
-    for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
-      const spec::Point& p = points.At(idx);
-      if (!cell || cell->first != p.cell) cell = {p.cell, store_.HasCell(points.cell_hash())};
-      if (need_keys) keys[idx - range.begin] = points.point_hash();
-      cell_stored[idx - range.begin] = cell->stored;
-    }
-  }
-  if (!adaptive && done.size() < range.end - range.begin) {
-    // Points an earlier sweep already computed are linked, not recomputed.
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> missing;
     std::size_t d = 0;
     for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
       if (d < done.size() && done[d] == idx) { ++d; continue; }
-      if (cell_stored[idx - range.begin]) missing.push_back({idx, keys[idx - range.begin]});
+      const spec::Point& p = points.At(idx);
+      if (!cell || cell->first != p.cell) cell = {p.cell, store_.HasCell(points.cell_hash())};
+      if (cell->stored) missing.push_back({idx, points.point_hash()});
     }
     const std::uint64_t linked = missing.empty() ? 0 : store_.LinkExisting(sweep.row.id, missing);
     if (linked > 0) {
@@ -363,9 +350,6 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
   records.reserve(batch.samples.size());
   std::uint64_t failed = 0;
   const bool adaptive = spec->optimize.has_value();
-  const std::vector<std::uint64_t>* job_keys =
-      sweep && !adaptive && sweep->jobs[batch.job].keys.size() == range.end - range.begin
-          ? &sweep->jobs[batch.job].keys : nullptr;
   spec::PointCursor points(*spec);
   for (ResultSample& s : batch.samples) {
     const std::optional<model::SampleStatus> status = model::ParseSampleStatus(s.status);
@@ -389,9 +373,7 @@ void Scheduler::OnResults(ResultBatchIn batch, double now) {
     r.idx = idx;
     r.evaluation = s.role == SampleRole::kEvaluation;
     r.cell_key = points.cell_hash();
-    r.key = adaptive  ? points.point_hash(s.theta0_rad)
-            : job_keys ? (*job_keys)[s.offset]
-                       : points.point_hash();
+    r.key = adaptive ? points.point_hash(s.theta0_rad) : points.point_hash();
     r.params = p.params;
     r.gait = p.gait;
     if (adaptive) r.gait.touchdown_angle_rad = s.theta0_rad;
@@ -444,7 +426,6 @@ void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
   }
   job.status = JobStatus::kDone;
   job.worker.clear();
-  std::vector<std::uint64_t>().swap(job.keys);
   MaybeFinish(sweep);
 }
 

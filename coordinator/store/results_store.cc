@@ -386,6 +386,7 @@ Statement& ResultsStore::CachedStatement(StatementKind kind) {
     case StatementKind::kLinkExisting: sql = LinkRowsSql("sweep_points", true); break;
     case StatementKind::kInsertCell: sql = InsertCellSql(); break;
     case StatementKind::kSelectCell: sql = "SELECT id FROM cells WHERE cell_key = ?"; break;
+    case StatementKind::kInsertSearch: sql = "INSERT OR IGNORE INTO searches VALUES(?,?,?,?,?,?,?,?,?)"; break;
   }
   return statements_.emplace(kind, db_.Prepare(sql)).first->second;
 }
@@ -465,7 +466,7 @@ ResultsStore::BatchOutcome ResultsStore::Record(const std::string& sweep_id, con
 
 void ResultsStore::RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches) {
   WriteScope scope(*this);
-  Statement st = db_.Prepare("INSERT OR IGNORE INTO searches VALUES(?,?,?,?,?,?,?,?,?)");
+  Statement& st = CachedStatement(StatementKind::kInsertSearch);
   for (const SearchRow& r : searches) {
     st.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(r.idx)).Bind(3, r.status)
         .Bind(4, r.theta0_opt_deg).Bind(5, r.theta0_unconstrained_deg).Bind(6, r.theta0_crit_deg)

@@ -172,7 +172,8 @@ class ResultsStore {
     bool done_ = false;
   };
   enum class StatementKind {
-    kInsertSamples, kLinkPoints, kLinkEvaluations, kLinkExisting, kInsertCell, kSelectCell
+    kInsertSamples, kLinkPoints, kLinkEvaluations, kLinkExisting, kInsertCell, kSelectCell,
+    kInsertSearch
   };
   Statement& CachedStatement(StatementKind kind);
   std::uint64_t LinkRows(StatementKind kind, const std::string& sweep_id,
