@@ -4,15 +4,18 @@ source "$(dirname "$0")/lib.sh"
 spec="$HOPSWEEP_SOURCE_DIR/examples/paper-fig3.toml"
 db="$WORK/run.db"
 
-"$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/run.out" 2>"$WORK/run.log" || fail "hopsweep run exited $?"
+"$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/run.out" 2>"$WORK/run.log" &
+first_run=$!
+wait "$first_run" || fail "hopsweep run exited $?"
 id=$(sql "$db" "SELECT id FROM sweeps")
 [ "$(sweep_state "$db" "$id")" = done ] || fail "sweep not done"
 check_exactly_once "$db" "$id" 204
 grep -q "204 of 204 stored" "$WORK/run.out" || fail "summary does not report 204 of 204"
 pass "204 points stored exactly once"
 
-# No process of the run is left behind (workers are named after the run's pid).
-! pgrep -f "hopsweep-worker.*--id local-" >/dev/null || fail "a worker process outlived hopsweep run"
+# No process of the run is left behind (its workers are named after its pid; other tests may
+# run their own at the same time).
+! pgrep -f "hopsweep-worker.*--id local-$first_run-" >/dev/null || fail "a worker process outlived hopsweep run"
 pass "no process left behind"
 
 # Provenance on every sample.
