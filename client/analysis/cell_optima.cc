@@ -47,14 +47,46 @@ std::optional<std::pair<double, double>> ParabolaMinimum(double x0, double y0, d
   return std::pair{x, y1 + (slope + 2 * curvature * x1) * d + curvature * d * d};
 }
 
-std::optional<double> PrefactorFree(const CellOptimum& o) {
-  if (o.constraint_active) return std::nullopt;
+const std::vector<std::string>& CellColumns() {
+  static const std::vector<std::string> columns = {"model", "touchdown", "m", "k", "L", "h", "Ib",
+                                                   "Il", "b", "g", "km", "ge", "r", "vmax",
+                                                   "rtol", "gait_tol", "integrator", "method"};
+  return columns;
+}
+
+std::vector<std::size_t> CellColumnIndices() {
+  std::vector<std::size_t> indices;
+  for (const std::string& c : CellColumns()) indices.push_back(store::ResultsStore::ColumnIndex(c));
+  return indices;
+}
+
+std::string CellKey(const std::vector<store::ResultsStore::Cell>& row, const std::vector<std::size_t>& cell_indices) {
+  std::string key;
+  for (std::size_t i : cell_indices) key += CellText(row[i]) + "|";
+  return key;
+}
+
+std::string CellKey(const CellOptimum& o) {
+  std::string key;
+  for (const std::string& c : CellColumns()) {
+    const auto it = o.cell.find(c);
+    key += (it == o.cell.end() ? "" : it->second) + "|";
+  }
+  return key;
+}
+
+model::RobotParams RobotOf(const CellOptimum& o) {
   model::RobotParams robot;
   robot.mass_kg = o.m;
   robot.stiffness_N_per_m = o.k;
   robot.leg_length_m = o.L;
   robot.gravity_m_per_s2 = o.g;
-  return model::PrefactorFreeOptimum(robot, o.h);
+  return robot;
+}
+
+std::optional<double> PrefactorFree(const CellOptimum& o) {
+  if (o.constraint_active) return std::nullopt;
+  return model::PrefactorFreeOptimum(RobotOf(o), o.h);
 }
 
 double CellNumber(const CellOptimum& o, const std::string& column, double unset) {
@@ -82,11 +114,8 @@ std::string ActiveConstraint(const CellOptimum& o) {
 
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id) {
   auto index_of = [](const std::string& name) { return store::ResultsStore::ColumnIndex(name); };
-  const std::vector<std::string> cell_columns = {"model", "touchdown", "m", "k", "L", "h", "Ib",
-                                                 "Il", "b", "g", "km", "ge", "r", "vmax",
-                                                 "rtol", "gait_tol", "integrator", "method"};
-  std::vector<std::size_t> cell_index;  // looked up once, not per row
-  for (const std::string& c : cell_columns) cell_index.push_back(index_of(c));
+  const std::vector<std::string>& cell_columns = CellColumns();
+  const std::vector<std::size_t> cell_index = CellColumnIndices();
   const std::size_t model_col = index_of("model"), m_col = index_of("m"), k_col = index_of("k"),
                     L_col = index_of("L"), h_col = index_of("h"), g_col = index_of("g");
   const std::size_t theta = index_of("theta0_deg"), ehat = index_of("ehat"),
@@ -110,9 +139,7 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   const std::size_t idx_col = index_of("idx");
   std::map<std::string, Cell> cells;
   store.Query(sweep_id, {}, [&](const std::vector<store::ResultsStore::Cell>& row) {
-    std::string key;
-    for (std::size_t i : cell_index) key += CellText(row[i]) + "|";
-    Cell& cell = cells[key];
+    Cell& cell = cells[CellKey(row, cell_index)];
     if (cell.info.cell.empty()) {
       for (std::size_t c = 0; c < cell_columns.size(); ++c) {
         cell.info.cell[cell_columns[c]] = CellText(row[cell_index[c]]);

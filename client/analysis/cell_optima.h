@@ -7,6 +7,7 @@
 
 #include "client/analysis/fits.h"
 #include "coordinator/store/results_store.h"
+#include "worker/model/params.h"
 
 // Optimum of each cell (all parameters but theta0) of a stored theta0-grid sweep: the best grid
 // point, refined by the parabola through it and its two neighbours. With a voltage limit only
@@ -28,6 +29,23 @@ struct CellOptimum {
   bool adaptive = false;        // found by a search (theta0 = "optimize"), not on a grid
   int points = 0;               // grid points with a usable gait, or samples the search took
 };
+
+// The parameter columns that make a cell (every parameter but theta0), in the order CellKey
+// joins them; CellOptimum::cell holds one entry per column.
+const std::vector<std::string>& CellColumns();
+
+// Where CellColumns() sit in a ResultsStore row, to look them up once per query, not per row.
+std::vector<std::size_t> CellColumnIndices();
+
+// A cell's identity: its CellColumns() values as CellText gives them, each followed by '|'. A
+// stored row (with CellColumnIndices()) and the CellOptimum made from it give the same key, so
+// samples can be matched to their cell's optimum.
+std::string CellKey(const std::vector<store::ResultsStore::Cell>& row, const std::vector<std::size_t>& cell_indices);
+std::string CellKey(const CellOptimum& optimum);
+
+// The robot of a cell as the paper's formulas take it: m, k, L and g; the other members keep
+// their defaults (a caller that needs b sets it from the cell).
+model::RobotParams RobotOf(const CellOptimum& optimum);
 
 // The paper's prefactor-free theta0 (rad) for a cell: none when h <= L (the formulas do not
 // apply) or when the motor holds the optimum at theta0,crit (they predict e_hat's own minimum).

@@ -1,0 +1,132 @@
+#include "client/plot_cell_heatmaps.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+
+#include "client/command_error.h"
+#include "client/plot/plot_data.h"
+#include "client/plot_heatmap_axes.h"
+#include "client/plot_labels.h"
+#include "worker/model/analytic.h"
+
+namespace hopsweep::client::plotting {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Contours of the analytic formula are evaluated on this many nodes per axis.
+constexpr int kContourNodes = 41;
+
+// A heatmap of one value per selected cell over two cell axes; every other cell column must
+// take one value.
+plot::Grid CellGrid(const PlotCommand& c, const SweepData& data, const std::string& x, const std::string& y,
+                    const std::function<double(const analysis::CellOptimum&)>& value) {
+  for (const std::string& col : VaryingColumns(data.optima)) {
+    if (col == x || col == y) continue;
+    std::set<std::string> values;
+    for (const auto& o : data.optima) values.insert(o.cell.at(col).empty() ? "none" : o.cell.at(col));
+    std::string list;
+    for (const std::string& v : values) list += (list.empty() ? "" : ", ") + v;
+    throw CommandError("plot " + c.kind + " over " + x + " and " + y + ": column " + col + " takes " +
+                       std::to_string(values.size()) + " values (" + list + "); fix it with --where, e.g. --where \"" +
+                       col + " = " + (IsTextColumn(col) ? "'" + *values.begin() + "'" : *values.begin()) + "\"");
+  }
+  std::vector<plot::GridPoint> points;
+  for (const auto& o : data.optima) {
+    const double vx = AxisValue(o, x), vy = AxisValue(o, y);
+    if (!std::isfinite(vx) || !std::isfinite(vy)) {
+      throw CommandError("plot " + c.kind + ": axis " + (std::isfinite(vx) ? y : x) + " has no value in some cells");
+    }
+    points.push_back({vx, vy, value(o)});
+  }
+  return plot::AssembleGrid(points);
+}
+
+// Eq. (41) in degrees for every cell, also where the motor holds the optimum at theta0,crit
+// (analysis::PrefactorFree leaves those out); NaN for h <= L.
+double Eq41Deg(const analysis::CellOptimum& o) {
+  const auto an = model::PrefactorFreeOptimum(analysis::RobotOf(o), o.h);
+  return an ? model::kPrefactorEq41 * *an / kDeg : kNaN;
+}
+
+// Eq. (41) over the heatmap's range, the other parameters those of the (single-valued) cells.
+std::optional<plot::ContourSet> Eq41Contours(const analysis::CellOptimum& base, const plot::Grid& grid,
+                                             const std::string& x, const std::string& y) {
+  auto nodes = [](const std::vector<double>& v) {
+    const std::vector<double> edges = plot::CellEdges(v);
+    const double lo = edges.front() > 0 ? edges.front() : v.front() / 2, hi = edges.back();
+    std::vector<double> out;
+    for (int i = 0; i < kContourNodes; ++i) out.push_back(lo + (hi - lo) * i / (kContourNodes - 1));
+    return out;
+  };
+  plot::ContourSet set;
+  set.field.x = nodes(grid.x);
+  set.field.y = nodes(grid.y);
+  auto set_axis = [](analysis::CellOptimum& o, const std::string& axis, double v) {
+    if (axis == "m") o.m = v;
+    if (axis == "k") o.k = v;
+    if (axis == "L") o.L = v;
+    if (axis == "h") o.h = v;
+    if (axis == "g") o.g = v;
+  };
+  for (double vx : set.field.x) {
+    for (double vy : set.field.y) {
+      analysis::CellOptimum o = base;
+      set_axis(o, x, vx);
+      set_axis(o, y, vy);
+      const double z = Eq41Deg(o);
+      if (!std::isfinite(z)) return std::nullopt;  // h <= L somewhere: the formula does not apply
+      set.field.z.push_back(z);
+    }
+  }
+  set.label = "Eq. (41)";
+  return set;
+}
+
+// Contour levels at a round step (1, 2 or 5 x 10^n), about six over [lo, hi].
+std::vector<double> RoundLevels(double lo, double hi) {
+  if (!(hi > lo)) return {lo};
+  const double raw = (hi - lo) / 6, decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw / decade < 1.5 ? decade : raw / decade < 3.5 ? 2 * decade : raw / decade < 7.5 ? 5 * decade : 10 * decade;
+  std::vector<double> levels;
+  for (double v = std::ceil(lo / step) * step; v <= hi; v += step) levels.push_back(v);
+  return levels;
+}
+
+}  // namespace
+
+plot::Heatmap CellHeatmap(const PlotCommand& c, const SweepData& data) {
+  std::vector<std::string> allowed;
+  for (const auto& [name, label] : NumericAxes()) allowed.push_back(name);
+  const auto [x, y] = ChooseHeatmapAxes(c, VaryingColumns(data.optima), allowed);
+  plot::Heatmap map;
+  const std::string fixed = SharedParams(data.optima[0], {x, y});
+  if (c.kind == "optimum") {
+    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.theta0_opt_deg; });
+    map.title = "Energy-optimal touchdown angle #gh#d0,opt#u";
+    map.z_label = "#gh#d0,opt#u (deg)";
+    map.value_format = "%.2f°";
+    map.contours = Eq41Contours(data.optima[0], map.field, x, y);
+    if (map.contours) {
+      const auto range = plot::FiniteRange(map.field.z);
+      map.contours->levels = RoundLevels(range->first - 2, range->second + 2);
+    }
+    map.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed) +
+                   (map.contours ? " · red: Eq. (41) 1.2 (m g h#dd#u/(k L²))#u1/4#d" : " · no Eq. (41): h <= L in part of the range");
+  } else {
+    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) {
+      const double an = Eq41Deg(o);
+      return std::isfinite(an) ? 100.0 * (o.theta0_opt_deg - an) / o.theta0_opt_deg : kNaN;
+    });
+    map.title = "Relative error of Eq. (41): s = (#gh#dnum#u - #gh#d41#u)/#gh#dnum#u";
+    map.z_label = "s (%)";
+    map.value_format = "%.2f %%";
+    map.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed) + " · grey: no cell (or h <= L)";
+  }
+  DisplayAxes(map, x, y);
+  return map;
+}
+
+}  // namespace hopsweep::client::plotting

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "client/analysis/cell_optima.h"
+
+// The words on `hopsweep plot`'s figures: numbers, axis labels (SI units, PLplot escapes) and the
+// cell parameters named in legends and subtitles.
+
+namespace hopsweep::client::plotting {
+
+// One number through a printf format ("%.2f°").
+std::string FormatNumber(const char* format, double value);
+
+// Cell columns that can be heatmap axes, with their axis labels (SI units), in default order.
+const std::vector<std::pair<std::string, std::string>>& NumericAxes();
+
+// The axis label of a column; the name itself for a column NumericAxes() does not list.
+std::string AxisLabel(const std::string& name);
+
+// Columns holding text, not numbers: quoted in a --where example, named without a unit.
+bool IsTextColumn(const std::string& column);
+
+// A legend entry for a cell: its values of the `varying` columns ("h = 0.57 m, model full").
+std::string CellLabel(const analysis::CellOptimum& optimum, const std::vector<std::string>& varying);
+
+// For a subtitle: the robot parameters (and with `motor`, g_e and V_max) not in `varying`.
+std::string SharedParams(const analysis::CellOptimum& optimum, const std::vector<std::string>& varying,
+                         bool motor = false);
+
+}  // namespace hopsweep::client::plotting

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "client/analysis/cell_optima.h"
+#include "client/commands.h"
+
+// `hopsweep plot`'s view of a stored sweep: the cells --where selects, with their optima and
+// their samples along theta0, as the curve and cell-heatmap figures take them.
+
+namespace hopsweep::client::plotting {
+
+struct SamplePoint {
+  double theta_deg, ehat, v_peak;  // deg, J/m, V
+  bool gait, motor_feasible;
+};
+
+struct SweepData {
+  std::vector<analysis::CellOptimum> optima;
+  std::map<std::string, std::vector<SamplePoint>> samples;  // analysis::CellKey -> by theta0
+};
+
+// The cells of sweep c.sweep_id in c.db with a sample matching c.where and a gait. Throws
+// CommandError without --db, for an unknown sweep, or when no such cell is left.
+SweepData LoadSweepData(const PlotCommand& c);
+
+// A numeric cell column of an optimum ("b", "vmax", ...); NaN when the column is empty.
+double AxisValue(const analysis::CellOptimum& optimum, const std::string& axis);
+
+// Cell columns taking more than one value over the cells, in analysis::CellColumns() order.
+std::vector<std::string> VaryingColumns(const std::vector<analysis::CellOptimum>& optima);
+
+}  // namespace hopsweep::client::plotting
