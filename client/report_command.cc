@@ -198,9 +198,6 @@ std::string FitsSection(const std::vector<analysis::CellOptimum>& optima) {
   return html;
 }
 
-class PlotEmbedder;
-std::string FitFileSection(const std::string& path, PlotEmbedder& plots);
-
 class PlotEmbedder {
  public:
   PlotEmbedder(const ReportCommand& c, fs::path scratch) : c_(c), scratch_(std::move(scratch)) {}
@@ -226,9 +223,11 @@ class PlotEmbedder {
   int count_ = 0;
 };
 
-// The fit file's summary as a table, then its surface and residual plots.
-std::string FitFileSection(const std::string& path, PlotEmbedder& plots) {
-  const nlohmann::json j = nlohmann::json::parse(ReadFile(path), nullptr, false);
+// A fit file as JSON, parsed once for every use the report makes of it; discarded when malformed.
+nlohmann::json ParseFitFile(const std::string& path) { return nlohmann::json::parse(ReadFile(path), nullptr, false); }
+
+// The summary of the fit file `j` (parsed from `path`) as a table, then its surface and residual plots.
+std::string FitFileSection(const nlohmann::json& j, const std::string& path, PlotEmbedder& plots) {
   if (!j.is_object()) return Note("fit file " + path + " is not JSON");
   auto text = [](const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
   std::vector<std::vector<std::string>> rows = {{"field", "value"}};
@@ -354,6 +353,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
     }
     // The correction surface: the given fit file, else one fitted now (when the cells allow).
     std::string fit_path = c.fit_path;
+    nlohmann::json fit_json;
     html += "<h2>Correction surface</h2>\n";
     if (fit_path.empty()) {
       AnalysisCommand fit;
@@ -362,8 +362,9 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
       fit.fit_model = "surface";
       fit.out = (scratch / "surface-fit.json").string();
       if (Capture([&](std::ostream& o) { return RunFit(fit, o); }, why)) {
-        const nlohmann::json j = nlohmann::json::parse(ReadFile(fit.out), nullptr, false);
-        if (j.is_object() && j.contains("surface") && j["surface"].value("axes", nlohmann::json::array()).size() >= 2) {
+        fit_json = ParseFitFile(fit.out);
+        if (fit_json.is_object() && fit_json.contains("surface") &&
+            fit_json["surface"].value("axes", nlohmann::json::array()).size() >= 2) {
           fit_path = fit.out;
           fs::copy_file(fit.out, dir / "surface-fit.json", fs::copy_options::overwrite_existing, ec);
           if (!ec) files.push_back("surface-fit.json");
@@ -375,9 +376,10 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
         html += Note("no surface: " + why);
       }
     } else {
+      fit_json = ParseFitFile(fit_path);
       html += Note("From " + c.fit_path + ".");
     }
-    if (!fit_path.empty()) html += FitFileSection(fit_path, plots);
+    if (!fit_path.empty()) html += FitFileSection(fit_json, fit_path, plots);
   }
   html += "<h2>Files</h2>\n<ul>";
   for (const std::string& f : files) html += "<li>" + Escape(f) + "</li>";

@@ -1,9 +1,9 @@
 #include "client/analysis/fit_file.h"
 
-#include <cmath>
 #include <fstream>
 
 #include "client/analysis/fits.h"
+#include "worker/model/analytic.h"
 #include "worker/model/validation_error.h"
 
 namespace hopsweep::analysis {
@@ -163,11 +163,17 @@ FitFile ReadFitFile(const std::string& path) {
 }
 
 Prediction Predict(const FitFile& f, const PredictInput& in) {
-  if (!(in.h_m > in.L_m)) {
+  model::RobotParams robot;
+  robot.mass_kg = in.m_kg;
+  robot.stiffness_N_per_m = in.k_N_per_m;
+  robot.leg_length_m = in.L_m;
+  robot.gravity_m_per_s2 = in.g_m_per_s2;
+  const std::optional<double> prefactor_free = model::PrefactorFreeOptimum(robot, in.h_m);
+  if (!prefactor_free) {  // none unless h_d = h - L > 0
     throw model::ValidationError("h", in.h_m, "> L = " + std::to_string(in.L_m) + " m (h_d = h - L must be positive)");
   }
+  const double theta_an = *prefactor_free;
   const double h_d = in.h_m - in.L_m;
-  const double theta_an = std::pow(in.m_kg * in.g_m_per_s2 * h_d / (in.k_N_per_m * in.L_m * in.L_m), 0.25);
   double theta = 0;
   if (f.fit == "surface") {
     theta = Evaluate(f.surface->surface, {in.m_kg, in.k_N_per_m, in.L_m, in.h_m, in.km_Nm_per_A,

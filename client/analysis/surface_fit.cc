@@ -131,10 +131,16 @@ struct Evaluation {
 
 class NormalSolver {
  public:
+  // Everything that does not depend on lambda is made here once, not at every lambda tried.
   NormalSolver(const SurfaceDesign& d, const SurfaceFitOptions& o)
       : design_(d), ata_(d.data.transpose() * d.data), dtd_(d.penalty.transpose() * d.penalty),
+        atb_(d.data.transpose() * Eigen::VectorXd::Ones(d.data.rows())),
         exact_(d.data.cols() <= o.exact_trace_max_nodes) {
-    if (!exact_) {
+    if (exact_) {
+      ata_dense_ = Eigen::MatrixXd(ata_);
+      dtd_dense_ = Eigen::MatrixXd(dtd_);
+      rows_ = d.data;
+    } else {
       std::mt19937 rng(o.seed);
       std::bernoulli_distribution coin(0.5);
       Eigen::MatrixXd z(d.data.rows(), o.hutchinson_probes);
@@ -151,19 +157,18 @@ class NormalSolver {
   Evaluation At(double lambda) {
     Evaluation e;
     const long n = design_.data.rows();
-    const Eigen::VectorXd atb = design_.data.transpose() * Eigen::VectorXd::Ones(n);
     Eigen::MatrixXd ginv;
     if (exact_) {
-      const Eigen::MatrixXd g = Eigen::MatrixXd(ata_) + lambda * Eigen::MatrixXd(dtd_);
+      const Eigen::MatrixXd g = ata_dense_ + lambda * dtd_dense_;
       Eigen::LLT<Eigen::MatrixXd> llt(g);
       if (llt.info() != Eigen::Success) return e;
       ginv = llt.solve(Eigen::MatrixXd::Identity(g.rows(), g.cols()));
-      e.c = ginv * atb;
+      e.c = ginv * atb_;
     } else {
       const SparseMatrix g = ata_ + lambda * dtd_;
       cholmod_.factorize(g);
       if (cholmod_.info() != Eigen::Success) return e;
-      e.c = cholmod_.solve(atb);
+      e.c = cholmod_.solve(atb_);
       const Eigen::MatrixXd y = cholmod_.solve(atz_);
       e.trace = (atz_.cwiseProduct(y)).sum() / static_cast<double>(atz_.cols());
     }
@@ -183,14 +188,15 @@ class NormalSolver {
   }
 
  private:
+  using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, long>;
+
   // H_ii = a_i^T G^-1 a_i over the (at most 16) nonzeros of data row i.
   Eigen::VectorXd Leverages(const Eigen::MatrixXd& ginv) const {
-    const Eigen::SparseMatrix<double, Eigen::RowMajor, long> rows(design_.data);
-    Eigen::VectorXd h(rows.rows());
-    for (long i = 0; i < rows.outerSize(); ++i) {
+    Eigen::VectorXd h(rows_.rows());
+    for (long i = 0; i < rows_.outerSize(); ++i) {
       double sum = 0;
-      for (decltype(rows)::InnerIterator p(rows, i); p; ++p) {
-        for (decltype(rows)::InnerIterator q(rows, i); q; ++q) sum += p.value() * q.value() * ginv(p.col(), q.col());
+      for (RowMajorMatrix::InnerIterator p(rows_, i); p; ++p) {
+        for (RowMajorMatrix::InnerIterator q(rows_, i); q; ++q) sum += p.value() * q.value() * ginv(p.col(), q.col());
       }
       h(i) = sum;
     }
@@ -199,7 +205,10 @@ class NormalSolver {
 
   const SurfaceDesign& design_;
   SparseMatrix ata_, dtd_;
+  Eigen::VectorXd atb_;  // A^T 1, the normal equations' right-hand side
   bool exact_;
+  Eigen::MatrixXd ata_dense_, dtd_dense_;  // exact path: A^T A and D^T D, dense
+  RowMajorMatrix rows_;                    // exact path: A by rows, for the leverages
   Eigen::MatrixXd atz_;
   Eigen::CholmodSupernodalLLT<SparseMatrix> cholmod_;
 };
@@ -253,8 +262,10 @@ class GcvSearch {
   bool Try(double lambda) {
     Evaluation e = normal_.At(lambda);
     if (!e.ok) return false;
-    fit_.gcv_curve.push_back({lambda, e.gcv});
-    std::sort(fit_.gcv_curve.begin(), fit_.gcv_curve.end());
+    // Inserted in place: the curve stays sorted by lambda without a sort per lambda.
+    const std::array<double, 2> point = {lambda, e.gcv};
+    auto& curve = fit_.gcv_curve;
+    curve.insert(std::upper_bound(curve.begin(), curve.end(), point), point);
     last_gcv_ = e.gcv;
     worst_gcv_ = std::max(worst_gcv_, e.gcv);
     if (!best_.ok || e.gcv < best_.gcv) {

@@ -149,8 +149,8 @@ TEST_F(PlotReportTest, BadKindAxisOrUnfixedColumnExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_.path() + "/bad.jpg"));
 }
 
-TEST_F(PlotReportTest, SurfaceAndResidualsFromAHandWrittenFitFile) {
-  const std::string fit = dir_.path() + "/fit.json";
+// A small surface fit file of sweep t1, written by hand: 3 x 2 nodes over (m, k), 3 residuals.
+void WriteHandWrittenSurfaceFit(const std::string& fit) {
   std::ofstream(fit) << R"({"format": "hopsweep-fit", "version": 1, "fit": "surface", "sweep_id": "t1",
     "database": "x.db", "solver": "spqr", "against": "prefactor_free", "cells": 3, "coefficients": [],
     "dropped_terms": ["L: constant"],
@@ -161,6 +161,11 @@ TEST_F(PlotReportTest, SurfaceAndResidualsFromAHandWrittenFitFile) {
                   {"model": "full", "m": 30, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 23.1, "theta_fit_deg": 23.2, "relative": -0.004},
                   {"model": "full", "m": 20, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 20.8, "theta_fit_deg": 20.8, "relative": 0.0}],
     "rms_relative_residual": 0.003, "max_abs_relative_residual": 0.004})";
+}
+
+TEST_F(PlotReportTest, SurfaceAndResidualsFromAHandWrittenFitFile) {
+  const std::string fit = dir_.path() + "/fit.json";
+  WriteHandWrittenSurfaceFit(fit);
   for (const char* kind : {"surface", "residuals"}) {
     const std::string out = dir_.path() + "/" + kind + ".png";
     const Result r = Cli({"plot", "t1", kind, "--db", db_, "--fit", fit, "--out", out});
@@ -194,6 +199,21 @@ TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
   EXPECT_EQ(Lines(errors), 13u);
   EXPECT_NE(errors.find("s_eq41"), std::string::npos);
   EXPECT_FALSE(fs::exists(out + "/.report-plots"));
+}
+
+TEST_F(PlotReportTest, ReportOfAGivenFitFileShowsItsSummaryAndPlots) {
+  const std::string fit = dir_.path() + "/fit.json";
+  WriteHandWrittenSurfaceFit(fit);
+  const std::string out = dir_.path() + "/report-fit";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", out, "--fit", fit});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("From " + fit + "."), std::string::npos);
+  EXPECT_NE(html.find("<td>surface.lambda</td><td>0.01</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>dropped</td><td>L: constant</td>"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"fitted correction surface\""), std::string::npos);
+  EXPECT_NE(html.find("alt=\"residuals of the fit\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/surface-fit.json"));  // given, not fitted for the report
 }
 
 TEST_F(PlotReportTest, MotorSweepReportShowsTheMotorPlot) {

@@ -83,6 +83,12 @@ TEST(FitFile, OutsideTheSurfaceIsAValidationErrorNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("[4000, 20000]"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Predict(f, {10.0, 10000.0, 0.5, 0.45, 9.81}), model::ValidationError);  // h <= L
+  try {
+    Predict(f, {10.0, 10000.0, 0.5, 0.5, 9.81});  // h = L: h_d = 0, no prefactor-free angle
+    FAIL() << "predicted at h = L";
+  } catch (const model::ValidationError& e) {
+    EXPECT_EQ(e.field(), "h");
+  }
 }
 
 TEST(FitFile, MalformedFilesAreClearErrors) {

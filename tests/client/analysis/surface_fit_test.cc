@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -186,6 +187,9 @@ TEST(SurfaceFit, GcvPicksAnInteriorLambdaForNoisySmoothData) {
   const SurfaceFit fit = FitCorrectionSurface(points, *solver, o);
   ASSERT_TRUE(fit.lambda_from_gcv);
   ASSERT_GE(fit.gcv_curve.size(), 3u);
+  // Sorted by lambda, the chosen lambda among those tried.
+  EXPECT_TRUE(std::is_sorted(fit.gcv_curve.begin(), fit.gcv_curve.end()));
+  EXPECT_TRUE(std::any_of(fit.gcv_curve.begin(), fit.gcv_curve.end(), [&](const auto& p) { return p[0] == fit.lambda; }));
   EXPECT_GT(fit.lambda, fit.gcv_curve.front()[0]);
   EXPECT_LT(fit.lambda, fit.gcv_curve.back()[0]);
   EXPECT_GT(fit.effective_dof, 4.0);
