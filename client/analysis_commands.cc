@@ -43,8 +43,12 @@ std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& c) {
 }
 
 int RunErrors(const AnalysisCommand& c, std::ostream& out) {
+  ParseRowFormat(c.format);  // a bad --format is named before the database is read
+  return RunErrors(c, LoadOptima(c), out);
+}
+
+int RunErrors(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& optima, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);
-  const auto optima = LoadOptima(c);
   const auto points = analysis::FitPointsOf(optima);
   std::optional<double> fitted;
   if (points.size() >= 2) {
@@ -290,15 +294,25 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   return 0;
 }
 
-}  // namespace
-
-int RunFit(const AnalysisCommand& c, std::ostream& out) {
+// The fit's options that need no data: the solver it names, or the error for a bad one.
+analysis::LeastSquaresSolver::Kind CheckedFitSolver(const AnalysisCommand& c) {
   if (c.fit_model != "global" && c.fit_model != "powerlaw" && c.fit_model != "surface") {
     throw model::ValidationError("model", c.fit_model, "one of global|powerlaw|surface");
   }
   const analysis::LeastSquaresSolver::Kind solver_kind = SolverKind(c.solver);
   if (!c.lambda.empty() && c.fit_model != "surface") throw CommandError("--lambda applies to --model surface only");
-  const auto all = LoadOptima(c);
+  return solver_kind;
+}
+
+}  // namespace
+
+int RunFit(const AnalysisCommand& c, std::ostream& out) {
+  CheckedFitSolver(c);  // bad options are named before the database is read
+  return RunFit(c, LoadOptima(c), out);
+}
+
+int RunFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
+  const analysis::LeastSquaresSolver::Kind solver_kind = CheckedFitSolver(c);
   if (c.fit_model == "surface") return RunSurfaceFit(c, all, out);
   const auto optima = OfPhysics(all, c.physics);
   const auto points = analysis::FitPointsOf(optima);

@@ -100,6 +100,10 @@ std::vector<analysis::CellOptimum> LoadOptima(const AnalysisCommand& command);
 // hopsweep optimum ID --db DB [--by m,k,...]: the stored sweep's optimum surface.
 int RunSweepOptima(const AnalysisCommand& command, std::ostream& out);
 int RunFit(const AnalysisCommand& command, std::ostream& out);
+// RunErrors and RunFit on the sweep's optima already loaded (LoadOptima's, not empty), so a
+// caller that runs several of them (report) reads the database once.
+int RunErrors(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima, std::ostream& out);
+int RunFit(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima, std::ostream& out);
 
 // hopsweep plot ID KIND: one figure of a stored sweep (or of a fit file) to a .png or .svg file;
 // kinds and options in docs/plots.md. Nothing is written when the input is rejected.

@@ -312,7 +312,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
     errors.format = "csv";
     std::string why;
     html += "<h2>Errors of the paper's formulas (cf. Table 1)</h2>\n";
-    if (const auto csv = Capture([&](std::ostream& o) { return RunErrors(errors, o); }, why)) {
+    if (const auto csv = Capture([&](std::ostream& o) { return RunErrors(errors, optima, o); }, why)) {
       WriteFile(dir / "errors.csv", *csv);
       html += Note("s = (theta_num - theta_formula)/theta_num, in %.") + HtmlTable(ParseCsv(*csv));
       std::set<std::string> heights;
@@ -320,7 +320,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
       for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
         errors.format = "table";
         errors.by = by;
-        if (const auto table = Capture([&](std::ostream& o) { return RunErrors(errors, o); }, why)) {
+        if (const auto table = Capture([&](std::ostream& o) { return RunErrors(errors, optima, o); }, why)) {
           const auto at = table->find("summary of s");
           if (at == std::string::npos) continue;
           const std::string rest = table->substr(table->find('\n', at) + 1);
@@ -361,7 +361,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
       fit.db = c.db;
       fit.fit_model = "surface";
       fit.out = (scratch / "surface-fit.json").string();
-      if (Capture([&](std::ostream& o) { return RunFit(fit, o); }, why)) {
+      if (Capture([&](std::ostream& o) { return RunFit(fit, optima, o); }, why)) {
         fit_json = ParseFitFile(fit.out);
         if (fit_json.is_object() && fit_json.contains("surface") &&
             fit_json["surface"].value("axes", nlohmann::json::array()).size() >= 2) {
