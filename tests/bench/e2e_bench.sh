@@ -76,6 +76,14 @@ run_command() {
   "$hopsweep" run "$spec" --workers "$n" --db "$work/run.db" >"$work/run.log" 2>&1
   end=$(date +%s.%N)
   awk -v s="$start" -v e="$end" 'BEGIN {printf "%.3f\n", e - s}'
+  # Where the command's time went, from the process start: the sweep accepted, each worker's
+  # first stored result (its first job is ~0.3 s of work), the sweep finished, the process gone.
+  sqlite3 -separator ' ' "$work/run.db" "SELECT (SELECT created_at FROM sweeps),
+      (SELECT group_concat(t, ' ') FROM (SELECT min(created_at) AS t FROM samples GROUP BY provenance)),
+      (SELECT finished_at FROM sweeps)" |
+    awk -v s="$start" -v e="$end" '{printf "hopsweep run timeline: accepted +%.2f s, first results", $1 - s
+      for (i = 2; i < NF; ++i) printf " +%.2f", $i - s
+      printf " s, finished +%.2f s, exit +%.2f s\n", $NF - s, e - s}' >"$work/run_timeline"
 }
 
 specs=("$work/spec.toml")
@@ -111,7 +119,7 @@ for spec in "${specs[@]}"; do
     read -r w2 s2 c2 k2 a2 < <(sweep "$spec" 2)
     read -r _ base_b _ < <(taskset -c 0 "$build/tests/bench/inprocess_sweep" "$spec")
     base_s=$(awk -v a="$base_a" -v b="$base_b" 'BEGIN {print (a + b) / 2}')
-    echo "rep $rep: baseline $base_a s at the start, $base_b s at the end"
+    echo "rep $rep: baseline $base_a s at the start, $base_b s at the end; $(cat "$work/run_timeline")"
     awk -v rep="$rep" -v n="$points" -v b="$base_s" -v w1="$w1" -v c1="$c1" -v k1="$k1" \
         -v w2="$w2" -v s2="$s2" -v c2="$c2" -v k2="$k2" -v a2="$a2" -v r2="$r2" -v p="$pair_s" 'BEGIN {
       printf "rep %d: in-process %.0f/s, two copies at once %.2fx | 1 worker %.2fx, coordinator %.2f%% of worker (%.2f us/sample) | 2 workers %.2fx submit-to-done, %.2fx accepted-to-done, %.2fx steady, coordinator %.2f%% of workers (%.2f us/sample), workers %.1f us/sample over in-process | hopsweep run --workers 2: %.2f s = %.2fx\n",
