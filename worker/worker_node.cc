@@ -168,6 +168,13 @@ void WorkerNode::ComputeLoop() {
       ++running_;
     }
     bool stopped = false;  // the sweep ended while this job ran
+    std::uint64_t ends_seen = UINT64_MAX;  // looked up at the first point, then on a change
+    auto sweep_ended = [&] {
+      const std::uint64_t ends = sweeps_ended_.load(std::memory_order_relaxed);
+      if (ends == ends_seen) return false;
+      ends_seen = ends;
+      return stopped = SweepEnded(job.sweep_id);
+    };
     try {
       const auto spec = SpecFor(job);
       RunJob(*spec, job.begin, std::min(job.end, job.begin + spec->total_points), job.offsets,
@@ -210,7 +217,7 @@ void WorkerNode::ComputeLoop() {
                WaitForCoordinator();
                result_writer_->write(&m);
              },
-             [&] { return stopped = SweepEnded(job.sweep_id); });
+             sweep_ended);
       if (stopped) {
         std::fprintf(stderr, "hopsweep-worker %s: stopped job %llu of %s: the sweep has ended\n",
                      options_.worker_id.c_str(), static_cast<unsigned long long>(job.job),
@@ -269,6 +276,7 @@ void WorkerNode::OnSweepEnded(const std::string& sweep_id) {
   {
     std::lock_guard lock(mutex_);
     if (!ended_sweeps_.insert(sweep_id).second) return;  // heard already (it is repeated for ~5 s)
+    ++sweeps_ended_;
     ended_order_.push_back(sweep_id);
     constexpr std::size_t kRemembered = 256;  // sweeps end a few at a time
     if (ended_order_.size() > kRemembered) {

@@ -91,6 +91,9 @@ class WorkerNode {
   std::deque<AssignmentId> seen_order_;
   std::set<std::string> ended_sweeps_;  // the latest, oldest first in ended_order_
   std::deque<std::string> ended_order_;
+  // How many sweeps have ended so far: a running job looks its sweep up (under the mutex) only
+  // when this has changed, not at every point.
+  std::atomic<std::uint64_t> sweeps_ended_{0};
   std::unique_ptr<Listener> listener_;
   std::unique_ptr<MatchListener> match_listener_;
   std::unique_ptr<ProgressListener> progress_listener_;
