@@ -64,21 +64,24 @@ std::optional<plot::ContourSet> Eq41Contours(const analysis::CellOptimum& base, 
   plot::ContourSet set;
   set.field.x = nodes(grid.x);
   set.field.y = nodes(grid.y);
-  auto set_axis = [](analysis::CellOptimum& o, const std::string& axis, double v) {
-    if (axis == "m") o.m = v;
-    if (axis == "k") o.k = v;
-    if (axis == "L") o.L = v;
-    if (axis == "h") o.h = v;
-    if (axis == "g") o.g = v;
+  // The formula needs only the robot and h: set the two axes on those, not on a cell copy.
+  const model::RobotParams base_robot = analysis::RobotOf(base);
+  auto set_axis = [](model::RobotParams& robot, double& h, const std::string& axis, double v) {
+    if (axis == "m") robot.mass_kg = v;
+    if (axis == "k") robot.stiffness_N_per_m = v;
+    if (axis == "L") robot.leg_length_m = v;
+    if (axis == "h") h = v;
+    if (axis == "g") robot.gravity_m_per_s2 = v;
   };
   for (double vx : set.field.x) {
     for (double vy : set.field.y) {
-      analysis::CellOptimum o = base;
-      set_axis(o, x, vx);
-      set_axis(o, y, vy);
-      const double z = Eq41Deg(o);
-      if (!std::isfinite(z)) return std::nullopt;  // h <= L somewhere: the formula does not apply
-      set.field.z.push_back(z);
+      model::RobotParams robot = base_robot;
+      double h = base.h;
+      set_axis(robot, h, x, vx);
+      set_axis(robot, h, y, vy);
+      const auto an = model::PrefactorFreeOptimum(robot, h);
+      if (!an) return std::nullopt;  // h <= L somewhere: the formula does not apply
+      set.field.z.push_back(model::kPrefactorEq41 * *an / kDeg);
     }
   }
   set.label = "Eq. (41)";

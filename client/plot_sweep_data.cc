@@ -7,6 +7,7 @@
 #include "client/command_error.h"
 #include "coordinator/store/results_store.h"
 #include "coordinator/store/where_filter.h"
+#include "worker/model/sample_fields.h"
 
 namespace hopsweep::client::plotting {
 namespace {
@@ -34,7 +35,8 @@ SweepData LoadSweepData(const PlotCommand& c) {
   SweepData data;
   store.Query(c.sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& row) {
     const std::string s = analysis::CellText(row[status]);
-    const bool gait = s == "ok" || s == "motor_saturates";
+    const auto parsed = model::ParseSampleStatus(s);
+    const bool gait = parsed && model::HasGait(*parsed);
     data.samples[analysis::CellKey(row, cell_index)].push_back(
         {Number(row[theta]), Number(row[ehat]), Number(row[v_peak]), gait,
          s != "motor_saturates" && Number(row[feasible]) != 0.0});

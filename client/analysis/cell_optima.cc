@@ -7,6 +7,7 @@
 
 #include "coordinator/spec/sweep_spec.h"
 #include "worker/model/analytic.h"
+#include "worker/model/sample_fields.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -154,7 +155,8 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
       cell.idx = static_cast<std::uint64_t>(Number(row[idx_col]));
     }
     const std::string s = CellText(row[status]);
-    const bool gait = s == "ok" || s == "motor_saturates";
+    const auto parsed = model::ParseSampleStatus(s);
+    const bool gait = parsed && model::HasGait(*parsed);
     const bool usable = gait && (!cell.info.motor_limited || Number(row[feasible]) != 0.0);
     if (usable) cell.points.push_back({Number(row[theta]), Number(row[ehat])});
     if (gait && (!cell.best_any_gait || Number(row[ehat]) < cell.best_any_gait->ehat)) {
