@@ -4,6 +4,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "client/certs/certs_command.h"
 #include "client/command_error.h"
 #include "client/commands.h"
 #include "core/spec/spec_error.h"
@@ -141,6 +142,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   predict_app->add_option("--r", predict.motor.resistance_ohm, "motor resistance, ohm (default 4)");
   predict_app->add_flag("--json", predict.json, "print one JSON object");
 
+  certs::CertsCommand certs;
+  certs::AddCertsCommands(app, certs);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -178,6 +182,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (plot_app->parsed()) code = RunPlot(plot, buffer);
     if (report_app->parsed()) code = RunReport(report, buffer);
     if (predict_app->parsed()) code = RunPredict(predict, buffer);
+    if (certs.parsed()) code = certs::RunCerts(certs, buffer);
     out << buffer.str();
     return code;
   } catch (const model::ValidationError& e) {

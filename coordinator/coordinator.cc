@@ -203,6 +203,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
                        {"build_version", w.info.build_version}, {"samples_per_s", w.samples_per_s},
                        {"last_seen_s", w.last_seen_s}, {"held_jobs", w.held_jobs}});
   }
+  const RoleRefusals refused = edge_->refusals();  // secured domains only (else all 0)
   reply.body = nlohmann::ordered_json{
       {"workers_alive", status.workers_alive},
       {"sweeps", sweeps},
@@ -214,6 +215,9 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
       {"reused_points", status.counters.reused},
       {"resent_assignments", status.counters.resent},
       {"released_jobs", status.counters.released},
+      {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
+                            {"controls", refused.controls}}},
+      {"unauthenticated_participants", refused.unauthenticated_participants},
       {"workers", workers}}.dump();
 }
 

@@ -17,6 +17,36 @@ std::string WriterParticipant(const fdds::SampleInfo& info) {
   return dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix);
 }
 
+using SenderCheck = bool (*)(const std::optional<dds::PeerIdentity>&);
+
+bool FromWorker(const std::optional<dds::PeerIdentity>& sender) {
+  return sender && sender->role == protocol::Role::kWorker;
+}
+
+// Control requests are checked once decoded (DdsEdge::Deliver), when the command is known.
+bool FromAnyone(const std::optional<dds::PeerIdentity>&) { return true; }
+
+bool ReadOnly(protocol::ControlCommand command) {
+  return command == protocol::ControlCommand::kList || command == protocol::ControlCommand::kStatus ||
+         command == protocol::ControlCommand::kQuery;
+}
+
+// Why a control request is refused, or empty when it may be carried out.
+std::string ControlRefusal(const std::optional<dds::PeerIdentity>& sender, const ControlEvent& event) {
+  if (!sender) return "refused: the sender's identity is unknown";
+  const std::string who = "identity " + sender->subject;
+  switch (sender->role) {
+    case protocol::Role::kClient:
+    case protocol::Role::kAdmin: return "";
+    case protocol::Role::kViewer:
+      if (event.unknown_command.empty() && ReadOnly(event.request.command)) return "";
+      return "refused: " + who + " is a viewer: it may list, status and query only";
+    case protocol::Role::kCoordinator:
+    case protocol::Role::kWorker: break;
+  }
+  return "refused: " + who + " may not send control requests (only client, admin and viewer identities)";
+}
+
 }  // namespace
 
 // All DDS callbacks in one place; each decodes into an Event and pushes it.
@@ -31,19 +61,25 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
     }
   }
 
-  // Takes every sample of `reader` into the reused `message`, decodes it into an Event made by
-  // `make`, counts what does not decode, and pushes the rest.
+  // Takes every sample of `reader` into the reused `message`; on a secured domain refuses (and
+  // counts in `refused`) those whose sender `may_send` refuses, before decoding them; decodes
+  // the rest into an Event made by `make`, counts what does not decode, and delivers the rest.
   template <typename Message, typename Event, typename Make>
-  static void TakeAll(DdsEdge& edge, fdds::DataReader* reader, Message& message, Make make) {
+  static void TakeAll(DdsEdge& edge, fdds::DataReader* reader, Message& message, SenderCheck may_send,
+                      std::atomic<std::uint64_t>& refused, Make make) {
     fdds::SampleInfo info;
+    const dds::Participant& participant = *edge.participant_;
     while (reader->take_next_sample(&message, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const std::optional<dds::PeerIdentity> sender = participant.SenderOf(info);
+      if (participant.secured() && !may_send(sender)) { ++refused; continue; }
       Event event;
       const wire::Decoded decoded = make(message, event);
       if (decoded == wire::Decoded::kWrongVersion) { ++edge.wrong_version_; continue; }
       if (decoded == wire::Decoded::kMalformed) { ++edge.malformed_; continue; }
       event.participant = WriterParticipant(info);
-      edge.queue_.Push(std::move(event));
+      if constexpr (requires { event.sender; }) event.sender = sender;
+      edge.Deliver(std::move(event));
     }
   }
 
@@ -51,9 +87,10 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
     explicit WorkRequests(DdsEdge& e) : edge(e) {}
     void on_data_available(fdds::DataReader* reader) override {
       msg::WorkRequest m;
-      TakeAll<msg::WorkRequest, WorkRequestEvent>(edge, reader, m, [](msg::WorkRequest& in, WorkRequestEvent& e) {
-        return wire::Decode(in, e.request);
-      });
+      TakeAll<msg::WorkRequest, WorkRequestEvent>(edge, reader, m, FromWorker, edge.refused_work_requests_,
+                                                  [](msg::WorkRequest& in, WorkRequestEvent& e) {
+                                                    return wire::Decode(in, e.request);
+                                                  });
     }
     DdsEdge& edge;
   } work_requests;
@@ -62,9 +99,10 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
     explicit Results(DdsEdge& e) : edge(e) {}
     void on_data_available(fdds::DataReader* reader) override {
       // Reused across calls: the sample records keep their allocations between batches.
-      TakeAll<msg::ResultBatch, ResultEvent>(edge, reader, message, [](msg::ResultBatch& in, ResultEvent& e) {
-        return wire::Decode(in, e.batch);
-      });
+      TakeAll<msg::ResultBatch, ResultEvent>(edge, reader, message, FromWorker, edge.refused_results_,
+                                             [](msg::ResultBatch& in, ResultEvent& e) {
+                                               return wire::Decode(in, e.batch);
+                                             });
     }
     DdsEdge& edge;
     msg::ResultBatch message;
@@ -74,7 +112,8 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
     explicit Controls(DdsEdge& e) : edge(e) {}
     void on_data_available(fdds::DataReader* reader) override {
       msg::ControlRequest m;
-      TakeAll<msg::ControlRequest, ControlEvent>(edge, reader, m, [](msg::ControlRequest& in, ControlEvent& e) {
+      TakeAll<msg::ControlRequest, ControlEvent>(edge, reader, m, FromAnyone, edge.refused_controls_,
+                                                 [](msg::ControlRequest& in, ControlEvent& e) {
         std::string command = in.command();
         const wire::Decoded decoded = wire::Decode(in, e.request);
         if (decoded != wire::Decoded::kUnknownCommand) return decoded;
@@ -106,6 +145,29 @@ DdsEdge::DdsEdge(const dds::DdsConfig& config, EventQueue& queue)
 // The participant (and with it every reader) goes first, so no callback outlives the
 // listeners it calls.
 DdsEdge::~DdsEdge() { participant_.reset(); }
+
+void DdsEdge::Deliver(WorkRequestEvent&& event) { queue_.Push(std::move(event)); }
+
+void DdsEdge::Deliver(ResultEvent&& event) { queue_.Push(std::move(event)); }
+
+void DdsEdge::Deliver(ControlEvent&& event) {
+  if (participant_->secured()) {
+    // Refused here, on the listener's thread, so a refused request never reaches the loop
+    // whatever the loop does; the reply writer is safe to use from any thread.
+    const std::string refusal = ControlRefusal(event.sender, event);
+    if (!refusal.empty()) {
+      ++refused_controls_;
+      Reply({event.request.client_id, event.request.request_id, false, refusal, 0, true, ""});
+      return;
+    }
+  }
+  queue_.Push(std::move(event));
+}
+
+RoleRefusals DdsEdge::refusals() const {
+  return {refused_work_requests_, refused_results_, refused_controls_,
+          participant_->unauthenticated_participants()};
+}
 
 void DdsEdge::Assign(const protocol::Assignment& a) {
   msg::JobAssignment m;

@@ -11,8 +11,22 @@
 // The coordinator's DDS edge: subscribes to work requests, results and control requests,
 // watches participant discovery for lost workers, and publishes assignments, control replies
 // and progress. Listeners decode (idl/wire.h), count what they cannot, and enqueue; nothing else.
+// On a secured domain (an identity in the config) they first check the sender's role, read from
+// the writer's permission-checked partition (dds::Participant::SenderOf): work requests and
+// results only from workers, control requests only from clients, admins and viewers (viewers:
+// list, status and query only). A refused message never reaches the loop; it is counted, and a
+// refused control request is answered with an error.
 
 namespace hopsweep::coordinator {
+
+// Messages refused for their sender's role (secured domains only), and remote participants
+// whose authentication failed.
+struct RoleRefusals {
+  std::uint64_t work_requests = 0;  // not from a worker
+  std::uint64_t results = 0;        // not from a worker
+  std::uint64_t controls = 0;       // not from a client, admin or viewer; a viewer's non-read-only
+  std::uint64_t unauthenticated_participants = 0;
+};
 
 class DdsEdge final : public JobTransport {
  public:
@@ -25,12 +39,20 @@ class DdsEdge final : public JobTransport {
 
   std::uint64_t wrong_version() const { return wrong_version_; }
   std::uint64_t malformed() const { return malformed_; }
+  RoleRefusals refusals() const;
 
  private:
   class Listeners;
+  void Deliver(WorkRequestEvent&& event);
+  void Deliver(ResultEvent&& event);
+  void Deliver(ControlEvent&& event);
+
   EventQueue& queue_;
   std::atomic<std::uint64_t> wrong_version_{0};
   std::atomic<std::uint64_t> malformed_{0};
+  std::atomic<std::uint64_t> refused_work_requests_{0};
+  std::atomic<std::uint64_t> refused_results_{0};
+  std::atomic<std::uint64_t> refused_controls_{0};
   std::unique_ptr<Listeners> listeners_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* assignment_writer_ = nullptr;

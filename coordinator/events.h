@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "core/protocol/messages.h"
+#include "idl/identity.h"
 
 // What the DDS edge hands to the coordinator's loop. Listeners only decode and enqueue; all
 // work happens on the loop thread, which owns the scheduler and the store.
@@ -35,6 +36,10 @@ struct ControlEvent {
   protocol::ControlRequest request;
   std::string unknown_command;  // set: the request named no command this build knows
   std::string participant;
+  // Who sent it: the subject and role its permissions allow it to write as (a sweep's owner).
+  // Unset on an unsecured domain; on a secured one the edge passes only client, admin and
+  // viewer senders (a viewer's only with a read-only command).
+  std::optional<dds::PeerIdentity> sender;
 };
 
 // A call from another thread of this process (the embedded `hopsweep run`), run on the loop.

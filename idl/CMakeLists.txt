@@ -27,11 +27,16 @@ target_include_directories(hopsweep_idl_generated PUBLIC ${CMAKE_CURRENT_BINARY_
 target_link_libraries(hopsweep_idl_generated PUBLIC fastrtps fastcdr)
 set_target_properties(hopsweep_idl_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+find_package(OpenSSL REQUIRED)
 add_library(hopsweep_dds
+  identity.cc
   participant.cc
+  security_qos.cc
   wire.cc
+  writer_identities.cc
 )
 target_include_directories(hopsweep_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hopsweep_dds PRIVATE
   HOPSWEEP_DEFAULT_PROFILE_FILE="${PROJECT_SOURCE_DIR}/deploy/dds/hopsweep-local.xml")
-target_link_libraries(hopsweep_dds PUBLIC hopsweep_idl_generated hopsweep_protocol PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_dds PUBLIC hopsweep_idl_generated hopsweep_protocol OpenSSL::Crypto
+  PRIVATE hopsweep_warnings)

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "idl/hopsweepTypeObject.h"
+#include "idl/security_qos.h"
 
 namespace hopsweep::dds {
 namespace {
@@ -33,7 +34,57 @@ void LoadProfiles(const std::string& file) {
 
 std::atomic<int> live_participants{0};
 
+// Every reader of a secured participant reads all partitions; writers publish in their own.
+constexpr const char* kEveryPartition = "*";
+
+std::vector<std::string> PartitionNames(const eprosima::fastrtps::rtps::WriterProxyData& writer) {
+  std::vector<std::string> names;
+  for (const std::string& name : writer.m_qos.m_partition.getNames()) names.push_back(name);
+  return names;
+}
+
 }  // namespace
+
+// A secured participant's own listener: records each remote writer's partition (who it may
+// say it is) and counts failed authentications, then hands every discovery callback to the
+// caller's listener, if any. Status callbacks never come here (the participant's mask is none).
+class Participant::Relay : public fdds::DomainParticipantListener {
+ public:
+  Relay(Participant& owner, fdds::DomainParticipantListener* next) : owner_(owner), next_(next) {}
+
+  void on_participant_discovery(fdds::DomainParticipant* p,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (next_ != nullptr) next_->on_participant_discovery(p, std::move(info));
+  }
+
+  void on_subscriber_discovery(fdds::DomainParticipant* p,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    if (next_ != nullptr) next_->on_subscriber_discovery(p, std::move(info));
+  }
+
+  void on_publisher_discovery(fdds::DomainParticipant* p,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    const WriterIdentities::Event event =
+        info.status == Info::DISCOVERED_WRITER   ? WriterIdentities::Event::kDiscovered
+        : info.status == Info::CHANGED_QOS_WRITER ? WriterIdentities::Event::kChanged
+                                                  : WriterIdentities::Event::kRemoved;
+    owner_.writers_.OnWriter(info.info.guid(), event, PartitionNames(info.info));
+    if (next_ != nullptr) next_->on_publisher_discovery(p, std::move(info));
+  }
+
+  void onParticipantAuthentication(fdds::DomainParticipant* p,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
+      ++owner_.unauthenticated_;
+    }
+    if (next_ != nullptr) next_->onParticipantAuthentication(p, std::move(info));
+  }
+
+ private:
+  Participant& owner_;
+  fdds::DomainParticipantListener* next_;
+};
 
 DdsConfig ResolveConfig(DdsConfig config) {
   if (config.profile_file.empty()) {
@@ -43,6 +94,10 @@ DdsConfig ResolveConfig(DdsConfig config) {
   if (config.domain_id < 0) {
     const char* env = std::getenv("HOPSWEEP_DOMAIN");
     config.domain_id = env && *env ? std::atoi(env) : 0;
+  }
+  if (config.identity.empty()) {
+    const char* env = std::getenv("HOPSWEEP_IDENTITY");
+    if (env && *env) config.identity = env;
   }
   if (config.domain_id < 0 || config.domain_id > 232) {
     throw DdsError("DDS domain id " + std::to_string(config.domain_id) +
@@ -67,13 +122,28 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
                    config.profile_file);
   }
   qos.name(name);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!config.identity.empty()) {
+    identity_ = LoadIdentity(config.identity);
+    AddSecurityProperties(config.identity, qos);
+    publisher_qos.partition().push_back(identity_->subject.c_str());
+    subscriber_qos.partition().push_back(kEveryPartition);
+    relay_ = std::make_unique<Relay>(*this, listener);
+    listener = relay_.get();
+  }
   // The participant listener hears discovery only (not a status, so not masked); data
   // callbacks go to each reader's own listener.
   participant_ = factory->create_participant(config.domain_id, qos, listener,
                                              fdds::StatusMask::none());
-  if (participant_ == nullptr) throw DdsError("cannot create DDS participant " + name);
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create DDS participant " + name +
+                   (identity_ ? " with identity " + config.identity +
+                                    " (Fast DDS's messages above say which of its files it refused)"
+                              : std::string()));
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -139,6 +209,16 @@ fdds::DataReader* Participant::CreateReader(fdds::Topic* topic,
   if (reader == nullptr) throw DdsError("cannot create reader for " + topic->get_name() +
                                         " (is its data_reader profile in the XML file?)");
   return reader;
+}
+
+std::optional<PeerIdentity> Participant::SenderOf(const fdds::SampleInfo& info) const {
+  if (!identity_) return std::nullopt;
+  return writers_.Writer(info.sample_identity.writer_guid());
+}
+
+std::optional<PeerIdentity> Participant::PeerOf(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const {
+  if (!identity_) return std::nullopt;
+  return writers_.Participant(prefix);
 }
 
 std::string ParticipantKey(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {

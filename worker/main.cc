@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--id", options.worker_id, "worker id (default host-pid-random)");
   app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
+  app.add_option("--identity", options.dds.identity,
+                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY, else unsecured)");
   app.add_option("--exit-when-idle", options.exit_when_idle_s,
                  "exit after this many seconds without work, once a coordinator was seen")
       ->check(CLI::PositiveNumber);
@@ -49,8 +51,9 @@ int main(int argc, char** argv) {
     } release{waiter, signalled};
     std::fprintf(stderr, "hopsweep-worker %s: ready, %d threads\n", node.id().c_str(), options.threads);
     node.Run();
-    std::fprintf(stderr, "hopsweep-worker %s: stopped; %llu message(s) ignored\n", node.id().c_str(),
-                 static_cast<unsigned long long>(node.ignored_messages()));
+    std::fprintf(stderr, "hopsweep-worker %s: stopped; %llu message(s) ignored, %llu refused (sender not a coordinator)\n",
+                 node.id().c_str(), static_cast<unsigned long long>(node.ignored_messages()),
+                 static_cast<unsigned long long>(node.refused_messages()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hopsweep-worker: %s\n", e.what());
     code = 1;

@@ -56,7 +56,7 @@ class WorkerNode::AssignmentListener : public fdds::DataReaderListener {
     msg::JobAssignment m;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data || !node_.FromCoordinator(info)) continue;
       protocol::Assignment a;
       if (wire::Decode(m, a) != wire::Decoded::kOk) {
         std::lock_guard lock(node_.mutex_);
@@ -83,7 +83,8 @@ class WorkerNode::ProgressListener : public fdds::DataReaderListener {
     fdds::SampleInfo info;
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Progress p;
-      if (info.valid_data && wire::Decode(m, p) == wire::Decoded::kOk && protocol::HasEnded(p.state)) {
+      if (!info.valid_data || !node_.FromCoordinator(info)) continue;
+      if (wire::Decode(m, p) == wire::Decoded::kOk && protocol::HasEnded(p.state)) {
         node_.OnSweepEnded(p.sweep_id);
       }
     }
@@ -144,6 +145,14 @@ WorkerNode::~WorkerNode() {
 std::uint64_t WorkerNode::ignored_messages() {
   std::lock_guard lock(mutex_);
   return core_.ignored();
+}
+
+bool WorkerNode::FromCoordinator(const fdds::SampleInfo& info) {
+  if (!participant_->secured()) return true;
+  const std::optional<dds::PeerIdentity> sender = participant_->SenderOf(info);
+  if (sender && sender->role == protocol::Role::kCoordinator) return true;
+  ++refused_;
+  return false;
 }
 
 void WorkerNode::OnAssignment(protocol::Assignment assignment, std::string source) {

@@ -22,7 +22,10 @@
 // coordinator's progress says a sweep has ended, its queued jobs are dropped and its running
 // ones stop at the next point, their unsent samples discarded. It knows nothing of leases or
 // retries: a coordinator restart is invisible to it beyond a pause, because it keeps asking and
-// DDS rediscovers the new coordinator.
+// DDS rediscovers the new coordinator. On a secured domain (an identity in options.dds) it
+// takes assignments and progress only from senders with a coordinator's identity (read from the
+// writer's permission-checked partition, dds::Participant::SenderOf); the rest are refused and
+// counted (refused_messages).
 
 namespace hopsweep::worker {
 
@@ -51,12 +54,14 @@ class WorkerNode {
 
   const std::string& id() const { return options_.worker_id; }
   std::uint64_t ignored_messages();
+  std::uint64_t refused_messages() const { return refused_.load(); }
 
  private:
   class AssignmentListener;
   class MatchListener;
   class ProgressListener;
 
+  bool FromCoordinator(const eprosima::fastdds::dds::SampleInfo& info);
   void OnAssignment(protocol::Assignment assignment, std::string source);
   void OnSweepEnded(const std::string& sweep_id);
   void ComputeLoop();
@@ -79,6 +84,7 @@ class WorkerNode {
   bool wake_ = false;  // a coordinator just matched or a job ended: ask for work now
   bool coordinator_seen_ = false;
   std::atomic<std::uint64_t> sweeps_ended_{0};  // core_.sweeps_ended(), read without the mutex
+  std::atomic<std::uint64_t> refused_{0};       // secured: not from a coordinator identity
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
   std::unique_ptr<AssignmentListener> assignment_listener_;
   std::unique_ptr<MatchListener> match_listener_;
