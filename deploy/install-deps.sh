@@ -20,6 +20,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for integration tests; bc for the benchmark scripts
   iproute2 util-linux procps bc
+  # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'
+  # hostile identities, tcpdump to check that a secured run's packets carry no plain text
+  libssl-dev openssl tcpdump
 )
 
 missing=()

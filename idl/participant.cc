@@ -6,6 +6,7 @@
 #include <iostream>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -110,7 +111,15 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
                          fdds::DomainParticipantListener* listener) {
   // Content filters need the types' TypeObjects registered first.
   static std::once_flag types_registered;
-  std::call_once(types_registered, [] { registerhopsweepTypes(); });
+  std::call_once(types_registered, [] {
+    registerhopsweepTypes();
+    // Fast DDS logs to stdout by default, into a command's output (`hopsweep submit` prints
+    // the sweep id there): its messages go to stderr instead.
+    auto consumer = std::make_unique<fdds::StdoutErrConsumer>();
+    consumer->stderr_threshold(fdds::Log::Kind::Info);
+    fdds::Log::ClearConsumers();
+    fdds::Log::RegisterConsumer(std::move(consumer));
+  });
   const DdsConfig config = ResolveConfig(requested);
   LoadProfiles(config.profile_file);
   domain_id_ = config.domain_id;
@@ -189,8 +198,11 @@ fdds::Topic* Participant::TopicFor(const std::string& topic_name, fdds::TopicDat
 fdds::DataWriter* Participant::CreateWriter(fdds::Topic* topic, fdds::DataWriterListener* listener) {
   fdds::DataWriter* writer =
       publisher_->create_datawriter_with_profile(topic, topic->get_name(), listener);
-  if (writer == nullptr) throw DdsError("cannot create writer for " + topic->get_name() +
-                                        " (is its data_writer profile in the XML file?)");
+  if (writer == nullptr) {
+    throw DdsError("cannot create writer for " + topic->get_name() +
+                   (identity_ ? " (identity " + identity_->subject + ": may its role publish it?)"
+                              : " (is its data_writer profile in the XML file?)"));
+  }
   return writer;
 }
 
@@ -206,8 +218,11 @@ fdds::DataReader* Participant::CreateReader(fdds::Topic* topic,
   }
   fdds::DataReader* reader =
       subscriber_->create_datareader_with_profile(description, topic->get_name(), listener);
-  if (reader == nullptr) throw DdsError("cannot create reader for " + topic->get_name() +
-                                        " (is its data_reader profile in the XML file?)");
+  if (reader == nullptr) {
+    throw DdsError("cannot create reader for " + topic->get_name() +
+                   (identity_ ? " (identity " + identity_->subject + ": may its role read it?)"
+                              : " (is its data_reader profile in the XML file?)"));
+  }
   return reader;
 }
 

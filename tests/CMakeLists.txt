@@ -51,7 +51,7 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_WORKER=$<TARGET_FILE:hopsweep-worker>
   HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_model hopsweep_warnings)
 function(hopsweep_add_integration_test name domain)
@@ -70,6 +70,9 @@ hopsweep_add_integration_test(malformed 21)
 hopsweep_add_integration_test(client 23)
 hopsweep_add_integration_test(multihost 25)
 hopsweep_add_integration_test(disk_full 27)
+hopsweep_add_integration_test(secure_multihost 61)
+hopsweep_add_integration_test(secure_roles 63)
+hopsweep_add_integration_test(secure_intruders 65)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -9,10 +9,18 @@
 //                                          a sweep the coordinator does not know
 //   hopsweep_inject submit SPEC            a raw "submit" control request with SPEC's text,
 //                                          past the client's own check of the spec
+//   hopsweep_inject cancel SWEEP_ID        a raw "cancel" control request
+//   hopsweep_inject results SWEEP_ID       a well-formed, wrong result for point 0 of job 0
+//   hopsweep_inject progress SWEEP_ID      a forged "cancelled" progress message for the sweep
+//   hopsweep_inject listen SECONDS         an intruder: readers on every topic, writers on two;
+//                                          prints how many endpoints matched and samples came
+// The identity is $HOPSWEEP_IDENTITY's (none: unsecured). A writer or reader its permissions
+// refuse ends the injector with exit code 3 and a "refused locally" line.
 // Prints one line per control reply it gets back. Exits 0 when every message was delivered
 // (and, for submit, answered).
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
@@ -26,22 +34,14 @@
 #include "idl/participant.h"
 #include "idl/topics.h"
 #include "core/model/sample_fields.h"
+#include "tests/integration/inject_roles.h"
 
 namespace fdds = eprosima::fastdds::dds;
 namespace hdds = hopsweep::dds;
 namespace msg = hopsweep::msg;
+using hopsweep::inject::WaitMatched;
 
 namespace {
-
-bool WaitMatched(fdds::DataWriter* writer) {
-  for (int i = 0; i < 200; ++i) {
-    fdds::PublicationMatchedStatus status;
-    writer->get_publication_matched_status(status);
-    if (status.current_count > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
-}
 
 template <typename Message>
 Message Versioned(std::uint16_t version) {
@@ -193,7 +193,7 @@ int InjectSubmit(hdds::Participant& p, const std::string& spec_path) {
   request.argument(ReadFile(spec_path));
   // Sent again every second until answered, as the CLI does: a reply written before the
   // coordinator's writer matched our reader is lost.
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 2 * hopsweep::inject::MatchTries(); ++i) {
     if (i % 20 == 0) controls->write(&request);
     msg::ControlReply reply;
     fdds::SampleInfo info;
@@ -212,17 +212,28 @@ int InjectSubmit(hdds::Participant& p, const std::string& spec_path) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
-  const bool usable = (mode == "coordinator" && argc == 3) || (mode == "worker" && argc == 4) ||
-                      (mode == "assign" && argc == 5) || (mode == "submit" && argc == 3);
+  const bool one_argument = mode == "coordinator" || mode == "submit" || mode == "cancel" || mode == "results" ||
+                            mode == "progress" || mode == "listen";
+  const bool usable = (one_argument && argc == 3) || (mode == "worker" && argc == 4) || (mode == "assign" && argc == 5);
   if (!usable) {
     std::fprintf(stderr,
-                 "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | "
-                 "assign WORKER_ID SPEC SWEEP_ID | submit SPEC\n", argv[0]);
+                 "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
+                 "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS\n",
+                 argv[0]);
     return 2;
   }
-  hdds::Participant participant(hdds::DdsConfig{}, "hopsweep-inject");
-  if (mode == "coordinator") return InjectCoordinator(participant, argv[2]);
-  if (mode == "worker") return InjectWorker(participant, argv[2], argv[3]);
-  if (mode == "assign") return InjectAssignment(participant, argv[2], argv[3], argv[4]);
-  return InjectSubmit(participant, argv[2]);
+  try {
+    hdds::Participant participant(hdds::DdsConfig{}, "hopsweep-inject");
+    if (mode == "coordinator") return InjectCoordinator(participant, argv[2]);
+    if (mode == "worker") return InjectWorker(participant, argv[2], argv[3]);
+    if (mode == "assign") return InjectAssignment(participant, argv[2], argv[3], argv[4]);
+    if (mode == "cancel") return hopsweep::inject::InjectCancel(participant, argv[2]);
+    if (mode == "results") return hopsweep::inject::InjectResults(participant, argv[2]);
+    if (mode == "progress") return hopsweep::inject::InjectProgress(participant, argv[2]);
+    if (mode == "listen") return hopsweep::inject::Listen(participant, std::atof(argv[2]));
+    return InjectSubmit(participant, argv[2]);
+  } catch (const hdds::DdsError& e) {
+    std::printf("refused locally: %s\n", e.what());
+    return 3;
+  }
 }

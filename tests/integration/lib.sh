@@ -12,8 +12,9 @@ export HOPSWEEP_DOMAIN HOPSWEEP_WORKER_BIN="$HOPSWEEP_WORKER"
 WORK=$(mktemp -d /tmp/hopsweep-it.XXXXXX)
 PIDS=()
 
+# cleanup [CODE]: the exit trap; CODE is the test's exit status when another trap calls it.
 cleanup() {
-  local code=$?
+  local code=${1:-$?}
   for pid in "${PIDS[@]:-}"; do
     [ -n "$pid" ] && kill -CONT "$pid" 2>/dev/null || true
     [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null || true
@@ -24,7 +25,7 @@ cleanup() {
     echo "--- logs of the failed test ---"
     for f in "$WORK"/*.log; do [ -f "$f" ] && { echo "== $f"; tail -20 "$f"; }; done
   fi
-  rm -rf "$WORK"
+  [ -n "${KEEP_WORK:-}" ] && echo "kept $WORK" || rm -rf "$WORK"
   exit "$code"
 }
 trap cleanup EXIT

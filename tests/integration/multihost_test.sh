@@ -4,32 +4,8 @@
 # profile rendered for its host. A sweep runs to completion; the namespaces are removed.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-tag="hs$$"
-A="$tag-a" B="$tag-b" C="$tag-c"
-remove_namespaces() {
-  for ns in "$A" "$B" "$C"; do ip netns pids "$ns" 2>/dev/null | xargs -r kill -9 2>/dev/null || true; done
-  for ns in "$A" "$B" "$C"; do ip netns del "$ns" 2>/dev/null || true; done
-}
-# Keep the test's exit status through the namespace removal for cleanup to report.
-trap 'rc=$?; remove_namespaces; (exit $rc); cleanup' EXIT
-
-for ns in "$A" "$B" "$C"; do ip netns add "$ns"; ip -n "$ns" link set lo up; done
-ip -n "$A" link add br0 type bridge
-ip -n "$A" addr add 10.99.0.1/24 dev br0
-ip -n "$A" link set br0 up
-n=2
-for ns in "$B" "$C"; do
-  ip link add "$tag-$n" type veth peer name "$tag-p$n"
-  ip link set "$tag-$n" netns "$ns"
-  ip link set "$tag-p$n" netns "$A"
-  ip -n "$A" link set "$tag-p$n" master br0 up
-  ip -n "$ns" addr add "10.99.0.$n/24" dev "$tag-$n"
-  ip -n "$ns" link set "$tag-$n" up
-  n=$((n + 1))
-done
-[ "$(ip -n "$B" -br addr show "$tag-2" | awk '{print $3}')" = 10.99.0.2/24 ] || fail "host B has no address"
-[ "$(ip -n "$C" -br addr show "$tag-3" | awk '{print $3}')" = 10.99.0.3/24 ] || fail "host C has no address"
-pass "three hosts on 10.99.0.0/24"
+source "$(dirname "$0")/netns_lib.sh"
+three_hosts
 
 # fast-discovery-server serves DDS domain 0 only; the namespaces are private, so 0 is safe here.
 export HOPSWEEP_DOMAIN=0
