@@ -1,0 +1,43 @@
+#include "idl/identity.h"
+
+#include <gtest/gtest.h>
+
+// The subject layout CN=<name>,OU=<role>,O=hopsweep: every role round-trips, and anything else
+// is not a hopsweep identity.
+
+namespace hopsweep::dds {
+namespace {
+
+using protocol::Role;
+
+TEST(Identity, EverySubjectRoundTrips) {
+  for (Role role : {Role::kCoordinator, Role::kWorker, Role::kClient, Role::kViewer, Role::kAdmin}) {
+    const std::string subject = SubjectFor("node-1.lab_a", role);
+    const std::optional<PeerIdentity> parsed = ParseSubject(subject);
+    ASSERT_TRUE(parsed) << subject;
+    EXPECT_EQ(*parsed, (PeerIdentity{subject, "node-1.lab_a", role}));
+  }
+  EXPECT_EQ(SubjectFor("w1", Role::kWorker), "CN=w1,OU=worker,O=hopsweep");
+}
+
+TEST(Identity, OtherSubjectsAreNotIdentities) {
+  for (const char* subject : {"", "CN=w1,OU=worker", "CN=w1,OU=worker,O=other", "CN=w1,OU=wizard,O=hopsweep",
+                              "OU=worker,CN=w1,O=hopsweep", "CN=,OU=worker,O=hopsweep", "CN=a b,OU=worker,O=hopsweep",
+                              "CN=w1,OU=worker,O=hopsweep,C=DE", "CN=w1,OU=worker,OU=admin,O=hopsweep", "*"}) {
+    EXPECT_FALSE(ParseSubject(subject)) << subject;
+  }
+}
+
+TEST(Identity, NamesAreShortPlainWords) {
+  EXPECT_TRUE(ValidIdentityName("a"));
+  EXPECT_TRUE(ValidIdentityName(std::string(64, 'x')));
+  EXPECT_FALSE(ValidIdentityName(std::string(65, 'x')));
+  EXPECT_FALSE(ValidIdentityName(""));
+  // Characters that mean something in a subject, a partition pattern or a path are refused.
+  for (const char* name : {"-w", ".w", "_w", "w,x", "w=x", "w*", "w?", "w[1]", "w/x", "w x", "w\\x"}) {
+    EXPECT_FALSE(ValidIdentityName(name)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace hopsweep::dds
