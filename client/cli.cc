@@ -200,6 +200,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   } catch (const store::StoreError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
+  } catch (const UserError& e) {
+    err << "hopsweep: error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     err << "hopsweep: internal error: " << e.what() << "\n";
     return 1;

@@ -65,7 +65,7 @@ PeerIdentity LoadIdentity(const std::string& folder) {
   for (const char* file : {kCertFile, kKeyFile, kIdentityCaFile, kPermissionsCaFile, kGovernanceFile,
                            kPermissionsFile}) {
     if (!fs::is_regular_file(fs::path(folder) / file)) {
-      throw DdsError("identity " + folder + " has no " + file +
+      throw DdsConfigError("identity " + folder + " has no " + file +
                      " (make one with: hopsweep certs issue DIR --role ROLE --name NAME)");
     }
   }
@@ -73,18 +73,18 @@ PeerIdentity LoadIdentity(const std::string& folder) {
   struct stat key_stat {};
   const std::string key = (fs::path(folder) / kKeyFile).string();
   if (stat(key.c_str(), &key_stat) != 0 || (key_stat.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
-    throw DdsError("identity " + folder + ": " + key + " may be read by others (run: chmod 600 " + key + ")");
+    throw DdsConfigError("identity " + folder + ": " + key + " may be read by others (run: chmod 600 " + key + ")");
   }
   const std::string cert_path = (fs::path(folder) / kCertFile).string();
   std::FILE* file = std::fopen(cert_path.c_str(), "r");
-  if (file == nullptr) throw DdsError("cannot read " + cert_path);
+  if (file == nullptr) throw DdsConfigError("cannot read " + cert_path);
   ssl::Cert cert(PEM_read_X509(file, nullptr, nullptr, nullptr));
   std::fclose(file);
-  if (!cert) throw DdsError(cert_path + " is not a PEM certificate");
+  if (!cert) throw DdsConfigError(cert_path + " is not a PEM certificate");
   const std::string subject = Rfc2253Subject(cert.get());
   std::optional<PeerIdentity> identity = ParseSubject(subject);
   if (!identity) {
-    throw DdsError(cert_path + " has subject '" + subject + "', not one of hopsweep's (CN=<name>,OU=<role>,O=" +
+    throw DdsConfigError(cert_path + " has subject '" + subject + "', not one of hopsweep's (CN=<name>,OU=<role>,O=" +
                    kSubjectOrganisation + ")");
   }
   return *identity;

@@ -44,7 +44,7 @@ std::string SubjectFor(std::string_view name, protocol::Role role);
 // Unset when the subject is not of hopsweep's layout.
 std::optional<PeerIdentity> ParseSubject(std::string_view subject);
 
-// The identity a folder holds, from its certificate's subject. Throws DdsError naming the
+// The identity a folder holds, from its certificate's subject. Throws DdsConfigError naming the
 // folder and what is wrong: a missing file, a private key others may read, a certificate that
 // does not parse or whose subject is not of hopsweep's layout.
 PeerIdentity LoadIdentity(const std::string& folder);

@@ -28,7 +28,7 @@ void LoadProfiles(const std::string& file) {
   if (loaded.count(file) > 0) return;
   if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
       ReturnCode_t::RETCODE_OK) {
-    throw DdsError("cannot load DDS profile file " + file);
+    throw DdsConfigError("cannot load DDS profile file " + file);
   }
   loaded.insert(file);
 }
@@ -42,6 +42,24 @@ std::vector<std::string> PartitionNames(const eprosima::fastrtps::rtps::WriterPr
   std::vector<std::string> names;
   for (const std::string& name : writer.m_qos.m_partition.getNames()) names.push_back(name);
   return names;
+}
+
+// Fast DDS before 2.10 has no DDS-Security in its discovery server, and a secured discovery
+// client aborts on an assertion (SecurityManager::encode_rtps_message, checked here with
+// 2.9.1): refused with the way out instead (docs/deploy.md).
+void RefuseInsecureDiscovery(const fdds::DomainParticipantQos& qos, const DdsConfig& config) {
+#if FASTRTPS_VERSION_MAJOR == 2 && FASTRTPS_VERSION_MINOR < 10
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  const DiscoveryProtocol_t protocol = qos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+  if (protocol != DiscoveryProtocol_t::SIMPLE) {
+    throw DdsConfigError("identity " + config.identity + " with profile " + config.profile_file +
+                   ": Fast DDS " FASTRTPS_VERSION_STR
+                   " cannot secure a discovery server; use unicast initial peers "
+                   "(deploy/dds/render-peers-profile.sh)");
+  }
+#else
+  (void)qos, (void)config;
+#endif
 }
 
 }  // namespace
@@ -101,7 +119,7 @@ DdsConfig ResolveConfig(DdsConfig config) {
     if (env && *env) config.identity = env;
   }
   if (config.domain_id < 0 || config.domain_id > 232) {
-    throw DdsError("DDS domain id " + std::to_string(config.domain_id) +
+    throw DdsConfigError("DDS domain id " + std::to_string(config.domain_id) +
                    " is outside the allowed range [0, 232]");
   }
   return config;
@@ -127,13 +145,14 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(config.participant_profile, qos) !=
       ReturnCode_t::RETCODE_OK) {
-    throw DdsError("profile " + config.participant_profile + " not found in " +
+    throw DdsConfigError("profile " + config.participant_profile + " not found in " +
                    config.profile_file);
   }
   qos.name(name);
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   if (!config.identity.empty()) {
+    RefuseInsecureDiscovery(qos, config);
     identity_ = LoadIdentity(config.identity);
     AddSecurityProperties(config.identity, qos);
     publisher_qos.partition().push_back(identity_->subject.c_str());

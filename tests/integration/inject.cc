@@ -235,5 +235,8 @@ int main(int argc, char** argv) {
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());
     return 3;
+  } catch (const std::exception& e) {
+    std::printf("error: %s\n", e.what());
+    return 2;
   }
 }

@@ -186,9 +186,9 @@ TEST(Certs, AKeyOthersCanReadIsNotAnIdentity) {
   InitAuthority(ca);
   const fs::path folder = IssueIdentity(ca, Role::kWorker, "w1");
   fs::permissions(folder / dds::kKeyFile, fs::perms::group_read, fs::perm_options::add);
-  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsError);
+  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsConfigError);
   fs::remove(folder / dds::kPermissionsFile);
-  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsError);
+  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsConfigError);
 }
 
 TEST(Certs, ThrowawayIdentitiesLiveInAPrivateFolderAndGoWithIt) {
