@@ -5,7 +5,9 @@
 #   render-peers-profile.sh THIS_HOST_ADDRESS OTHER_HOST_ADDRESS... > profile.xml
 # then run every hopsweep program of that host with --dds-profile profile.xml (or
 # HOPSWEEP_DDS_PROFILE). Discovery is sent to the listed hosts only (no multicast, sent or
-# listened to); UDP is bound to this host's address; processes of one host also share memory.
+# listened to); UDP is bound to this host's address and is the only transport: the services run
+# as their own users, and Fast DDS 2.9.1's shared memory does not work between users (its
+# segments are 0644: a coordinator never hears a CLI run by another user; checked here).
 # Topic QoS is hopsweep-local.xml's, copied in.
 set -euo pipefail
 usage() { echo "usage: $0 THIS_HOST_ADDRESS OTHER_HOST_ADDRESS..." >&2; exit 2; }
@@ -22,16 +24,11 @@ for a in "$@"; do locators+="            <locator><udpv4><address>$a</address></
 cat <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- hopsweep across hosts by unicast initial peers (rendered by render-peers-profile.sh for
-     host $self). No multicast; UDP on $self only; shared memory on this host. QoS per topic is
-     the data_writer / data_reader profile named after the topic. -->
+     host $self). No multicast; UDP on $self only, no shared memory (it fails between users).
+     QoS per topic is the data_writer / data_reader profile named after the topic. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>hopsweep_shm</transport_id>
-        <type>SHM</type>
-        <segment_size>4194304</segment_size>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>hopsweep_udp_host</transport_id>
         <type>UDPv4</type>
@@ -45,7 +42,6 @@ cat <<XML
     <participant profile_name="hopsweep_participant" is_default_profile="true">
       <rtps>
         <userTransports>
-          <transport_id>hopsweep_shm</transport_id>
           <transport_id>hopsweep_udp_host</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
