@@ -143,8 +143,11 @@ DdsEdge::DdsEdge(const dds::DdsConfig& config, EventQueue& queue)
 }
 
 // The participant (and with it every reader) goes first, so no callback outlives the
-// listeners it calls.
-DdsEdge::~DdsEdge() { participant_.reset(); }
+// listeners it calls; closed before it is let go, as the listeners use it.
+DdsEdge::~DdsEdge() {
+  participant_->Close();
+  participant_.reset();
+}
 
 void DdsEdge::Deliver(WorkRequestEvent&& event) { queue_.Push(std::move(event)); }
 

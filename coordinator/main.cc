@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
   app.add_option("--identity", options.dds.identity,
-                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY, else unsecured)");
+                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY; none: unsecured)");
   app.add_option("--lease-ms", options.scheduler.lease_ms, "job lease before re-issue, ms");
   app.add_option("--max-failures", options.scheduler.max_failures, "failures before quarantine");
   app.add_option("--worker-timeout", options.scheduler.worker_timeout_s, "silent worker timeout, s");

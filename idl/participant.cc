@@ -114,9 +114,11 @@ DdsConfig ResolveConfig(DdsConfig config) {
     const char* env = std::getenv("HOPSWEEP_DOMAIN");
     config.domain_id = env && *env ? std::atoi(env) : 0;
   }
-  if (config.identity.empty()) {
+  if (config.identity == kNoIdentity) {
+    config.identity.clear();
+  } else if (config.identity.empty()) {
     const char* env = std::getenv("HOPSWEEP_IDENTITY");
-    if (env && *env) config.identity = env;
+    if (env && *env && std::string(env) != kNoIdentity) config.identity = env;
   }
   if (config.domain_id < 0 || config.domain_id > 232) {
     throw DdsConfigError("DDS domain id " + std::to_string(config.domain_id) +
@@ -180,9 +182,13 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
   ++live_participants;
 }
 
-Participant::~Participant() {
+Participant::~Participant() { Close(); }
+
+void Participant::Close() {
+  if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  participant_ = nullptr;
   --live_participants;
 }
 

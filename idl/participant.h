@@ -27,7 +27,8 @@
 // profile file, so changing any of it is a profile change, not a code change:
 //   file:    --dds-profile FILE, else $HOPSWEEP_DDS_PROFILE, else deploy/dds/hopsweep-local.xml
 //   domain:  --domain N, else $HOPSWEEP_DOMAIN, else 0
-//   identity: --identity DIR/NAME, else $HOPSWEEP_IDENTITY, else none (an unsecured domain)
+//   identity: --identity DIR/NAME, else $HOPSWEEP_IDENTITY, else none (an unsecured domain);
+//             --identity none: none, whatever the environment says (kNoIdentity)
 // QoS for each topic's writer and reader is the data_writer / data_reader profile named after
 // the topic. Participant owns every entity it creates and deletes them all on destruction.
 //
@@ -39,21 +40,25 @@
 
 namespace hopsweep::dds {
 
+// An identity setting that means "unsecured", even with $HOPSWEEP_IDENTITY set (`hopsweep run`
+// starts its own domain, and its workers inherit the caller's environment).
+inline constexpr const char* kNoIdentity = "none";
+
 struct DdsConfig {
   std::string profile_file;  // empty: environment, then the built-in default path
   int domain_id = -1;        // < 0: environment, then 0
   std::string participant_profile = "hopsweep_participant";
-  std::string identity = {};  // identity folder; empty: environment, then none
+  std::string identity = {};  // identity folder; empty: environment, then none; kNoIdentity: none
 };
 
-// Fills the empty fields from the environment and defaults.
+// Fills the empty fields from the environment and defaults (identity: empty when unsecured).
 DdsConfig ResolveConfig(DdsConfig config);
 
 class Participant {
  public:
   Participant(const DdsConfig& config, const std::string& name,
               eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
-  ~Participant();
+  ~Participant();  // Close()
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
@@ -70,6 +75,11 @@ class Participant {
       eprosima::fastdds::dds::Topic* topic,
       eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
       const std::string& filter = "", const std::vector<std::string>& parameters = {});
+
+  // Deletes every entity and the DDS participant; no listener is called once it returns, and
+  // until then a listener may still use this object (its owner closes it first, then lets it
+  // go: a unique_ptr's reset() clears the pointer before the destructor runs).
+  void Close();
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   int domain_id() const { return domain_id_; }

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
   app.add_option("--identity", options.dds.identity,
-                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY, else unsecured)");
+                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY; none: unsecured)");
   app.add_option("--exit-when-idle", options.exit_when_idle_s,
                  "exit after this many seconds without work, once a coordinator was seen")
       ->check(CLI::PositiveNumber);

@@ -139,6 +139,7 @@ WorkerNode::~WorkerNode() {
   }
   work_ready_.notify_all();
   for (std::thread& t : threads_) t.join();
+  participant_->Close();  // before it is let go: the listeners use it
   participant_.reset();
 }
 

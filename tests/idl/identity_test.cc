@@ -1,6 +1,9 @@
 #include "idl/identity.h"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include "idl/participant.h"
 
 // The subject layout CN=<name>,OU=<role>,O=hopsweep: every role round-trips, and anything else
 // is not a hopsweep identity.
@@ -37,6 +40,20 @@ TEST(Identity, NamesAreShortPlainWords) {
   for (const char* name : {"-w", ".w", "_w", "w,x", "w=x", "w*", "w?", "w[1]", "w/x", "w x", "w\\x"}) {
     EXPECT_FALSE(ValidIdentityName(name)) << name;
   }
+}
+
+// --identity, else $HOPSWEEP_IDENTITY, else none; "none" is none whatever the environment says.
+TEST(Identity, TheFlagThenTheEnvironmentThenNone) {
+  unsetenv("HOPSWEEP_IDENTITY");
+  EXPECT_EQ(ResolveConfig({}).identity, "");
+  EXPECT_EQ(ResolveConfig({"", -1, "hopsweep_participant", "/etc/id/w1"}).identity, "/etc/id/w1");
+  setenv("HOPSWEEP_IDENTITY", "/etc/id/alice", 1);
+  EXPECT_EQ(ResolveConfig({}).identity, "/etc/id/alice");
+  EXPECT_EQ(ResolveConfig({"", -1, "hopsweep_participant", "/etc/id/w1"}).identity, "/etc/id/w1");
+  EXPECT_EQ(ResolveConfig({"", -1, "hopsweep_participant", kNoIdentity}).identity, "");
+  setenv("HOPSWEEP_IDENTITY", kNoIdentity, 1);
+  EXPECT_EQ(ResolveConfig({}).identity, "");
+  unsetenv("HOPSWEEP_IDENTITY");
 }
 
 }  // namespace
