@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     } release{waiter, signalled};
     std::fprintf(stderr, "hopsweep-worker %s: ready, %d threads\n", node.id().c_str(), options.threads);
     node.Run();
-    std::fprintf(stderr, "hopsweep-worker %s: stopped; %llu message(s) ignored, %llu refused (sender not a coordinator)\n",
+    std::fprintf(stderr,
+                 "hopsweep-worker %s: stopped; %llu message(s) ignored, %llu refused (sender not a coordinator)\n",
                  node.id().c_str(), static_cast<unsigned long long>(node.ignored_messages()),
                  static_cast<unsigned long long>(node.refused_messages()));
   } catch (const std::exception& e) {

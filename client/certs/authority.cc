@@ -44,14 +44,17 @@ std::string ReadText(const fs::path& path) {
 
 void CheckDays(int days) {
   if (days < 1 || days > kMaxIdentityDays) {
-    throw model::ValidationError("days", days, "a whole number of days in [1, " + std::to_string(kMaxIdentityDays) + "]");
+    throw model::ValidationError("days", days,
+                                 "a whole number of days in [1, " + std::to_string(kMaxIdentityDays) + "]");
   }
 }
 
 // A fresh private folder beside `final_path`, renamed into place once complete.
 fs::path TempFolderBeside(const fs::path& final_path) {
   std::string pattern = (final_path.parent_path() / ("." + final_path.filename().string() + ".XXXXXX")).string();
-  if (mkdtemp(pattern.data()) == nullptr) throw CertsError("cannot create a folder in " + final_path.parent_path().string());
+  if (mkdtemp(pattern.data()) == nullptr) {
+    throw CertsError("cannot create a folder in " + final_path.parent_path().string());
+  }
   return pattern;
 }
 

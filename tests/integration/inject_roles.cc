@@ -31,7 +31,8 @@ int WriteOne(fdds::DataWriter* writer, Message& message, const char* what) {
     return 1;
   }
   writer->write(&message);
-  const bool acked = writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) == ReturnCode_t::RETCODE_OK;
+  const bool acked =
+      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) == ReturnCode_t::RETCODE_OK;
   std::printf("%s: written, %s\n", what, acked ? "acknowledged" : "not acknowledged");
   return acked ? 0 : 1;
 }
@@ -82,7 +83,8 @@ int InjectCancel(dds::Participant& p, const std::string& sweep_id) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  const bool acked = controls->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0)) == ReturnCode_t::RETCODE_OK;
+  const bool acked =
+      controls->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0)) == ReturnCode_t::RETCODE_OK;
   std::printf("cancel: no reply (%s)\n", acked ? "acknowledged" : "not acknowledged");
   return 0;
 }
@@ -124,18 +126,25 @@ int Listen(dds::Participant& p, double seconds) {
   // are left out, so a real identity can listen too (the check that this one can fail).
   std::vector<fdds::DataReader*> readers;
   std::vector<fdds::DataWriter*> writers;
-  auto attempt = [](auto make) {
+  // Each endpoint is left out if this identity's permissions refuse it.
+  auto reader = [&](const char* topic, eprosima::fastdds::dds::TopicDataType* type) {
     try {
-      make();
+      readers.push_back(p.CreateReader(p.TopicFor(topic, type)));
     } catch (const dds::DdsError&) {
     }
   };
-  attempt([&] { readers.push_back(p.CreateReader(p.TopicFor(dds::kProgressTopic, new msg::ProgressPubSubType()))); });
-  attempt([&] { readers.push_back(p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()))); });
-  attempt([&] { readers.push_back(p.CreateReader(p.TopicFor(dds::kControlReplyTopic, new msg::ControlReplyPubSubType()))); });
-  attempt([&] { readers.push_back(p.CreateReader(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()))); });
-  attempt([&] { writers.push_back(p.CreateWriter(p.TopicFor(dds::kControlRequestTopic, new msg::ControlRequestPubSubType()))); });
-  attempt([&] { writers.push_back(p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()))); });
+  auto writer = [&](const char* topic, eprosima::fastdds::dds::TopicDataType* type) {
+    try {
+      writers.push_back(p.CreateWriter(p.TopicFor(topic, type)));
+    } catch (const dds::DdsError&) {
+    }
+  };
+  reader(dds::kProgressTopic, new msg::ProgressPubSubType());
+  reader(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType());
+  reader(dds::kControlReplyTopic, new msg::ControlReplyPubSubType());
+  reader(dds::kResultTopic, new msg::ResultBatchPubSubType());
+  writer(dds::kControlRequestTopic, new msg::ControlRequestPubSubType());
+  writer(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType());
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   int matched = 0;
   std::uint64_t samples = 0;

@@ -201,7 +201,8 @@ TEST(Certs, ThrowawayIdentitiesLiveInAPrivateFolderAndGoWithIt) {
     EXPECT_EQ(dds::LoadIdentity(run.worker(0)).role, Role::kWorker);
     EXPECT_EQ(dds::LoadIdentity(run.worker(1)).name, "run-worker-2");
     EXPECT_EQ(dds::LoadIdentity(run.client()).role, Role::kClient);
-    EXPECT_TRUE(CertVerifies(fs::path(run.worker(1)) / dds::kCertFile, fs::path(run.coordinator()) / dds::kIdentityCaFile));
+    EXPECT_TRUE(CertVerifies(fs::path(run.worker(1)) / dds::kCertFile,
+                             fs::path(run.coordinator()) / dds::kIdentityCaFile));
   }
   EXPECT_FALSE(fs::exists(folder));
 }
