@@ -20,6 +20,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for integration tests; bc for the benchmark scripts
   iproute2 util-linux procps bc
+  # workers started by Slurm (deploy/slurm/) and the one-node Slurm cluster of
+  # tests/integration/slurm_test.sh; munge authenticates its daemons
+  slurm-wlm munge
+  # render-check of deploy/k8s/ (tests/deploy/k8s_check.py parses every manifest)
+  python3-yaml
   # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'
   # hostile identities, tcpdump to check that a secured run's packets carry no plain text
   libssl-dev openssl tcpdump

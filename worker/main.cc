@@ -1,10 +1,13 @@
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
+#include "core/model/validation_error.h"
 #include "worker/worker_node.h"
 
 // hopsweep-worker: computes sweep jobs for the coordinator on the DDS domain until SIGTERM or
@@ -21,10 +24,19 @@ int main(int argc, char** argv) {
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
   app.add_option("--identity", options.dds.identity,
                  "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY; none: unsecured)");
-  app.add_option("--exit-when-idle", options.exit_when_idle_s,
-                 "exit after this many seconds without work, once a coordinator was seen")
-      ->check(CLI::PositiveNumber);
+  std::optional<double> idle_exit_s;
+  app.add_option("--exit-when-idle", idle_exit_s,
+                 "exit after holding no job for SECONDS (> 0; counted once a coordinator matched)");
   CLI11_PARSE(app, argc, argv);
+  if (idle_exit_s) {
+    if (!(*idle_exit_s > 0) || !std::isfinite(*idle_exit_s)) {
+      std::fprintf(stderr, "hopsweep-worker: %s\n",
+                   hopsweep::model::ValidationError("--exit-when-idle", *idle_exit_s,
+                                                    "a finite number of seconds > 0").what());
+      return 2;
+    }
+    options.exit_when_idle_s = *idle_exit_s;
+  }
 
   sigset_t signals;
   sigemptyset(&signals);
@@ -51,6 +63,10 @@ int main(int argc, char** argv) {
     } release{waiter, signalled};
     std::fprintf(stderr, "hopsweep-worker %s: ready, %d threads\n", node.id().c_str(), options.threads);
     node.Run();
+    if (signalled) {  // Slurm's scancel and time limit, systemd's stop: the drain is complete
+      std::fprintf(stderr, "hopsweep-worker %s: stopped on a signal after finishing its jobs\n",
+                   node.id().c_str());
+    }
     std::fprintf(stderr,
                  "hopsweep-worker %s: stopped; %llu message(s) ignored, %llu refused (sender not a coordinator)\n",
                  node.id().c_str(), static_cast<unsigned long long>(node.ignored_messages()),

@@ -2,16 +2,18 @@
 # Renders the profile for hopsweep across hosts by unicast initial peers, with no discovery
 # server: what a secured domain uses, because Fast DDS 2.9.1's discovery server has no
 # DDS-Security (docs/deploy.md). One profile per host:
-#   render-peers-profile.sh THIS_HOST_ADDRESS OTHER_HOST_ADDRESS... > profile.xml
+#   render-peers-profile.sh THIS_HOST_ADDRESS [OTHER_HOST_ADDRESS...] > profile.xml
 # then run every hopsweep program of that host with --dds-profile profile.xml (or
-# HOPSWEEP_DDS_PROFILE). Discovery is sent to the listed hosts only (no multicast, sent or
-# listened to); UDP is bound to this host's address and is the only transport: the services run
+# HOPSWEEP_DDS_PROFILE). Discovery is sent to the listed hosts (no multicast, sent or listened
+# to), and answered by whoever hears it: a worker's or a client's host needs to list only the
+# coordinator's host, and the coordinator's none but its own (tests/integration/netns_lib.sh
+# renders exactly that). UDP is bound to this host's address and is the only transport: the services run
 # as their own users, and Fast DDS 2.9.1's shared memory does not work between users (its
 # segments are 0644: a coordinator never hears a CLI run by another user; checked here).
 # Topic QoS is hopsweep-local.xml's, copied in.
 set -euo pipefail
-usage() { echo "usage: $0 THIS_HOST_ADDRESS OTHER_HOST_ADDRESS..." >&2; exit 2; }
-[ $# -ge 2 ] || usage
+usage() { echo "usage: $0 THIS_HOST_ADDRESS [OTHER_HOST_ADDRESS...]" >&2; exit 2; }
+[ $# -ge 1 ] || usage
 ipv4='^([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})$'
 for a in "$@"; do
   [[ $a =~ $ipv4 ]] && [ "${BASH_REMATCH[1]}" -le 255 ] && [ "${BASH_REMATCH[2]}" -le 255 ] &&

@@ -34,12 +34,12 @@ remove_namespaces() {
   for ns in "$A" "$B" "$C"; do ip netns del "$ns" 2>/dev/null || true; done
 }
 
-# peer_profiles: $WORK/host1.xml .. host3.xml, discovery by unicast initial peers between the
-# three hosts (deploy/dds/render-peers-profile.sh).
+# peer_profiles: $WORK/host1.xml .. host3.xml, discovery by unicast initial peers
+# (deploy/dds/render-peers-profile.sh), as little as it needs: hosts B and C list host A (the
+# coordinator's), host A lists no other (it answers whoever announces itself).
 peer_profiles() {
-  local n
-  for n in 1 2 3; do
-    bash "$HOPSWEEP_SOURCE_DIR/deploy/dds/render-peers-profile.sh" "10.99.0.$n" 10.99.0.1 10.99.0.2 10.99.0.3 \
-      >"$WORK/host$n.xml"
-  done
+  local render="$HOPSWEEP_SOURCE_DIR/deploy/dds/render-peers-profile.sh"
+  bash "$render" 10.99.0.1 >"$WORK/host1.xml"
+  bash "$render" 10.99.0.2 10.99.0.1 >"$WORK/host2.xml"
+  bash "$render" 10.99.0.3 10.99.0.1 >"$WORK/host3.xml"
 }
