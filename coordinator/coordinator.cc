@@ -21,6 +21,17 @@ constexpr std::size_t kQueriesWaiting = 16;
 
 }  // namespace
 
+namespace {
+
+// Who sent a control request: its certificate subject on a secured domain (the owner of what it
+// submits), nobody in particular otherwise.
+Requester RequesterOf(const ControlEvent& event) {
+  if (!event.sender) return {};
+  return {event.sender->subject, event.sender->role == protocol::Role::kAdmin};
+}
+
+}  // namespace
+
 double MonotonicSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -149,9 +160,9 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
     reply.error = "unknown command '" + event.unknown_command + "'";
   } else {
     switch (c.command) {
-      case protocol::ControlCommand::kSubmit: AnswerSubmit(c, now, reply); break;
+      case protocol::ControlCommand::kSubmit: AnswerSubmit(c, RequesterOf(event), now, reply); break;
       case protocol::ControlCommand::kCancel:
-        reply.ok = scheduler_->Cancel(c.sweep_id, Requester{}, reply.error);
+        reply.ok = scheduler_->Cancel(c.sweep_id, RequesterOf(event), reply.error);
         if (reply.ok) PublishProgress(now);  // workers drop its jobs as soon as they hear
         break;
       case protocol::ControlCommand::kList: {
@@ -180,10 +191,11 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
   edge_->Reply(reply);
 }
 
-void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, double now, protocol::ControlReply& reply) {
+void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, const Requester& owner, double now,
+                               protocol::ControlReply& reply) {
   // The request's ids are stored with the sweep: a resend, even across a restart, is answered
   // with the sweep it created.
-  const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now, Requester{},
+  const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now, owner,
                                             c.client_id + "/" + c.request_id);
   reply.ok = r.ok;
   reply.error = r.error;
@@ -195,7 +207,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
   nlohmann::ordered_json sweeps = nlohmann::ordered_json::array();
   for (const protocol::Progress& p : status.sweeps) {
     if (!c.sweep_id.empty() && p.sweep_id != c.sweep_id) continue;
-    sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"state", std::string(protocol::Name(p.state))},
+    sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"owner", p.owner}, {"state", std::string(protocol::Name(p.state))},
                       {"total", p.total}, {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
                       {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
                       {"eta_s", p.eta_s}, {"message", p.message}});
@@ -210,6 +222,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
                        {"build_version", w.info.build_version}, {"samples_per_s", w.samples_per_s},
                        {"last_seen_s", w.last_seen_s}, {"held_jobs", w.held_jobs}});
   }
+  const RoleRefusals refused = edge_->refusals();  // secured domains only (else all 0)
   reply.body = nlohmann::ordered_json{
       {"workers_alive", status.workers_alive},
       {"sweeps", sweeps},
@@ -224,6 +237,9 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
       {"resent_assignments", status.counters.resent},
       {"released_jobs", status.counters.released},
       {"adopted_jobs", status.counters.adopted},
+      {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
+                            {"controls", refused.controls}}},
+      {"unauthenticated_participants", refused.unauthenticated_participants},
       {"workers", workers}}.dump();
 }
 

@@ -56,7 +56,8 @@ class Coordinator {
   void ReloadAfterStoreFailure(const std::string& what, double now);
   std::uint32_t reloads_ = 0;
   void HandleControl(const ControlEvent& control, double now);
-  void AnswerSubmit(const protocol::ControlRequest& request, double now, protocol::ControlReply& reply);
+  void AnswerSubmit(const protocol::ControlRequest& request, const Requester& owner, double now,
+                    protocol::ControlReply& reply);
   void AnswerStatus(const protocol::ControlRequest& request, protocol::ControlReply& reply);
   void RunQuery(protocol::ControlRequest request);
   void PublishProgress(double now);

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
       ->check([](const std::string& v) { return v.empty() ? std::string("an empty --db would be a temporary database") : std::string(); });
   app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
+  app.add_option("--identity", options.dds.identity,
+                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY; none: unsecured)");
   // Every duration and count is range-checked: 0 or a huge value silently breaks scheduling.
   app.add_option("--lease-ms", options.scheduler.lease_ms, "job lease before re-issue, ms (renewed while a worker holds the job)")
       ->check(CLI::Range(100u, 86'400'000u));

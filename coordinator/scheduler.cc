@@ -508,6 +508,7 @@ std::vector<protocol::Progress> Scheduler::Progress() const {
     protocol::Progress p;
     p.sweep_id = id;
     p.name = sweep->row.name;
+    p.owner = sweep->row.owner;
     p.state = sweep->row.state;
     p.total = sweep->row.total;
     p.done = sweep->done;

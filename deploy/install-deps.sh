@@ -25,6 +25,9 @@ packages=(
   slurm-wlm munge
   # render-check of deploy/k8s/ (tests/deploy/k8s_check.py parses every manifest)
   python3-yaml
+  # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'
+  # hostile identities, tcpdump to check that a secured run's packets carry no plain text
+  libssl-dev openssl tcpdump
 )
 
 missing=()

@@ -190,6 +190,7 @@ void Encode(const protocol::Progress& in, msg::Progress& out) {
   out.protocol_version(msg::PROTOCOL_VERSION);
   out.sweep_id(in.sweep_id);
   out.name(in.name);
+  out.owner(in.owner);
   out.state(Number(in.state));
   out.total(in.total);
   out.done(in.done);
@@ -207,6 +208,7 @@ Decoded Decode(msg::Progress& in, protocol::Progress& out) {
   if (in.state() > kLastSweepState || in.sweep_id().empty()) return Decoded::kMalformed;
   out.sweep_id = std::move(in.sweep_id());
   out.name = std::move(in.name());
+  out.owner = std::move(in.owner());
   out.state = static_cast<protocol::SweepState>(in.state());
   out.total = in.total();
   out.done = in.done();

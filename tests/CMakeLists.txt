@@ -31,6 +31,9 @@ hopsweep_add_test(core/model/param_fields LIBS hopsweep_model)
 hopsweep_add_test(core/protocol/states LIBS hopsweep_protocol)
 hopsweep_add_test(core/protocol/sample_block LIBS hopsweep_protocol)
 hopsweep_add_test(idl/wire LIBS hopsweep_dds)
+hopsweep_add_test(idl/identity LIBS hopsweep_dds)
+hopsweep_add_test(idl/writer_identities LIBS hopsweep_dds)
+hopsweep_add_test(client/certs/authority LIBS hopsweep_certs)
 hopsweep_add_test(client/cli LIBS hopsweep_client)
 hopsweep_add_test(worker/job_runner LIBS hopsweep_worker)
 hopsweep_add_test(worker/worker_core LIBS hopsweep_worker)
@@ -56,7 +59,7 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
 function(hopsweep_add_integration_test name domain)
@@ -75,6 +78,9 @@ hopsweep_add_integration_test(malformed 21)
 hopsweep_add_integration_test(client 23)
 hopsweep_add_integration_test(multihost 25)
 hopsweep_add_integration_test(disk_full 27)
+hopsweep_add_integration_test(secure_multihost 61)
+hopsweep_add_integration_test(secure_roles 63)
+hopsweep_add_integration_test(secure_intruders 65)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("--id", options.worker_id, "worker id (default host-pid-random)");
   app.add_option("--domain", options.dds.domain_id, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
   app.add_option("--dds-profile", options.dds.profile_file, "Fast DDS XML profile file");
+  app.add_option("--identity", options.dds.identity,
+                 "identity folder from hopsweep certs issue (default $HOPSWEEP_IDENTITY; none: unsecured)");
   std::optional<double> idle_exit_s;
   app.add_option("--exit-when-idle", idle_exit_s,
                  "exit after holding no job for SECONDS (> 0; counted once a coordinator matched)");
@@ -72,8 +74,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hopsweep-worker %s: stopped on a signal after finishing its jobs\n",
                    node.id().c_str());
     }
-    std::fprintf(stderr, "hopsweep-worker %s: stopped; %llu message(s) ignored\n", node.id().c_str(),
-                 static_cast<unsigned long long>(node.ignored_messages()));
+    std::fprintf(stderr,
+                 "hopsweep-worker %s: stopped; %llu message(s) ignored, %llu refused (sender not a coordinator)\n",
+                 node.id().c_str(), static_cast<unsigned long long>(node.ignored_messages()),
+                 static_cast<unsigned long long>(node.refused_messages()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hopsweep-worker: %s\n", e.what());
     code = 1;

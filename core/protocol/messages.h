@@ -125,6 +125,7 @@ struct ControlReply {
 struct Progress {
   std::string sweep_id;
   std::string name;
+  std::string owner;                   // certificate subject of who submitted it (secured domains)
   SweepState state = SweepState::kRunning;
   std::uint64_t total = 0;
   std::uint64_t done = 0;              // points with a stored result

@@ -98,8 +98,8 @@ TEST(Wire, ControlRequestAndReplyRoundTrip) {
 }
 
 TEST(Wire, ProgressRoundTrips) {
-  const protocol::Progress in{"s-1", "paper", protocol::SweepState::kCancelled, 3872, 1000, 12, 3, 1, 2,
-                              5200.5, -1, "cancelled with 1000 of 3872 points done"};
+  const protocol::Progress in{"s-1", "paper", "CN=alice,OU=client,O=hopsweep", protocol::SweepState::kCancelled,
+                              3872, 1000, 12, 3, 1, 2, 5200.5, -1, "cancelled with 1000 of 3872 points done"};
   msg::Progress m;
   Encode(in, m);
   protocol::Progress out;
@@ -129,7 +129,7 @@ TEST(Wire, EnumNumbersOutOfRangeAndUnpackedSamplesAreMalformed) {
   m.optima()[0].status(3);
   EXPECT_EQ(Decode(m, out), Decoded::kMalformed);
   msg::Progress p;
-  Encode(protocol::Progress{"s-1", "x", protocol::SweepState::kDone, 1, 1, 0, 0, 0, 0, 0, 0, ""}, p);
+  Encode(protocol::Progress{"s-1", "x", "", protocol::SweepState::kDone, 1, 1, 0, 0, 0, 0, 0, 0, ""}, p);
   p.state(4);  // one past kHeld
   protocol::Progress progress;
   EXPECT_EQ(Decode(p, progress), Decoded::kMalformed);
