@@ -10,13 +10,7 @@ add_library(hopsweep_client
   optimum_command.cc
   optimum_surface_command.cc
   plan_command.cc
-  plot_cell_heatmaps.cc
   plot_command.cc
-  plot_curves.cc
-  plot_fit_heatmaps.cc
-  plot_heatmap_axes.cc
-  plot_labels.cc
-  plot_sweep_data.cc
   predict_command.cc
   progress_bar.cc
   report.cc

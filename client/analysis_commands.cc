@@ -170,12 +170,7 @@ analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_fit_
 }
 
 void WriteFitOut(const AnalysisCommand& c, const analysis::FitFile& file) {
-  if (c.out.empty()) return;
-  try {
-    analysis::WriteFitFile(c.out, file);
-  } catch (const analysis::FitFileError& e) {
-    throw CommandError(e.what());
-  }
+  if (!c.out.empty()) analysis::WriteFitFile(c.out, file);
 }
 
 std::string Short(double v) {

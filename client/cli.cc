@@ -6,9 +6,7 @@
 
 #include "client/command_error.h"
 #include "client/commands.h"
-#include "core/spec/spec_error.h"
-#include "core/store/where_filter.h"
-#include "core/model/validation_error.h"
+#include "core/model/user_error.h"
 
 namespace hopsweep::client {
 
@@ -180,19 +178,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (predict_app->parsed()) code = RunPredict(predict, buffer);
     out << buffer.str();
     return code;
-  } catch (const model::ValidationError& e) {
-    err << "hopsweep: error: " << e.what() << "\n";
-    return 2;
-  } catch (const spec::SpecError& e) {
-    err << "hopsweep: error: " << e.what() << "\n";
-    return 2;
-  } catch (const CommandError& e) {
-    err << "hopsweep: error: " << e.what() << "\n";
-    return 2;
-  } catch (const store::FilterError& e) {
-    err << "hopsweep: error: " << e.what() << "\n";
-    return 2;
-  } catch (const store::StoreError& e) {
+  } catch (const UserError& e) {
     err << "hopsweep: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,42 +1,60 @@
 #include <ostream>
-#include <set>
 
 #include "client/command_error.h"
 #include "client/commands.h"
+#include "client/plot/cell_heatmaps.h"
+#include "client/plot/curves.h"
 #include "client/plot/figures.h"
+#include "client/plot/fit_heatmaps.h"
 #include "client/plot/plot_stream.h"
-#include "client/plot_cell_heatmaps.h"
-#include "client/plot_curves.h"
-#include "client/plot_fit_heatmaps.h"
-#include "client/plot_sweep_data.h"
+#include "client/plot/sweep_data.h"
 #include "core/model/validation_error.h"
+#include "core/store/results_store.h"
 
 // hopsweep plot: reads a stored sweep (or a fit file), prepares plain data for client/plot and
 // renders one figure. All input is checked before anything is drawn.
 
 namespace hopsweep::client {
+namespace {
+
+plot::FigureRequest Request(const PlotCommand& c) {
+  const std::optional<plot::FigureKind> kind = plot::ParseFigureKind(c.kind);
+  if (!kind) throw model::ValidationError("kind", c.kind, "one of " + plot::FigureKindNames());
+  return {c.sweep_id, *kind, c.x_axis, c.y_axis, c.fit_path};
+}
+
+template <typename Figure>
+void RenderFigure(const plot::FigureRequest& request, const Figure& figure, const std::string& path) {
+  try {
+    plot::Render(figure, path);
+  } catch (const plot::PlotError& e) {
+    throw CommandError(plot::PlotPrefix(request) + ": " + e.what());
+  }
+}
+
+}  // namespace
 
 int RunPlot(const PlotCommand& c, std::ostream& out) {
-  const std::set<std::string> kinds = {"curves", "optimum", "errors", "motor", "surface", "residuals"};
-  if (!kinds.count(c.kind)) {
-    throw model::ValidationError("kind", c.kind, "one of curves|optimum|errors|motor|surface|residuals");
-  }
+  const plot::FigureRequest request = Request(c);
   if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
   std::size_t cells = 0;
-  try {
-    if (c.kind == "surface" || c.kind == "residuals") {
-      const analysis::FitFile fit = plotting::ReadPlotFit(c);
-      const plot::Heatmap map = c.kind == "surface" ? plotting::SurfaceHeatmap(c, fit) : plotting::ResidualHeatmap(c, fit);
-      cells = map.field.z.size();
-      plot::Render(map, c.out);
+  if (request.kind == plot::FigureKind::kSurface || request.kind == plot::FigureKind::kResiduals) {
+    const analysis::FitFile fit = plot::ReadPlotFit(request);
+    const plot::Heatmap map = request.kind == plot::FigureKind::kSurface ? plot::SurfaceHeatmap(request, fit)
+                                                                         : plot::ResidualHeatmap(request, fit);
+    cells = map.field.z.size();
+    RenderFigure(request, map, c.out);
+  } else {
+    if (c.db.empty()) throw CommandError("plot reads the results database: give --db PATH");
+    store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+    if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
+    const plot::SweepData data = plot::LoadSweepData(store, c.sweep_id, c.where);
+    cells = data.optima.size();
+    if (request.kind == plot::FigureKind::kCurves || request.kind == plot::FigureKind::kMotor) {
+      RenderFigure(request, plot::CurvePlot(request, data), c.out);
     } else {
-      const plotting::SweepData data = plotting::LoadSweepData(c);
-      cells = data.optima.size();
-      if (c.kind == "curves" || c.kind == "motor") plot::Render(plotting::CurvePlot(c, data, c.kind == "motor"), c.out);
-      else plot::Render(plotting::CellHeatmap(c, data), c.out);
+      RenderFigure(request, plot::CellHeatmap(request, data), c.out);
     }
-  } catch (const plot::PlotError& e) {
-    throw CommandError("plot " + c.kind + ": " + e.what());
   }
   out << "wrote " << c.out << " (" << c.kind << ", " << cells << (c.kind == "surface" ? " nodes" : " cells") << ")\n";
   return 0;

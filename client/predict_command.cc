@@ -3,7 +3,6 @@
 #include <ostream>
 
 #include "client/analysis/fit_file.h"
-#include "client/command_error.h"
 #include "client/commands.h"
 #include "core/model/params.h"
 
@@ -15,12 +14,7 @@ int RunPredict(const PredictCommand& c, std::ostream& out) {
   model::HopperParams params;
   params.robot = c.robot;
   model::Validate(params);  // m, k, L, g: the same ranges and messages as the robot flags
-  analysis::FitFile file;
-  try {
-    file = analysis::ReadFitFile(c.fit_path);
-  } catch (const analysis::FitFileError& e) {
-    throw CommandError(e.what());
-  }
+  const analysis::FitFile file = analysis::ReadFitFile(c.fit_path);
   const analysis::Prediction p = analysis::Predict(
       file, {c.robot.mass_kg, c.robot.stiffness_N_per_m, c.robot.leg_length_m, c.apex_height_m,
              c.robot.gravity_m_per_s2, c.motor.torque_constant_Nm_per_A, c.motor.transmission_rad_per_m,

@@ -129,11 +129,7 @@ std::optional<std::string> Capture(const std::function<int(std::ostream&)>& run,
   try {
     run(out);
     return out.str();
-  } catch (const CommandError& e) {
-    why = e.what();
-  } catch (const model::ValidationError& e) {
-    why = e.what();
-  } catch (const store::FilterError& e) {
+  } catch (const UserError& e) {
     why = e.what();
   }
   return std::nullopt;

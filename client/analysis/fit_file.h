@@ -2,11 +2,11 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "client/analysis/surface_fit.h"
+#include "core/model/user_error.h"
 
 // The fit file ("format": "hopsweep-fit", version 1): what `hopsweep fit --out` writes and
 // `predict`, `plot` and `report` read. One JSON object; the fit is always against the
@@ -16,9 +16,9 @@
 namespace hopsweep::analysis {
 
 // A missing, malformed or wrong-format fit file; the message names the file and what is wrong.
-class FitFileError : public std::runtime_error {
+class FitFileError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 inline constexpr int kFitFileVersion = 1;

@@ -1,11 +1,11 @@
 #pragma once
 
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "client/analysis/least_squares.h"
+#include "core/model/user_error.h"
 
 // Correction-factor fits of numeric optima against the paper's analytic form, each a least-
 // squares problem solved by a LeastSquaresSolver (SuiteSparseQR in production):
@@ -16,9 +16,11 @@
 
 namespace hopsweep::analysis {
 
-class FitError : public std::runtime_error {
+// The cells cannot determine the fit (too few, or a rank-deficient design): the user chooses
+// another model or sweeps more cells.
+class FitError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 struct FitPoint {

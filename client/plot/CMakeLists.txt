@@ -1,11 +1,21 @@
-# hopsweep_plot: figures rendered in-process by PLplot (Debian libplplot-dev, cairo driver) to PNG
-# or SVG files. Plot functions take plain data structs; nothing here reads a database.
+# hopsweep_plot: the figures of stored sweeps and fits. figures.cc renders plain figure structs
+# in-process with PLplot (Debian libplplot-dev, cairo driver) to PNG or SVG files; the builders
+# (curves, cell_heatmaps, fit_heatmaps) make those structs from cell optima, samples and fit
+# files. Nothing here parses flags; sweep_data.cc is the one reader of a database.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 add_library(hopsweep_plot
+  cell_heatmaps.cc
+  curves.cc
+  figure_request.cc
   figures.cc
+  fit_heatmaps.cc
+  heatmap_axes.cc
+  labels.cc
   plot_data.cc
   plot_stream.cc
+  sweep_data.cc
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_plot PUBLIC PkgConfig::PLPLOT PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_plot
+  PUBLIC hopsweep_analysis hopsweep_store hopsweep_model PkgConfig::PLPLOT PRIVATE hopsweep_warnings)

@@ -1,20 +1,15 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <string>
+
+#include "client/plot/plot_error.h"
 
 // One PLplot output stream, owned: created with plmkstrm, ended with plend1 (which writes and
 // closes its file), so several plots can be made, one after another or interleaved, in one
 // process. Every drawing call on the stream goes through Use(), which makes it current.
 
 namespace hopsweep::plot {
-
-// Bad plot input (empty data, unknown file type, unwritable file): the caller's mistake.
-class PlotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 enum class Device { kPng, kSvg };
 

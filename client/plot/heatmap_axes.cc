@@ -1,12 +1,12 @@
-#include "client/plot_heatmap_axes.h"
+#include "client/plot/heatmap_axes.h"
 
 #include <algorithm>
 
-#include "client/command_error.h"
-#include "client/plot_labels.h"
+#include "client/plot/labels.h"
+#include "client/plot/plot_data.h"
 #include "core/model/validation_error.h"
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 std::string AllowedAxes(const std::vector<std::string>& names) {
@@ -17,7 +17,7 @@ std::string AllowedAxes(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::pair<std::string, std::string> ChooseHeatmapAxes(const PlotCommand& c, const std::vector<std::string>& varying,
+std::pair<std::string, std::string> ChooseHeatmapAxes(const FigureRequest& c, const std::vector<std::string>& varying,
                                                       const std::vector<std::string>& allowed) {
   for (const auto& [flag, value] : {std::pair{"--x", c.x_axis}, std::pair{"--y", c.y_axis}}) {
     if (!value.empty() && std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
@@ -32,7 +32,7 @@ std::pair<std::string, std::string> ChooseHeatmapAxes(const PlotCommand& c, cons
   if (x.empty() && !candidates.empty()) { x = candidates.front(); candidates.erase(candidates.begin()); }
   if (y.empty() && !candidates.empty()) y = candidates.front();
   if (x.empty() || y.empty()) {
-    throw CommandError("plot " + c.kind + " needs two axes, but " +
+    throw PlotError(PlotPrefix(c) + " needs two axes, but " +
                        (varying.empty() ? std::string("no axis varies") : "only " + AllowedAxes(varying).substr(7) + " varies") +
                        (allowed.empty() ? std::string() : ": give --x and --y (" + AllowedAxes(allowed) + ")"));
   }
@@ -40,7 +40,15 @@ std::pair<std::string, std::string> ChooseHeatmapAxes(const PlotCommand& c, cons
   return {x, y};
 }
 
-void DisplayAxes(plot::Heatmap& map, const std::string& x, const std::string& y) {
+Grid HeatmapGrid(const FigureRequest& request, std::span<const GridPoint> points) {
+  try {
+    return AssembleGrid(points);
+  } catch (const PlotError& e) {
+    throw PlotError(PlotPrefix(request) + ": " + e.what());
+  }
+}
+
+void DisplayAxes(Heatmap& map, const std::string& x, const std::string& y) {
   auto scale = [](std::vector<double>& v, double f) { for (double& e : v) e *= f; };
   const double fx = x == "k" ? 1e-3 : 1.0, fy = y == "k" ? 1e-3 : 1.0;
   scale(map.field.x, fx);
@@ -53,4 +61,4 @@ void DisplayAxes(plot::Heatmap& map, const std::string& x, const std::string& y)
   map.y_label = y == "k" ? "k (kN/m)" : AxisLabel(y);
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

@@ -1,17 +1,16 @@
-#include "client/plot_cell_heatmaps.h"
+#include "client/plot/cell_heatmaps.h"
 
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <set>
 
-#include "client/command_error.h"
 #include "client/plot/plot_data.h"
-#include "client/plot_heatmap_axes.h"
-#include "client/plot_labels.h"
+#include "client/plot/heatmap_axes.h"
+#include "client/plot/labels.h"
 #include "core/model/analytic.h"
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -21,7 +20,7 @@ constexpr int kContourNodes = 41;
 
 // A heatmap of one value per selected cell over two cell axes; every other cell column must
 // take one value.
-plot::Grid CellGrid(const PlotCommand& c, const SweepData& data, const std::string& x, const std::string& y,
+plot::Grid CellGrid(const FigureRequest& c, const SweepData& data, const std::string& x, const std::string& y,
                     const std::function<double(const analysis::CellOptimum&)>& value) {
   for (const std::string& col : VaryingColumns(data.optima)) {
     if (col == x || col == y) continue;
@@ -29,7 +28,7 @@ plot::Grid CellGrid(const PlotCommand& c, const SweepData& data, const std::stri
     for (const auto& o : data.optima) values.insert(o.cell.at(col).empty() ? "none" : o.cell.at(col));
     std::string list;
     for (const std::string& v : values) list += (list.empty() ? "" : ", ") + v;
-    throw CommandError("plot " + c.kind + " over " + x + " and " + y + ": column " + col + " takes " +
+    throw PlotError(PlotPrefix(c) + " over " + x + " and " + y + ": column " + col + " takes " +
                        std::to_string(values.size()) + " values (" + list + "); fix it with --where, e.g. --where \"" +
                        col + " = " + (IsTextColumn(col) ? "'" + *values.begin() + "'" : *values.begin()) + "\"");
   }
@@ -37,11 +36,11 @@ plot::Grid CellGrid(const PlotCommand& c, const SweepData& data, const std::stri
   for (const auto& o : data.optima) {
     const double vx = AxisValue(o, x), vy = AxisValue(o, y);
     if (!std::isfinite(vx) || !std::isfinite(vy)) {
-      throw CommandError("plot " + c.kind + ": axis " + (std::isfinite(vx) ? y : x) + " has no value in some cells");
+      throw PlotError(PlotPrefix(c) + ": axis " + (std::isfinite(vx) ? y : x) + " has no value in some cells");
     }
     points.push_back({vx, vy, value(o)});
   }
-  return plot::AssembleGrid(points);
+  return HeatmapGrid(c, points);
 }
 
 // Eq. (41) in degrees for every cell, also where the motor holds the optimum at theta0,crit
@@ -100,13 +99,13 @@ std::vector<double> RoundLevels(double lo, double hi) {
 
 }  // namespace
 
-plot::Heatmap CellHeatmap(const PlotCommand& c, const SweepData& data) {
+Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
   std::vector<std::string> allowed;
   for (const auto& [name, label] : NumericAxes()) allowed.push_back(name);
   const auto [x, y] = ChooseHeatmapAxes(c, VaryingColumns(data.optima), allowed);
   plot::Heatmap map;
   const std::string fixed = SharedParams(data.optima[0], {x, y});
-  if (c.kind == "optimum") {
+  if (c.kind == FigureKind::kOptimum) {
     map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.theta0_opt_deg; });
     map.title = "Energy-optimal touchdown angle #gh#d0,opt#u";
     map.z_label = "#gh#d0,opt#u (deg)";
@@ -132,4 +131,4 @@ plot::Heatmap CellHeatmap(const PlotCommand& c, const SweepData& data) {
   return map;
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

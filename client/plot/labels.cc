@@ -1,10 +1,10 @@
-#include "client/plot_labels.h"
+#include "client/plot/labels.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 // "h = 0.57 m", "V_max = 48 V", "unlimited motor", "model full": a cell parameter for a legend.
@@ -64,4 +64,4 @@ std::string SharedParams(const analysis::CellOptimum& o, const std::vector<std::
   return s;
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

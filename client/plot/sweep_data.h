@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "client/analysis/cell_optima.h"
-#include "client/commands.h"
+#include "core/store/results_store.h"
 
 // `hopsweep plot`'s view of a stored sweep: the cells --where selects, with their optima and
 // their samples along theta0, as the curve and cell-heatmap figures take them.
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 
 struct SamplePoint {
   double theta_deg, ehat, v_peak;  // deg, J/m, V
@@ -22,9 +22,9 @@ struct SweepData {
   std::map<std::string, std::vector<SamplePoint>> samples;  // analysis::CellKey -> by theta0
 };
 
-// The cells of sweep c.sweep_id in c.db with a sample matching c.where and a gait. Throws
-// CommandError without --db, for an unknown sweep, or when no such cell is left.
-SweepData LoadSweepData(const PlotCommand& c);
+// The cells of the stored sweep with a sample matching the --where filter `where` and a gait.
+// Throws store::FilterError for a bad filter, PlotError when no such cell is left.
+SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where);
 
 // A numeric cell column of an optimum ("b", "vmax", ...); NaN when the column is empty.
 double AxisValue(const analysis::CellOptimum& optimum, const std::string& axis);
@@ -32,4 +32,4 @@ double AxisValue(const analysis::CellOptimum& optimum, const std::string& axis);
 // Cell columns taking more than one value over the cells, in analysis::CellColumns() order.
 std::vector<std::string> VaryingColumns(const std::vector<analysis::CellOptimum>& optima);
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

@@ -9,7 +9,7 @@
 // The words on `hopsweep plot`'s figures: numbers, axis labels (SI units, PLplot escapes) and the
 // cell parameters named in legends and subtitles.
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 
 // One number through a printf format ("%.2f°").
 std::string FormatNumber(const char* format, double value);
@@ -30,4 +30,4 @@ std::string CellLabel(const analysis::CellOptimum& optimum, const std::vector<st
 std::string SharedParams(const analysis::CellOptimum& optimum, const std::vector<std::string>& varying,
                          bool motor = false);
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

@@ -1,15 +1,14 @@
-#include "client/plot_sweep_data.h"
+#include "client/plot/sweep_data.h"
 
 #include <algorithm>
 #include <limits>
 #include <set>
 
-#include "client/command_error.h"
-#include "core/store/results_store.h"
+#include "client/plot/plot_error.h"
 #include "core/store/where_filter.h"
 #include "core/model/sample_fields.h"
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -21,11 +20,8 @@ double Number(const store::ResultsStore::Cell& cell) {
 
 }  // namespace
 
-SweepData LoadSweepData(const PlotCommand& c) {
-  if (c.db.empty()) throw CommandError("plot reads the results database: give --db PATH");
-  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  if (!store.Sweep(c.sweep_id)) throw CommandError("unknown sweep id " + c.sweep_id + " (not in " + c.db + ")");
-  const store::SqlFilter filter = store::CompileFilter(c.where, store::ResultsStore::QueryColumns());
+SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where) {
+  const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
   const std::vector<std::size_t> cell_index = analysis::CellColumnIndices();
   const std::size_t theta = store::ResultsStore::ColumnIndex("theta0_deg"),
                     ehat = store::ResultsStore::ColumnIndex("ehat"),
@@ -33,7 +29,7 @@ SweepData LoadSweepData(const PlotCommand& c) {
                     feasible = store::ResultsStore::ColumnIndex("feasible_stance"),
                     v_peak = store::ResultsStore::ColumnIndex("v_peak");
   SweepData data;
-  store.Query(c.sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& row) {
+  store.Query(sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& row) {
     const std::string s = analysis::CellText(row[status]);
     const auto parsed = model::ParseSampleStatus(s);
     const bool gait = parsed && model::HasGait(*parsed);
@@ -46,12 +42,12 @@ SweepData LoadSweepData(const PlotCommand& c) {
               [](const SamplePoint& a, const SamplePoint& b) { return a.theta_deg < b.theta_deg; });
   }
   // The optima come from every sample of a cell; --where only chooses which cells are shown.
-  for (const analysis::CellOptimum& o : analysis::CellOptima(store, c.sweep_id)) {
+  for (const analysis::CellOptimum& o : analysis::CellOptima(store, sweep_id)) {
     if (data.samples.count(analysis::CellKey(o))) data.optima.push_back(o);
   }
   if (data.optima.empty()) {
-    throw CommandError("sweep " + c.sweep_id + " has no cell with a gait" +
-                       (c.where.empty() ? "" : " matching --where \"" + c.where + "\""));
+    throw PlotError("sweep " + sweep_id + " has no cell with a gait" +
+                    (where.empty() ? "" : " matching --where \"" + where + "\""));
   }
   return data;
 }
@@ -70,4 +66,4 @@ std::vector<std::string> VaryingColumns(const std::vector<analysis::CellOptimum>
   return out;
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

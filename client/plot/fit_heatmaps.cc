@@ -1,16 +1,15 @@
-#include "client/plot_fit_heatmaps.h"
+#include "client/plot/fit_heatmaps.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "client/command_error.h"
 #include "client/plot/plot_data.h"
-#include "client/plot_heatmap_axes.h"
-#include "client/plot_labels.h"
+#include "client/plot/heatmap_axes.h"
+#include "client/plot/labels.h"
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 // The coordinates a fit file gives each residual, in the order NumericAxes() puts cell columns.
@@ -28,23 +27,18 @@ double Coordinate(const analysis::FitResidual& r, const std::string& axis) {
 
 }  // namespace
 
-analysis::FitFile ReadPlotFit(const PlotCommand& c) {
-  if (c.fit_path.empty()) throw CommandError("plot " + c.kind + " draws a fit: give --fit FILE (from hopsweep fit --out)");
-  analysis::FitFile fit;
-  try {
-    fit = analysis::ReadFitFile(c.fit_path);
-  } catch (const analysis::FitFileError& e) {
-    throw CommandError(e.what());
-  }
+analysis::FitFile ReadPlotFit(const FigureRequest& c) {
+  if (c.fit_path.empty()) throw PlotError(PlotPrefix(c) + " draws a fit: give --fit FILE (from hopsweep fit --out)");
+  const analysis::FitFile fit = analysis::ReadFitFile(c.fit_path);
   if (fit.sweep_id != c.sweep_id) {
-    throw CommandError("fit file " + c.fit_path + " is for sweep " + fit.sweep_id + ", not " + c.sweep_id);
+    throw PlotError("fit file " + c.fit_path + " is for sweep " + fit.sweep_id + ", not " + c.sweep_id);
   }
   return fit;
 }
 
-plot::Heatmap SurfaceHeatmap(const PlotCommand& c, const analysis::FitFile& fit) {
+Heatmap SurfaceHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {
   if (!fit.surface) {
-    throw CommandError("fit file " + c.fit_path + " holds a '" + fit.fit +
+    throw PlotError("fit file " + c.fit_path + " holds a '" + fit.fit +
                        "' fit; the surface plot needs one from hopsweep fit --model surface");
   }
   // ReadFitFile has checked one correction factor per node and at least two nodes per axis, so
@@ -73,7 +67,7 @@ plot::Heatmap SurfaceHeatmap(const PlotCommand& c, const analysis::FitFile& fit)
     }
   }
   plot::Heatmap map;
-  map.field = plot::AssembleGrid(points);
+  map.field = HeatmapGrid(c, points);
   map.title = "Fitted correction factor c (#gh#d0,opt#u = c (m g h#dd#u/(k L²))#u1/4#d)";
   map.subtitle = "sweep " + c.sweep_id + ", model " + fit.surface->physics_model + at +
                  FormatNumber(", #gl = %.3g", fit.surface->lambda) +
@@ -84,8 +78,8 @@ plot::Heatmap SurfaceHeatmap(const PlotCommand& c, const analysis::FitFile& fit)
   return map;
 }
 
-plot::Heatmap ResidualHeatmap(const PlotCommand& c, const analysis::FitFile& fit) {
-  if (fit.residuals.empty()) throw CommandError("fit file " + c.fit_path + " has no residuals");
+Heatmap ResidualHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {
+  if (fit.residuals.empty()) throw PlotError("fit file " + c.fit_path + " has no residuals");
   const std::string physics = fit.surface ? fit.surface->physics_model : "";
   std::vector<std::string> varying;
   for (const std::string& a : ResidualAxes()) {
@@ -107,7 +101,7 @@ plot::Heatmap ResidualHeatmap(const PlotCommand& c, const analysis::FitFile& fit
   std::vector<plot::GridPoint> points;
   for (const auto& [key, s] : worst) points.push_back({key.first, key.second, s});
   plot::Heatmap map;
-  map.field = plot::AssembleGrid(points);
+  map.field = HeatmapGrid(c, points);
   map.title = "Residuals of the " + fit.fit + " fit: (#gh#dnum#u - #gh#dfit#u)/#gh#dnum#u";
   map.subtitle = "sweep " + c.sweep_id + (physics.empty() ? "" : ", model " + physics) +
                  FormatNumber(", rms %.3g %%", 100 * fit.rms_relative_residual) +
@@ -118,4 +112,4 @@ plot::Heatmap ResidualHeatmap(const PlotCommand& c, const analysis::FitFile& fit
   return map;
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot

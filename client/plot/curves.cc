@@ -1,15 +1,14 @@
-#include "client/plot_curves.h"
+#include "client/plot/curves.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "client/command_error.h"
 #include "client/plot/plot_data.h"
-#include "client/plot_labels.h"
+#include "client/plot/labels.h"
 #include "core/model/analytic.h"
 
-namespace hopsweep::client::plotting {
+namespace hopsweep::plot {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -51,10 +50,11 @@ std::vector<analysis::CellOptimum> MotorCells(const std::vector<analysis::CellOp
 
 }  // namespace
 
-plot::LinePlot CurvePlot(const PlotCommand& c, const SweepData& data, bool motor) {
+LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
+  const bool motor = c.kind == FigureKind::kMotor;
   const std::vector<analysis::CellOptimum> cells = motor ? MotorCells(data.optima) : data.optima;
   if (cells.size() > kMaxCurves) {
-    throw CommandError("plot " + c.kind + ": " + std::to_string(cells.size()) +
+    throw PlotError(PlotPrefix(c) + ": " + std::to_string(cells.size()) +
                        " cells selected, at most " + std::to_string(kMaxCurves) +
                        " curves fit one plot; narrow them with --where");
   }
@@ -108,16 +108,16 @@ plot::LinePlot CurvePlot(const PlotCommand& c, const SweepData& data, bool motor
       plot.markers.push_back({*eq36 / kDeg, "#gh#d0,crit#u Eq. (36)+(48) = " + FormatNumber("%.2f°", *eq36 / kDeg) + tag});
     }
   }
-  if (plot.series.empty()) throw CommandError("plot " + c.kind + ": no selected sample has a gait");
+  if (plot.series.empty()) throw PlotError(PlotPrefix(c) + ": no selected sample has a gait");
   if (motor && plot.shaded.empty() && plot.markers.empty()) {
     bool limited = false;
     for (const auto& o : cells) limited = limited || std::isfinite(AxisValue(o, "vmax"));
     if (!limited) {
-      throw CommandError("plot motor: no selected cell has a voltage limit (column vmax is empty); "
+      throw PlotError("plot motor: no selected cell has a voltage limit (column vmax is empty); "
                          "the motor plot needs a sweep with V_max");
     }
   }
   return plot;
 }
 
-}  // namespace hopsweep::client::plotting
+}  // namespace hopsweep::plot
