@@ -13,6 +13,7 @@
 #include "client/result_printer.h"
 #include "core/store/results_store.h"
 #include "core/model/analytic.h"
+#include "core/model/units.h"
 #include "core/model/validation_error.h"
 
 // Analysis of a stored sweep (read directly from its database): error tables and fits.
@@ -21,7 +22,6 @@ namespace hopsweep::client {
 namespace {
 
 using nlohmann::ordered_json;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 using analysis::PrefactorFree;
 
@@ -74,17 +74,19 @@ int RunErrors(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>
   std::map<std::string, std::vector<std::vector<double>>> groups;  // --by value -> s per formula
   for (const auto& o : optima) {
     auto number_or_null = [&](const std::string& column) -> ordered_json {
-      const std::string& text = o.cell.count(column) ? o.cell.at(column) : std::string();
-      return text.empty() ? ordered_json(nullptr) : ordered_json(std::stod(text));
+      const std::optional<double> v = analysis::ShownNumber(o, column);
+      return v ? ordered_json(*v) : ordered_json(nullptr);
     };
-    ordered_json row = {o.model, o.m, o.k, o.L, o.h, number_or_null("ge"), number_or_null("vmax"),
+    const model::RobotParams& r = o.params.robot;
+    ordered_json row = {analysis::ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m,
+                        number_or_null("ge"), number_or_null("vmax"),
                         o.theta0_opt_deg, o.ehat_min, o.error_bound_deg, o.on_edge ? "yes" : "no",
                         analysis::ActiveConstraint(o)};
     const auto an = PrefactorFree(o);
     std::vector<double> s_values;
     for (const auto& f : formulas) {
       if (!an) { row.push_back(nullptr); row.push_back(nullptr); continue; }
-      const double theta = f.factor * *an / kDeg;
+      const double theta = f.factor * *an / model::kDegToRad;
       const double s = 100.0 * (o.theta0_opt_deg - theta) / o.theta0_opt_deg;
       row.push_back(theta);
       row.push_back(s);
@@ -92,7 +94,8 @@ int RunErrors(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>
     }
     printer.Row(row);
     if (an) {
-      const std::string group = c.by.empty() ? "all" : (o.cell.count(c.by) ? c.by + "=" + o.cell.at(c.by) : "all");
+      const std::string group =
+          c.by.empty() || !analysis::FindCellField(c.by) ? "all" : c.by + "=" + analysis::CellText(o, c.by);
       groups[group].push_back(s_values);
     }
   }
@@ -131,7 +134,7 @@ namespace {
 
 std::vector<analysis::CellOptimum> OfPhysics(std::vector<analysis::CellOptimum> optima, const std::string& physics) {
   if (physics.empty()) return optima;
-  std::erase_if(optima, [&](const analysis::CellOptimum& o) { return o.model != physics; });
+  std::erase_if(optima, [&](const analysis::CellOptimum& o) { return analysis::ModelName(o) != physics; });
   if (optima.empty()) throw model::ValidationError("physics", physics, "a physics model of this sweep (slip|full)");
   return optima;
 }
@@ -139,7 +142,7 @@ std::vector<analysis::CellOptimum> OfPhysics(std::vector<analysis::CellOptimum> 
 // The surface is fitted per physics model: --physics, else 'full' when present, else the only one.
 std::string SurfacePhysics(const std::vector<analysis::CellOptimum>& optima, const std::string& given) {
   std::set<std::string> models;
-  for (const auto& o : optima) models.insert(o.model);
+  for (const auto& o : optima) models.insert(analysis::ModelName(o));
   std::string all;
   for (const auto& m : models) all += (all.empty() ? "" : "|") + m;
   if (!given.empty()) {
@@ -165,8 +168,10 @@ std::optional<double> ParseLambda(const std::string& text) {
 }
 
 analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_fit_rad) {
-  const double num = o.theta0_opt_deg * kDeg;
-  return {o.model, o.m, o.k, o.L, o.h, o.theta0_opt_deg, theta_fit_rad / kDeg, (num - theta_fit_rad) / num};
+  const double num = o.theta0_opt_deg * model::kDegToRad;
+  const model::RobotParams& r = o.params.robot;
+  return {analysis::ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, o.theta0_opt_deg,
+          theta_fit_rad / model::kDegToRad, (num - theta_fit_rad) / num};
 }
 
 void WriteFitOut(const AnalysisCommand& c, const analysis::FitFile& file) {
@@ -224,11 +229,13 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   std::vector<analysis::SurfacePoint> points;
   std::vector<const analysis::CellOptimum*> used;
   for (const auto& o : all) {
-    const auto an = o.model == physics ? PrefactorFree(o) : std::nullopt;
+    const auto an = analysis::ModelName(o) == physics ? PrefactorFree(o) : std::nullopt;
     if (!an) continue;
-    using analysis::CellNumber;
-    points.push_back({{o.m, o.k, o.L, o.h, CellNumber(o, "km", 0.0), CellNumber(o, "ge", 0.0), CellNumber(o, "r", 0.0)},
-                      o.theta0_opt_deg * kDeg, *an});
+    const model::RobotParams& r = o.params.robot;
+    const model::MotorParams& motor = o.params.motor;
+    points.push_back({{r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, motor.torque_constant_Nm_per_A,
+                       motor.transmission_rad_per_m, motor.resistance_ohm},
+                      o.theta0_opt_deg * model::kDegToRad, *an});
     used.push_back(&o);
   }
   analysis::SurfaceFitOptions options;

@@ -18,10 +18,8 @@
 namespace hopsweep::client {
 namespace {
 
-const std::vector<std::string> kCellColumns = {"model", "m", "k", "L", "h", "Ib", "Il", "b",
-                                               "g", "km", "ge", "r", "vmax"};
-
 std::vector<std::string> SplitColumns(const std::string& list) {
+  const std::vector<std::string> kCellColumns = analysis::RobotColumns();
   std::vector<std::string> out;
   std::stringstream in(list);
   for (std::string item; std::getline(in, item, ',');) {
@@ -50,14 +48,15 @@ int RunSweepOptima(const AnalysisCommand& c, std::ostream& out) {
     std::map<std::vector<std::string>, analysis::CellOptimum> best;
     for (const auto& o : optima) {
       std::vector<std::string> group;
-      for (const auto& col : by) group.push_back(o.cell.at(col));
+      for (const auto& col : by) group.push_back(analysis::CellText(o, col));
       auto it = best.find(group);
       if (it == best.end() || o.ehat_min < it->second.ehat_min) best[group] = o;
     }
     optima.clear();
     for (auto& [group, o] : best) optima.push_back(o);
   }
-  std::vector<std::string> columns = kCellColumns;
+  const std::vector<std::string> cell_columns = analysis::RobotColumns();
+  std::vector<std::string> columns = cell_columns;
   for (const char* c2 : {"theta0_opt_deg", "ehat_min", "error_bound_deg", "on_edge",
                          "active_constraint", "search", "points"}) {
     columns.emplace_back(c2);
@@ -65,11 +64,11 @@ int RunSweepOptima(const AnalysisCommand& c, std::ostream& out) {
   RowPrinter printer(format, columns, out);
   for (const auto& o : optima) {
     nlohmann::ordered_json row = nlohmann::ordered_json::array();
-    for (const auto& col : kCellColumns) {
-      const std::string& text = o.cell.at(col);
+    for (const auto& col : cell_columns) {
+      const std::string text = analysis::CellText(o, col);
       if (text.empty()) row.push_back(nullptr);
-      else if (col == "model") row.push_back(text);
-      else row.push_back(std::stod(text));
+      else if (const std::optional<double> v = analysis::ShownNumber(o, col)) row.push_back(*v);
+      else row.push_back(text);
     }
     row.push_back(o.theta0_opt_deg);
     row.push_back(o.ehat_min);

@@ -142,7 +142,7 @@ std::vector<std::vector<std::string>> OptimaRows(const std::vector<analysis::Cel
   std::vector<std::vector<std::string>> rows = {header};
   for (const auto& o : optima) {
     std::vector<std::string> row;
-    for (std::size_t i = 0; i < 10; ++i) row.push_back(o.cell.at(header[i]));
+    for (std::size_t i = 0; i < 10; ++i) row.push_back(analysis::CellText(o, header[i]));
     for (double v : {o.theta0_grid_deg, o.theta0_opt_deg, o.ehat_min, o.error_bound_deg}) {
       char buffer[32];
       std::snprintf(buffer, sizeof buffer, "%.10g", v);
@@ -312,7 +312,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
       WriteFile(dir / "errors.csv", *csv);
       html += Note("s = (theta_num - theta_formula)/theta_num, in %.") + HtmlTable(ParseCsv(*csv));
       std::set<std::string> heights;
-      for (const auto& o : optima) heights.insert(o.cell.at("h"));
+      for (const auto& o : optima) heights.insert(analysis::CellText(o, "h"));
       for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
         errors.format = "table";
         errors.by = by;
@@ -335,7 +335,7 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
     std::set<std::string> models;
     bool motor = false;
     for (const auto& o : optima) {
-      models.insert(o.model);
+      models.insert(analysis::ModelName(o));
       motor = motor || o.motor_limited;
     }
     html += "<h2>Plots</h2>\n";

@@ -1,6 +1,7 @@
 # hopsweep_analysis: what the researcher runs sweeps for: per-cell optima of stored sweeps and
 # correction-factor fits, solved with SuiteSparseQR (a dense Eigen QR is the test reference).
 add_library(hopsweep_analysis
+  cell_columns.cc
   cell_optima.cc
   fit_file.cc
   fits.cc

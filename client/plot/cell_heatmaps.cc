@@ -9,11 +9,11 @@
 #include "client/plot/heatmap_axes.h"
 #include "client/plot/labels.h"
 #include "core/model/analytic.h"
+#include "core/model/units.h"
 
 namespace hopsweep::plot {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Contours of the analytic formula are evaluated on this many nodes per axis.
 constexpr int kContourNodes = 41;
@@ -25,7 +25,10 @@ plot::Grid CellGrid(const FigureRequest& c, const SweepData& data, const std::st
   for (const std::string& col : VaryingColumns(data.optima)) {
     if (col == x || col == y) continue;
     std::set<std::string> values;
-    for (const auto& o : data.optima) values.insert(o.cell.at(col).empty() ? "none" : o.cell.at(col));
+    for (const auto& o : data.optima) {
+      const std::string text = analysis::CellText(o, col);
+      values.insert(text.empty() ? "none" : text);
+    }
     std::string list;
     for (const std::string& v : values) list += (list.empty() ? "" : ", ") + v;
     throw PlotError(PlotPrefix(c) + " over " + x + " and " + y + ": column " + col + " takes " +
@@ -46,8 +49,8 @@ plot::Grid CellGrid(const FigureRequest& c, const SweepData& data, const std::st
 // Eq. (41) in degrees for every cell, also where the motor holds the optimum at theta0,crit
 // (analysis::PrefactorFree leaves those out); NaN for h <= L.
 double Eq41Deg(const analysis::CellOptimum& o) {
-  const auto an = model::PrefactorFreeOptimum(analysis::RobotOf(o), o.h);
-  return an ? model::kPrefactorEq41 * *an / kDeg : kNaN;
+  const auto an = model::PrefactorFreeOptimum(o.params.robot, o.apex_height_m);
+  return an ? model::kPrefactorEq41 * *an / model::kDegToRad : kNaN;
 }
 
 // Eq. (41) over the heatmap's range, the other parameters those of the (single-valued) cells.
@@ -63,24 +66,18 @@ std::optional<plot::ContourSet> Eq41Contours(const analysis::CellOptimum& base, 
   plot::ContourSet set;
   set.field.x = nodes(grid.x);
   set.field.y = nodes(grid.y);
-  // The formula needs only the robot and h: set the two axes on those, not on a cell copy.
-  const model::RobotParams base_robot = analysis::RobotOf(base);
-  auto set_axis = [](model::RobotParams& robot, double& h, const std::string& axis, double v) {
-    if (axis == "m") robot.mass_kg = v;
-    if (axis == "k") robot.stiffness_N_per_m = v;
-    if (axis == "L") robot.leg_length_m = v;
-    if (axis == "h") h = v;
-    if (axis == "g") robot.gravity_m_per_s2 = v;
-  };
+  // The two axes set through the parameter table on the (single-valued) cells' parameters.
+  const model::ParamField& fx = *analysis::FindCellField(x);
+  const model::ParamField& fy = *analysis::FindCellField(y);
   for (double vx : set.field.x) {
     for (double vy : set.field.y) {
-      model::RobotParams robot = base_robot;
-      double h = base.h;
-      set_axis(robot, h, x, vx);
-      set_axis(robot, h, y, vy);
-      const auto an = model::PrefactorFreeOptimum(robot, h);
+      model::HopperParams params = base.params;
+      model::GaitParams gait{base.apex_height_m, 0.0};
+      fx.set(vx, params, gait);
+      fy.set(vy, params, gait);
+      const auto an = model::PrefactorFreeOptimum(params.robot, gait.apex_height_m);
       if (!an) return std::nullopt;  // h <= L somewhere: the formula does not apply
-      set.field.z.push_back(model::kPrefactorEq41 * *an / kDeg);
+      set.field.z.push_back(model::kPrefactorEq41 * *an / model::kDegToRad);
     }
   }
   set.label = "Eq. (41)";

@@ -7,11 +7,11 @@
 #include "client/plot/plot_data.h"
 #include "client/plot/labels.h"
 #include "core/model/analytic.h"
+#include "core/model/units.h"
 
 namespace hopsweep::plot {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 // A legend beyond this many curves is unreadable; the user narrows the cells with --where.
 constexpr std::size_t kMaxCurves = 16;
 
@@ -30,16 +30,17 @@ plot::Series Curve(const std::vector<SamplePoint>& points, std::string label) {
 // motor (Fig. 6 sets the limited optimum beside the unlimited one); other robots would only
 // crowd the plot and sit under a shading that is not theirs.
 std::vector<analysis::CellOptimum> MotorCells(const std::vector<analysis::CellOptimum>& optima) {
+  // A robot: a cell's values in every robot column but the motor's.
   auto robot = [](const analysis::CellOptimum& o) {
-    std::string key;
-    for (const char* col : {"model", "m", "k", "L", "h", "Ib", "Il", "b", "g"}) {
-      key += (o.cell.count(col) ? o.cell.at(col) : "") + "|";
+    std::vector<model::ParamValue> values;
+    for (const std::string& column : analysis::RobotColumns()) {
+      if (!analysis::IsMotorColumn(column)) values.push_back(analysis::CellValue(o, *analysis::FindCellField(column)));
     }
-    return key;
+    return values;
   };
-  std::set<std::string> limited;
+  std::set<std::vector<model::ParamValue>> limited;
   for (const auto& o : optima) {
-    if (o.cell.count("vmax") && !o.cell.at("vmax").empty()) limited.insert(robot(o));
+    if (o.params.motor.max_voltage_V) limited.insert(robot(o));
   }
   std::vector<analysis::CellOptimum> out;
   for (const auto& o : optima) {
@@ -68,11 +69,11 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
   plot.points_label = motor ? "optimum (motor-feasible)" : "optimum (refined)";
   plot.shaded_label = "motor saturates (V > V#dmax#u)";
   for (const auto& o : cells) {
-    const std::vector<SamplePoint>& points = data.samples.at(analysis::CellKey(o));
+    const std::vector<SamplePoint>& points = SamplesOf(data, o);
     plot::Series s = Curve(points, CellLabel(o, varying));
     if (s.x.empty()) continue;
     // SLIP and full model often coincide: the full model is dashed so both stay visible.
-    s.dashed = o.model == "full" && std::find(varying.begin(), varying.end(), "model") != varying.end();
+    s.dashed = o.params.model.kind == model::ModelKind::kFull && std::find(varying.begin(), varying.end(), "model") != varying.end();
     plot.series.push_back(s);
     plot.points.push_back({plot.series.size() - 1, o.theta0_opt_deg, o.ehat_min});
     plot.series.back().label += ": " + FormatNumber("%.2f°", o.theta0_opt_deg) + (o.on_edge ? " (grid edge)" : "");
@@ -97,15 +98,9 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
     }
     const std::string tag = plot.series.size() > 1 || cells.size() > 1 ? " (" + s.label + ")" : "";
     if (crit) plot.markers.push_back({*crit, "#gh#d0,crit#u simulated = " + FormatNumber("%.2f°", *crit) + tag});
-    model::RobotParams robot = analysis::RobotOf(o);
-    robot.damping_N_s_per_m = AxisValue(o, "b");
-    model::MotorParams motor_params;
-    motor_params.torque_constant_Nm_per_A = AxisValue(o, "km");
-    motor_params.transmission_rad_per_m = AxisValue(o, "ge");
-    motor_params.resistance_ohm = AxisValue(o, "r");
-    motor_params.max_voltage_V = vmax;
-    if (const auto eq36 = model::CriticalAngleEq36(robot, motor_params, o.h)) {
-      plot.markers.push_back({*eq36 / kDeg, "#gh#d0,crit#u Eq. (36)+(48) = " + FormatNumber("%.2f°", *eq36 / kDeg) + tag});
+    if (const auto eq36 = model::CriticalAngleEq36(o.params.robot, o.params.motor, o.apex_height_m)) {
+      plot.markers.push_back({*eq36 / model::kDegToRad,
+                              "#gh#d0,crit#u Eq. (36)+(48) = " + FormatNumber("%.2f°", *eq36 / model::kDegToRad) + tag});
     }
   }
   if (plot.series.empty()) throw PlotError(PlotPrefix(c) + ": no selected sample has a gait");

@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 
 namespace hopsweep::plot {
 namespace {
 
 // "h = 0.57 m", "V_max = 48 V", "unlimited motor", "model full": a cell parameter for a legend.
-std::string ParamText(const std::string& col, const std::string& v) {
-  static const std::map<std::string, std::pair<std::string, std::string>> names = {
-      {"m", {"m", " kg"}}, {"k", {"k", " N/m"}}, {"L", {"L", " m"}}, {"h", {"h", " m"}},
-      {"b", {"b", " N s/m"}}, {"km", {"k#dm#u", " N m/A"}}, {"ge", {"g#de#u", " rad/m"}},
-      {"r", {"r", " ohm"}}, {"vmax", {"V#dmax#u", " V"}}, {"g", {"g", " m/s²"}}};
-  if (col == "vmax" && v.empty()) return "unlimited motor";
-  if (IsTextColumn(col)) return col + " " + v;
-  const auto it = names.find(col);
-  return it == names.end() ? col + " = " + v : it->second.first + " = " + v + it->second.second;
+std::string ParamText(const analysis::CellOptimum& o, const std::string& column) {
+  const model::ParamField* field = analysis::FindCellField(column);
+  if (!field) return column;
+  const std::string value = analysis::CellText(o, *field);
+  if (column == "vmax" && value.empty()) return "unlimited motor";
+  if (field->type == model::ParamType::kText) return column + " " + value;
+  return std::string(field->symbol) + " = " + value + (field->unit.empty() ? "" : " " + std::string(field->unit));
 }
 
 }  // namespace
@@ -28,11 +25,14 @@ std::string FormatNumber(const char* format, double value) {
 }
 
 const std::vector<std::pair<std::string, std::string>>& NumericAxes() {
-  static const std::vector<std::pair<std::string, std::string>> axes = {
-      {"m", "m (kg)"}, {"k", "k (N/m)"}, {"L", "L (m)"}, {"h", "apex height h (m)"},
-      {"Ib", "I#db#u (kg m²)"}, {"Il", "I#dl#u (kg m²)"}, {"b", "b (N s/m)"},
-      {"g", "g (m/s²)"}, {"km", "k#dm#u (N m/A)"}, {"ge", "g#de#u (rad/m)"},
-      {"r", "r (ohm)"}, {"vmax", "V#dmax#u (V)"}, {"rtol", "rtol"}, {"gait_tol", "gait_tol"}};
+  static const std::vector<std::pair<std::string, std::string>> axes = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const model::ParamField* f : analysis::CellFields()) {
+      if (f->type != model::ParamType::kNumber) continue;
+      out.emplace_back(f->name, std::string(f->axis_title) + (f->unit.empty() ? "" : " (" + std::string(f->unit) + ")"));
+    }
+    return out;
+  }();
   return axes;
 }
 
@@ -42,12 +42,13 @@ std::string AxisLabel(const std::string& name) {
 }
 
 bool IsTextColumn(const std::string& column) {
-  return column == "model" || column == "integrator" || column == "method" || column == "touchdown";
+  const model::ParamField* field = analysis::FindCellField(column);
+  return field && field->type == model::ParamType::kText;
 }
 
 std::string CellLabel(const analysis::CellOptimum& o, const std::vector<std::string>& varying) {
   std::string label;
-  for (const std::string& col : varying) label += (label.empty() ? "" : ", ") + ParamText(col, o.cell.at(col));
+  for (const std::string& col : varying) label += (label.empty() ? "" : ", ") + ParamText(o, col);
   return label.empty() ? "cell" : label;
 }
 
@@ -57,9 +58,8 @@ std::string SharedParams(const analysis::CellOptimum& o, const std::vector<std::
   if (motor) columns.insert(columns.end(), {"ge", "vmax"});
   for (const std::string& col : columns) {
     if (std::find(varying.begin(), varying.end(), col) != varying.end()) continue;
-    const std::string& v = o.cell.at(col);
-    if (v.empty()) continue;
-    s += (s.empty() ? "" : ", ") + ParamText(col, v);
+    if (analysis::CellText(o, col).empty()) continue;
+    s += (s.empty() ? "" : ", ") + ParamText(o, col);
   }
   return s;
 }

@@ -7,7 +7,8 @@
 #include "client/analysis/cell_optima.h"
 
 // The words on `hopsweep plot`'s figures: numbers, axis labels (SI units, PLplot escapes) and the
-// cell parameters named in legends and subtitles.
+// cell parameters named in legends and subtitles, all from the parameter table
+// (core/model/param_fields.h).
 
 namespace hopsweep::plot {
 

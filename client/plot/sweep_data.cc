@@ -5,45 +5,28 @@
 #include <set>
 
 #include "client/plot/plot_error.h"
-#include "core/store/where_filter.h"
 #include "core/model/sample_fields.h"
+#include "core/store/where_filter.h"
 
 namespace hopsweep::plot {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A stored result as a number; NaN for NULL (a sample without a gait has no e_hat) or text.
-double Number(const store::ResultsStore::Cell& cell) {
-  return cell && std::holds_alternative<double>(*cell) ? std::get<double>(*cell) : kNaN;
-}
-
-}  // namespace
 
 SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where) {
   const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
-  const std::vector<std::size_t> cell_index = analysis::CellColumnIndices();
-  const std::size_t theta = store::ResultsStore::ColumnIndex("theta0_deg"),
-                    ehat = store::ResultsStore::ColumnIndex("ehat"),
-                    status = store::ResultsStore::ColumnIndex("status"),
-                    feasible = store::ResultsStore::ColumnIndex("feasible_stance"),
-                    v_peak = store::ResultsStore::ColumnIndex("v_peak");
+  const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
+                    v_peak = model::SampleFieldIndex("v_peak");
   SweepData data;
-  store.Query(sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& row) {
-    const std::string s = analysis::CellText(row[status]);
-    const auto parsed = model::ParseSampleStatus(s);
-    const bool gait = parsed && model::HasGait(*parsed);
-    data.samples[analysis::CellKey(row, cell_index)].push_back(
-        {Number(row[theta]), Number(row[ehat]), Number(row[v_peak]), gait,
-         s != "motor_saturates" && Number(row[feasible]) != 0.0});
+  store.ForEachSample(sweep_id, filter, [&](const store::StoredCell& cell, const store::StoredSample& s) {
+    // A NULL feasibility (no gait) is not 0: only a stored 0 or a saturated motor is infeasible.
+    data.samples[cell.id].push_back({s.theta0_deg, s.values[ehat], s.values[v_peak], model::HasGait(s.status),
+                                     s.status != model::SampleStatus::kMotorSaturates && s.values[feasible] != 0.0});
   });
-  for (auto& [key, points] : data.samples) {
+  for (auto& [id, points] : data.samples) {
     std::sort(points.begin(), points.end(),
               [](const SamplePoint& a, const SamplePoint& b) { return a.theta_deg < b.theta_deg; });
   }
   // The optima come from every sample of a cell; --where only chooses which cells are shown.
   for (const analysis::CellOptimum& o : analysis::CellOptima(store, sweep_id)) {
-    if (data.samples.count(analysis::CellKey(o))) data.optima.push_back(o);
+    if (data.samples.count(o.cell_id)) data.optima.push_back(o);
   }
   if (data.optima.empty()) {
     throw PlotError("sweep " + sweep_id + " has no cell with a gait" +
@@ -52,16 +35,30 @@ SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id,
   return data;
 }
 
+SweepData SelectCells(const SweepData& data, const std::function<bool(const analysis::CellOptimum&)>& keep) {
+  SweepData out;
+  for (const analysis::CellOptimum& o : data.optima) {
+    if (!keep(o)) continue;
+    out.optima.push_back(o);
+    out.samples[o.cell_id] = SamplesOf(data, o);
+  }
+  return out;
+}
+
+const std::vector<SamplePoint>& SamplesOf(const SweepData& data, const analysis::CellOptimum& o) {
+  return data.samples.at(o.cell_id);
+}
+
 double AxisValue(const analysis::CellOptimum& o, const std::string& axis) {
-  return analysis::CellNumber(o, axis, kNaN);
+  return analysis::CellNumber(o, axis).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 std::vector<std::string> VaryingColumns(const std::vector<analysis::CellOptimum>& optima) {
   std::vector<std::string> out;
-  for (const std::string& col : analysis::CellColumns()) {
+  for (const model::ParamField* field : analysis::CellFields()) {
     std::set<std::string> values;
-    for (const auto& o : optima) values.insert(o.cell.at(col));
-    if (values.size() > 1) out.push_back(col);
+    for (const auto& o : optima) values.insert(analysis::CellText(o, *field));
+    if (values.size() > 1) out.emplace_back(field->name);
   }
   return out;
 }

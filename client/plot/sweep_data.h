@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -7,8 +9,8 @@
 #include "client/analysis/cell_optima.h"
 #include "core/store/results_store.h"
 
-// `hopsweep plot`'s view of a stored sweep: the cells --where selects, with their optima and
-// their samples along theta0, as the curve and cell-heatmap figures take them.
+// A figure's view of a stored sweep: the cells --where selects, with their optima and their
+// samples along theta0, as the curve and cell-heatmap figures take them.
 
 namespace hopsweep::plot {
 
@@ -18,13 +20,20 @@ struct SamplePoint {
 };
 
 struct SweepData {
-  std::vector<analysis::CellOptimum> optima;
-  std::map<std::string, std::vector<SamplePoint>> samples;  // analysis::CellKey -> by theta0
+  std::vector<analysis::CellOptimum> optima;                 // in listing order
+  std::map<std::int64_t, std::vector<SamplePoint>> samples;  // by cell id, ascending theta0
 };
 
 // The cells of the stored sweep with a sample matching the --where filter `where` and a gait.
 // Throws store::FilterError for a bad filter, PlotError when no such cell is left.
 SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where);
+
+// The cells of `data` that `keep` accepts, with their samples; the caller says what an empty
+// selection means.
+SweepData SelectCells(const SweepData& data, const std::function<bool(const analysis::CellOptimum&)>& keep);
+
+// The samples of one of the data's cells.
+const std::vector<SamplePoint>& SamplesOf(const SweepData& data, const analysis::CellOptimum& optimum);
 
 // A numeric cell column of an optimum ("b", "vmax", ...); NaN when the column is empty.
 double AxisValue(const analysis::CellOptimum& optimum, const std::string& axis);
