@@ -2,17 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cstdlib>
+
+#include "client/output/number_text.h"
 
 namespace hopsweep::analysis {
 namespace {
 
-std::string NumberText(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
+std::string NumberText(double v) { return client::NumberText("%.10g", v); }
 
 }  // namespace
 

@@ -1,7 +1,8 @@
 #include "client/plot/labels.h"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "client/output/number_text.h"
 
 namespace hopsweep::plot {
 namespace {
@@ -18,11 +19,7 @@ std::string ParamText(const analysis::CellOptimum& o, const std::string& column)
 
 }  // namespace
 
-std::string FormatNumber(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
+std::string FormatNumber(const char* format, double value) { return client::NumberText(format, value); }
 
 const std::vector<std::pair<std::string, std::string>>& NumericAxes() {
   static const std::vector<std::pair<std::string, std::string>> axes = [] {

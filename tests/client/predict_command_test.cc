@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "client/analysis/fit_file.h"
-#include "client/cli.h"
+#include "client/cli/cli.h"
 #include "tests/scratch_dir.h"
 
 // `hopsweep predict` end to end through the CLI, on fit files written by the analysis library.

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "client/cli.h"
+#include "client/cli/cli.h"
 #include "core/spec/point_key.h"
 #include "core/spec/sweep_spec.h"
 #include "core/store/results_store.h"

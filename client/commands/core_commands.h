@@ -1,0 +1,71 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <iosfwd>
+#include <span>
+#include <string>
+
+#include "client/cli/command_list.h"
+#include "client/commands/robot_options.h"
+
+// The `hopsweep` commands of the science core and the spec checker: what the front end runs
+// in-process (they load neither Fast DDS nor PLplot nor SuiteSparse). Each Run returns the
+// exit code and writes its output only once it has been computed.
+
+namespace hopsweep::client {
+
+struct SampleCommand {
+  RobotOptions robot;
+  double theta0_deg = 0.0;
+  bool json = false;
+};
+
+// `optimum ID --db DB [--by m,k] [--format F]`: a stored sweep's optimum surface.
+struct StoredOptimaCommand {
+  std::string sweep_id;
+  std::string db;
+  std::string by;               // best cell per value of these cell columns
+  std::string format = "table";
+};
+using StoredOptimaRun = int (*)(const StoredOptimaCommand&, std::ostream&);
+
+struct OptimumCommand {
+  RobotOptions robot;
+  bool json = false;
+  StoredOptimaCommand stored;   // with a sweep ID: that form instead
+};
+
+// e_hat along a theta0 line (a Fig. 3 curve), warm-started from neighbour to neighbour.
+struct CurveCommand {
+  RobotOptions robot;
+  double from_deg = 5.0;
+  double to_deg = 30.0;
+  double step_deg = 0.5;
+  bool csv = false;
+};
+
+// Validates a sweep spec and prints its size, jobs and estimated run time. Writes nothing.
+struct PlanCommand {
+  std::string spec_path;
+  std::uint64_t max_points = 100'000'000;
+  bool json = false;
+};
+
+Registered AddSample(CLI::App& subcommand);
+int RunSample(const SampleCommand& command, std::ostream& out);
+
+// `stored` runs the stored-sweep form; nullptr: that form runs in the analysis program.
+Registered AddOptimum(CLI::App& subcommand, StoredOptimaRun stored);
+int RunOptimum(const OptimumCommand& command, std::ostream& out);
+
+Registered AddCurve(CLI::App& subcommand);
+int RunCurve(const CurveCommand& command, std::ostream& out);
+
+Registered AddPlan(CLI::App& subcommand);
+int RunPlan(const PlanCommand& command, std::ostream& out);
+
+// sample, optimum (without its stored form), curve and plan.
+std::span<const CommandDef> CoreCommands();
+
+}  // namespace hopsweep::client

@@ -1,0 +1,33 @@
+#include "client/commands/stored_rows.h"
+
+#include <ostream>
+
+#include "client/cli/command_error.h"
+#include "core/store/results_store.h"
+#include "core/store/sweep_json.h"
+#include "core/store/where_filter.h"
+
+namespace hopsweep::client {
+
+void PrintStoredSamples(const std::string& db, const std::string& sweep_id, const std::string& where,
+                        RowFormat format, std::ostream& out) {
+  store::ResultsStore store(db, store::ResultsStore::Access::kRead);
+  if (!store.Sweep(sweep_id)) throw CommandError("unknown sweep id " + sweep_id + " (not in " + db + ")");
+  const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
+  RowPrinter printer(format, store::ResultsStore::QueryColumns(), out);
+  store.Query(sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& cells) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (const auto& cell : cells) row.push_back(store::CellToJson(cell));
+    printer.Row(row);
+  });
+  printer.Finish();
+}
+
+nlohmann::ordered_json StoredSweeps(const std::string& db) {
+  store::ResultsStore store(db, store::ResultsStore::Access::kRead);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const store::SweepRow& s : store.Sweeps()) list.push_back(store::SweepToJson(s, store.Counts(s.id)));
+  return list;
+}
+
+}  // namespace hopsweep::client

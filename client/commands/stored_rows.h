@@ -1,0 +1,22 @@
+#pragma once
+
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "client/output/result_printer.h"
+
+// A results database read directly (--db), as `query` and `list` print it; the report writes
+// the same rows to its samples.csv.
+
+namespace hopsweep::client {
+
+// The stored points of the sweep matching the --where filter `where`, in grid order. Throws
+// CommandError for an unknown sweep, store::FilterError for a bad filter.
+void PrintStoredSamples(const std::string& db, const std::string& sweep_id, const std::string& where,
+                        RowFormat format, std::ostream& out);
+
+// Every sweep of the database with its counts, as the coordinator's list reply holds them.
+nlohmann::ordered_json StoredSweeps(const std::string& db);
+
+}  // namespace hopsweep::client

@@ -1,0 +1,30 @@
+#include "client/commands/stored_sweep.h"
+
+#include "client/cli/command_error.h"
+#include "client/commands/analysis_commands.h"
+
+namespace hopsweep::client {
+
+void AddStoredSweepOptions(CLI::App& sub, std::string& sweep_id, std::string& db) {
+  sub.add_option("id", sweep_id, "sweep id")->required();
+  sub.add_option("--db", db, "results database")->required();
+}
+
+void RequireDatabase(const std::string& db, const std::string& what) {
+  if (db.empty()) throw CommandError(what + " reads the results database: give --db PATH");
+}
+
+void RequireSweep(store::ResultsStore& store, const std::string& db, const std::string& sweep_id) {
+  if (!store.Sweep(sweep_id)) throw CommandError("unknown sweep id " + sweep_id + " (not in " + db + ")");
+}
+
+std::vector<analysis::CellOptimum> LoadOptima(const std::string& db, const std::string& sweep_id) {
+  RequireDatabase(db, "analysis");
+  store::ResultsStore store(db, store::ResultsStore::Access::kRead);
+  RequireSweep(store, db, sweep_id);
+  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, sweep_id);
+  if (optima.empty()) throw CommandError("sweep " + sweep_id + " has no cell with a gait");
+  return optima;
+}
+
+}  // namespace hopsweep::client

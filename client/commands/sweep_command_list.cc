@@ -1,0 +1,20 @@
+#include <array>
+
+#include "client/commands/sweep_commands.h"
+
+namespace hopsweep::client {
+
+std::span<const CommandDef> SweepCommands() {
+  static constexpr std::array<CommandDef, 7> kCommands = {{
+      {"submit", &AddSubmit},
+      {"watch", &AddWatch},
+      {"status", &AddStatus},
+      {"list", &AddList},
+      {"cancel", &AddCancel},
+      {"query", &AddQuery},
+      {"run", &AddRun},
+  }};
+  return kCommands;
+}
+
+}  // namespace hopsweep::client

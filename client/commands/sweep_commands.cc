@@ -1,0 +1,226 @@
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "client/cli/command_error.h"
+#include "client/commands/stored_rows.h"
+#include "client/commands/sweep_commands.h"
+#include "client/output/progress_bar.h"
+#include "client/output/result_printer.h"
+#include "client/remote/control_client.h"
+#include "core/spec/sweep_spec.h"
+
+// The commands that talk to a coordinator over DDS, or read a results database directly.
+
+namespace hopsweep::client {
+namespace {
+
+using nlohmann::ordered_json;
+
+dds::DdsConfig ToConfig(const DdsOptions& o) { return {o.profile, o.domain}; }
+
+ControlClient Connect(const DdsOptions& o) {
+  return ControlClient(ToConfig(o), std::chrono::milliseconds(static_cast<int>(o.timeout_s * 1000)));
+}
+
+ControlAnswer Ask(ControlClient& client, protocol::ControlCommand command, const std::string& id,
+                  const std::string& argument = "") {
+  ControlAnswer answer = client.Request(command, id, argument);
+  if (!answer.ok) throw CommandError(answer.error);
+  return answer;
+}
+
+void PrintSweeps(const ordered_json& list, const std::string& format, std::ostream& out) {
+  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
+                                            "duplicates", "message"};
+  RowPrinter printer(ParseRowFormat(format), columns, out);
+  for (const auto& sweep : list) {
+    ordered_json row = ordered_json::array();
+    for (const std::string& c : columns) row.push_back(sweep.value(c, ordered_json()));
+    printer.Row(row);
+  }
+  printer.Finish();
+}
+
+// A state as the coordinator's JSON names it; one this build does not know counts as ended.
+protocol::SweepState ParsedState(const ordered_json& name) {
+  return protocol::ParseSweepState(name.get<std::string>()).value_or(protocol::SweepState::kDone);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+void AddDdsOptions(CLI::App& sub, DdsOptions& dds) {
+  sub.add_option("--domain", dds.domain, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
+  sub.add_option("--dds-profile", dds.profile, "Fast DDS XML profile file");
+  sub.add_option("--timeout", dds.timeout_s, "seconds to wait for the coordinator (default 10)");
+}
+
+Registered AddSubmit(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("spec", c->spec_path, "sweep spec (TOML)")->required();
+  sub.add_option("--max-points", c->max_points, "reject grids above this many points");
+  sub.add_flag("--json", c->json, "print the reply as JSON");
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunSubmit);
+}
+
+Registered AddWatch(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("id", c->sweep_id, "sweep id")->required();
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunWatch);
+}
+
+Registered AddStatus(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("id", c->sweep_id, "only this sweep");
+  sub.add_flag("--json", c->json, "print JSON");
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunStatus);
+}
+
+Registered AddList(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("--db", c->db, "read this database directly (no coordinator)");
+  sub.add_option("--format", c->format, "table | csv | json");
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunList);
+}
+
+Registered AddCancel(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("id", c->sweep_id, "sweep id")->required();
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunCancel);
+}
+
+Registered AddQuery(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("id", c->sweep_id, "sweep id")->required();
+  sub.add_option("--where", c->where, "filter, e.g. \"model = 'full' and ehat < 6\"");
+  sub.add_option("--format", c->format, "table | csv | json");
+  sub.add_option("--db", c->db, "read this database directly (no coordinator)");
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunQuery);
+}
+
+int RunSubmit(const SweepCommand& c, std::ostream& out) {
+  // Validate here first: a bad spec is reported without any coordinator, and never sent.
+  spec::LoadSpecFile(c.spec_path, {c.max_points});
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, protocol::ControlCommand::kSubmit, c.spec_path, ReadFile(c.spec_path));
+  const auto body = nlohmann::json::parse(answer.bodies.at(0));
+  if (c.json) out << body.dump() << "\n";
+  else out << body["sweep_id"].get<std::string>() << "\n";
+  return 0;
+}
+
+int RunStatus(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, protocol::ControlCommand::kStatus, c.sweep_id);
+  const auto body = ordered_json::parse(answer.bodies.at(0));
+  if (c.json) {
+    out << body.dump() << "\n";
+    return 0;
+  }
+  out << "workers alive: " << body["workers_alive"] << "\n";
+  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
+                                            "duplicates", "quarantined_jobs", "samples_per_s"};
+  RowPrinter printer(RowFormat::kTable, columns, out);
+  for (const auto& s : body["sweeps"]) {
+    ordered_json row = ordered_json::array();
+    for (const std::string& col : columns) row.push_back(s.value(col, ordered_json()));
+    printer.Row(row);
+  }
+  printer.Finish();
+  out << "ignored messages: " << body["ignored_messages"].dump() << "\n";
+  return 0;
+}
+
+int RunList(const SweepCommand& c, std::ostream& out) {
+  ordered_json list = ordered_json::array();
+  if (!c.db.empty()) {
+    list = StoredSweeps(c.db);
+  } else {
+    ControlClient client = Connect(c.dds);
+    list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
+  }
+  PrintSweeps(list, c.format, out);
+  return 0;
+}
+
+int RunCancel(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  Ask(client, protocol::ControlCommand::kCancel, c.sweep_id);
+  out << "cancelled " << c.sweep_id << "\n";
+  return 0;
+}
+
+int RunQuery(const SweepCommand& c, std::ostream& out) {
+  const RowFormat format = ParseRowFormat(c.format);
+  if (!c.db.empty()) {
+    PrintStoredSamples(c.db, c.sweep_id, c.where, format, out);
+    return 0;
+  }
+  ControlClient client = Connect(c.dds);
+  const ControlAnswer answer = Ask(client, protocol::ControlCommand::kQuery, c.sweep_id, c.where);
+  const auto header = ordered_json::parse(answer.bodies.at(0));
+  RowPrinter printer(format, header["columns"].get<std::vector<std::string>>(), out);
+  for (std::size_t i = 1; i < answer.bodies.size(); ++i) {
+    const ordered_json chunk = ordered_json::parse(answer.bodies[i]);  // outlives the loop
+    for (const auto& row : chunk["rows"]) printer.Row(row);
+  }
+  printer.Finish();
+  return 0;
+}
+
+int RunWatch(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  // Fails with "unknown sweep id" before any waiting.
+  const auto status = ordered_json::parse(Ask(client, protocol::ControlCommand::kStatus, c.sweep_id).bodies.at(0));
+  ProgressBar bar;
+  protocol::SweepState state = protocol::SweepState::kRunning;
+  ProgressLine line;
+  for (const auto& s : status["sweeps"]) {
+    state = ParsedState(s["state"]);
+    line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(),
+            s["failed"].get<std::uint64_t>(), s["samples_per_s"].get<double>(),
+            s["eta_s"].get<double>(), status["workers_alive"].get<std::uint32_t>()};
+  }
+  if (status["sweeps"].empty()) {
+    // Not in the coordinator's memory: finished before it started, or cancelled.
+    const ordered_json list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
+    for (const auto& s : list) {
+      if (s["id"] == c.sweep_id) state = ParsedState(s["state"]);
+    }
+  }
+  auto last_update = std::chrono::steady_clock::now();
+  while (state == protocol::SweepState::kRunning) {
+    if (auto p = client.LatestProgress(c.sweep_id)) {
+      state = p->state;
+      line = {p->done, p->total, p->failed, p->samples_per_s, p->eta_s, p->workers_alive};
+      last_update = std::chrono::steady_clock::now();
+      bar.Show(line, protocol::HasEnded(state));
+    } else if (std::chrono::steady_clock::now() - last_update > std::chrono::duration<double>(c.dds.timeout_s)) {
+      throw CommandError("no progress from the coordinator for " +
+                               std::to_string(static_cast<int>(c.dds.timeout_s)) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  bar.Show(line, true);
+  out << c.sweep_id << " " << protocol::Name(state) << ": " << line.done << "/" << line.total << " points, "
+      << line.failed << " failed\n";
+  return 0;
+}
+
+}  // namespace hopsweep::client

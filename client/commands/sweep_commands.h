@@ -1,0 +1,67 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <iosfwd>
+#include <span>
+#include <string>
+
+#include "client/cli/command_list.h"
+
+// The commands that talk to a coordinator over DDS (or read its database directly with --db),
+// and `run`, which embeds one: what hopsweep-sweeps runs.
+
+namespace hopsweep::client {
+
+// Where to find the coordinator over DDS.
+struct DdsOptions {
+  int domain = -1;             // -1: $HOPSWEEP_DOMAIN, then 0
+  std::string profile;         // empty: $HOPSWEEP_DDS_PROFILE, then deploy/dds/hopsweep-local.xml
+  double timeout_s = 10.0;     // bounded wait for the coordinator
+};
+
+// --domain, --dds-profile, --timeout.
+void AddDdsOptions(CLI::App& subcommand, DdsOptions& dds);
+
+struct SweepCommand {          // submit, watch, status, list, cancel, query
+  std::string spec_path;
+  std::string sweep_id;
+  std::string where;
+  std::string format = "table";
+  std::string db;              // read this database directly instead of asking the coordinator
+  std::uint64_t max_points = 100'000'000;
+  bool json = false;
+  DdsOptions dds;
+};
+
+Registered AddSubmit(CLI::App& subcommand);
+Registered AddWatch(CLI::App& subcommand);
+Registered AddStatus(CLI::App& subcommand);
+Registered AddList(CLI::App& subcommand);
+Registered AddCancel(CLI::App& subcommand);
+Registered AddQuery(CLI::App& subcommand);
+int RunSubmit(const SweepCommand& command, std::ostream& out);
+int RunWatch(const SweepCommand& command, std::ostream& out);
+int RunStatus(const SweepCommand& command, std::ostream& out);
+int RunList(const SweepCommand& command, std::ostream& out);
+int RunCancel(const SweepCommand& command, std::ostream& out);
+int RunQuery(const SweepCommand& command, std::ostream& out);
+
+// hopsweep run: an embedded coordinator and N local worker processes for one sweep.
+struct RunCommand {
+  std::string spec_path;
+  int workers = 2;
+  int threads_per_worker = 1;
+  std::string db = "hopsweep.db";
+  std::uint64_t max_points = 100'000'000;
+  double lease_s = 30.0;
+  DdsOptions dds;
+};
+
+Registered AddRun(CLI::App& subcommand);
+int RunSweep(const RunCommand& command, std::ostream& out);
+
+// submit, watch, status, list, cancel, query and run.
+std::span<const CommandDef> SweepCommands();
+
+}  // namespace hopsweep::client
