@@ -11,6 +11,7 @@ add_library(hopsweep_client
   commands/analysis_command_list.cc
   commands/core_commands.cc
   commands/curve_command.cc
+  commands/error_rows.cc
   commands/errors_command.cc
   commands/fit_command.cc
   commands/optimum_command.cc
@@ -31,6 +32,10 @@ add_library(hopsweep_client
   output/result_printer.cc
   output/sample_report.cc
   programs/all_commands.cc
+  report/figures.cc
+  report/html.cc
+  report/report_data.cc
+  report/tables.cc
   remote/control_client.cc
   remote/local_workers.cc
 )

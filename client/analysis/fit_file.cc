@@ -4,6 +4,7 @@
 
 #include "client/analysis/fits.h"
 #include "core/model/analytic.h"
+#include "core/model/units.h"
 #include "core/model/validation_error.h"
 
 namespace hopsweep::analysis {
@@ -11,7 +12,6 @@ namespace {
 
 using nlohmann::json;
 using nlohmann::ordered_json;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 const json& Field(const json& j, const char* key, json::value_t type, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw FitFileError(where + ": missing key \"" + key + "\"");
@@ -187,7 +187,7 @@ Prediction Predict(const FitFile& f, const PredictInput& in) {
     theta = analysis::Predict(fit, {0.0, theta_an, in.m_kg, in.k_N_per_m, h_d, in.L_m, in.km_Nm_per_A,
                                     in.ge_rad_per_m, in.r_ohm});
   }
-  return {theta / kDeg, theta_an / kDeg, theta / theta_an};
+  return {theta / model::kDegToRad, theta_an / model::kDegToRad, theta / theta_an};
 }
 
 }  // namespace hopsweep::analysis

@@ -126,7 +126,9 @@ void PrintNodes(const analysis::CorrectionSurface& s, std::ostream& out) {
       << "]; all of them with --json or --out\n";
 }
 
-int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
+}  // namespace
+
+SurfaceFitRun FitSurface(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all) {
   const std::string physics = SurfacePhysics(all, c.physics);
   std::vector<analysis::SurfacePoint> points;
   std::vector<const analysis::CellOptimum*> used;
@@ -143,13 +145,14 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   analysis::SurfaceFitOptions options;
   options.lambda = ParseLambda(c.lambda);
   auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
-  analysis::SurfaceFit fit;
+  SurfaceFitRun run;
+  analysis::SurfaceFit& fit = run.fit;
   try {
     fit = analysis::FitCorrectionSurface(points, *solver, options);
   } catch (const analysis::FitError& e) {
     throw CommandError(std::string("cannot fit surface: ") + e.what());
   }
-  analysis::FitFile file;
+  analysis::FitFile& file = run.file;
   file.fit = "surface";
   file.sweep_id = c.sweep_id;
   file.database = c.db;
@@ -163,18 +166,24 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
   }
   file.rms_relative_residual = fit.rms_relative_residual;
   file.max_abs_relative_residual = fit.max_abs_relative_residual;
-  WriteFitOut(c, file);
+  return run;
+}
+
+namespace {
+
+void PrintSurfaceFit(const AnalysisCommand& c, const SurfaceFitRun& run, std::ostream& out) {
+  const analysis::SurfaceFit& fit = run.fit;
   if (c.json) {
-    ordered_json json = analysis::ToJson(file);
+    ordered_json json = analysis::ToJson(run.file);
     json["model"] = "surface";
     json["trace_exact"] = fit.trace_exact;
     json["loo_exact"] = fit.loo_exact;
     out << json.dump() << "\n";
-    return 0;
+    return;
   }
   char line[256];
-  out << "fit surface over " << fit.observations << " cells of physics model " << physics << " ("
-      << analysis::Name(SolverKind(c.solver)) << ")\n  axes:";
+  out << "fit surface over " << fit.observations << " cells of physics model " << run.file.surface->physics_model
+      << " (" << analysis::Name(SolverKind(c.solver)) << ")\n  axes:";
   for (const auto& a : fit.surface.axes) {
     out << " " << a.name << " (" << a.nodes.size() << " nodes, " << Short(a.nodes.front()) << ".." << Short(a.nodes.back()) << ")";
   }
@@ -195,7 +204,6 @@ int RunSurfaceFit(const AnalysisCommand& c, const std::vector<analysis::CellOpti
                 fit.loo_exact ? "exact" : "GCV approximation");
   out << line;
   PrintNodes(fit.surface, out);
-  return 0;
 }
 
 // The fit's options that need no data: the solver it names, or the error for a bad one.
@@ -222,14 +230,16 @@ Registered AddFit(CLI::App& sub) {
   return Bind(c, RunFit);
 }
 
-int RunFit(const AnalysisCommand& c, std::ostream& out) {
-  CheckedFitSolver(c);  // bad options are named before the database is read
-  return RunFit(c, LoadOptima(c.db, c.sweep_id), out);
-}
+namespace {
 
-int RunFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
-  const analysis::LeastSquaresSolver::Kind solver_kind = CheckedFitSolver(c);
-  if (c.fit_model == "surface") return RunSurfaceFit(c, all, out);
+int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solver_kind,
+               const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
+  if (c.fit_model == "surface") {
+    const SurfaceFitRun run = FitSurface(c, all);
+    WriteFitOut(c, run.file);
+    PrintSurfaceFit(c, run, out);
+    return 0;
+  }
   const auto optima = OfPhysics(all, c.physics);
   const auto points = analysis::FitPointsOf(optima);
   auto solver = analysis::LeastSquaresSolver::Create(solver_kind);
@@ -281,6 +291,17 @@ int RunFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& a
                 100 * fit.rms_relative_residual, 100 * fit.max_abs_relative_residual);
   out << line;
   return 0;
+}
+
+}  // namespace
+
+int RunFit(const AnalysisCommand& c, std::ostream& out) {
+  const analysis::LeastSquaresSolver::Kind solver = CheckedFitSolver(c);  // named before the database is read
+  return FitChecked(c, solver, LoadOptima(c.db, c.sweep_id), out);
+}
+
+int RunFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
+  return FitChecked(c, CheckedFitSolver(c), all, out);
 }
 
 }  // namespace hopsweep::client

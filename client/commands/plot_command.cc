@@ -1,6 +1,5 @@
 #include <ostream>
 
-#include "client/cli/command_error.h"
 #include "client/commands/analysis_commands.h"
 #include "client/commands/stored_sweep.h"
 #include "client/plot/cell_heatmaps.h"
@@ -8,6 +7,7 @@
 #include "client/plot/figures.h"
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/plot_stream.h"
+#include "client/plot/render.h"
 #include "client/plot/sweep_data.h"
 #include "core/model/validation_error.h"
 #include "core/store/results_store.h"
@@ -22,15 +22,6 @@ plot::FigureRequest Request(const PlotCommand& c) {
   const std::optional<plot::FigureKind> kind = plot::ParseFigureKind(c.kind);
   if (!kind) throw model::ValidationError("kind", c.kind, "one of " + plot::FigureKindNames());
   return {c.sweep_id, *kind, c.x_axis, c.y_axis, c.fit_path};
-}
-
-template <typename Figure>
-void RenderFigure(const plot::FigureRequest& request, const Figure& figure, const std::string& path) {
-  try {
-    plot::Render(figure, path);
-  } catch (const plot::PlotError& e) {
-    throw CommandError(plot::PlotPrefix(request) + ": " + e.what());
-  }
 }
 
 }  // namespace
@@ -57,7 +48,7 @@ int RunPlot(const PlotCommand& c, std::ostream& out) {
     const plot::Heatmap map = request.kind == plot::FigureKind::kSurface ? plot::SurfaceHeatmap(request, fit)
                                                                          : plot::ResidualHeatmap(request, fit);
     cells = map.field.z.size();
-    RenderFigure(request, map, c.out);
+    plot::RenderFigure(request, map, c.out);
   } else {
     RequireDatabase(c.db, "plot");
     store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
@@ -65,9 +56,9 @@ int RunPlot(const PlotCommand& c, std::ostream& out) {
     const plot::SweepData data = plot::LoadSweepData(store, c.sweep_id, c.where);
     cells = data.optima.size();
     if (request.kind == plot::FigureKind::kCurves || request.kind == plot::FigureKind::kMotor) {
-      RenderFigure(request, plot::CurvePlot(request, data), c.out);
+      plot::RenderFigure(request, plot::CurvePlot(request, data), c.out);
     } else {
-      RenderFigure(request, plot::CellHeatmap(request, data), c.out);
+      plot::RenderFigure(request, plot::CellHeatmap(request, data), c.out);
     }
   }
   out << "wrote " << c.out << " (" << c.kind << ", " << cells << (c.kind == "surface" ? " nodes" : " cells") << ")\n";

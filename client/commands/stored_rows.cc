@@ -2,8 +2,7 @@
 
 #include <ostream>
 
-#include "client/cli/command_error.h"
-#include "core/store/results_store.h"
+#include "client/commands/stored_sweep.h"
 #include "core/store/sweep_json.h"
 #include "core/store/where_filter.h"
 
@@ -12,7 +11,12 @@ namespace hopsweep::client {
 void PrintStoredSamples(const std::string& db, const std::string& sweep_id, const std::string& where,
                         RowFormat format, std::ostream& out) {
   store::ResultsStore store(db, store::ResultsStore::Access::kRead);
-  if (!store.Sweep(sweep_id)) throw CommandError("unknown sweep id " + sweep_id + " (not in " + db + ")");
+  RequireSweep(store, db, sweep_id);
+  PrintStoredSamples(store, sweep_id, where, format, out);
+}
+
+void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id, const std::string& where,
+                        RowFormat format, std::ostream& out) {
   const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
   RowPrinter printer(format, store::ResultsStore::QueryColumns(), out);
   store.Query(sweep_id, filter, [&](const std::vector<store::ResultsStore::Cell>& cells) {

@@ -14,6 +14,7 @@ add_library(hopsweep_plot
   labels.cc
   plot_data.cc
   plot_stream.cc
+  render.cc
   sweep_data.cc
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})

@@ -30,10 +30,14 @@ double Coordinate(const analysis::FitResidual& r, const std::string& axis) {
 analysis::FitFile ReadPlotFit(const FigureRequest& c) {
   if (c.fit_path.empty()) throw PlotError(PlotPrefix(c) + " draws a fit: give --fit FILE (from hopsweep fit --out)");
   const analysis::FitFile fit = analysis::ReadFitFile(c.fit_path);
+  CheckFitOfSweep(c, fit);
+  return fit;
+}
+
+void CheckFitOfSweep(const FigureRequest& c, const analysis::FitFile& fit) {
   if (fit.sweep_id != c.sweep_id) {
     throw PlotError("fit file " + c.fit_path + " is for sweep " + fit.sweep_id + ", not " + c.sweep_id);
   }
-  return fit;
 }
 
 Heatmap SurfaceHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {

@@ -14,6 +14,9 @@ namespace hopsweep::plot {
 // file or for a fit of another sweep, FitFileError for an unreadable or malformed file.
 analysis::FitFile ReadPlotFit(const FigureRequest& request);
 
+// Throws PlotError when `fit` is a fit of another sweep than request.sweep_id.
+void CheckFitOfSweep(const FigureRequest& request, const analysis::FitFile& fit);
+
 // c over two of the surface's axes, the others at their middle node (said in the subtitle).
 // Throws PlotError for a fit that is not a surface.
 Heatmap SurfaceHeatmap(const FigureRequest& request, const analysis::FitFile& fit);

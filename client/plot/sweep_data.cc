@@ -10,24 +10,37 @@
 
 namespace hopsweep::plot {
 
-SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where) {
-  const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
+std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(store::ResultsStore& store, const std::string& sweep_id,
+                                                             const store::SqlFilter& filter) {
   const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
                     v_peak = model::SampleFieldIndex("v_peak");
-  SweepData data;
+  std::map<std::int64_t, std::vector<SamplePoint>> samples;
   store.ForEachSample(sweep_id, filter, [&](const store::StoredCell& cell, const store::StoredSample& s) {
     // A NULL feasibility (no gait) is not 0: only a stored 0 or a saturated motor is infeasible.
-    data.samples[cell.id].push_back({s.theta0_deg, s.values[ehat], s.values[v_peak], model::HasGait(s.status),
-                                     s.status != model::SampleStatus::kMotorSaturates && s.values[feasible] != 0.0});
+    samples[cell.id].push_back({s.theta0_deg, s.values[ehat], s.values[v_peak], model::HasGait(s.status),
+                                s.status != model::SampleStatus::kMotorSaturates && s.values[feasible] != 0.0});
   });
-  for (auto& [id, points] : data.samples) {
+  for (auto& [id, points] : samples) {
     std::sort(points.begin(), points.end(),
               [](const SamplePoint& a, const SamplePoint& b) { return a.theta_deg < b.theta_deg; });
   }
-  // The optima come from every sample of a cell; --where only chooses which cells are shown.
-  for (const analysis::CellOptimum& o : analysis::CellOptima(store, sweep_id)) {
+  return samples;
+}
+
+SweepData Join(const std::vector<analysis::CellOptimum>& optima,
+               std::map<std::int64_t, std::vector<SamplePoint>> samples) {
+  SweepData data;
+  data.samples = std::move(samples);
+  for (const analysis::CellOptimum& o : optima) {
     if (data.samples.count(o.cell_id)) data.optima.push_back(o);
   }
+  return data;
+}
+
+SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where) {
+  const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
+  // The optima come from every sample of a cell; --where only chooses which cells are shown.
+  SweepData data = Join(analysis::CellOptima(store, sweep_id), ReadSamples(store, sweep_id, filter));
   if (data.optima.empty()) {
     throw PlotError("sweep " + sweep_id + " has no cell with a gait" +
                     (where.empty() ? "" : " matching --where \"" + where + "\""));

@@ -28,6 +28,14 @@ struct SweepData {
 // Throws store::FilterError for a bad filter, PlotError when no such cell is left.
 SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where);
 
+// The stored points of the sweep matching `filter`, by cell id, ascending theta0.
+std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(store::ResultsStore& store, const std::string& sweep_id,
+                                                             const store::SqlFilter& filter);
+
+// The optima (all samples of a cell decide its optimum) of the cells `samples` has, with them.
+SweepData Join(const std::vector<analysis::CellOptimum>& optima,
+               std::map<std::int64_t, std::vector<SamplePoint>> samples);
+
 // The cells of `data` that `keep` accepts, with their samples; the caller says what an empty
 // selection means.
 SweepData SelectCells(const SweepData& data, const std::function<bool(const analysis::CellOptimum&)>& keep);

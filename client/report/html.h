@@ -1,0 +1,25 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+// The pieces of `hopsweep report`'s HTML page: escaped text, tables, notes and embedded images.
+// The page is self-contained (no external resources).
+
+namespace hopsweep::client::report {
+
+std::string Escape(const std::string& text);
+std::string Base64(const std::string& bytes);
+
+// A table: the first row is the header (text), the others cells. Numbers are shown to 5
+// significant digits (the CSVs keep every digit); text that reads as a number likewise.
+using Row = std::vector<nlohmann::ordered_json>;
+std::string HtmlTable(const std::vector<std::string>& header, const std::vector<Row>& rows);
+
+std::string Note(const std::string& text);
+
+// A PNG as an <img> with a data URI, captioned.
+std::string Figure(const std::string& png_bytes, const std::string& caption);
+
+}  // namespace hopsweep::client::report
