@@ -61,7 +61,9 @@ if(HOPSWEEP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# `cmake --install build` puts the three programs in bin/ and the DDS profiles and systemd
-# units in share/hopsweep/ (deploy/systemd/*.service expect /usr/local/bin).
+# `cmake --install build` puts the three programs in bin/, the programs behind the `hopsweep`
+# front end in libexec/hopsweep/ (where it looks for them: client/cli/programs.cc), and the DDS
+# profiles and systemd units in share/hopsweep/ (deploy/systemd/*.service expect /usr/local/bin).
 install(TARGETS hopsweep hopsweep-coordinator hopsweep-worker RUNTIME DESTINATION bin)
+install(TARGETS hopsweep-sweeps hopsweep-analysis RUNTIME DESTINATION libexec/hopsweep)
 install(DIRECTORY deploy/dds deploy/systemd DESTINATION share/hopsweep)

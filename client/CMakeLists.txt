@@ -1,48 +1,90 @@
 # The `hopsweep` command line: cli/ (the command table and the runner), output/ (tables, JSON,
 # progress), commands/ (one file per command), remote/ (the coordinator's control topic and the
-# local workers of `run`), analysis/ (optima and fits), plot/ (figures). programs/ holds the
-# thin mains.
+# local workers of `run`), report/ (the HTML report), analysis/ (optima and fits), plot/
+# (figures). programs/ holds the thin mains.
+#
+# One command for the user, several programs behind it, each linking only what its commands
+# need (cli/command_table.cc says which command runs where; docs/architecture.md, "Programs"):
+#   hopsweep           sample, optimum, curve, plan, --help: the science core and specs
+#   hopsweep-sweeps    submit, watch, status, list, cancel, query, run: + Fast DDS, SQLite
+#   hopsweep-analysis  optimum ID, errors, fit, plot, report, predict: + SQLite, SuiteSparse, PLplot
 add_subdirectory(analysis)
 add_subdirectory(plot)
-add_library(hopsweep_client
+
+# The runner, the command table and the output formats every program uses.
+add_library(hopsweep_cli
   cli/command_table.cc
   cli/programs.cc
   cli/runner.cc
-  commands/analysis_command_list.cc
-  commands/core_commands.cc
-  commands/curve_command.cc
-  commands/error_rows.cc
-  commands/errors_command.cc
-  commands/fit_command.cc
-  commands/optimum_command.cc
-  commands/plan_command.cc
-  commands/plot_command.cc
-  commands/predict_command.cc
-  commands/report_command.cc
-  commands/robot_options.cc
-  commands/run_command.cc
-  commands/sample_command.cc
-  commands/stored_optima_command.cc
-  commands/stored_rows.cc
-  commands/stored_sweep.cc
-  commands/sweep_command_list.cc
-  commands/sweep_commands.cc
-  output/progress_bar.cc
   output/report.cc
   output/result_printer.cc
   output/sample_report.cc
-  programs/all_commands.cc
+)
+target_include_directories(hopsweep_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_cli
+  PUBLIC hopsweep_model CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)
+
+add_library(hopsweep_core_commands
+  commands/core_commands.cc
+  commands/curve_command.cc
+  commands/optimum_command.cc
+  commands/plan_command.cc
+  commands/robot_options.cc
+  commands/sample_command.cc
+)
+target_link_libraries(hopsweep_core_commands
+  PUBLIC hopsweep_cli hopsweep_model hopsweep_spec PRIVATE hopsweep_warnings)
+
+# A results database read directly (query --db, list --db, the report's samples.csv).
+add_library(hopsweep_stored_commands
+  commands/stored_rows.cc
+  commands/stored_sweep.cc
+)
+target_link_libraries(hopsweep_stored_commands
+  PUBLIC hopsweep_cli hopsweep_store PRIVATE hopsweep_warnings)
+
+add_library(hopsweep_sweep_commands
+  commands/run_command.cc
+  commands/sweep_command_list.cc
+  commands/sweep_commands.cc
+  output/progress_bar.cc
+  remote/control_client.cc
+  remote/local_workers.cc
+)
+target_link_libraries(hopsweep_sweep_commands
+  PUBLIC hopsweep_cli hopsweep_stored_commands hopsweep_spec hopsweep_coordinator hopsweep_dds
+  PRIVATE hopsweep_warnings)
+
+add_library(hopsweep_analysis_commands
+  commands/analysis_command_list.cc
+  commands/error_rows.cc
+  commands/errors_command.cc
+  commands/fit_command.cc
+  commands/plot_command.cc
+  commands/predict_command.cc
+  commands/report_command.cc
+  commands/stored_optima_command.cc
   report/figures.cc
   report/html.cc
   report/report_data.cc
   report/tables.cc
-  remote/control_client.cc
-  remote/local_workers.cc
 )
-target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_analysis_commands
+  PUBLIC hopsweep_core_commands hopsweep_stored_commands hopsweep_analysis hopsweep_plot
+  PRIVATE hopsweep_warnings)
+
+# Every command in one process: RunCli (cli/cli.h), for tests and for programs that embed the
+# whole command line.
+add_library(hopsweep_client programs/all_commands.cc)
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis hopsweep_plot CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_core_commands hopsweep_sweep_commands hopsweep_analysis_commands
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep programs/hopsweep_main.cc)
-target_link_libraries(hopsweep PRIVATE hopsweep_client hopsweep_warnings)
+target_link_libraries(hopsweep PRIVATE hopsweep_core_commands hopsweep_warnings)
+add_executable(hopsweep-sweeps programs/sweeps_main.cc)
+target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_warnings)
+add_executable(hopsweep-analysis programs/analysis_main.cc)
+target_link_libraries(hopsweep-analysis PRIVATE hopsweep_analysis_commands hopsweep_warnings)
+# Building the front end builds the programs it hands commands to.
+add_dependencies(hopsweep hopsweep-sweeps hopsweep-analysis)

@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for integration tests; bc for the benchmark scripts
   iproute2 util-linux procps bc
+  # the report's screenshot check (headless Chromium) and the start-up benchmark (hyperfine)
+  chromium hyperfine
 )
 
 missing=()

@@ -36,6 +36,9 @@ hopsweep_add_test(client/analysis/fit_file LIBS hopsweep_analysis)
 hopsweep_add_test(client/predict_command LIBS hopsweep_client)
 hopsweep_add_test(client/plot/plot LIBS hopsweep_plot)
 hopsweep_add_test(client/report_command LIBS hopsweep_client)
+# The front end's own commands load only the science core; the others reach their programs.
+add_test(NAME Cli.FrontEndLoadsOnlyWhatItsCommandsNeed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/client/front_end_test.sh $<TARGET_FILE:hopsweep> ${PROJECT_SOURCE_DIR})
 hopsweep_add_test(core/spec/sweep_spec LIBS hopsweep_spec)
 hopsweep_add_test(core/spec/point_key LIBS hopsweep_spec)
 hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)

@@ -26,8 +26,10 @@ Registered Elsewhere(CLI::App& subcommand, Program program) {
   return {nullptr, [program]() -> std::optional<Program> { return program; }, false};
 }
 
+// Runs the command in `program` instead; returns only when that cannot be started.
 int Hand(Program program, int argc, const char* const* argv, std::ostream& err) {
-  err << "hopsweep: internal error: " << ExecProgram(std::string(ProgramName(program)), argc, argv) << "\n";
+  const std::string why = ExecProgram(std::string(ProgramName(program)), argc, argv);
+  err << "hopsweep: internal error: " << why << "\n";
   return 1;
 }
 

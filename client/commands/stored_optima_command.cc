@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "client/analysis/cell_optima.h"
+#include "client/cli/command_error.h"
 #include "client/commands/analysis_commands.h"
+#include "client/commands/stored_sweep.h"
 #include "client/output/result_printer.h"
 #include "core/model/validation_error.h"
 
@@ -35,6 +37,15 @@ std::vector<std::string> SplitColumns(const std::string& list) {
 }
 
 }  // namespace
+
+std::vector<analysis::CellOptimum> LoadOptima(const std::string& db, const std::string& sweep_id) {
+  RequireDatabase(db, "analysis");
+  store::ResultsStore store(db, store::ResultsStore::Access::kRead);
+  RequireSweep(store, db, sweep_id);
+  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, sweep_id);
+  if (optima.empty()) throw CommandError("sweep " + sweep_id + " has no cell with a gait");
+  return optima;
+}
 
 int RunStoredOptima(const StoredOptimaCommand& c, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);

@@ -1,7 +1,6 @@
 #include "client/commands/stored_sweep.h"
 
 #include "client/cli/command_error.h"
-#include "client/commands/analysis_commands.h"
 
 namespace hopsweep::client {
 
@@ -16,15 +15,6 @@ void RequireDatabase(const std::string& db, const std::string& what) {
 
 void RequireSweep(store::ResultsStore& store, const std::string& db, const std::string& sweep_id) {
   if (!store.Sweep(sweep_id)) throw CommandError("unknown sweep id " + sweep_id + " (not in " + db + ")");
-}
-
-std::vector<analysis::CellOptimum> LoadOptima(const std::string& db, const std::string& sweep_id) {
-  RequireDatabase(db, "analysis");
-  store::ResultsStore store(db, store::ResultsStore::Access::kRead);
-  RequireSweep(store, db, sweep_id);
-  std::vector<analysis::CellOptimum> optima = analysis::CellOptima(store, sweep_id);
-  if (optima.empty()) throw CommandError("sweep " + sweep_id + " has no cell with a gait");
-  return optima;
 }
 
 }  // namespace hopsweep::client
