@@ -8,7 +8,9 @@ add_library(hopsweep_plot
   cell_heatmaps.cc
   curves.cc
   figure_request.cc
-  figures.cc
+  heatmap.cc
+  line_plot.cc
+  page.cc
   fit_heatmaps.cc
   heatmap_axes.cc
   labels.cc

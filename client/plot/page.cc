@@ -1,0 +1,54 @@
+#include "client/plot/page.h"
+
+#include <filesystem>
+
+#include "client/plot/plot_stream.h"
+
+namespace hopsweep::plot {
+
+void RenderToFile(const std::string& path, int width_px, int height_px,
+                  const std::function<void()>& draw) {
+  const std::optional<Device> device = DeviceForPath(path);
+  if (!device) throw PlotError("plot file " + path + ": the name must end in .png or .svg");
+  const std::string partial = path + ".partial";
+  try {
+    PlotStream stream(partial, *device, width_px, height_px);
+    stream.Use();
+    draw();
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw;
+  }
+  std::filesystem::rename(partial, path);
+}
+
+void Titles(const std::string& title, const std::string& subtitle, const std::string& x_label,
+            const std::string& y_label) {
+  plcol0(kBlack);
+  plschr(0, 1.0);
+  plmtex("b", 3.0, 0.5, 0.5, x_label.c_str());
+  plmtex("l", 4.2, 0.5, 0.5, y_label.c_str());
+  plschr(0, 1.15);
+  plmtex("t", subtitle.empty() ? 1.2 : 2.6, 0.5, 0.5, title.c_str());
+  if (!subtitle.empty()) {
+    plschr(0, 0.8);
+    plmtex("t", 1.0, 0.5, 0.5, subtitle.c_str());
+  }
+  plschr(0, 1.0);
+}
+
+void FillRect(double x0, double x1, double y0, double y1) {
+  PLFLT xs[4] = {x0, x1, x1, x0}, ys[4] = {y0, y0, y1, y1};
+  plfill(4, xs, ys);
+}
+
+std::pair<double, double> Padded(double lo, double hi, double fraction) {
+  if (hi <= lo) {
+    const double pad = lo == 0.0 ? 0.5 : 0.05 * std::abs(lo);
+    return {lo - pad, hi + pad};
+  }
+  return {lo - fraction * (hi - lo), hi + fraction * (hi - lo)};
+}
+
+}  // namespace hopsweep::plot
