@@ -21,7 +21,7 @@ namespace {
 plot::FigureRequest Request(const PlotCommand& c) {
   const std::optional<plot::FigureKind> kind = plot::ParseFigureKind(c.kind);
   if (!kind) throw model::ValidationError("kind", c.kind, "one of " + plot::FigureKindNames());
-  return {c.sweep_id, *kind, c.x_axis, c.y_axis, c.fit_path};
+  return {c.sweep_id, *kind, c.x_axis, c.y_axis, c.fit_path, {}};
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ constexpr const char* kStyle =
     "table{border-collapse:collapse;font-size:0.85em;margin:0.5em 0}"
     "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#eee}"
     "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto}img{max-width:100%}"
-    ".note{color:#555;font-style:italic}figure{margin:1em 0}";
+    ".note{color:#555;font-style:italic}figure{margin:1em 0}.wide{overflow-x:auto}";
 
 void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -9,6 +9,7 @@ add_library(hopsweep_plot
   curves.cc
   figure_request.cc
   heatmap.cc
+  legend_place.cc
   line_plot.cc
   page.cc
   fit_heatmaps.cc

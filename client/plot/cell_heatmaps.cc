@@ -1,5 +1,6 @@
 #include "client/plot/cell_heatmaps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -84,6 +85,21 @@ std::optional<plot::ContourSet> Eq41Contours(const analysis::CellOptimum& base, 
   return set;
 }
 
+// The subtitle's fixed parameters: the robot's not on an axis (SharedParams), then those the
+// request's panel holds fixed that SharedParams does not name.
+std::string FixedParams(const FigureRequest& c, const analysis::CellOptimum& o, const std::string& x, const std::string& y) {
+  const std::string fixed = SharedParams(o, {x, y});
+  const std::string panel = PanelParams(o, c.panel_columns, {x, y});
+  return fixed + (fixed.empty() || panel.empty() ? "" : ", ") + panel;
+}
+
+// "sweep ID: FIXED". A panel's subtitle also names the values its panel fixes, so it leaves out
+// the sweep (its page names it) and the formula (the title's Eq. (41)) to still fit the page.
+std::string Subtitle(const FigureRequest& c, const std::string& fixed) {
+  if (!c.panel_columns.empty()) return fixed;
+  return "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed);
+}
+
 // Contour levels at a round step (1, 2 or 5 x 10^n), about six over [lo, hi].
 std::vector<double> RoundLevels(double lo, double hi) {
   if (!(hi > lo)) return {lo};
@@ -96,12 +112,16 @@ std::vector<double> RoundLevels(double lo, double hi) {
 
 }  // namespace
 
-Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
+std::pair<std::string, std::string> CellHeatmapAxes(const FigureRequest& c, const SweepData& data) {
   std::vector<std::string> allowed;
   for (const auto& [name, label] : NumericAxes()) allowed.push_back(name);
-  const auto [x, y] = ChooseHeatmapAxes(c, VaryingColumns(data.optima), allowed);
+  return ChooseHeatmapAxes(c, VaryingColumns(data.optima), allowed);
+}
+
+Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
+  const auto [x, y] = CellHeatmapAxes(c, data);
   plot::Heatmap map;
-  const std::string fixed = SharedParams(data.optima[0], {x, y});
+  const std::string fixed = FixedParams(c, data.optima[0], x, y);
   if (c.kind == FigureKind::kOptimum) {
     map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.theta0_opt_deg; });
     map.title = "Energy-optimal touchdown angle #gh#d0,opt#u";
@@ -112,8 +132,9 @@ Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
       const auto range = plot::FiniteRange(map.field.z);
       map.contours->levels = RoundLevels(range->first - 2, range->second + 2);
     }
-    map.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed) +
-                   (map.contours ? " · red: Eq. (41) 1.2 (m g h#dd#u/(k L²))#u1/4#d" : " · no Eq. (41): h <= L in part of the range");
+    const std::string formula = c.panel_columns.empty() ? " 1.2 (m g h#dd#u/(k L²))#u1/4#d" : "";
+    map.subtitle = Subtitle(c, fixed) +
+                   (map.contours ? " · red: Eq. (41)" + formula : " · no Eq. (41): h <= L in part of the range");
   } else {
     map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) {
       const double an = Eq41Deg(o);
@@ -122,7 +143,7 @@ Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
     map.title = "Relative error of Eq. (41): s = (#gh#dnum#u - #gh#d41#u)/#gh#dnum#u";
     map.z_label = "s (%)";
     map.value_format = "%.2f %%";
-    map.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed) + " · grey: no cell (or h <= L)";
+    map.subtitle = Subtitle(c, fixed) + " · grey: no cell (or h <= L)";
   }
   DisplayAxes(map, x, y);
   return map;

@@ -5,6 +5,9 @@
 #include "client/plot/figures.h"
 #include "client/plot/sweep_data.h"
 
+#include <string>
+#include <utility>
+
 // `hopsweep plot ID optimum` and `errors`: one value per selected cell over two cell axes, the
 // numeric theta0,opt (with Eq. 41's contours over it) or Eq. (41)'s relative error s.
 
@@ -13,5 +16,9 @@ namespace hopsweep::plot {
 // request.kind is kOptimum or kErrors. Every cell column other than the two axes must take one
 // value over the cells; PlotError names one that does not, and how to fix it with --where.
 Heatmap CellHeatmap(const FigureRequest& request, const SweepData& data);
+
+// The two cell columns CellHeatmap draws `data` over: request.x_axis and .y_axis where given,
+// else the first numeric columns that vary. Throws as CellHeatmap does when there are not two.
+std::pair<std::string, std::string> CellHeatmapAxes(const FigureRequest& request, const SweepData& data);
 
 }  // namespace hopsweep::plot

@@ -12,8 +12,6 @@
 namespace hopsweep::plot {
 namespace {
 
-// A legend beyond this many curves is unreadable; the user narrows the cells with --where.
-constexpr std::size_t kMaxCurves = 16;
 
 plot::Series Curve(const std::vector<SamplePoint>& points, std::string label) {
   plot::Series s;
@@ -62,7 +60,9 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
   const std::vector<std::string> varying = VaryingColumns(cells);
   plot::LinePlot plot;
   plot.title = motor ? "Motor-limited optimum (cf. paper Fig. 6)" : "Energy per metre along #gh#d0#u (cf. paper Fig. 3)";
-  const std::string fixed = SharedParams(cells[0], varying, motor);
+  const std::string shared = SharedParams(cells[0], varying, motor);
+  const std::string panel = PanelParams(cells[0], c.panel_columns, varying, motor);
+  const std::string fixed = shared + (shared.empty() || panel.empty() ? "" : ", ") + panel;
   plot.subtitle = "sweep " + c.sweep_id + (fixed.empty() ? "" : ": " + fixed);
   plot.x_label = "touchdown angle #gh#d0#u (deg)";
   plot.y_label = "energy per metre ê (J/m)";

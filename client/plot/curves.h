@@ -16,4 +16,7 @@ namespace hopsweep::plot {
 // voltage limit in any cell.
 LinePlot CurvePlot(const FigureRequest& request, const SweepData& data);
 
+// A legend beyond this many curves is unreadable: CurvePlot refuses more cells.
+inline constexpr std::size_t kMaxCurves = 16;
+
 }  // namespace hopsweep::plot

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 // What one figure of a stored sweep shows, as `hopsweep plot` and the report ask for it. The
 // figure builders (curves.h, cell_heatmaps.h, fit_heatmaps.h) take it with plain data and return
@@ -23,6 +24,9 @@ struct FigureRequest {
   FigureKind kind = FigureKind::kCurves;
   std::string x_axis, y_axis;    // heatmap axes (cell columns); empty: the first two that vary
   std::string fit_path;          // surface, residuals: the fit file, named in messages
+  // Cell columns a panel of several holds fixed (the report draws one heatmap per value of the
+  // columns that are neither axis nor constant): named in the subtitle with their values.
+  std::vector<std::string> panel_columns;
 };
 
 // "plot KIND": how a figure's messages begin.

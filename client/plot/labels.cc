@@ -49,9 +49,14 @@ std::string CellLabel(const analysis::CellOptimum& o, const std::vector<std::str
   return label.empty() ? "cell" : label;
 }
 
+const std::vector<std::string>& SubtitleColumns() {
+  static const std::vector<std::string> columns = {"model", "m", "k", "L", "h"};
+  return columns;
+}
+
 std::string SharedParams(const analysis::CellOptimum& o, const std::vector<std::string>& varying, bool motor) {
   std::string s;
-  std::vector<std::string> columns = {"model", "m", "k", "L", "h"};
+  std::vector<std::string> columns = SubtitleColumns();
   if (motor) columns.insert(columns.end(), {"ge", "vmax"});
   for (const std::string& col : columns) {
     if (std::find(varying.begin(), varying.end(), col) != varying.end()) continue;
@@ -59,6 +64,19 @@ std::string SharedParams(const analysis::CellOptimum& o, const std::vector<std::
     s += (s.empty() ? "" : ", ") + ParamText(o, col);
   }
   return s;
+}
+
+std::string PanelParams(const analysis::CellOptimum& o, const std::vector<std::string>& panel,
+                        const std::vector<std::string>& exclude, bool motor) {
+  auto in = [](const std::vector<std::string>& list, const std::string& c) {
+    return std::find(list.begin(), list.end(), c) != list.end();
+  };
+  std::vector<std::string> columns;
+  for (const std::string& c : panel) {
+    const bool named = in(SubtitleColumns(), c) || (motor && (c == "ge" || c == "vmax"));
+    if (!named && !in(exclude, c)) columns.push_back(c);
+  }
+  return columns.empty() ? "" : CellLabel(o, columns);
 }
 
 }  // namespace hopsweep::plot

@@ -27,8 +27,16 @@ bool IsTextColumn(const std::string& column);
 // A legend entry for a cell: its values of the `varying` columns ("h = 0.57 m, model full").
 std::string CellLabel(const analysis::CellOptimum& optimum, const std::vector<std::string>& varying);
 
-// For a subtitle: the robot parameters (and with `motor`, g_e and V_max) not in `varying`.
+// The robot parameters a subtitle names: model, m, k, L and h.
+const std::vector<std::string>& SubtitleColumns();
+
+// For a subtitle: the SubtitleColumns() (and with `motor`, g_e and V_max) not in `varying`.
 std::string SharedParams(const analysis::CellOptimum& optimum, const std::vector<std::string>& varying,
                          bool motor = false);
+
+// For a panel's subtitle: the values of the `panel` columns that SharedParams(o, exclude, motor)
+// does not name, none of them in `exclude` ("g_e = 50 rad/m, unlimited motor").
+std::string PanelParams(const analysis::CellOptimum& optimum, const std::vector<std::string>& panel,
+                        const std::vector<std::string>& exclude, bool motor = false);
 
 }  // namespace hopsweep::plot

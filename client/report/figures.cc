@@ -1,5 +1,7 @@
 #include "client/report/figures.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -8,6 +10,7 @@
 #include "client/plot/curves.h"
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/render.h"
+#include "client/plot/sweep_data.h"
 #include "client/report/html.h"
 #include "core/model/user_error.h"
 
@@ -22,6 +25,102 @@ std::string ReadFile(const std::filesystem::path& path) {
 }
 
 std::string Text(const nlohmann::ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// "h = 0.57 m, ge = 50 rad/m, unlimited motor": a panel's fixed values, for its caption.
+std::string PlainLabel(const analysis::CellOptimum& o, const std::vector<std::string>& columns) {
+  std::string label;
+  for (const std::string& column : columns) {
+    const model::ParamField& field = *analysis::FindCellField(column);
+    const std::string value = analysis::CellText(o, field);
+    std::string text = column + " = " + value + (field.unit.empty() ? "" : " " + std::string(field.unit));
+    if (field.type == model::ParamType::kText) text = column + " " + value;
+    if (column == "vmax" && value.empty()) text = "unlimited motor";
+    label += (label.empty() ? "" : ", ") + text;
+  }
+  return label;
+}
+
+// The cells split by their values of `columns`: one group per combination of values, in the
+// order of the groups' first cells.
+std::vector<plot::SweepData> SplitBy(const plot::SweepData& cells, const std::vector<std::string>& columns) {
+  std::vector<std::vector<std::string>> keys;
+  std::vector<plot::SweepData> groups;
+  for (const analysis::CellOptimum& o : cells.optima) {
+    std::vector<std::string> key;
+    for (const std::string& column : columns) key.push_back(analysis::CellText(o, column));
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    const std::size_t g = static_cast<std::size_t>(it - keys.begin());
+    if (it == keys.end()) {
+      keys.push_back(key);
+      groups.emplace_back();
+    }
+    groups[g].optima.push_back(o);
+    groups[g].samples[o.cell_id] = plot::SamplesOf(cells, o);
+  }
+  return groups;
+}
+
+std::string Joined(const std::vector<std::string>& figures) {
+  std::string html;
+  for (const std::string& f : figures) html += f;
+  return html;
+}
+
+// The fewest columns whose values split the cells into groups of at most plot::kMaxCurves: the
+// varying column that does it with the fewest groups, else all of them but the first.
+std::vector<std::string> CurveSplit(const plot::SweepData& cells) {
+  if (cells.optima.size() <= plot::kMaxCurves) return {};
+  const std::vector<std::string> varying = plot::VaryingColumns(cells.optima);
+  std::vector<std::string> best;
+  std::size_t best_groups = SIZE_MAX;
+  for (const std::string& column : varying) {
+    const std::vector<plot::SweepData> groups = SplitBy(cells, {column});
+    const bool fit = std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
+    if (fit && groups.size() < best_groups) {
+      best = {column};
+      best_groups = groups.size();
+    }
+  }
+  if (best.empty() && varying.size() > 1) best.assign(varying.begin() + 1, varying.end());
+  return best;
+}
+
+// e_hat curves (or the motor plot), one figure per group when the cells are more than one
+// figure's legend can name.
+std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
+                         const std::string& caption, FigureEmbedder& figures) {
+  const std::vector<std::string> split = CurveSplit(cells);
+  std::vector<std::string> drawn;
+  for (const plot::SweepData& group : SplitBy(cells, split)) {
+    const plot::FigureRequest request{sweep_id, kind, "", "", "", split};
+    const std::string panel = split.empty() ? "" : ": " + PlainLabel(group.optima[0], split);
+    drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CurvePlot(request, group); },
+                                  caption + panel));
+  }
+  return Joined(drawn);
+}
+
+// An optimum or error heatmap over the two axes that vary first; one per combination of the
+// values of the other columns that vary.
+std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
+                           const std::string& caption, FigureEmbedder& figures) {
+  plot::FigureRequest request{sweep_id, kind, "", "", "", {}};
+  try {
+    std::tie(request.x_axis, request.y_axis) = plot::CellHeatmapAxes(request, cells);
+  } catch (const UserError& e) {
+    return Note(caption + ": not drawn: " + e.what());
+  }
+  for (const std::string& column : plot::VaryingColumns(cells.optima)) {
+    if (column != request.x_axis && column != request.y_axis) request.panel_columns.push_back(column);
+  }
+  std::vector<std::string> drawn;
+  for (const plot::SweepData& group : SplitBy(cells, request.panel_columns)) {
+    const std::string panel = request.panel_columns.empty() ? "" : ": " + PlainLabel(group.optima[0], request.panel_columns);
+    drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CellHeatmap(request, group); },
+                                  caption + panel));
+  }
+  return Joined(drawn);
+}
 
 }  // namespace
 
@@ -45,22 +144,18 @@ std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
   }
   std::string html = "<h2>Plots</h2>\n";
   for (const std::string& m : models) {
-    // A heatmap over cells needs the other columns fixed, so every figure is drawn per model.
+    // Every figure is drawn per physics model: the models' curves would overlay, and a heatmap
+    // over cells needs the other columns fixed.
     const plot::SweepData cells =
         models.size() > 1 ? plot::SelectCells(data.cells, [&](const analysis::CellOptimum& o) { return analysis::ModelName(o) == m; })
                           : data.cells;
     const std::string tag = models.size() > 1 ? " (model " + m + ")" : "";
-    auto figure = [&](FigureKind kind, const std::string& caption) {
-      const plot::FigureRequest request{data.sweep.id, kind, "", "", ""};
-      return figures.Embed(request, [&]() -> FigureEmbedder::Built {
-        if (kind == FigureKind::kCurves || kind == FigureKind::kMotor) return plot::CurvePlot(request, cells);
-        return plot::CellHeatmap(request, cells);
-      }, caption + tag);
-    };
-    html += figure(FigureKind::kCurves, "e_hat vs theta0 per cell, optimum marked");
-    if (motor) html += figure(FigureKind::kMotor, "motor-limited optimum, infeasible region shaded");
-    html += figure(FigureKind::kOptimum, "theta0,opt over two cell axes with Eq. (41) contours");
-    html += figure(FigureKind::kErrors, "relative error s of Eq. (41)");
+    html += CurveFigures(data.sweep.id, FigureKind::kCurves, cells, "e_hat vs theta0 per cell, optimum marked" + tag, figures);
+    if (motor) {
+      html += CurveFigures(data.sweep.id, FigureKind::kMotor, cells, "motor-limited optimum, infeasible region shaded" + tag, figures);
+    }
+    html += HeatmapFigures(data.sweep.id, FigureKind::kOptimum, cells, "theta0,opt over two cell axes with Eq. (41) contours" + tag, figures);
+    html += HeatmapFigures(data.sweep.id, FigureKind::kErrors, cells, "relative error s of Eq. (41)" + tag, figures);
   }
   return html;
 }
@@ -83,7 +178,7 @@ std::string FitFileSection(const ReportData& data, const analysis::FitFile& fit,
   for (const std::string& d : fit.dropped_terms) rows.push_back({"dropped", d});
   std::string html = HtmlTable({"field", "value"}, rows);
   auto figure = [&](FigureKind kind, const std::string& caption) {
-    const plot::FigureRequest request{data.sweep.id, kind, "", "", path};
+    const plot::FigureRequest request{data.sweep.id, kind, "", "", path, {}};
     return figures.Embed(request, [&]() -> FigureEmbedder::Built {
       plot::CheckFitOfSweep(request, fit);
       if (kind == FigureKind::kSurface) return plot::SurfaceHeatmap(request, fit);

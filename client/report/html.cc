@@ -51,7 +51,8 @@ std::string Base64(const std::string& bytes) {
 }
 
 std::string HtmlTable(const std::vector<std::string>& header, const std::vector<Row>& rows) {
-  std::string html = "<table>\n<tr>";
+  // Wide tables (the errors of every formula) scroll sideways instead of running off the page.
+  std::string html = "<div class=\"wide\"><table>\n<tr>";
   for (const std::string& h : header) html += "<th>" + Escape(h) + "</th>";
   html += "</tr>\n";
   for (const Row& row : rows) {
@@ -59,7 +60,7 @@ std::string HtmlTable(const std::vector<std::string>& header, const std::vector<
     for (const auto& cell : row) html += "<td>" + CellHtml(cell) + "</td>";
     html += "</tr>\n";
   }
-  return html + "</table>\n";
+  return html + "</table></div>\n";
 }
 
 std::string Note(const std::string& text) { return "<p class=\"note\">" + Escape(text) + "</p>\n"; }
