@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,73 @@ constexpr std::uintmax_t kNonTrivialBytes = 5000;
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Point {
+  double x, y;
+};
+
+struct Bounds {
+  double x0, x1, y0, y1;
+  bool Contains(const Point& p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+  Bounds With(const Bounds& b) const {
+    return {std::min(x0, b.x0), std::max(x1, b.x1), std::min(y0, b.y0), std::max(y1, b.y1)};
+  }
+};
+
+Bounds BoundsOf(const std::vector<Point>& points) {
+  Bounds b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const Point& p : points) b = b.With({p.x, p.x, p.y, p.y});
+  return b;
+}
+
+// The vertices of every <path> of the (cairo) SVG whose style contains each of `styles`.
+std::vector<std::vector<Point>> Paths(const std::string& svg, const std::vector<std::string>& styles) {
+  static const std::regex path(R"re(<path style="([^"]*)" d="([^"]*)")re");
+  static const std::regex pair(R"re([ML] ([-0-9.]+) ([-0-9.]+))re");
+  std::vector<std::vector<Point>> out;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
+    const std::string style = (*it)[1].str();
+    if (std::any_of(styles.begin(), styles.end(), [&](const std::string& s) { return style.find(s) == std::string::npos; })) {
+      continue;
+    }
+    const std::string d = (*it)[2].str();
+    std::vector<Point> points;
+    for (auto p = std::sregex_iterator(d.begin(), d.end(), pair); p != std::sregex_iterator(); ++p) {
+      points.push_back({std::stod((*p)[1].str()), std::stod((*p)[2].str())});
+    }
+    out.push_back(points);
+  }
+  return out;
+}
+
+// Every path stroked in a series' colour (plot_stream.cc's palette, entries 2 to 11, as cairo
+// writes them): the curves and the legend's line samples.
+std::vector<std::vector<Point>> SeriesPaths(const std::string& svg) {
+  static const char* kColours[] = {
+      "12.156863%,46.666667%,70.588235%", "100%,49.803922%,5.490196%",        "17.254902%,62.745098%,17.254902%",
+      "83.921569%,15.294118%,15.686275%", "58.039216%,40.392157%,74.117647%", "54.901961%,33.72549%,29.411765%",
+      "89.019608%,46.666667%,76.078431%", "49.803922%,49.803922%,49.803922%", "73.72549%,74.117647%,13.333333%",
+      "9.019608%,74.509804%,81.176471%"};
+  std::vector<std::vector<Point>> out;
+  for (const char* colour : kColours) {
+    // Line caps vary with what PLplot drew before; the width and the colour do not.
+    for (auto& p : Paths(svg, {"stroke-width:2;", std::string("stroke:rgb(") + colour + ")"})) {
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+// The series paths outside the legend's box `box` (those wholly inside it are its samples).
+std::vector<std::vector<Point>> Curves(const std::string& svg, const Bounds& box, std::size_t* samples) {
+  std::vector<std::vector<Point>> curves;
+  *samples = 0;
+  for (auto& p : SeriesPaths(svg)) {
+    if (std::all_of(p.begin(), p.end(), [&](const Point& v) { return box.Contains(v); })) ++*samples;
+    else curves.push_back(std::move(p));
+  }
+  return curves;
 }
 
 LinePlot Parabolas() {
@@ -64,26 +132,89 @@ Heatmap KnownField() {
   return map;
 }
 
-TEST(PlotTest, LinePlotWritesAPngWithItsSignature) {
-  ScratchDir dir;
-  const std::string path = dir.path() + "/curves.png";
-  Render(Parabolas(), path);
-  const std::string bytes = ReadFile(path);
-  ASSERT_GE(bytes.size(), 8u);
-  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_GT(std::filesystem::file_size(path), kNonTrivialBytes);
-  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+// The big-endian 32-bit number at `at` (a PNG's IHDR width at 16, height at 20).
+std::uint32_t BigEndian(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
 }
 
-TEST(PlotTest, HeatmapWritesAnSvgDocument) {
+TEST(PlotTest, LinePlotWritesAPngOfTheAskedSize) {
+  ScratchDir dir;
+  const std::string path = dir.path() + "/curves.png";
+  Render(Parabolas(), path, 800, 500);
+  const std::string bytes = ReadFile(path);
+  ASSERT_GE(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+  EXPECT_EQ(BigEndian(bytes, 16), 800u);
+  EXPECT_EQ(BigEndian(bytes, 20), 500u);  // the legend found room inside the plot area
+  EXPECT_GT(std::filesystem::file_size(path), kNonTrivialBytes);
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  EXPECT_FALSE(std::filesystem::exists(path + ".legend"));
+}
+
+TEST(PlotTest, HeatmapSvgDrawsTheContoursInRedOnTheAskedPage) {
   ScratchDir dir;
   const std::string path = dir.path() + "/map.svg";
   Render(KnownField(), path);
   const std::string text = ReadFile(path);
   EXPECT_EQ(text.rfind("<?xml", 0), 0u) << text.substr(0, 80);
-  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("viewBox=\"0 0 1000 680\""), std::string::npos);
   EXPECT_NE(text.find("</svg>"), std::string::npos);
-  EXPECT_GT(text.size(), kNonTrivialBytes);
+  // The contours of the 2 x 2 field (7 levels over 1..4): red strokes (palette entry 5).
+  EXPECT_GE(Paths(text, {"stroke:rgb(83.921569%,15.294118%,15.686275%)"}).size(), 1u);
+  Heatmap plain = KnownField();
+  plain.contours.reset();
+  Render(plain, dir.path() + "/plain.svg");
+  EXPECT_TRUE(Paths(ReadFile(dir.path() + "/plain.svg"), {"stroke:rgb(83.921569%,15.294118%,15.686275%)"}).empty());
+}
+
+TEST(PlotTest, LegendSitsWhereNoCurvePasses) {
+  ScratchDir dir;
+  const std::string path = dir.path() + "/curves.svg";
+  Render(Parabolas(), path);
+  const std::string svg = ReadFile(path);
+  const std::vector<std::vector<Point>> legend = Paths(svg, {"fill:rgb(100%,100%,100%)"});
+  ASSERT_EQ(legend.size(), 1u);  // the legend's background
+  const Bounds box = BoundsOf(legend[0]);
+  std::size_t samples = 0;
+  const std::vector<std::vector<Point>> curves = Curves(svg, box, &samples);
+  EXPECT_EQ(samples, 2u);  // the two series' entries
+  ASSERT_EQ(curves.size(), 2u);
+  for (const auto& curve : curves) {
+    for (const Point& p : curve) EXPECT_FALSE(box.Contains(p)) << p.x << ", " << p.y;
+  }
+  // Inside the plot area: the parabolas leave the top centre free; the page keeps its size.
+  EXPECT_NE(svg.find("viewBox=\"0 0 1000 680\""), std::string::npos);
+}
+
+TEST(PlotTest, CrowdedLegendGoesBelowThePlotOnATallerPage) {
+  LinePlot plot;
+  plot.title = "lines everywhere";
+  for (int i = 0; i < 12; ++i) {  // horizontal lines across the whole plot area
+    Series s;
+    s.label = "a long legend entry naming line number " + std::to_string(i);
+    s.x = {0, 30};
+    s.y = {static_cast<double>(i), static_cast<double>(i)};
+    plot.series.push_back(s);
+  }
+  ScratchDir dir;
+  const std::string path = dir.path() + "/crowded.svg";
+  Render(plot, path);
+  const std::string svg = ReadFile(path);
+  EXPECT_EQ(svg.find("viewBox=\"0 0 1000 680\""), std::string::npos);  // taller than asked
+  const std::vector<std::vector<Point>> legend = Paths(svg, {"fill:rgb(100%,100%,100%)"});
+  ASSERT_EQ(legend.size(), 1u);
+  const Bounds box = BoundsOf(legend[0]);
+  std::size_t samples = 0;
+  const std::vector<std::vector<Point>> curves = Curves(svg, box, &samples);
+  EXPECT_EQ(samples, 12u);
+  ASSERT_EQ(curves.size(), 12u);
+  Bounds drawn{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const auto& curve : curves) drawn = drawn.With(BoundsOf(curve));
+  EXPECT_TRUE(box.y1 < drawn.y0 || box.y0 > drawn.y1) << "legend " << box.y0 << ".." << box.y1 << ", curves "
+                                                       << drawn.y0 << ".." << drawn.y1;
 }
 
 TEST(PlotTest, SeveralStreamsInOneProcessEachWriteTheirFile) {

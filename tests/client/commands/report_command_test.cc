@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/spec/point_key.h"
 #include "core/spec/sweep_spec.h"
 #include "core/store/results_store.h"
+#include "tests/client/sweep_rows.h"
 #include "tests/scratch_dir.h"
 #include "tests/test_tolerances.h"
 #include "core/model/analytic.h"
@@ -43,6 +45,43 @@ std::size_t Count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// Rows of one of our CSVs (numbers and plain words, no quoting) by column name.
+std::vector<std::map<std::string, std::string>> CsvRows(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The optimum WriteSweep plants for a cell: 1.2 x (m g h_d / (k L^2))^(1/4), deg.
+double PlantedOptimumDeg(const std::map<std::string, std::string>& row) {
+  model::RobotParams robot;
+  robot.mass_kg = std::stod(row.at("m"));
+  robot.stiffness_N_per_m = std::stod(row.at("k"));
+  robot.leg_length_m = std::stod(row.at("L"));
+  return model::kPrefactorEq41 * *model::PrefactorFreeOptimum(robot, std::stod(row.at("h"))) / kDeg;
+}
+
+// optima.csv prints 10 significant digits; the refinement itself is exact to ~1e-12 deg (the
+// parabola through three points of an exact parabola, see analysis/cell_optima_test.cc).
+constexpr double kPrintedTenDigits = 1e-9;
+// s = 100 (theta - theta_formula) / theta of angles exact to ~1e-12 relative (errors.csv prints
+// 12 digits): 1e-10 % points; 1e-8 bounds it.
+constexpr double kPlantedS = 1e-8;
+
 std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
 // Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_periodic_gait"
@@ -50,15 +89,7 @@ std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std
 void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true) {
   const spec::SweepSpec spec = spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + spec_file, {});
   store::ResultsStore store(db, store::ResultsStore::Access::kWrite);
-  store::SweepRow row;
-  row.id = id;
-  row.name = spec.name;
-  row.spec_text = spec.text;
-  row.state = protocol::SweepState::kDone;
-  row.total = spec.total_points;
-  row.job_size = 64;
-  row.created_at = 1000.0;
-  store.CreateSweep(row);
+  store.CreateSweep(testing::DoneSweepRow(id, spec));
   std::vector<store::RecordedSample> batch;
   for (std::uint64_t idx = 0; idx < spec.total_points; ++idx) {
     const spec::Point point = spec::PointAt(spec, idx);
@@ -193,12 +224,49 @@ TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
   // curves, optimum and errors for each of the two physics models, plus the surface and residuals.
   EXPECT_GE(Count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), 6u);
   EXPECT_EQ(Count(html, "http://") + Count(html, "https://") + Count(html, "src=\"http"), 0u);
-  EXPECT_EQ(Lines(ReadFile(out + "/optima.csv")), 13u);   // header + 12 cells
   EXPECT_EQ(Lines(ReadFile(out + "/samples.csv")), 733u); // header + 732 points
-  const std::string errors = ReadFile(out + "/errors.csv");
-  EXPECT_EQ(Lines(errors), 13u);
-  EXPECT_NE(errors.find("s_eq41"), std::string::npos);
+  // Every cell's optimum is the planted one, 1.2 x the prefactor-free angle: e_hat is an exact
+  // parabola there, which the refinement through three grid points recovers.
+  const std::vector<std::map<std::string, std::string>> optima = CsvRows(ReadFile(out + "/optima.csv"));
+  ASSERT_EQ(optima.size(), 12u);
+  for (const auto& row : optima) {
+    const double planted = PlantedOptimumDeg(row);
+    EXPECT_NEAR(std::stod(row.at("theta0_opt_deg")), planted, kPrintedTenDigits * planted) << row.at("m");
+    EXPECT_NEAR(std::stod(row.at("ehat_min")), 5.0, kPrintedTenDigits * 5.0);
+    EXPECT_EQ(row.at("on_edge"), "no");
+  }
+  // So Eq. (41) is exact for each, and the prefactor-free form is low by 100 (1 - 1/1.2) %.
+  const std::vector<std::map<std::string, std::string>> errors = CsvRows(ReadFile(out + "/errors.csv"));
+  ASSERT_EQ(errors.size(), 12u);
+  for (const auto& row : errors) {
+    EXPECT_NEAR(std::stod(row.at("s_eq41")), 0.0, kPlantedS);
+    EXPECT_NEAR(std::stod(row.at("s_prefactor_free")), 100.0 * (1.0 - 1.0 / 1.2), kPlantedS);
+  }
+  // The page shows those numbers to 5 digits: the summary's mean of s is 16.667 % over all cells.
+  EXPECT_NE(html.find("<tr><td>all</td><td>12</td><td>16.667</td>"), std::string::npos);
+  EXPECT_GE(Count(html, "<td>16.667</td>"), 12u);
   EXPECT_FALSE(fs::exists(out + "/.report-plots"));
+}
+
+TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotor) {
+  // examples/paper.toml: per physics model 8 robots (h = 0.57 m once, 0.7 m seven times) with
+  // two motors each; the heatmaps go over m and k, so h and the motor make the panels.
+  WriteSweep(db_, "paper", "paper.toml");
+  const std::string out = dir_.path() + "/paper-report";
+  const Result r = Cli({"report", "paper", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_EQ(html.find("not drawn"), std::string::npos);
+  for (const char* model : {"full", "slip"}) {
+    const std::string optimum = std::string("<figcaption>theta0,opt over two cell axes with Eq. (41) contours (model ") + model + "): ";
+    const std::string errors = std::string("<figcaption>relative error s of Eq. (41) (model ") + model + "): ";
+    EXPECT_EQ(Count(html, optimum), 4u) << model;
+    EXPECT_EQ(Count(html, errors), 4u) << model;
+    for (const char* panel : {"h = 0.57 m, ge = 20 rad/m, vmax = 48 V", "h = 0.57 m, ge = 50 rad/m, unlimited motor",
+                              "h = 0.7 m, ge = 20 rad/m, vmax = 48 V", "h = 0.7 m, ge = 50 rad/m, unlimited motor"}) {
+      EXPECT_NE(html.find(optimum + panel + "</figcaption>"), std::string::npos) << model << ": " << panel;
+    }
+  }
 }
 
 TEST_F(PlotReportTest, ReportOfAGivenFitFileShowsItsSummaryAndPlots) {
