@@ -9,4 +9,10 @@ add_library(hopsweep_spec
   sweep_spec.cc
 )
 target_include_directories(hopsweep_spec PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_spec PUBLIC hopsweep_model PRIVATE tomlplusplus::tomlplusplus hopsweep_warnings)
+# toml++ compiled in (header-only) rather than linked: a program that reads specs then loads no
+# libtomlplusplus, and through it no shared libstdc++ (the `hopsweep` front end links libstdc++
+# statically to start fast: client/CMakeLists.txt, docs/benchmarks.md).
+get_target_property(HOPSWEEP_TOMLPP_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(hopsweep_spec SYSTEM PRIVATE ${HOPSWEEP_TOMLPP_INCLUDE})
+target_compile_definitions(hopsweep_spec PRIVATE TOML_HEADER_ONLY=1)
+target_link_libraries(hopsweep_spec PUBLIC hopsweep_model PRIVATE hopsweep_warnings)
