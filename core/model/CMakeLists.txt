@@ -23,7 +23,9 @@ add_library(hopsweep_model
 )
 target_include_directories(hopsweep_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hopsweep_model PUBLIC HOPSWEEP_MODEL_VERSION=${HOPSWEEP_MODEL_VERSION})
+# SUNDIALS linked statically: the same Debian build as the shared libraries, without two more
+# shared objects to load and relocate at every start (the `hopsweep` front end: docs/benchmarks.md).
 target_link_libraries(hopsweep_model
-  PUBLIC SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-         SUNDIALS::sunnonlinsolfixedpoint_shared Boost::headers
+  PUBLIC SUNDIALS::cvode_static SUNDIALS::arkode_static SUNDIALS::nvecserial_static
+         SUNDIALS::sunnonlinsolfixedpoint_static Boost::headers
   PRIVATE hopsweep_warnings)
