@@ -82,6 +82,10 @@ target_link_libraries(hopsweep_client
 
 add_executable(hopsweep programs/hopsweep_main.cc)
 target_link_libraries(hopsweep PRIVATE hopsweep_core_commands hopsweep_warnings)
+# The C++ runtime linked in: loading and relocating libstdc++.so is the largest part of a short
+# command's start (docs/benchmarks.md). The front end's libraries load no shared libstdc++
+# (toml++ is compiled into hopsweep_spec, SUNDIALS is static), so there is one runtime.
+target_link_options(hopsweep PRIVATE -static-libstdc++ -static-libgcc)
 add_executable(hopsweep-sweeps programs/sweeps_main.cc)
 target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_warnings)
 add_executable(hopsweep-analysis programs/analysis_main.cc)

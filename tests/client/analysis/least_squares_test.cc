@@ -30,8 +30,9 @@ TEST(LeastSquares, SuiteSparseQrAgreesWithTheDenseReference) {
   const LeastSquaresSolution d = dense->Solve(a, b);
   EXPECT_EQ(s.rank, 30);
   EXPECT_EQ(d.rank, 30);
-  // Both are backward-stable QR solves of a system with condition number ~10: they agree to a
-  // few hundred ulps of |x| ~ 1, far inside the 1e-10.
+  // Both are backward-stable QR solves of a system with condition number ~10: each solution is
+  // within ~cond * eps of the exact one, so they agree to a few hundred ulps of |x| ~ 1. 1e-10
+  // bounds that by orders of magnitude while a wrong solve (a lost column or row) moves x by O(1).
   EXPECT_LT((s.x - d.x).norm(), 1e-10);
   EXPECT_NEAR(s.residual_norm, d.residual_norm, 1e-10);
 }
