@@ -28,6 +28,8 @@ packages=(
   # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'
   # hostile identities, tcpdump to check that a secured run's packets carry no plain text
   libssl-dev openssl tcpdump
+  # the report's screenshot check (headless Chromium) and the start-up benchmark (hyperfine)
+  chromium hyperfine
 )
 
 missing=()

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "client/command_error.h"
+#include "client/cli/command_error.h"
 
 namespace hopsweep::certs {
 

@@ -67,7 +67,8 @@ evaluations=$(sql "$db" "SELECT sum(evaluations) FROM searches WHERE sweep_id = 
 [ "$evaluations" -ge 10 ] || fail "only $evaluations search samples stored"
 "$HOPSWEEP" optimum "$aid" --db "$db" --format csv >"$WORK/opt.csv" || fail "optimum ID failed"
 for h in 0.57 0.7; do
-  stored=$(awk -F, -v h="$h" 'NR > 1 && $5 == h {print $14}' "$WORK/opt.csv")
+  stored=$(awk -F, -v h="$h" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+                              $col["h"] == h { print $col["theta0_opt_deg"] }' "$WORK/opt.csv")
   direct=$("$HOPSWEEP" optimum --model full --h "$h" --json | sed -E 's/.*"theta0_opt_deg":([^,]*).*/\1/')
   # 0.01 deg: the spec's tolerance (the direct search is far tighter, ~1e-6 deg).
   awk -v a="$stored" -v b="$direct" 'BEGIN { d = a - b; exit !(d < 0.01 && d > -0.01) }' ||
@@ -93,3 +94,16 @@ wait "$run" || code=$?
 grep -q "^state      cancelled" "$WORK/run4.out" || fail "summary: $(cat "$WORK/run4.out")"
 ! pgrep -f "hopsweep-worker.*--id local-$run-" >/dev/null || fail "a worker outlived the cancelled run"
 pass "a run cancelled from another shell ends with exit 3 and nothing left running"
+
+# run --secure: the run's processes authenticate with identities made for it alone, which are
+# deleted afterwards; the user's own $HOPSWEEP_IDENTITY (here a folder that does not exist) is
+# not the run's, so it cannot break it. The same run on a private TMPDIR so that its identity
+# folder can be looked for.
+mkdir -p "$WORK/tmp"
+HOPSWEEP_IDENTITY="$WORK/no-such-identity" TMPDIR="$WORK/tmp" \
+  "$HOPSWEEP" run "$spec" --secure --workers 2 --db "$WORK/secure.db" >"$WORK/run5.out" 2>>"$WORK/run.log" ||
+  fail "hopsweep run --secure exited $?"
+sid=$(sql "$WORK/secure.db" "SELECT id FROM sweeps")
+check_exactly_once "$WORK/secure.db" "$sid" 204
+[ -z "$(ls -A "$WORK/tmp")" ] || fail "run --secure left $(ls "$WORK/tmp") behind"
+pass "run --secure: 204 points once, its throw-away identities deleted"

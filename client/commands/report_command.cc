@@ -1,0 +1,137 @@
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "client/analysis/fit_file.h"
+#include "client/cli/command_error.h"
+#include "client/commands/analysis_commands.h"
+#include "client/commands/stored_rows.h"
+#include "client/commands/stored_sweep.h"
+#include "client/report/figures.h"
+#include "client/report/html.h"
+#include "client/report/report_data.h"
+#include "client/report/tables.h"
+#include "core/store/results_store.h"
+
+// hopsweep report: one self-contained HTML page (tables, fits, plots as base64 PNG data URIs)
+// and the CSVs behind it, all rendered from the structs `errors`, `fit`, `query` and `plot`
+// compute; nothing is computed twice in a different way, and nothing printed is read back.
+
+namespace hopsweep::client {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+    "table{border-collapse:collapse;font-size:0.85em;margin:0.5em 0}"
+    "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#eee}"
+    "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto}img{max-width:100%}"
+    ".note{color:#555;font-style:italic}figure{margin:1em 0}.wide{overflow-x:auto}";
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw CommandError("cannot write " + path.string());
+}
+
+// DIR and DIR/.report-plots (the PNGs before they are embedded).
+fs::path MakeDirectories(const std::string& out_dir) {
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw CommandError("cannot create report directory " + out_dir + (ec ? ": " + ec.message() : ": not a directory"));
+  }
+  fs::create_directories(dir / ".report-plots", ec);
+  if (ec) throw CommandError("cannot write in report directory " + out_dir + ": " + ec.message());
+  return dir;
+}
+
+// The correction surface: the given fit file, else one fitted now (when the cells allow), saved
+// as DIR/surface-fit.json.
+std::string SurfaceSection(const ReportCommand& c, const report::ReportData& data, const fs::path& dir,
+                           report::FigureEmbedder& figures, std::vector<std::string>& files) {
+  using report::Note;
+  const std::string html = "<h2>Correction surface</h2>\n";
+  if (!c.fit_path.empty()) {
+    try {
+      const analysis::FitFile fit = analysis::ReadFitFile(c.fit_path);
+      return html + Note("From " + c.fit_path + ".") + report::FitFileSection(data, fit, c.fit_path, figures);
+    } catch (const analysis::FitFileError& e) {
+      return html + Note("From " + c.fit_path + ".") + Note(e.what());
+    }
+  }
+  AnalysisCommand fit;
+  fit.sweep_id = c.sweep_id;
+  fit.db = c.db;
+  fit.fit_model = "surface";
+  try {
+    const SurfaceFitRun run = FitSurface(fit, data.optima);
+    if (run.file.surface->surface.axes.size() < 2) return html + Note("no surface: the cells vary in fewer than two of m, k, L, h.");
+    const fs::path saved = dir / "surface-fit.json";
+    analysis::WriteFitFile(saved.string(), run.file);
+    files.push_back("surface-fit.json");
+    return html + Note("Fitted for this report: hopsweep fit ID --model surface (lambda by GCV), saved as surface-fit.json.") +
+           report::FitFileSection(data, run.file, saved.string(), figures);
+  } catch (const UserError& e) {
+    return html + Note(std::string("no surface: ") + e.what());
+  }
+}
+
+// Everything below the spec: optima, errors, fits, figures and the surface.
+std::string AnalysisSections(const ReportCommand& c, const report::ReportData& data, const fs::path& dir,
+                             std::vector<std::string>& files) {
+  if (data.optima.empty()) {
+    WriteFile(dir / "errors.csv", "");
+    return "<h2>Optima</h2>\n" + report::Note("This sweep has no cell with a gait: no optima, errors, fits or plots.");
+  }
+  std::string errors_csv;
+  std::string html = report::OptimaSection(data.optima) + report::ErrorsSection(data.optima, errors_csv);
+  WriteFile(dir / "errors.csv", errors_csv);
+  files.push_back("errors.csv");
+  report::FigureEmbedder figures(dir / ".report-plots");
+  html += report::FitsSection(data.optima) + report::PlotsSection(data, figures);
+  return html + SurfaceSection(c, data, dir, figures, files);
+}
+
+}  // namespace
+
+Registered AddReport(CLI::App& sub) {
+  auto c = std::make_shared<ReportCommand>();
+  AddStoredSweepOptions(sub, c->sweep_id, c->db);
+  sub.add_option("--out", c->out_dir, "output directory (index.html and CSVs)")->required();
+  sub.add_option("--fit", c->fit_path, "fit file from hopsweep fit --out");
+  return Bind(c, RunReport);
+}
+
+int RunReport(const ReportCommand& c, std::ostream& out) {
+  RequireDatabase(c.db, "report");
+  if (c.out_dir.empty()) throw CommandError("report: give --out DIR");
+  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+  const report::ReportData data = report::LoadReportData(store, c.db, c.sweep_id);
+  if (!c.fit_path.empty() && !fs::is_regular_file(c.fit_path)) throw CommandError("cannot read fit file " + c.fit_path);
+  const fs::path dir = MakeDirectories(c.out_dir);
+
+  std::ostringstream samples;  // exactly `hopsweep query ID --db DB --format csv`
+  PrintStoredSamples(store, c.sweep_id, "", RowFormat::kCsv, samples);
+  WriteFile(dir / "samples.csv", samples.str());
+  WriteFile(dir / "optima.csv", report::OptimaCsv(data.optima));
+  std::vector<std::string> files = {"optima.csv", "samples.csv"};
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>hopsweep report " +
+                     report::Escape(c.sweep_id) + "</title><style>" + kStyle + "</style></head><body>\n" +
+                     report::SummarySection(data) + AnalysisSections(c, data, dir, files);
+  html += "<h2>Files</h2>\n<ul>";
+  for (const std::string& f : files) html += "<li>" + report::Escape(f) + "</li>";
+  html += "</ul>\n</body></html>\n";
+  WriteFile(dir / "index.html", html);
+  std::error_code ec;
+  fs::remove_all(dir / ".report-plots", ec);
+  out << "wrote " << (dir / "index.html").string() << " (" << data.optima.size() << " cells) and ";
+  for (std::size_t i = 0; i < files.size(); ++i) out << (i ? ", " : "") << files[i];
+  out << "\n";
+  return 0;
+}
+
+}  // namespace hopsweep::client

@@ -1,0 +1,193 @@
+#include "client/report/figures.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include "client/plot/cell_heatmaps.h"
+#include "client/plot/curves.h"
+#include "client/plot/fit_heatmaps.h"
+#include "client/plot/render.h"
+#include "client/plot/sweep_data.h"
+#include "client/report/html.h"
+#include "core/model/user_error.h"
+
+namespace hopsweep::client::report {
+namespace {
+
+using plot::FigureKind;
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string Text(const nlohmann::ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// "h = 0.57 m, ge = 50 rad/m, unlimited motor": a panel's fixed values, for its caption.
+std::string PlainLabel(const analysis::CellOptimum& o, const std::vector<std::string>& columns) {
+  std::string label;
+  for (const std::string& column : columns) {
+    const model::ParamField& field = *analysis::FindCellField(column);
+    const std::string value = analysis::CellText(o, field);
+    std::string text = column + " = " + value + (field.unit.empty() ? "" : " " + std::string(field.unit));
+    if (field.type == model::ParamType::kText) text = column + " " + value;
+    if (column == "vmax" && value.empty()) text = "unlimited motor";
+    label += (label.empty() ? "" : ", ") + text;
+  }
+  return label;
+}
+
+// The cells split by their values of `columns`: one group per combination of values, in the
+// order of the groups' first cells.
+std::vector<plot::SweepData> SplitBy(const plot::SweepData& cells, const std::vector<std::string>& columns) {
+  std::vector<std::vector<std::string>> keys;
+  std::vector<plot::SweepData> groups;
+  for (const analysis::CellOptimum& o : cells.optima) {
+    std::vector<std::string> key;
+    for (const std::string& column : columns) key.push_back(analysis::CellText(o, column));
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    const std::size_t g = static_cast<std::size_t>(it - keys.begin());
+    if (it == keys.end()) {
+      keys.push_back(key);
+      groups.emplace_back();
+    }
+    groups[g].optima.push_back(o);
+    groups[g].samples[o.cell_id] = plot::SamplesOf(cells, o);
+  }
+  return groups;
+}
+
+std::string Joined(const std::vector<std::string>& figures) {
+  std::string html;
+  for (const std::string& f : figures) html += f;
+  return html;
+}
+
+// The fewest columns whose values split the cells into groups of at most plot::kMaxCurves: the
+// varying column that does it with the fewest groups, else all of them but the first.
+std::vector<std::string> CurveSplit(const plot::SweepData& cells) {
+  if (cells.optima.size() <= plot::kMaxCurves) return {};
+  const std::vector<std::string> varying = plot::VaryingColumns(cells.optima);
+  std::vector<std::string> best;
+  std::size_t best_groups = SIZE_MAX;
+  for (const std::string& column : varying) {
+    const std::vector<plot::SweepData> groups = SplitBy(cells, {column});
+    const bool fit = std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
+    if (fit && groups.size() < best_groups) {
+      best = {column};
+      best_groups = groups.size();
+    }
+  }
+  if (best.empty() && varying.size() > 1) best.assign(varying.begin() + 1, varying.end());
+  return best;
+}
+
+// e_hat curves (or the motor plot), one figure per group when the cells are more than one
+// figure's legend can name.
+std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
+                         const std::string& caption, FigureEmbedder& figures) {
+  const std::vector<std::string> split = CurveSplit(cells);
+  std::vector<std::string> drawn;
+  for (const plot::SweepData& group : SplitBy(cells, split)) {
+    const plot::FigureRequest request{sweep_id, kind, "", "", "", split};
+    const std::string panel = split.empty() ? "" : ": " + PlainLabel(group.optima[0], split);
+    drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CurvePlot(request, group); },
+                                  caption + panel));
+  }
+  return Joined(drawn);
+}
+
+// An optimum or error heatmap over the two axes that vary first; one per combination of the
+// values of the other columns that vary.
+std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
+                           const std::string& caption, FigureEmbedder& figures) {
+  plot::FigureRequest request{sweep_id, kind, "", "", "", {}};
+  try {
+    std::tie(request.x_axis, request.y_axis) = plot::CellHeatmapAxes(request, cells);
+  } catch (const UserError& e) {
+    return Note(caption + ": not drawn: " + e.what());
+  }
+  for (const std::string& column : plot::VaryingColumns(cells.optima)) {
+    if (column != request.x_axis && column != request.y_axis) request.panel_columns.push_back(column);
+  }
+  std::vector<std::string> drawn;
+  for (const plot::SweepData& group : SplitBy(cells, request.panel_columns)) {
+    const std::string panel = request.panel_columns.empty() ? "" : ": " + PlainLabel(group.optima[0], request.panel_columns);
+    drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CellHeatmap(request, group); },
+                                  caption + panel));
+  }
+  return Joined(drawn);
+}
+
+}  // namespace
+
+std::string FigureEmbedder::Embed(const plot::FigureRequest& request, const std::function<Built()>& build,
+                                  const std::string& caption) {
+  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(count_++) + ".png");
+  try {
+    std::visit([&](const auto& figure) { plot::RenderFigure(request, figure, png.string()); }, build());
+  } catch (const UserError& e) {
+    return Note(caption + ": not drawn: " + e.what());
+  }
+  return Figure(ReadFile(png), caption);
+}
+
+std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
+  std::set<std::string> models;
+  bool motor = false;
+  for (const auto& o : data.optima) {
+    models.insert(analysis::ModelName(o));
+    motor = motor || o.motor_limited;
+  }
+  std::string html = "<h2>Plots</h2>\n";
+  for (const std::string& m : models) {
+    // Every figure is drawn per physics model: the models' curves would overlay, and a heatmap
+    // over cells needs the other columns fixed.
+    const plot::SweepData cells =
+        models.size() > 1 ? plot::SelectCells(data.cells, [&](const analysis::CellOptimum& o) { return analysis::ModelName(o) == m; })
+                          : data.cells;
+    const std::string tag = models.size() > 1 ? " (model " + m + ")" : "";
+    html += CurveFigures(data.sweep.id, FigureKind::kCurves, cells, "e_hat vs theta0 per cell, optimum marked" + tag, figures);
+    if (motor) {
+      html += CurveFigures(data.sweep.id, FigureKind::kMotor, cells, "motor-limited optimum, infeasible region shaded" + tag, figures);
+    }
+    html += HeatmapFigures(data.sweep.id, FigureKind::kOptimum, cells, "theta0,opt over two cell axes with Eq. (41) contours" + tag, figures);
+    html += HeatmapFigures(data.sweep.id, FigureKind::kErrors, cells, "relative error s of Eq. (41)" + tag, figures);
+  }
+  return html;
+}
+
+std::string FitFileSection(const ReportData& data, const analysis::FitFile& fit, const std::string& path,
+                           FigureEmbedder& figures) {
+  const nlohmann::ordered_json j = analysis::ToJson(fit);
+  std::vector<Row> rows;
+  for (const char* key : {"fit", "sweep_id", "solver", "against", "cells", "rms_relative_residual", "max_abs_relative_residual"}) {
+    rows.push_back({key, Text(j[key])});
+  }
+  for (const analysis::FitCoefficient& c : fit.coefficients) {
+    rows.push_back({c.name, Text(c.value) + " +- " + Text(c.stderr_value)});
+  }
+  if (fit.surface) {
+    for (const char* key : {"physics_model", "lambda", "lambda_chosen_by", "gcv_score", "effective_dof", "loo_rms_relative"}) {
+      rows.push_back({std::string("surface.") + key, Text(j["surface"][key])});
+    }
+  }
+  for (const std::string& d : fit.dropped_terms) rows.push_back({"dropped", d});
+  std::string html = HtmlTable({"field", "value"}, rows);
+  auto figure = [&](FigureKind kind, const std::string& caption) {
+    const plot::FigureRequest request{data.sweep.id, kind, "", "", path, {}};
+    return figures.Embed(request, [&]() -> FigureEmbedder::Built {
+      plot::CheckFitOfSweep(request, fit);
+      if (kind == FigureKind::kSurface) return plot::SurfaceHeatmap(request, fit);
+      return plot::ResidualHeatmap(request, fit);
+    }, caption);
+  };
+  if (fit.surface) html += figure(FigureKind::kSurface, "fitted correction surface");
+  html += figure(FigureKind::kResiduals, "residuals of the fit");
+  return html;
+}
+
+}  // namespace hopsweep::client::report

@@ -1,0 +1,317 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client/cli/cli.h"
+#include "core/spec/point_key.h"
+#include "core/spec/sweep_spec.h"
+#include "core/store/results_store.h"
+#include "tests/client/sweep_rows.h"
+#include "tests/scratch_dir.h"
+#include "tests/test_tolerances.h"
+#include "core/model/analytic.h"
+#include "core/model/sample_fields.h"
+
+// `hopsweep plot` and `hopsweep report` on small databases written here through ResultsStore,
+// with made-up but well-shaped results: e_hat a parabola in theta0 around 1.2 x the
+// prefactor-free optimum, and (Fig. 6 spec) a peak voltage rising with theta0.
+
+namespace hopsweep::client {
+namespace {
+
+using hopsweep::testing::kDeg;
+using hopsweep::testing::ScratchDir;
+namespace fs = std::filesystem;
+
+constexpr double kVoltsPerDeg = 2.0;  // made-up v_peak slope; V_max = 48 V is crossed at 24 deg
+constexpr double kVoltsAtZero = 0.0;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Rows of one of our CSVs (numbers and plain words, no quoting) by column name.
+std::vector<std::map<std::string, std::string>> CsvRows(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The optimum WriteSweep plants for a cell: 1.2 x (m g h_d / (k L^2))^(1/4), deg.
+double PlantedOptimumDeg(const std::map<std::string, std::string>& row) {
+  model::RobotParams robot;
+  robot.mass_kg = std::stod(row.at("m"));
+  robot.stiffness_N_per_m = std::stod(row.at("k"));
+  robot.leg_length_m = std::stod(row.at("L"));
+  return model::kPrefactorEq41 * *model::PrefactorFreeOptimum(robot, std::stod(row.at("h"))) / kDeg;
+}
+
+// optima.csv prints 10 significant digits; the refinement itself is exact to ~1e-12 deg (the
+// parabola through three points of an exact parabola, see analysis/cell_optima_test.cc).
+constexpr double kPrintedTenDigits = 1e-9;
+// s = 100 (theta - theta_formula) / theta of angles exact to ~1e-12 relative (errors.csv prints
+// 12 digits): 1e-10 % points; 1e-8 bounds it.
+constexpr double kPlantedS = 1e-8;
+
+std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+// Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_periodic_gait"
+// everywhere.
+void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true) {
+  const spec::SweepSpec spec = spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + spec_file, {});
+  store::ResultsStore store(db, store::ResultsStore::Access::kWrite);
+  store.CreateSweep(testing::DoneSweepRow(id, spec));
+  std::vector<store::RecordedSample> batch;
+  for (std::uint64_t idx = 0; idx < spec.total_points; ++idx) {
+    const spec::Point point = spec::PointAt(spec, idx);
+    store::RecordedSample s;
+    s.idx = idx;
+    s.params = point.params;
+    s.gait = point.gait;
+    const double theta_deg = point.gait.touchdown_angle_rad / kDeg;
+    const double opt_deg = model::kPrefactorEq41 * *model::PrefactorFreeOptimum(point.params.robot, point.gait.apex_height_m) / kDeg;
+    const double v_peak = kVoltsAtZero + kVoltsPerDeg * theta_deg;
+    const auto vmax = point.params.motor.max_voltage_V;
+    const bool saturates = vmax && v_peak > *vmax;
+    s.status = !gait ? model::SampleStatus::kNoPeriodicGait
+               : saturates ? model::SampleStatus::kMotorSaturates : model::SampleStatus::kOk;
+    s.message = s.status == model::SampleStatus::kOk ? "" : "made up";
+    s.values.assign(model::SampleFields().size(), 1.0);
+    s.values[model::SampleFieldIndex("ehat")] = 5.0 + 0.01 * (theta_deg - opt_deg) * (theta_deg - opt_deg);
+    s.values[model::SampleFieldIndex("v_peak")] = v_peak;
+    s.values[model::SampleFieldIndex("feasible_stance")] = saturates ? 0.0 : 1.0;
+    s.values[model::SampleFieldIndex("feasible_td")] = saturates ? 0.0 : 1.0;
+    s.wall_time_us = 1.0;
+    batch.push_back(s);
+  }
+  store.Record(id, {"worker-1", "host", "test"}, batch);
+}
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "hopsweep");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+class PlotReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    db_ = dir_.path() + "/sweeps.db";
+    WriteSweep(db_, "t1", "paper-table1.toml");
+    WriteSweep(db_, "f6", "paper-fig6.toml");
+  }
+  ScratchDir dir_;
+  std::string db_;
+};
+
+TEST_F(PlotReportTest, EveryDataPlotKindWritesAPng) {
+  const std::vector<std::vector<std::string>> plots = {
+      {"plot", "t1", "curves", "--db", db_, "--out", dir_.path() + "/curves.png", "--where", "model = 'full'"},
+      {"plot", "t1", "optimum", "--db", db_, "--out", dir_.path() + "/optimum.png", "--where", "model = 'full'"},
+      {"plot", "t1", "errors", "--db", db_, "--out", dir_.path() + "/errors.svg", "--where", "model = 'slip'", "--x", "k", "--y", "m"},
+      {"plot", "f6", "motor", "--db", db_, "--out", dir_.path() + "/motor.png"}};
+  for (const auto& args : plots) {
+    const Result r = Cli(args);
+    ASSERT_EQ(r.code, 0) << args[2] << ": " << r.err;
+    EXPECT_NE(r.out.find("wrote"), std::string::npos);
+  }
+  EXPECT_EQ(ReadFile(dir_.path() + "/motor.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_NE(ReadFile(dir_.path() + "/errors.svg").find("<svg"), std::string::npos);
+}
+
+TEST_F(PlotReportTest, BadKindAxisOrUnfixedColumnExitsTwoAndWritesNothing) {
+  const std::string out = dir_.path() + "/bad.png";
+  Result r = Cli({"plot", "t1", "histogram", "--db", db_, "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("kind = histogram"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("curves|optimum|errors|motor|surface|residuals"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "optimum", "--db", db_, "--out", out, "--x", "mass", "--where", "model = 'full'"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--x = mass"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "optimum", "--db", db_, "--out", out});  // model takes two values
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("column model takes 2 values (full, slip)"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "motor", "--db", db_, "--out", out});  // no V_max in Table 1
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("vmax"), std::string::npos) << r.err;
+  r = Cli({"plot", "t1", "curves", "--db", db_, "--out", dir_.path() + "/bad.jpg"});
+  EXPECT_EQ(r.code, 2);
+  r = Cli({"plot", "t1", "surface", "--db", db_, "--out", out});  // no --fit
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir_.path() + "/bad.jpg"));
+}
+
+// A small surface fit file of sweep t1, written by hand: 3 x 2 nodes over (m, k), 3 residuals.
+void WriteHandWrittenSurfaceFit(const std::string& fit) {
+  std::ofstream(fit) << R"({"format": "hopsweep-fit", "version": 1, "fit": "surface", "sweep_id": "t1",
+    "database": "x.db", "solver": "spqr", "against": "prefactor_free", "cells": 3, "coefficients": [],
+    "dropped_terms": ["L: constant"],
+    "surface": {"axes": [{"name": "m", "nodes": [5, 20, 30]}, {"name": "k", "nodes": [4000, 20000]}],
+                "physics_model": "full", "correction": [1.21, 1.20, 1.23, 1.22, 1.24, 1.23],
+                "lambda": 0.01, "lambda_chosen_by": "gcv", "gcv_score": 1e-5, "effective_dof": 4, "loo_rms_relative": 0.007},
+    "residuals": [{"model": "full", "m": 5, "k": 4000, "L": 0.5, "h": 0.7, "theta_num_deg": 21.9, "theta_fit_deg": 21.8, "relative": 0.004},
+                  {"model": "full", "m": 30, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 23.1, "theta_fit_deg": 23.2, "relative": -0.004},
+                  {"model": "full", "m": 20, "k": 20000, "L": 0.5, "h": 0.7, "theta_num_deg": 20.8, "theta_fit_deg": 20.8, "relative": 0.0}],
+    "rms_relative_residual": 0.003, "max_abs_relative_residual": 0.004})";
+}
+
+TEST_F(PlotReportTest, SurfaceAndResidualsFromAHandWrittenFitFile) {
+  const std::string fit = dir_.path() + "/fit.json";
+  WriteHandWrittenSurfaceFit(fit);
+  for (const char* kind : {"surface", "residuals"}) {
+    const std::string out = dir_.path() + "/" + kind + ".png";
+    const Result r = Cli({"plot", "t1", kind, "--db", db_, "--fit", fit, "--out", out});
+    ASSERT_EQ(r.code, 0) << kind << ": " << r.err;
+    EXPECT_GT(fs::file_size(out), 5000u);  // a drawn page, not an empty one (see plot_test.cc)
+  }
+  // A fit of another sweep is refused.
+  const Result r = Cli({"plot", "f6", "surface", "--db", db_, "--fit", fit, "--out", dir_.path() + "/x.png"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is for sweep t1"), std::string::npos) << r.err;
+}
+
+TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
+  const std::string out = dir_.path() + "/report";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  for (const char* section : {"<h1>Sweep t1</h1>", "<h2>Spec</h2>", "<h2>Per-cell optima</h2>",
+                              "Errors of the paper", "<h3>Summary of s (%)</h3>", "<h3>global</h3>",
+                              "<h3>powerlaw</h3>", "<h2>Plots</h2>", "<h2>Correction surface</h2>"}) {
+    EXPECT_NE(html.find(section), std::string::npos) << section;
+  }
+  EXPECT_NE(html.find("paper-table1"), std::string::npos);       // the spec text, escaped
+  EXPECT_NE(html.find("&quot;slip&quot;"), std::string::npos);
+  // curves, optimum and errors for each of the two physics models, plus the surface and residuals.
+  EXPECT_GE(Count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), 6u);
+  EXPECT_EQ(Count(html, "http://") + Count(html, "https://") + Count(html, "src=\"http"), 0u);
+  EXPECT_EQ(Lines(ReadFile(out + "/samples.csv")), 733u); // header + 732 points
+  // Every cell's optimum is the planted one, 1.2 x the prefactor-free angle: e_hat is an exact
+  // parabola there, which the refinement through three grid points recovers.
+  const std::vector<std::map<std::string, std::string>> optima = CsvRows(ReadFile(out + "/optima.csv"));
+  ASSERT_EQ(optima.size(), 12u);
+  for (const auto& row : optima) {
+    const double planted = PlantedOptimumDeg(row);
+    EXPECT_NEAR(std::stod(row.at("theta0_opt_deg")), planted, kPrintedTenDigits * planted) << row.at("m");
+    EXPECT_NEAR(std::stod(row.at("ehat_min")), 5.0, kPrintedTenDigits * 5.0);
+    EXPECT_EQ(row.at("on_edge"), "no");
+  }
+  // So Eq. (41) is exact for each, and the prefactor-free form is low by 100 (1 - 1/1.2) %.
+  const std::vector<std::map<std::string, std::string>> errors = CsvRows(ReadFile(out + "/errors.csv"));
+  ASSERT_EQ(errors.size(), 12u);
+  for (const auto& row : errors) {
+    EXPECT_NEAR(std::stod(row.at("s_eq41")), 0.0, kPlantedS);
+    EXPECT_NEAR(std::stod(row.at("s_prefactor_free")), 100.0 * (1.0 - 1.0 / 1.2), kPlantedS);
+  }
+  // The page shows those numbers to 5 digits: the summary's mean of s is 16.667 % over all cells.
+  EXPECT_NE(html.find("<tr><td>all</td><td>12</td><td>16.667</td>"), std::string::npos);
+  EXPECT_GE(Count(html, "<td>16.667</td>"), 12u);
+  EXPECT_FALSE(fs::exists(out + "/.report-plots"));
+}
+
+TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotor) {
+  // examples/paper.toml: per physics model 8 robots (h = 0.57 m once, 0.7 m seven times) with
+  // two motors each; the heatmaps go over m and k, so h and the motor make the panels.
+  WriteSweep(db_, "paper", "paper.toml");
+  const std::string out = dir_.path() + "/paper-report";
+  const Result r = Cli({"report", "paper", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_EQ(html.find("not drawn"), std::string::npos);
+  for (const char* model : {"full", "slip"}) {
+    const std::string optimum = std::string("<figcaption>theta0,opt over two cell axes with Eq. (41) contours (model ") + model + "): ";
+    const std::string errors = std::string("<figcaption>relative error s of Eq. (41) (model ") + model + "): ";
+    EXPECT_EQ(Count(html, optimum), 4u) << model;
+    EXPECT_EQ(Count(html, errors), 4u) << model;
+    for (const char* panel : {"h = 0.57 m, ge = 20 rad/m, vmax = 48 V", "h = 0.57 m, ge = 50 rad/m, unlimited motor",
+                              "h = 0.7 m, ge = 20 rad/m, vmax = 48 V", "h = 0.7 m, ge = 50 rad/m, unlimited motor"}) {
+      EXPECT_NE(html.find(optimum + panel + "</figcaption>"), std::string::npos) << model << ": " << panel;
+    }
+  }
+}
+
+TEST_F(PlotReportTest, ReportOfAGivenFitFileShowsItsSummaryAndPlots) {
+  const std::string fit = dir_.path() + "/fit.json";
+  WriteHandWrittenSurfaceFit(fit);
+  const std::string out = dir_.path() + "/report-fit";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", out, "--fit", fit});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("From " + fit + "."), std::string::npos);
+  EXPECT_NE(html.find("<td>surface.lambda</td><td>0.01</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>dropped</td><td>L: constant</td>"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"fitted correction surface\""), std::string::npos);
+  EXPECT_NE(html.find("alt=\"residuals of the fit\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/surface-fit.json"));  // given, not fitted for the report
+}
+
+TEST_F(PlotReportTest, MotorSweepReportShowsTheMotorPlot) {
+  const std::string out = dir_.path() + "/report6";
+  const Result r = Cli({"report", "f6", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("alt=\"motor-limited optimum"), std::string::npos);
+}
+
+TEST_F(PlotReportTest, SweepWithoutGaitCellsStillGetsAReport) {
+  // Its own database: a store keeps the first result of a point, and f6 has the same points.
+  const std::string db = dir_.path() + "/nogait.db";
+  WriteSweep(db, "none", "paper-fig6.toml", /*gait=*/false);
+  const std::string out = dir_.path() + "/empty";
+  const Result r = Cli({"report", "none", "--db", db, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_NE(html.find("no cell with a gait"), std::string::npos);
+  EXPECT_EQ(Lines(ReadFile(out + "/samples.csv")), 203u);  // header + 202 points
+}
+
+TEST_F(PlotReportTest, UncreatableDirectoryExitsTwo) {
+  const std::string blocker = dir_.path() + "/file";
+  std::ofstream(blocker) << "x";
+  const Result r = Cli({"report", "t1", "--db", db_, "--out", blocker + "/sub"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot create report directory"), std::string::npos) << r.err;
+  EXPECT_EQ(Cli({"report", "nope", "--db", db_, "--out", dir_.path() + "/r"}).code, 2);
+  EXPECT_FALSE(fs::exists(dir_.path() + "/r"));
+}
+
+}  // namespace
+}  // namespace hopsweep::client
