@@ -1,6 +1,7 @@
 # hopsweep_client: the `hopsweep` command line (parsing, commands, reports); main.cc is thin.
 add_subdirectory(analysis)
 add_subdirectory(plot)
+add_subdirectory(serve)
 add_library(hopsweep_client
   analysis_commands.cc
   cli.cc
@@ -30,7 +31,7 @@ add_library(hopsweep_client
 )
 target_include_directories(hopsweep_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis hopsweep_plot CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_model hopsweep_spec hopsweep_store hopsweep_coordinator hopsweep_dds hopsweep_analysis hopsweep_plot hopsweep_serve CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hopsweep_warnings)
 
 add_executable(hopsweep main.cc)

@@ -6,6 +6,7 @@
 
 #include "client/command_error.h"
 #include "client/commands.h"
+#include "client/serve/serve_command.h"
 #include "core/spec/spec_error.h"
 #include "core/store/where_filter.h"
 #include "core/model/validation_error.h"
@@ -141,6 +142,9 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   predict_app->add_option("--r", predict.motor.resistance_ohm, "motor resistance, ohm (default 4)");
   predict_app->add_flag("--json", predict.json, "print one JSON object");
 
+  serve::ServeCommand serve;
+  CLI::App* serve_app = serve::AddServeCommand(app, serve);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -158,6 +162,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   std::ostringstream buffer;
   try {
     int code = 0;
+    if (serve_app->parsed()) return serve::RunServe(serve, out);  // long-running: prints as it goes
     if (sample_app->parsed()) code = RunSample(sample, buffer);
     if (optimum_app->parsed()) {
       if (!optimum_surface.sweep_id.empty()) code = RunSweepOptima(optimum_surface, buffer);

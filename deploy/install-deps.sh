@@ -16,10 +16,15 @@ packages=(
   libsqlite3-dev sqlite3 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   # plotting
   libplplot-dev plplot-driver-cairo
+  # hopsweep serve: the dashboard's HTTP server (header-only, SSE via chunked responses)
+  libcpp-httplib-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for integration tests; bc for the benchmark scripts
   iproute2 util-linux procps bc
+  # the dashboard's browser test (serve_test): headless Chromium driven by Selenium from
+  # Debian's own python3 (/usr/bin/python3), ChromeDriver matching the browser
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

@@ -1,0 +1,50 @@
+# hopsweep_serve: `hopsweep serve`, the live web dashboard (docs/dashboard.md) on cpp-httplib
+# (Debian libcpp-httplib-dev). Its JS and CSS live in assets/ and are compiled in at build time
+# (embed_assets.cmake writes serve_assets.cc into the build tree; never committed).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(tomlplusplus REQUIRED)
+
+set(HOPSWEEP_SERVE_ASSETS
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js)
+set(HOPSWEEP_SERVE_ASSETS_CC ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc)
+add_custom_command(OUTPUT ${HOPSWEEP_SERVE_ASSETS_CC}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${HOPSWEEP_SERVE_ASSETS}" -DOUT=${HOPSWEEP_SERVE_ASSETS_CC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  DEPENDS ${HOPSWEEP_SERVE_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  COMMENT "Embedding the dashboard's assets"
+  VERBATIM)
+
+add_library(hopsweep_serve
+  api_handlers.cc
+  dashboard.cc
+  db_progress.cc
+  html_escape.cc
+  html_pages.cc
+  html_render.cc
+  http_server.cc
+  http_types.cc
+  live_board.cc
+  live_progress.cc
+  plot_panels.cc
+  request_params.cc
+  routes.cc
+  sample_query.cc
+  serve_command.cc
+  server_limits.cc
+  sse.cc
+  static_assets.cc
+  store_pool.cc
+  sweep_json_views.cc
+  sweep_views.cc
+  views_cache.cc
+  ${HOPSWEEP_SERVE_ASSETS_CC}
+)
+target_include_directories(hopsweep_serve PUBLIC ${PROJECT_SOURCE_DIR})
+# hopsweep_client and hopsweep_serve need each other until the CLI is split into one program per
+# command (cli.cc registers serve; the views call the analysis commands): CMake repeats the two
+# static libraries on the link line.
+target_link_libraries(hopsweep_serve
+  PUBLIC hopsweep_client hopsweep_store hopsweep_dds nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::CPP_HTTPLIB tomlplusplus::tomlplusplus hopsweep_warnings)

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "client/serve/sweep_views.h"
+
+// Pieces of the dashboard's HTML: the page frame, tables and figures. Every piece of text
+// that comes from a user or the database goes through EscapeHtml here.
+
+namespace hopsweep::serve {
+
+struct PageFrame {
+  std::string title;       // text, escaped here
+  std::string page;        // data-page: sweeps | sweep | query (the JS's switch)
+  std::string sweep_id;    // data-sweep, when the page is about one
+  bool control = false;    // data-control: submit/cancel shown
+};
+
+std::string RenderPage(const PageFrame& frame, const std::string& main_html);
+
+// One JSON cell as table text: numbers to 6 significant digits, booleans yes/no, null empty.
+std::string CellText(const nlohmann::json& cell);
+
+// A <table> of rows [offset, offset + limit) of `table` (all when limit is 0), with th
+// data-col attributes the JS sorts by.
+std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset = 0,
+                        std::size_t limit = 0);
+
+// A <figure> per drawn plot (an <img> of its SVG URL), a note for each one not drawn.
+std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>& plots, double version);
+
+std::string RenderFits(const std::vector<FitView>& fits);
+
+// Unix time as "YYYY-MM-DD HH:MM:SS UTC"; "" for 0.
+std::string FormatTime(double unix_s);
+
+}  // namespace hopsweep::serve

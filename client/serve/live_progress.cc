@@ -1,0 +1,181 @@
+#include "client/serve/live_progress.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <mutex>
+#include <thread>
+
+#include "client/control_client.h"
+#include "idl/hopsweepPubSubTypes.h"
+#include "idl/participant.h"
+#include "idl/topics.h"
+
+namespace hopsweep::serve {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// Decodes progress messages and hands them to the board; nothing else on the DDS thread.
+class ProgressListener : public fdds::DataReaderListener {
+ public:
+  explicit ProgressListener(LiveBoard& board) : board_(board) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    msg::Progress m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || m.protocol_version() != msg::PROTOCOL_VERSION) continue;
+      SweepLiveState s;
+      s.sweep_id = m.sweep_id();
+      s.name = m.name();
+      s.state = m.state();
+      s.total = m.total();
+      s.done = m.done();
+      s.failed = m.failed();
+      s.duplicates = m.duplicates();
+      s.quarantined_jobs = m.quarantined_jobs();
+      s.workers_alive = m.workers_alive();
+      s.samples_per_s = m.samples_per_s();
+      s.eta_s = m.eta_s();
+      s.message = m.message();
+      s.source = ProgressSource::kLive;
+      s.received_at_s = UnixNow();
+      board_.Publish(std::move(s));
+    }
+  }
+
+ private:
+  LiveBoard& board_;
+};
+
+// How often the workers' status is asked for while someone looks, and for how long after.
+constexpr double kStatusPeriodS = 2.0;
+constexpr double kStatusInterestS = 30.0;
+
+WorkersView ParseStatus(const client::ControlAnswer& answer) {
+  WorkersView view;
+  view.fetched_at_s = UnixNow();
+  if (!answer.ok || answer.bodies.empty()) {
+    view.reason = answer.ok ? "empty status reply" : answer.error;
+    return view;
+  }
+  const nlohmann::json body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
+  if (body.is_discarded()) {
+    view.reason = "status reply is not JSON";
+    return view;
+  }
+  if (body.contains("workers_alive") && body["workers_alive"].is_number_unsigned()) {
+    view.workers_alive = body["workers_alive"].get<std::uint32_t>();
+  }
+  if (!body.contains("workers") || !body["workers"].is_array()) {
+    view.reason = "this coordinator's status reply has no per-worker rows";
+    return view;
+  }
+  view.available = true;
+  view.workers = body["workers"];
+  return view;
+}
+
+}  // namespace
+
+struct LiveLink::Impl {
+  Impl(const LiveConfig& config, LiveBoard& board)
+      : dds_config(dds::ResolveConfig({config.dds_profile, config.domain})),
+        timeout(static_cast<int>(config.timeout_s * 1000)),
+        listener(board),
+        participant(std::make_unique<dds::Participant>(dds_config, "hopsweep serve")) {
+    progress_reader = participant->CreateReader(
+        participant->TopicFor(dds::kProgressTopic, new msg::ProgressPubSubType()), &listener);
+    status_thread = std::thread([this] { RefreshStatus(); });
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard lock(status_mutex);
+      stopping = true;
+    }
+    status_wake.notify_all();
+    status_thread.join();
+    participant.reset();  // before the listener it calls
+  }
+
+  // One ControlClient, made on first use (its participant discovers the coordinator once).
+  client::ControlAnswer Ask(const std::string& command, const std::string& id, const std::string& argument) {
+    std::lock_guard lock(control_mutex);
+    try {
+      if (!control) control = std::make_unique<client::ControlClient>(dds_config, timeout);
+      return control->Request(command, id, argument);
+    } catch (const std::exception& e) {
+      client::ControlAnswer failed;
+      failed.error = e.what();
+      return failed;
+    }
+  }
+
+  void RefreshStatus() {
+    std::unique_lock lock(status_mutex);
+    while (!stopping) {
+      if (UnixNow() - status_asked_at < kStatusInterestS) {
+        lock.unlock();
+        WorkersView view = ParseStatus(Ask("status", "", ""));
+        lock.lock();
+        status = std::move(view);
+      }
+      status_wake.wait_for(lock, std::chrono::duration<double>(kStatusPeriodS), [&] { return stopping || kick; });
+      kick = false;
+    }
+  }
+
+  dds::DdsConfig dds_config;
+  std::chrono::milliseconds timeout;
+  ProgressListener listener;
+  std::unique_ptr<dds::Participant> participant;
+  fdds::DataReader* progress_reader = nullptr;
+
+  std::mutex control_mutex;
+  std::unique_ptr<client::ControlClient> control;
+
+  std::mutex status_mutex;
+  std::condition_variable status_wake;
+  bool stopping = false;
+  bool kick = false;  // someone asked after a quiet spell: refresh now
+  double status_asked_at = 0;
+  WorkersView status{false, "asking the coordinator", nlohmann::json::array(), std::nullopt, 0};
+  std::thread status_thread;
+};
+
+LiveLink::LiveLink(const LiveConfig& config, LiveBoard& board) : impl_(std::make_unique<Impl>(config, board)) {}
+LiveLink::~LiveLink() = default;
+
+int LiveLink::domain_id() const { return impl_->participant->domain_id(); }
+
+ControlOutcome LiveLink::Submit(const std::string& origin, const std::string& spec_text) {
+  const client::ControlAnswer answer = impl_->Ask("submit", origin, spec_text);
+  ControlOutcome out{answer.ok, answer.error, nullptr};
+  if (answer.ok && !answer.bodies.empty()) out.body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
+  return out;
+}
+
+ControlOutcome LiveLink::Cancel(const std::string& sweep_id) {
+  const client::ControlAnswer answer = impl_->Ask("cancel", sweep_id, "");
+  return {answer.ok, answer.error, nlohmann::json::object()};
+}
+
+WorkersView LiveLink::Workers() {
+  bool first = false;
+  WorkersView view;
+  {
+    std::lock_guard lock(impl_->status_mutex);
+    first = UnixNow() - impl_->status_asked_at >= kStatusInterestS;
+    impl_->kick = impl_->kick || first;
+    impl_->status_asked_at = UnixNow();
+    view = impl_->status;
+  }
+  if (first) impl_->status_wake.notify_all();  // wake the refresh now, not at its next period
+  return view;
+}
+
+}  // namespace hopsweep::serve

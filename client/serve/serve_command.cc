@@ -1,0 +1,140 @@
+#include "client/serve/serve_command.h"
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <pthread.h>
+#include <random>
+#include <thread>
+
+#include "client/command_error.h"
+#include "client/serve/db_progress.h"
+#include "client/serve/http_server.h"
+#include "client/serve/live_progress.h"
+#include "client/serve/sweep_views.h"
+
+namespace hopsweep::serve {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string NewToken() {
+  std::random_device random;  // /dev/urandom
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string token;
+  for (int i = 0; i < 32; ++i) token += kHex[random() & 15];
+  return token;
+}
+
+std::string ReadToken(const std::string& path) {
+  std::ifstream in(path);
+  std::string token;
+  if (!in || !std::getline(in, token)) throw client::CommandError("cannot read a token from --token-file " + path);
+  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
+  if (token.size() < 16) {
+    throw client::CommandError("--token-file " + path + ": the token has " + std::to_string(token.size()) +
+                               " characters; at least 16 are needed");
+  }
+  return token;
+}
+
+// A private folder for the renderer's files, removed with everything in it at the end.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "hopsweep-serve.XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw client::CommandError("cannot create a scratch folder in " + fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+bool WantsLive(const ServeCommand& c) {
+  if (c.no_live) return false;
+  return c.domain >= 0 || !c.dds_profile.empty() || std::getenv("HOPSWEEP_DOMAIN") != nullptr;
+}
+
+}  // namespace
+
+CLI::App* AddServeCommand(CLI::App& app, ServeCommand& c) {
+  CLI::App* serve = app.add_subcommand("serve", "A live web dashboard of a results database");
+  serve->add_option("--db", c.db, "results database (read only)")->required();
+  serve->add_option("--listen", c.listen, "HOST:PORT to listen on (default 127.0.0.1:8080; port 0: any free)");
+  serve->add_flag("--allow-control", c.allow_control, "let the page submit and cancel sweeps, with a bearer token");
+  serve->add_option("--token-file", c.token_file, "with --allow-control: read the token from this file's first line");
+  serve->add_option("--domain", c.domain, "DDS domain of the coordinator (default $HOPSWEEP_DOMAIN): live progress");
+  serve->add_option("--dds-profile", c.dds_profile, "Fast DDS XML profile file");
+  serve->add_flag("--no-live", c.no_live, "never join DDS: progress from the database only");
+  serve->add_option("--timeout", c.timeout_s, "seconds to wait for the coordinator's answer (default 10)");
+  serve->add_option("--threads", c.limits.threads, "HTTP threads (default 16)");
+  serve->add_option("--max-live-clients", c.limits.max_live_clients, "open live views at once (default 8)");
+  serve->add_option("--cache-sweeps", c.limits.cache_sweeps, "sweeps whose tables and plots are kept (default 4)");
+  serve->add_option("--recompute-interval", c.limits.recompute_interval_s,
+                    "s between recomputations of a running sweep's tables and plots (default 5)");
+  return serve;
+}
+
+int RunServe(const ServeCommand& c, std::ostream& out) {
+  Validate(c.limits);
+  const ListenAddress address = ParseListen(c.listen);
+  if (!c.token_file.empty() && !c.allow_control) throw client::CommandError("--token-file needs --allow-control");
+  if (!fs::is_regular_file(c.db)) throw client::CommandError("no results database at --db " + c.db);
+  // Every thread started from here on inherits the mask; one thread takes the signals.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  ScratchDir scratch;
+  StorePool pool(c.db, static_cast<std::size_t>(c.limits.threads) + 2);
+  LiveBoard board;
+  std::unique_ptr<LiveLink> live;
+  if (WantsLive(c)) live = std::make_unique<LiveLink>(LiveConfig{c.dds_profile, c.domain, c.timeout_s}, board);
+  DatabaseProgress db_progress(pool, board);
+  const std::string db = c.db, dir = scratch.path();
+  ViewsCache views(pool, board, [db, dir](store::ResultsStore& store, const std::string& id, bool ended) {
+    ViewInputs in;
+    in.db_path = db;
+    in.sweep_id = id;
+    in.scratch_dir = dir;
+    in.fit_surface = ended;
+    return BuildSweepViews(store, in);
+  }, c.limits);
+  ServeContext context{pool, views, board, live.get(), c.limits, {c.allow_control, ""}, address.host};
+  if (c.allow_control) context.control.token = c.token_file.empty() ? NewToken() : ReadToken(c.token_file);
+
+  HttpServer server(context, c.limits);
+  const int port = server.Bind(address);
+  const std::string host = address.host.find(':') != std::string::npos ? "[" + address.host + "]" : address.host;
+  out << "hopsweep serve: http://" << host << ":" << port << "/ on " << c.db << " ("
+      << (c.allow_control ? "control enabled" : "read-only") << "; "
+      << (live ? "live progress on DDS domain " + std::to_string(live->domain_id()) : std::string("progress from the database"))
+      << ")\n";
+  if (c.allow_control && c.token_file.empty()) out << "control token: " << context.control.token << "\n";
+  out.flush();
+
+  std::thread stopper([&] {
+    int signal = 0;
+    sigwait(&stop_signals, &signal);
+    board.Shutdown();  // open event streams end at once
+    server.Stop();
+  });
+  server.Run();
+  if (!board.shut_down()) pthread_kill(stopper.native_handle(), SIGTERM);  // Run ended on its own
+  stopper.join();
+  out << "hopsweep serve: stopped\n";
+  return 0;
+}
+
+}  // namespace hopsweep::serve

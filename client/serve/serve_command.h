@@ -1,0 +1,37 @@
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "client/serve/server_limits.h"
+
+namespace CLI {
+class App;
+}
+
+// `hopsweep serve --db FILE [--listen 127.0.0.1:8080]`: the live web dashboard (docs/dashboard.md).
+// Reads the database read-only (alongside a running coordinator); with a DDS domain it also
+// follows the coordinator's progress and workers; with --allow-control it submits and cancels
+// sweeps for requests that carry the bearer token.
+
+namespace hopsweep::serve {
+
+struct ServeCommand {
+  std::string db;
+  std::string listen = "127.0.0.1:8080";  // port 0: any free port
+  bool allow_control = false;
+  std::string token_file;  // --allow-control: the token's first line; empty: a new random token, printed
+  std::string dds_profile;
+  int domain = -1;          // < 0: $HOPSWEEP_DOMAIN; no live progress when neither is set nor a profile given
+  bool no_live = false;     // --no-live: never join DDS
+  double timeout_s = 10;    // control requests to the coordinator
+  ServerLimits limits;
+};
+
+// Registers `serve` and its flags on `app`; the returned subcommand is parsed() when chosen.
+CLI::App* AddServeCommand(CLI::App& app, ServeCommand& command);
+
+// Serves until SIGINT or SIGTERM; writes the address (and a new token) to `out` at once.
+int RunServe(const ServeCommand& command, std::ostream& out);
+
+}  // namespace hopsweep::serve

@@ -1,0 +1,28 @@
+#include "client/serve/static_assets.h"
+
+namespace hopsweep::serve {
+namespace {
+
+std::string_view ContentType(std::string_view name) {
+  auto ends = [&](std::string_view ext) {
+    return name.size() >= ext.size() && name.substr(name.size() - ext.size()) == ext;
+  };
+  if (ends(".js")) return "text/javascript; charset=utf-8";
+  if (ends(".css")) return "text/css; charset=utf-8";
+  if (ends(".svg")) return "image/svg+xml";
+  return "application/octet-stream";
+}
+
+}  // namespace
+
+std::optional<StaticAsset> FindAsset(std::string_view name) {
+  for (std::size_t i = 0; i < kEmbeddedFileCount; ++i) {
+    const EmbeddedFile& f = kEmbeddedFiles[i];
+    if (name == f.name) {
+      return StaticAsset{f.name, ContentType(name), {reinterpret_cast<const char*>(f.data), f.size}};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace hopsweep::serve
