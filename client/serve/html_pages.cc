@@ -116,7 +116,8 @@ HttpReply SweepPage(ServeContext& cx, const std::string& id) {
           EscapeHtml(views ? "computed from " + std::to_string(views->done) + " stored points at " +
                                  FormatTime(views->computed_at_s)
                            : "tables and plots are being computed") + "</p>\n";
-  const std::size_t limit = cx.limits.default_page_rows;
+  // A screenful per table on the page; the API's default page is larger.
+  const std::size_t limit = std::min<std::size_t>(25, cx.limits.default_page_rows);
   html += "<h2>Per-cell optima</h2>\n" + ViewTable(id, "optima", views ? &views->optima : nullptr, limit);
   html += "<h2>Errors of the paper's formulas (cf. Table 1)</h2>\n<div id=\"error-summaries\">";
   if (views) {

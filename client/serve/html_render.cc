@@ -35,7 +35,7 @@ std::string CellText(const nlohmann::json& cell) {
 
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset,
                         std::size_t limit) {
-  std::string html = "<table><thead><tr>";
+  std::string html = "<div class=\"scroll\"><table><thead><tr>";
   for (const std::string& c : columns) html += "<th data-col=\"" + EscapeHtml(c) + "\">" + EscapeHtml(c) + "</th>";
   html += "</tr></thead><tbody>\n";
   const std::size_t end = limit == 0 ? rows.size() : std::min(rows.size(), offset + limit);
@@ -44,7 +44,7 @@ std::string RenderTable(const std::vector<std::string>& columns, const nlohmann:
     for (const auto& cell : rows[r]) html += "<td>" + EscapeHtml(CellText(cell)) + "</td>";
     html += "</tr>\n";
   }
-  return html + "</tbody></table>\n";
+  return html + "</tbody></table></div>\n";
 }
 
 std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>& plots, double version) {
@@ -76,7 +76,7 @@ std::string RenderFits(const std::vector<FitView>& fits) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [key, value] : f.summary.items()) {
       if (key == "coefficients") continue;
-      const nlohmann::json cell = value.is_primitive() ? nlohmann::json(value) : nlohmann::json(value.dump());
+      const nlohmann::json cell = value.is_primitive() ? nlohmann::json::parse(value.dump()) : nlohmann::json(value.dump());
       rows.push_back({key, cell});
     }
     html += RenderTable({"field", "value"}, rows);

@@ -107,8 +107,8 @@ void AddPanels(PanelPlan& plan, const std::string& kind, const std::string& titl
     plan.panels.push_back(std::move(p));
   }
   if (drawn < groups.size()) {
-    std::string note = kind + ": " + std::to_string(drawn) + " of " + std::to_string(groups.size()) +
-                       " panels drawn (one per value of " + Join(by, ", ") + ")";
+    std::string note = kind + ": " + std::to_string(drawn) + " of " + std::to_string(groups.size()) + " panels drawn (" +
+                       (by.empty() ? std::string("every cell in one") : "one per value of " + Join(by, ", ")) + ")";
     if (too_many_curves) note += "; " + std::to_string(too_many_curves) + " have more than " +
                                  std::to_string(limits.max_curves) + " curves";
     plan.notes.push_back(note + "; the query page selects any cells");

@@ -86,13 +86,13 @@ void AddErrors(SweepViews& v, const ViewInputs& in, const std::vector<CellOptimu
   try {
     std::ostringstream json_text;
     client::RunErrors(c, optima, json_text);
-    const nlohmann::json rows = nlohmann::json::parse(json_text.str());
+    const nlohmann::ordered_json rows = nlohmann::ordered_json::parse(json_text.str());  // keeps column order
     for (const auto& row : rows) {
       if (v.errors.columns.empty()) {
         for (const auto& [key, value] : row.items()) v.errors.columns.push_back(key);
       }
       nlohmann::json cells = nlohmann::json::array();
-      for (const std::string& col : v.errors.columns) cells.push_back(row.value(col, nlohmann::json()));
+      for (const std::string& col : v.errors.columns) cells.push_back(nlohmann::json::parse(row[col].dump()));
       v.errors.rows.push_back(std::move(cells));
     }
     std::set<std::string> heights;
@@ -178,9 +178,17 @@ void AddSurface(SweepViews& v, const ViewInputs& in, const std::vector<CellOptim
     const analysis::FitFile file = analysis::ReadFitFile(c.out);
     std::error_code ec;
     view.coefficients.columns = {"coefficient", "value", "stderr"};
-    view.summary = analysis::ToJson(file);
-    view.summary.erase("residuals");  // per cell: as many as the optima; the plot shows them
-    if (view.summary.contains("surface")) view.summary["surface"].erase("values");
+    // The scalars of the fit file; its per-node values and per-cell residuals are the plots.
+    const nlohmann::ordered_json json = analysis::ToJson(file);
+    view.summary = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : json.items()) {
+      if (value.is_primitive()) view.summary[key] = value;
+    }
+    if (json.contains("surface")) {
+      for (const auto& [key, value] : json["surface"].items()) {
+        if (value.is_primitive()) view.summary["surface." + key] = value;
+      }
+    }
     client::PlotCommand p = PlotCommandFor(in, "surface");
     p.fit_path = c.out;
     v.plots.push_back(Draw<plot::Heatmap>(in, "surface-1", "surface", "fitted correction surface",

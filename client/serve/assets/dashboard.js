@@ -21,7 +21,8 @@ function el(tag, text, attrs = {}) {
 }
 
 function renderTable(columns, rows) {
-  const table = el('table');
+  const wrap = el('div', undefined, {class: 'scroll'});
+  const table = wrap.appendChild(el('table'));
   const head = table.appendChild(el('thead')).appendChild(el('tr'));
   for (const c of columns) head.appendChild(el('th', c, {'data-col': c}));
   const body = table.appendChild(el('tbody'));
@@ -29,7 +30,7 @@ function renderTable(columns, rows) {
     const tr = body.appendChild(el('tr'));
     for (const v of row) tr.appendChild(el('td', cellText(v)));
   }
-  return table;
+  return wrap;
 }
 
 async function getJson(url) {
