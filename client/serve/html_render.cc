@@ -58,7 +58,7 @@ std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>
     }
     const std::string url = "/api/sweeps/" + EscapeUrlComponent(sweep_id) + "/plots/" + p.name + ".svg?v=" + v;
     html += "<figure class=\"plot\" data-plot=\"" + EscapeHtml(p.name) + "\"><img src=\"" + EscapeHtml(url) +
-            "\" alt=\"" + EscapeHtml(p.caption) + "\" width=\"500\" height=\"340\"><figcaption>" +
+            "\" alt=\"" + EscapeHtml(p.caption) + "\" width=\"500\" height=\"340\" loading=\"lazy\" decoding=\"async\"><figcaption>" +
             EscapeHtml(p.caption) + "</figcaption></figure>\n";
   }
   return html;

@@ -28,7 +28,9 @@ std::string CellText(const nlohmann::json& cell);
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset = 0,
                         std::size_t limit = 0);
 
-// A <figure> per drawn plot (an <img> of its SVG URL), a note for each one not drawn.
+// A <figure> per drawn plot (an <img> of its SVG URL, loaded when scrolled near: a dozen
+// 200 KB figures below the tables would hold the page's load for seconds), a note for each
+// one not drawn.
 std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>& plots, double version);
 
 std::string RenderFits(const std::vector<FitView>& fits);

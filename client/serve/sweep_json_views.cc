@@ -33,6 +33,7 @@ ordered_json ViewsStatusJson(ServeContext& cx, const std::string& id, const std:
   ordered_json json = {{"status", phase}, {"recomputing", s.recomputing}};
   json["error"] = s.error.empty() ? ordered_json() : ordered_json(s.error);
   json["done"] = views ? ordered_json(views->done) : ordered_json();
+  json["state"] = views ? ordered_json(views->state) : ordered_json();  // the sweep's, when computed
   json["computed_at"] = views ? ordered_json(views->computed_at_s) : ordered_json();
   json["compute_s"] = views ? ordered_json(views->compute_s) : ordered_json();
   return json;

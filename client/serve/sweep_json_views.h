@@ -17,7 +17,7 @@ namespace hopsweep::serve {
 // samples_per_s, eta_s, workers_alive, progress_source (live | database | counting).
 nlohmann::ordered_json SweepSummaryJson(ServeContext& context, const store::SweepRow& row);
 
-// {status: pending|computing|ready, recomputing, done, computed_at, compute_s, error}
+// {status: pending|computing|ready, recomputing, error, done, state, computed_at, compute_s}
 nlohmann::ordered_json ViewsStatusJson(ServeContext& context, const std::string& sweep_id,
                                        const std::shared_ptr<const SweepViews>& views);
 

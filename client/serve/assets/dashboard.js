@@ -79,6 +79,7 @@ class TableView {
       });
       if (th.dataset.col === this.sort) th.classList.add(`sorted-${this.order}`);
     }
+    if ($('.pending', this.root)) return;  // nothing to page through yet
     let pager = $('.pager', this.root);
     if (!pager) pager = this.root.appendChild(el('div', undefined, {class: 'pager'}));
     pager.textContent = '';
@@ -120,7 +121,7 @@ function renderPlots(root, plots, version) {
   for (const p of plots) {
     if (!p.url) { root.appendChild(el('p', `${p.caption}: not drawn: ${p.note}`, {class: 'note'})); continue; }
     const fig = root.appendChild(el('figure', undefined, {class: 'plot', 'data-plot': p.name}));
-    fig.appendChild(el('img', undefined, {src: `${p.url}?v=${version}`, alt: p.caption, width: 500, height: 340}));
+    fig.appendChild(el('img', undefined, {src: `${p.url}?v=${version}`, alt: p.caption, width: 500, height: 340, loading: 'lazy', decoding: 'async'}));
     fig.appendChild(el('figcaption', p.caption));
   }
 }
@@ -199,7 +200,8 @@ function sweepPage(id) {
         await reloadViews(id, tables);
       }
       if (running) showWorkers(id);
-      if (running || v.status !== 'ready' || v.recomputing) setTimeout(poll, 2000);
+      // Until the views are those of the ended sweep (the last recomputation follows its end).
+      if (running || v.status !== 'ready' || v.recomputing || v.state === 'running') setTimeout(poll, 2000);
     } catch (e) { setTimeout(poll, 5000); }
   };
   setTimeout(poll, stamp ? 2000 : 500);
