@@ -51,7 +51,7 @@ HttpReply Page(ServeContext& cx, const PageFrame& frame, const std::string& main
 
 HttpReply SweepsPage(ServeContext& cx) {
   std::string html = "<h1>Sweeps</h1>\n<p class=\"note\">" + EscapeHtml(cx.store.path()) + "</p>\n";
-  html += "<table id=\"sweeps\"><thead><tr><th>id</th><th>name</th><th>state</th><th>progress</th><th>done / total</th>"
+  html += "<div class=\"scroll\"><table id=\"sweeps\"><thead><tr><th>id</th><th>name</th><th>state</th><th>progress</th><th>done / total</th>"
           "<th>failed</th><th>rate</th><th>ETA</th><th>created</th><th>finished</th></tr></thead><tbody>\n";
   StorePool::Lease store = cx.store.Acquire();
   for (const store::SweepRow& row : store->Sweeps()) {
@@ -65,7 +65,7 @@ HttpReply SweepsPage(ServeContext& cx) {
             EscapeHtml(FormatTime(row.created_at)) + "</td><td>" + Field("finished", FormatTime(row.finished_at)) +
             "</td></tr>\n";
   }
-  html += "</tbody></table>\n";
+  html += "</tbody></table></div>\n";
   if (cx.control.allowed) {
     html += "<section id=\"submit-section\"><h2>Submit a sweep</h2><textarea id=\"submit-spec\" rows=\"12\" "
             "placeholder=\"the spec's TOML text\"></textarea><p><label>token <input id=\"token\" type=\"password\" "

@@ -34,8 +34,9 @@ std::string CellText(const nlohmann::json& cell) {
 }
 
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset,
-                        std::size_t limit) {
-  std::string html = "<div class=\"scroll\"><table><thead><tr>";
+                        std::size_t limit, const std::string& css_class) {
+  std::string html = "<div class=\"scroll\"><table" + (css_class.empty() ? "" : " class=\"" + css_class + "\"") +
+                     "><thead><tr>";
   for (const std::string& c : columns) html += "<th data-col=\"" + EscapeHtml(c) + "\">" + EscapeHtml(c) + "</th>";
   html += "</tr></thead><tbody>\n";
   const std::size_t end = limit == 0 ? rows.size() : std::min(rows.size(), offset + limit);
@@ -79,7 +80,7 @@ std::string RenderFits(const std::vector<FitView>& fits) {
       const nlohmann::json cell = value.is_primitive() ? nlohmann::json::parse(value.dump()) : nlohmann::json(value.dump());
       rows.push_back({key, cell});
     }
-    html += RenderTable({"field", "value"}, rows);
+    html += RenderTable({"field", "value"}, rows, 0, 0, "kv");
   }
   return html;
 }

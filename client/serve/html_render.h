@@ -25,8 +25,9 @@ std::string CellText(const nlohmann::json& cell);
 
 // A <table> of rows [offset, offset + limit) of `table` (all when limit is 0), with th
 // data-col attributes the JS sorts by.
+// css_class: "kv" for two-column field/value tables (values left-aligned, long ones wrapped).
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset = 0,
-                        std::size_t limit = 0);
+                        std::size_t limit = 0, const std::string& css_class = "");
 
 // A <figure> per drawn plot (an <img> of its SVG URL, loaded when scrolled near: a dozen
 // 200 KB figures below the tables would hold the page's load for seconds), a note for each

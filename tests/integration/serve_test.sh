@@ -74,6 +74,13 @@ def wait(what, predicate, limit):
 def shot(file):
     height = driver.execute_script("return document.documentElement.scrollHeight")
     driver.set_window_size(1400, min(max(height, 800), 12000))
+    # Every figure in the picture: lazy ones are asked for now and awaited (bounded).
+    driver.set_script_timeout(30)
+    driver.execute_async_script("""
+        const done = arguments[arguments.length - 1];
+        const imgs = Array.from(document.images);
+        imgs.forEach(i => { i.loading = 'eager'; });
+        Promise.all(imgs.map(i => i.decode().catch(() => null))).then(() => done());""")
     driver.save_screenshot(os.path.join(out, file))
     driver.set_window_size(1400, 1000)
 

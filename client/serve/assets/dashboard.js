@@ -20,9 +20,9 @@ function el(tag, text, attrs = {}) {
   return e;
 }
 
-function renderTable(columns, rows) {
+function renderTable(columns, rows, cls) {
   const wrap = el('div', undefined, {class: 'scroll'});
-  const table = wrap.appendChild(el('table'));
+  const table = wrap.appendChild(el('table', undefined, cls ? {class: cls} : {}));
   const head = table.appendChild(el('thead')).appendChild(el('tr'));
   for (const c of columns) head.appendChild(el('th', c, {'data-col': c}));
   const body = table.appendChild(el('tbody'));
@@ -112,7 +112,7 @@ function renderFits(root, fits) {
     if (f.note) { root.appendChild(el('p', `not fitted: ${f.note}`, {class: 'note'})); continue; }
     if (f.coefficients.rows.length) root.appendChild(renderTable(f.coefficients.columns, f.coefficients.rows));
     const rows = Object.entries(f.summary).map(([k, v]) => [k, typeof v === 'object' && v !== null ? JSON.stringify(v) : v]);
-    root.appendChild(renderTable(['field', 'value'], rows));
+    root.appendChild(renderTable(['field', 'value'], rows, 'kv'));
   }
 }
 
