@@ -76,6 +76,20 @@ HttpRequest ToRequest(const httplib::Request& req) {
   return out;
 }
 
+// Left to itself, cpp-httplib answers a browser (which offers br) with brotli at its default
+// quality 11: ~0.15 s of CPU for a 30 KB page and ~0.4-0.8 s for a 250 KB SVG figure on this
+// machine, against ~3-10 ms for gzip with a ratio within 25 % of it. The library has no switch
+// for this and compresses whatever a handler returns (an already gzipped body twice), so the
+// offer of br is taken out of the request before the library reads it: it then uses gzip.
+// (The Request is the library's own non-const object, handed to the handler as const.)
+void DropBrotliOffer(const httplib::Request& req) {
+  auto& headers = const_cast<httplib::Request&>(req).headers;  // names compare case-blind
+  for (auto [it, end] = headers.equal_range("Accept-Encoding"); it != end; ++it) {
+    std::string& offer = it->second;
+    for (std::size_t at = offer.find("br"); at != std::string::npos; at = offer.find("br")) offer.replace(at, 2, "identity");
+  }
+}
+
 void Fill(HttpReply reply, httplib::Response& res) {
   res.status = reply.status;
   for (const auto& [k, v] : reply.headers) res.set_header(k, v);
@@ -132,6 +146,10 @@ HttpServer::HttpServer(ServeContext& context, const ServerLimits& limits) : impl
   const httplib::Server::Handler handle = [&context](const httplib::Request& req, httplib::Response& res) {
     Fill(Dispatch(context, ToRequest(req)), res);
   };
+  s.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+    DropBrotliOffer(req);
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   for (auto add : {&httplib::Server::Get, &httplib::Server::Post, &httplib::Server::Put, &httplib::Server::Patch,
                    &httplib::Server::Delete}) {
     (s.*add)(".*", handle);
