@@ -67,3 +67,4 @@ echo
 "$hopsweep" report "$id" --db "$db" --out "$report" --fit "$db.fit.json"
 rm -f "$db.optima.csv" "$db.errors.csv"
 echo "Results database: $db  (hopsweep query $id --db $db --format csv); report: $report/index.html"
+echo "Dashboard: $hopsweep serve --db $db   then open http://127.0.0.1:8080/sweeps/$id"

@@ -82,7 +82,9 @@ std::string ViewsCache::NextToCompute(store::ResultsStore& store) {
       if (auto it = entries_.find(c.id); it != entries_.end()) it->second.checked_at_s = now;
     }
     if (c.failed) return c.id;  // try again, at most every interval
-    if (now - c.views->computed_at_s < limits_.recompute_interval_s) continue;
+    // A computation that takes long (~40 s at 10^6 points) is not repeated back to back: the
+    // dashboard then uses at most a third of a core on it.
+    if (now - c.views->computed_at_s < std::max(limits_.recompute_interval_s, 2 * c.views->compute_s)) continue;
     // The board's count (DatabaseProgress's, or the coordinator's, which runs a little ahead
     // of the stored one): counting here would cost ~1-2 s per 10^6 points.
     const std::optional<store::SweepRow> row = store.Sweep(c.id);

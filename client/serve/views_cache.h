@@ -17,7 +17,7 @@
 // Each looked-at sweep's views (optima, errors, fits, SVG figures), computed in one background
 // thread and handed out as they are: a request never waits for a computation. A sweep's views
 // are recomputed when its stored count or state has changed, at most every
-// recompute_interval_s; sweeps nobody asked for in a while are not recomputed, and the least
+// recompute_interval_s (or twice the last computation's time, when longer); sweeps nobody asked for in a while are not recomputed, and the least
 // recently used are dropped beyond cache_sweeps entries or cache_bytes, so the cache's size
 // does not grow with the sweeps' sizes.
 
