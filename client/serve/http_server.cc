@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "client/command_error.h"
 #include "client/serve/dashboard.h"
 #include "core/model/validation_error.h"
 
@@ -139,6 +140,12 @@ HttpServer::HttpServer(ServeContext& context, const ServerLimits& limits) : impl
   httplib::Server& s = impl_->server;
   s.new_task_queue = [limits] { return new BoundedPool(limits.threads, limits.max_queued_connections); };
   s.set_payload_max_length(limits.max_request_bytes);
+  // SO_REUSEADDR only: cpp-httplib's default also sets SO_REUSEPORT, and a second server on the
+  // same port then silently shares the connections instead of failing to bind.
+  s.set_socket_options([](httplib::socket_t sock) {
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   auto seconds = [](double s) { return std::chrono::microseconds(static_cast<long long>(s * 1e6)); };
   s.set_read_timeout(seconds(limits.read_timeout_s));
   s.set_write_timeout(seconds(limits.read_timeout_s));
@@ -172,7 +179,7 @@ HttpServer::~HttpServer() = default;
 int HttpServer::Bind(const ListenAddress& a) {
   httplib::Server& s = impl_->server;
   const int port = a.port == 0 ? s.bind_to_any_port(a.host) : (s.bind_to_port(a.host, a.port) ? a.port : -1);
-  if (port <= 0) throw std::runtime_error("cannot listen on " + a.host + ":" + std::to_string(a.port) + " (in use, or not an address of this machine)");
+  if (port <= 0) throw client::CommandError("cannot listen on " + a.host + ":" + std::to_string(a.port) + " (in use, or not an address of this machine)");
   return port;
 }
 

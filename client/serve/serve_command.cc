@@ -1,14 +1,15 @@
 #include "client/serve/serve_command.h"
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
-#include <pthread.h>
 #include <random>
 #include <thread>
+#include <chrono>
 
 #include "client/command_error.h"
 #include "client/serve/db_progress.h"
@@ -59,6 +60,12 @@ class ScratchDir {
   std::string path_;
 };
 
+// Set by the SIGINT/SIGTERM handler (an atomic store is async-signal-safe), read by the thread
+// that stops the server. A sigwait thread would not do: libraries start threads before
+// RunServe could block the signals in them.
+std::atomic<int> stop_signal{0};
+extern "C" void OnStopSignal(int signal) { stop_signal.store(signal); }
+
 bool WantsLive(const ServeCommand& c) {
   if (c.no_live) return false;
   return c.domain >= 0 || !c.dds_profile.empty() || std::getenv("HOPSWEEP_DOMAIN") != nullptr;
@@ -89,12 +96,11 @@ int RunServe(const ServeCommand& c, std::ostream& out) {
   const ListenAddress address = ParseListen(c.listen);
   if (!c.token_file.empty() && !c.allow_control) throw client::CommandError("--token-file needs --allow-control");
   if (!fs::is_regular_file(c.db)) throw client::CommandError("no results database at --db " + c.db);
-  // Every thread started from here on inherits the mask; one thread takes the signals.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  struct sigaction on_stop {};
+  on_stop.sa_handler = OnStopSignal;
+  sigemptyset(&on_stop.sa_mask);
+  sigaction(SIGINT, &on_stop, nullptr);
+  sigaction(SIGTERM, &on_stop, nullptr);
 
   ScratchDir scratch;
   StorePool pool(c.db, static_cast<std::size_t>(c.limits.threads) + 2);
@@ -124,15 +130,27 @@ int RunServe(const ServeCommand& c, std::ostream& out) {
   if (c.allow_control && c.token_file.empty()) out << "control token: " << context.control.token << "\n";
   out.flush();
 
+  std::atomic<bool> served{false};
   std::thread stopper([&] {
-    int signal = 0;
-    sigwait(&stop_signals, &signal);
+    while (stop_signal.load() == 0 && !served.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     board.Shutdown();  // open event streams end at once
     server.Stop();
   });
   server.Run();
-  if (!board.shut_down()) pthread_kill(stopper.native_handle(), SIGTERM);  // Run ended on its own
+  served = true;
   stopper.join();
+  // A views computation cannot be interrupted (~40 s at 10^6 points) and reads a database it
+  // never writes: a stop does not wait for it. Everything else is closed by now but the
+  // read-only connections and the DDS participant, which the process's end closes.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (views.busy() && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (views.busy()) {
+    out << "hopsweep serve: stopped (a views computation was abandoned)\n";
+    out.flush();
+    std::error_code ec;
+    fs::remove_all(scratch.path(), ec);
+    std::_Exit(0);
+  }
   out << "hopsweep serve: stopped\n";
   return 0;
 }

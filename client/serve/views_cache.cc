@@ -57,6 +57,11 @@ std::size_t ViewsCache::bytes() const {
   return bytes_;
 }
 
+bool ViewsCache::busy() const {
+  std::lock_guard lock(mutex_);
+  return !computing_.empty();
+}
+
 std::string ViewsCache::NextToCompute(store::ResultsStore& store) {
   struct Candidate {
     std::string id;

@@ -43,6 +43,8 @@ class ViewsCache {
   };
   Status StatusOf(const std::string& sweep_id) const;
   std::size_t bytes() const;
+  // Whether a computation runs now (the destructor waits for it to end).
+  bool busy() const;
 
  private:
   struct Entry {

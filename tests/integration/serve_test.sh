@@ -31,7 +31,8 @@ wait_until 20 test -f "$db"
 printf 'it-token-0123456789abcdef\n' >"$WORK/token"
 "$HOPSWEEP" serve --db "$db" --listen 127.0.0.1:0 --allow-control --token-file "$WORK/token" \
   >"$WORK/serve.out" 2>"$WORK/serve.log" &
-PIDS+=($!)
+serve_pid=$!
+PIDS+=("$serve_pid")
 wait_until 20 grep -q "^hopsweep serve: http://127.0.0.1:" "$WORK/serve.out"
 url=$(sed -nE 's|^hopsweep serve: (http://127.0.0.1:[0-9]+)/.*|\1|p' "$WORK/serve.out")
 grep -q "live progress on DDS domain $HOPSWEEP_DOMAIN" "$WORK/serve.out" || fail "serve is not live: $(cat "$WORK/serve.out")"
@@ -196,5 +197,16 @@ status=$(curl -s -o "$WORK/cancelled.json" -w '%{http_code}' -X POST -H "$auth" 
 [ "$status" = 200 ] || fail "cancel with the token: $status $(cat "$WORK/cancelled.json")"
 wait_until 20 test "$(sweep_state "$db" "$second")" = cancelled
 pass "control: 401 without the token; submit ($second) and cancel with it"
+
+# SIGTERM stops the server at once (open event streams end, a views computation is not awaited).
+timeout 30 curl -s -N "$url/api/events" >/dev/null &
+PIDS+=($!)
+sleep 1
+kill -TERM "$serve_pid"
+for _ in $(seq 50); do kill -0 "$serve_pid" 2>/dev/null || break; sleep 0.1; done
+! kill -0 "$serve_pid" 2>/dev/null || fail "serve still runs 5 s after SIGTERM"
+wait "$serve_pid" || fail "serve exited $? on SIGTERM"
+grep -q "^hopsweep serve: stopped" "$WORK/serve.out" || fail "serve did not say it stopped: $(cat "$WORK/serve.out")"
+pass "SIGTERM stops serve within 5 s, exit 0"
 echo "screenshots: $OUT"
 ls "$OUT"
