@@ -142,7 +142,7 @@ HttpServer::HttpServer(ServeContext& context, const ServerLimits& limits) : impl
   s.set_payload_max_length(limits.max_request_bytes);
   // SO_REUSEADDR only: cpp-httplib's default also sets SO_REUSEPORT, and a second server on the
   // same port then silently shares the connections instead of failing to bind.
-  s.set_socket_options([](httplib::socket_t sock) {
+  s.set_socket_options([](socket_t sock) {
     const int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
