@@ -8,9 +8,11 @@
 #   hopsweep           sample, optimum, curve, plan, --help: the science core and specs
 #   hopsweep-sweeps    submit, watch, status, list, cancel, query, run, certs: + Fast DDS, SQLite, OpenSSL
 #   hopsweep-analysis  optimum ID, errors, fit, plot, report, predict: + SQLite, SuiteSparse, PLplot
+#   hopsweep-serve     serve: the web dashboard (client/serve/) + cpp-httplib
 add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(certs)
+add_subdirectory(serve)
 
 # The runner, the command table and the output formats every program uses.
 add_library(hopsweep_cli
@@ -93,4 +95,6 @@ target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_w
 add_executable(hopsweep-analysis programs/analysis_main.cc)
 target_link_libraries(hopsweep-analysis PRIVATE hopsweep_analysis_commands hopsweep_warnings)
 # Building the front end builds the programs it hands commands to.
-add_dependencies(hopsweep hopsweep-sweeps hopsweep-analysis)
+add_executable(hopsweep-serve programs/serve_main.cc)
+target_link_libraries(hopsweep-serve PRIVATE hopsweep_serve hopsweep_warnings)
+add_dependencies(hopsweep hopsweep-sweeps hopsweep-analysis hopsweep-serve)

@@ -51,6 +51,10 @@ hopsweep_add_test(client/commands/report_command LIBS hopsweep_client)
 # The front end's own commands load only the science core; the others reach their programs.
 add_test(NAME Cli.FrontEndLoadsOnlyWhatItsCommandsNeed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/client/front_end_test.sh $<TARGET_FILE:hopsweep> ${PROJECT_SOURCE_DIR})
+hopsweep_add_test(client/serve/routes LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/request_params LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/plot_panels LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/dashboard LIBS hopsweep_serve)
 hopsweep_add_test(core/spec/sweep_spec LIBS hopsweep_spec)
 hopsweep_add_test(core/spec/point_key LIBS hopsweep_spec)
 hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)
@@ -105,6 +109,7 @@ set_tests_properties(integration.slurm PROPERTIES
 # layout installed from this build, the runtime stage's packages known to apt.
 add_test(NAME deploy.k8s_render
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/k8s_render_test.sh ${PROJECT_BINARY_DIR})
+hopsweep_add_integration_test(serve 29)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -12,14 +12,10 @@
 namespace hopsweep::plot {
 
 std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(store::ResultsStore& store, const std::string& sweep_id,
-                                                             const store::SqlFilter& filter) {
+                                                             const std::optional<std::vector<std::int64_t>>& cells) {
   const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
                     v_peak = model::SampleFieldIndex("v_peak");
   std::map<std::int64_t, std::vector<SamplePoint>> samples;
-  // The filter picks cells: a cell with any matching point is drawn whole (a figure's curve is
-  // a cell's θ0 line).
-  std::optional<std::vector<std::int64_t>> cells;
-  if (!filter.sql.empty()) cells = store.CellsMatching(sweep_id, filter);
   store.ForEachSample(sweep_id, [&](const store::StoredCell& cell, const store::StoredSample& s) {
     // A NULL feasibility (no gait) is not 0: only a stored 0 or a saturated motor is infeasible.
     samples[cell.id].push_back({s.theta0_deg, s.values[ehat], s.values[v_peak], model::HasGait(s.status),
@@ -45,7 +41,11 @@ SweepData Join(const std::vector<analysis::CellOptimum>& optima,
 SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where) {
   const store::SqlFilter filter = store::CompileFilter(where, store::ResultsStore::QueryColumns());
   // The optima come from every sample of a cell; --where only chooses which cells are shown.
-  SweepData data = Join(analysis::CellOptima(store, sweep_id), ReadSamples(store, sweep_id, filter));
+  // The filter picks cells: a cell with any matching point is drawn whole (a figure's curve is
+  // a cell's theta0 line).
+  std::optional<std::vector<std::int64_t>> cells;
+  if (!filter.sql.empty()) cells = store.CellsMatching(sweep_id, filter);
+  SweepData data = Join(analysis::CellOptima(store, sweep_id), ReadSamples(store, sweep_id, cells));
   if (data.optima.empty()) {
     throw PlotError("sweep " + sweep_id + " has no cell with a gait" +
                     (where.empty() ? "" : " matching --where \"" + where + "\""));

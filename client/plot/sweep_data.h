@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,11 @@ struct SweepData {
 // Throws store::FilterError for a bad filter, PlotError when no such cell is left.
 SweepData LoadSweepData(store::ResultsStore& store, const std::string& sweep_id, const std::string& where);
 
-// The stored points of the sweep matching `filter`, by cell id, ascending theta0.
-std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(store::ResultsStore& store, const std::string& sweep_id,
-                                                             const store::SqlFilter& filter);
+// The stored points of the sweep's cells `cells` (cells.id; nullopt: every cell), by cell id,
+// ascending theta0.
+std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(
+    store::ResultsStore& store, const std::string& sweep_id,
+    const std::optional<std::vector<std::int64_t>>& cells = std::nullopt);
 
 // The optima (all samples of a cell decide its optimum) of the cells `samples` has, with them.
 SweepData Join(const std::vector<analysis::CellOptimum>& optima,

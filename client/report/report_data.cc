@@ -11,7 +11,7 @@ ReportData LoadReportData(store::ResultsStore& store, const std::string& db, con
   data.sweep = *sweep;
   data.counts = store.Counts(sweep_id);
   data.optima = analysis::CellOptima(store, sweep_id);
-  if (!data.optima.empty()) data.cells = plot::Join(data.optima, plot::ReadSamples(store, sweep_id, {}));
+  if (!data.optima.empty()) data.cells = plot::Join(data.optima, plot::ReadSamples(store, sweep_id));
   return data;
 }
 

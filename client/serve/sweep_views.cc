@@ -1,0 +1,270 @@
+#include "client/serve/sweep_views.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include "client/analysis/cell_columns.h"
+#include "client/analysis/cell_optima.h"
+#include "client/analysis/error_table.h"
+#include "client/analysis/fit_file.h"
+#include "client/analysis/fits.h"
+#include "client/commands/analysis_commands.h"
+#include "client/commands/error_rows.h"
+#include "client/plot/cell_heatmaps.h"
+#include "client/plot/curves.h"
+#include "client/plot/figure_request.h"
+#include "client/plot/figures.h"
+#include "client/plot/fit_heatmaps.h"
+#include "client/plot/render.h"
+#include "client/plot/sweep_data.h"
+
+namespace hopsweep::serve {
+namespace {
+
+namespace fs = std::filesystem;
+using analysis::CellOptimum;
+
+// A cell column's value as JSON: the number the tables print, the text of a text column, or
+// null when unset.
+nlohmann::json CellJson(const CellOptimum& o, const std::string& column) {
+  if (const std::optional<double> v = analysis::ShownNumber(o, column)) return *v;
+  const std::string text = analysis::CellText(o, column);
+  return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
+}
+
+TableView OptimaTable(const std::vector<CellOptimum>& optima) {
+  TableView t;
+  const std::vector<std::string> cell_columns = {"model", "m", "k", "L", "h", "b", "km", "ge", "r", "vmax"};
+  t.columns = cell_columns;
+  for (const char* c : {"theta0_grid_deg", "theta0_opt_deg", "ehat_min", "error_bound_deg", "on_edge",
+                        "active_constraint", "points"}) {
+    t.columns.emplace_back(c);
+  }
+  for (const CellOptimum& o : optima) {
+    nlohmann::json row = nlohmann::json::array();
+    for (const std::string& c : cell_columns) row.push_back(CellJson(o, c));
+    row.push_back(o.theta0_grid_deg);
+    row.push_back(o.theta0_opt_deg);
+    row.push_back(o.ehat_min);
+    row.push_back(o.error_bound_deg);
+    row.push_back(o.on_edge);
+    row.push_back(analysis::ActiveConstraint(o));
+    row.push_back(o.points);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+// Rows of ordered JSON objects (ErrorRow, SummaryRow) as a table in `columns` order.
+nlohmann::json RowCells(const nlohmann::ordered_json& row, const std::vector<std::string>& columns) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (const std::string& col : columns) cells.push_back(row.contains(col) ? nlohmann::json::parse(row[col].dump()) : nullptr);
+  return cells;
+}
+
+// Table 1 of the paper for every cell, and its summary over all cells and (several apex
+// heights) per height: analysis::ComputeErrors, as `hopsweep errors` prints it.
+void AddErrors(SweepViews& v, const std::vector<CellOptimum>& optima) {
+  try {
+    const analysis::ErrorTable table = analysis::ComputeErrors(optima, "");
+    v.errors.columns = client::ErrorColumns(table);
+    for (std::size_t i = 0; i < table.cells.size(); ++i) {
+      v.errors.rows.push_back(RowCells(client::ErrorRow(table, optima, i), v.errors.columns));
+    }
+    std::set<std::string> heights;
+    for (const CellOptimum& o : optima) heights.insert(analysis::CellText(o, "h"));
+    for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
+      const analysis::ErrorTable grouped = by.empty() ? table : analysis::ComputeErrors(optima, by);
+      TitledTable summary{"summary of s (%)" + (by.empty() ? "" : " by " + by), {}};
+      summary.table.columns = client::SummaryColumns(grouped);
+      for (const analysis::ErrorGroup& g : grouped.groups) {
+        summary.table.rows.push_back(RowCells(client::SummaryRow(g), summary.table.columns));
+      }
+      if (!summary.table.rows.empty()) v.error_summaries.push_back(std::move(summary));
+    }
+  } catch (const std::exception& e) {
+    v.notes.push_back(std::string("errors not computed: ") + e.what());
+  }
+}
+
+FitView FitOf(const std::string& name, const analysis::Fit& fit) {
+  FitView f;
+  f.name = name;
+  f.coefficients.columns = {"coefficient", "value", "stderr"};
+  for (std::size_t j = 0; j < fit.names.size(); ++j) {
+    f.coefficients.rows.push_back({fit.names[j], fit.values[j], fit.stderrs[j]});
+  }
+  f.summary = {{"observations", fit.observations},
+               {"rms_relative_residual", fit.rms_relative_residual},
+               {"max_abs_relative_residual", fit.max_abs_relative_residual},
+               {"dropped_terms", fit.dropped}};
+  return f;
+}
+
+std::string ReadAndRemove(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  std::error_code ec;
+  fs::remove(path, ec);
+  return text;
+}
+
+// One figure as SVG text, or a note saying why it is not drawn.
+template <typename Figure, typename Build>
+PlotView Draw(const ViewInputs& in, std::string name, std::string kind, std::string caption, Build build) {
+  PlotView view{std::move(name), std::move(kind), std::move(caption), "", ""};
+  const std::string path = (fs::path(in.scratch_dir) / (in.sweep_id + "-" + view.name + ".svg")).string();
+  try {
+    const Figure figure = build();
+    plot::Render(figure, path);
+    view.svg = ReadAndRemove(path);
+  } catch (const std::exception& e) {
+    view.note = e.what();
+  }
+  return view;
+}
+
+plot::FigureRequest RequestFor(const ViewInputs& in, plot::FigureKind kind) {
+  plot::FigureRequest r;
+  r.sweep_id = in.sweep_id;
+  r.kind = kind;
+  return r;
+}
+
+// The correction surface of a sweep that has ended (`hopsweep fit --model surface`), and its
+// two heatmaps drawn from the fit file it would write.
+void AddSurface(SweepViews& v, const ViewInputs& in, const std::vector<CellOptimum>& optima) {
+  if (!in.fit_surface) {
+    v.notes.push_back("the correction surface is fitted once the sweep has ended");
+    return;
+  }
+  client::AnalysisCommand c;
+  c.sweep_id = in.sweep_id;
+  c.db = in.db_path;
+  c.fit_model = "surface";
+  FitView view;
+  view.name = "surface";
+  try {
+    const analysis::FitFile file = client::FitSurface(c, optima).file;
+    view.coefficients.columns = {"coefficient", "value", "stderr"};
+    // The scalars of the fit file; its per-node values and per-cell residuals are the plots.
+    const nlohmann::ordered_json json = analysis::ToJson(file);
+    view.summary = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : json.items()) {
+      if (value.is_primitive()) view.summary[key] = value;
+    }
+    if (json.contains("surface")) {
+      for (const auto& [key, value] : json["surface"].items()) {
+        if (value.is_primitive()) view.summary["surface." + key] = value;
+      }
+    }
+    plot::FigureRequest r = RequestFor(in, plot::FigureKind::kSurface);
+    r.fit_path = "the dashboard's surface fit";
+    v.plots.push_back(Draw<plot::Heatmap>(in, "surface-1", "surface", "fitted correction surface",
+                                          [&] { return plot::SurfaceHeatmap(r, file); }));
+    r.kind = plot::FigureKind::kResiduals;
+    v.plots.push_back(Draw<plot::Heatmap>(in, "residuals-1", "residuals", "residuals of the surface fit",
+                                          [&] { return plot::ResidualHeatmap(r, file); }));
+  } catch (const std::exception& e) {
+    view.note = e.what();
+  }
+  v.fits.push_back(std::move(view));
+}
+
+void AddFits(SweepViews& v, const ViewInputs& in, const std::vector<CellOptimum>& optima) {
+  const std::vector<analysis::FitPoint> points = analysis::FitPointsOf(optima);
+  auto solver = analysis::LeastSquaresSolver::Create(analysis::LeastSquaresSolver::Kind::kSuiteSparseQR);
+  for (const auto& [name, fitter] : {std::pair{"global", &analysis::FitGlobalFactor},
+                                     std::pair{"powerlaw", &analysis::FitPowerLaw}}) {
+    try {
+      v.fits.push_back(FitOf(name, fitter(points, *solver)));
+    } catch (const std::exception& e) {
+      FitView failed;
+      failed.name = name;
+      failed.note = e.what();
+      v.fits.push_back(std::move(failed));
+    }
+  }
+  AddSurface(v, in, optima);
+}
+
+void AddPlots(SweepViews& v, store::ResultsStore& store, const ViewInputs& in, const std::vector<CellOptimum>& optima) {
+  std::vector<PanelCell> cells;
+  for (const CellOptimum& o : optima) {
+    PanelCell cell{{}, o.motor_limited};
+    for (const std::string& column : analysis::CellColumns()) cell.values[column] = analysis::CellText(o, column);
+    cells.push_back(std::move(cell));
+  }
+  const PanelPlan plan = PlanPanels(cells, analysis::CellColumns(), {"model", "touchdown", "integrator", "method"},
+                                    in.panels);
+  for (const std::string& note : plan.notes) v.notes.push_back(note);
+  // The samples of the cells some curve panel shows, in one read of the sweep.
+  std::set<std::int64_t> curve_cells;
+  for (const PlotPanel& p : plan.panels) {
+    if (p.kind != "curves" && p.kind != "motor") continue;
+    for (std::size_t i : p.cells) curve_cells.insert(optima[i].cell_id);
+  }
+  std::map<std::int64_t, std::vector<plot::SamplePoint>> samples;
+  if (!curve_cells.empty()) {
+    samples = plot::ReadSamples(store, in.sweep_id, std::vector<std::int64_t>(curve_cells.begin(), curve_cells.end()));
+  }
+  for (const PlotPanel& p : plan.panels) {
+    plot::SweepData data;
+    for (std::size_t i : p.cells) {
+      data.optima.push_back(optima[i]);
+      const auto it = samples.find(optima[i].cell_id);
+      data.samples[optima[i].cell_id] = it != samples.end() ? it->second : std::vector<plot::SamplePoint>{};
+    }
+    const std::optional<plot::FigureKind> kind = plot::ParseFigureKind(p.kind);
+    if (!kind) continue;
+    plot::FigureRequest r = RequestFor(in, *kind);
+    r.x_axis = p.x_axis;
+    r.y_axis = p.y_axis;
+    for (const auto& [column, value] : p.fixed) r.panel_columns.push_back(column);
+    if (*kind == plot::FigureKind::kCurves || *kind == plot::FigureKind::kMotor) {
+      v.plots.push_back(Draw<plot::LinePlot>(in, p.name, p.kind, p.caption, [&] { return plot::CurvePlot(r, data); }));
+    } else {
+      v.plots.push_back(Draw<plot::Heatmap>(in, p.name, p.kind, p.caption, [&] { return plot::CellHeatmap(r, data); }));
+    }
+  }
+}
+
+}  // namespace
+
+std::size_t SweepViews::Bytes() const {
+  std::size_t bytes = sizeof(*this) + optima.rows.dump().size() + errors.rows.dump().size();
+  for (const auto& s : error_summaries) bytes += s.table.rows.dump().size();
+  for (const auto& f : fits) bytes += f.summary.dump().size() + f.coefficients.rows.dump().size();
+  for (const auto& p : plots) bytes += p.svg.size() + p.caption.size() + p.note.size();
+  return bytes;
+}
+
+SweepViews BuildSweepViews(store::ResultsStore& store, const ViewInputs& in) {
+  const auto start = std::chrono::steady_clock::now();
+  SweepViews v;
+  v.sweep_id = in.sweep_id;
+  const std::optional<store::SweepRow> sweep = store.Sweep(in.sweep_id);
+  if (!sweep) throw store::StoreError("unknown sweep id " + in.sweep_id);
+  v.state = sweep->state;
+  v.done = store.Counts(in.sweep_id).done;
+  const std::vector<CellOptimum> optima = analysis::CellOptima(store, in.sweep_id);
+  v.optima = OptimaTable(optima);
+  if (optima.empty()) {
+    v.notes.push_back("no cell with a gait yet: no optima, errors, fits or plots");
+  } else {
+    AddErrors(v, optima);
+    AddPlots(v, store, in, optima);
+    AddFits(v, in, optima);  // after the plots: the surface's two figures come last
+  }
+  v.computed_at_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  v.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return v;
+}
+
+}  // namespace hopsweep::serve
