@@ -48,6 +48,7 @@ target_link_libraries(hopsweep_stored_commands
 
 add_library(hopsweep_sweep_commands
   commands/certs_command.cc
+  commands/export_command.cc
   commands/run_command.cc
   commands/sweep_command_list.cc
   commands/sweep_commands.cc

@@ -17,6 +17,7 @@ constexpr std::array kCommands = {
     CommandInfo{"list", "Every sweep with its counts", Program::kSweeps},
     CommandInfo{"cancel", "Cancel a running sweep", Program::kSweeps},
     CommandInfo{"query", "A sweep's samples, filtered", Program::kSweeps},
+    CommandInfo{"export", "Stream a stored sweep's samples as CSV or JSON lines, numbers exact", Program::kSweeps},
     CommandInfo{"run", "Run a sweep here: embedded coordinator + local workers, then exit", Program::kSweeps},
     CommandInfo{"certs", "Make the CAs and identities of a secured domain (docs/security.md)", Program::kSweeps},
     CommandInfo{"errors", "Table-1-style errors of the paper's formulas for every cell of a stored sweep",

@@ -34,8 +34,9 @@ ControlAnswer Ask(ControlClient& client, protocol::ControlCommand command, const
 }
 
 void PrintSweeps(const ordered_json& list, const std::string& format, std::ostream& out) {
+  // owner last: the certificate subject of who submitted it, empty on an unsecured domain.
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
-                                            "duplicates", "message"};
+                                            "duplicates", "message", "owner"};
   RowPrinter printer(ParseRowFormat(format), columns, out);
   for (const auto& sweep : list) {
     ordered_json row = ordered_json::array();
@@ -139,7 +140,7 @@ int RunStatus(const SweepCommand& c, std::ostream& out) {
   }
   out << "workers alive: " << body["workers_alive"] << "\n";
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
-                                            "duplicates", "quarantined_jobs", "samples_per_s"};
+                                            "duplicates", "quarantined_jobs", "samples_per_s", "owner"};
   RowPrinter printer(RowFormat::kTable, columns, out);
   for (const auto& s : body["sweeps"]) {
     ordered_json row = ordered_json::array();

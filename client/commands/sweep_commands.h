@@ -43,7 +43,8 @@ Registered AddStatus(CLI::App& subcommand);
 Registered AddList(CLI::App& subcommand);
 Registered AddCancel(CLI::App& subcommand);
 Registered AddQuery(CLI::App& subcommand);
-Registered AddCerts(CLI::App& subcommand);  // certs_command.cc
+Registered AddCerts(CLI::App& subcommand);   // certs_command.cc
+Registered AddExport(CLI::App& subcommand);  // export_command.cc
 int RunSubmit(const SweepCommand& command, std::ostream& out);
 int RunWatch(const SweepCommand& command, std::ostream& out);
 int RunStatus(const SweepCommand& command, std::ostream& out);

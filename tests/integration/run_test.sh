@@ -107,3 +107,31 @@ sid=$(sql "$WORK/secure.db" "SELECT id FROM sweeps")
 check_exactly_once "$WORK/secure.db" "$sid" 204
 [ -z "$(ls -A "$WORK/tmp")" ] || fail "run --secure left $(ls "$WORK/tmp") behind"
 pass "run --secure: 204 points once, its throw-away identities deleted"
+
+# export: every point of the sweep, streamed, each number the exact stored double (checked
+# against the same rows read through the SQLite extension by Python's own sqlite3).
+"$HOPSWEEP" export "$id" --db "$db" --out "$WORK/export.csv" || fail "export to CSV exited $?"
+"$HOPSWEEP" export "$id" --db "$db" --format jsonl --where "h = 0.57" >"$WORK/export.jsonl" || fail "export jsonl exited $?"
+[ "$(($(wc -l <"$WORK/export.csv") - 1))" = 204 ] || fail "export wrote $(($(wc -l <"$WORK/export.csv") - 1)) rows, expected 204"
+/usr/bin/python3 - "$db" "$HOPSWEEP_SQLITE_EXTENSION" "$id" "$WORK/export.csv" "$WORK/export.jsonl" <<'PY' || fail "export does not match the stored values"
+import csv, json, sqlite3, sys
+db, ext, sweep, csv_path, jsonl_path = sys.argv[1:]
+con = sqlite3.connect(db)
+con.enable_load_extension(True)
+con.load_extension(ext)
+stored = {r[0]: r[1:] for r in con.execute(
+    "SELECT idx, ehat, xdot0, b_tot FROM sample_rows WHERE sweep_id = ? ORDER BY idx", (sweep,))}
+rows = list(csv.DictReader(open(csv_path)))
+assert len(rows) == len(stored), (len(rows), len(stored))
+for r in rows:
+    want = stored[int(r["idx"])]
+    got = tuple(float(r[c]) if r[c] != "" else None for c in ("ehat", "xdot0", "b_tot"))
+    assert got == want, (r["idx"], got, want)  # equality of doubles: exact, not close
+lines = [json.loads(l) for l in open(jsonl_path)]
+assert lines and all(l["h"] == 0.57 for l in lines), "jsonl filter"
+assert all(isinstance(l["idx"], int) for l in lines)
+for l in lines:
+    assert (l["ehat"], l["xdot0"], l["b_tot"]) == stored[l["idx"]], l["idx"]
+print(len(rows), len(lines))
+PY
+pass "export: CSV and JSON lines read back bit for bit equal to the stored doubles"
