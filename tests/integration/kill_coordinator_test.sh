@@ -17,5 +17,15 @@ wait_until 180 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
 [ "$at_kill" -lt "$BIG_TOTAL" ] || fail "the sweep had finished before the kill; the test proved nothing"
 pass "sweep resumed after a coordinator restart; nothing lost or duplicated"
+# Restart waste (issue 11): the restarted coordinator adopts the jobs the workers still hold, so
+# at most one job per worker thread is computed twice (2 threads here): duplicates stored and
+# jobs handed out again both stay within that.
+read -r dups job_size < <(sql "$db" "SELECT duplicates, job_size FROM sweeps WHERE id = '$id'" | tr "|" " ")
+status=$("$HOPSWEEP" status --json --timeout 20) || fail "status after the restart"
+read -r reissued adopted < <(echo "$status" | /usr/bin/python3 -c 'import json,sys; s=json.load(sys.stdin); print(s["reissued_jobs"], s["adopted_jobs"])')
+echo "restart waste: $dups duplicate results, $reissued jobs reissued, $adopted adopted (job size $job_size, 2 worker threads)"
+[ "$dups" -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
+  fail "restart cost more than one job per worker thread: $dups duplicates, $reissued reissued jobs"
+pass "restart waste within one job per worker thread: $dups duplicate results, $reissued jobs reissued"
 kill -0 "${PIDS[1]}" && kill -0 "${PIDS[2]}" || fail "a worker died with the coordinator"
 pass "workers survived the coordinator restart"
