@@ -11,11 +11,12 @@
 #include "core/spec/axis_values.h"
 #include "core/spec/spec_error.h"
 #include "core/model/validation_error.h"
+#include "core/model/units.h"
 
 namespace hopsweep::spec {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using model::kDegToRad;
 
 struct RobotKey {
   const char* key;

@@ -1,4 +1,5 @@
 #include "coordinator/scheduler.h"
+#include "core/model/units.h"
 
 #include <gtest/gtest.h>
 
@@ -474,7 +475,7 @@ TEST_F(SchedulerTest, AdaptiveCellsRecordTheOptimumAsThePointAndEveryEvaluation)
   const std::string id = SubmitOk(
       "name = \"adaptive\"\nmodel = \"slip\"\n[robot]\nh = [0.6, 0.7]\ntheta0 = \"optimize\"\n", 0.0);
   FakeWorker w("w1", transport_);
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  using model::kDegToRad;
   double now = 0.0;
   int jobs = 0;
   for (int round = 0; round < kMaxRounds; ++round) {
