@@ -51,14 +51,15 @@ HttpReply Page(ServeContext& cx, const PageFrame& frame, const std::string& main
 
 HttpReply SweepsPage(ServeContext& cx) {
   std::string html = "<h1>Sweeps</h1>\n<p class=\"note\">" + EscapeHtml(cx.store.path()) + "</p>\n";
-  html += "<div class=\"scroll\"><table id=\"sweeps\"><thead><tr><th>id</th><th>name</th><th>state</th><th>progress</th><th>done / total</th>"
+  html += "<div class=\"scroll\"><table id=\"sweeps\"><thead><tr><th>id</th><th>name</th><th>owner</th><th>state</th><th>progress</th><th>done / total</th>"
           "<th>failed</th><th>rate</th><th>ETA</th><th>created</th><th>finished</th></tr></thead><tbody>\n";
   StorePool::Lease store = cx.store.Acquire();
   for (const store::SweepRow& row : store->Sweeps()) {
     const ordered_json s = SweepSummaryJson(cx, row);
     const std::string url = "/sweeps/" + EscapeUrlComponent(row.id);
     html += "<tr data-sweep-id=\"" + EscapeHtml(row.id) + "\"><td><a href=\"" + EscapeHtml(url) + "\">" +
-            EscapeHtml(row.id) + "</a></td><td class=\"name\">" + EscapeHtml(row.name) + "</td><td>" +
+            EscapeHtml(row.id) + "</a></td><td class=\"name\">" + EscapeHtml(row.name) + "</td><td class=\"owner\">" +
+            EscapeHtml(row.owner) + "</td><td>" +
             Field("state", Text(s["state"])) + "</td><td>" + Progress(s) + "</td><td>" + Field("done", Text(s["done"])) +
             " / " + Field("total", Text(s["total"])) + "</td><td>" + Field("failed", Text(s["failed"])) + "</td><td>" +
             Field("rate", Rate(s)) + "</td><td>" + Field("eta", Eta(s)) + "</td><td>" +
