@@ -242,31 +242,89 @@ void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta
   }
 }
 
-template <typename FailFn, typename LineFn>
-void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, LineFn line_of) {
+// [[rows]]: one axis whose values are whole sets of robot parameters.
+Axis ParseRows(Parser& parser, const toml::node& n) {
+  const toml::array* rows = n.as_array();
+  if (rows == nullptr || rows->empty()) parser.Fail(n, "rows", "expected [[rows]] tables");
+  Axis axis{AxisParam::kRow, "rows", {}, {}, {}};
+  for (const toml::node& row : *rows) {
+    const toml::table* t = row.as_table();
+    if (t == nullptr) parser.Fail(row, "rows", "expected a table of robot values");
+    parser.RejectUnknownKeys(*t, "rows.", {"m", "k", "L", "Ib", "Il", "b", "g", "h"});
+    ParamSet set;
+    for (const RobotKey& rk : kRobotKeys) {
+      if (auto v = t->get(rk.key)) set.numbers.push_back({rk.param, parser.Number(*v, std::string("rows.") + rk.key)});
+    }
+    axis.sets.push_back(set);
+  }
+  return axis;
+}
+
+// [motor] or [[motor]]: one axis of motors.
+Axis ParseMotors(Parser& parser, const toml::node& n) {
+  Axis axis{AxisParam::kMotor, "motor", {}, {}, {}};
+  if (const toml::table* t = n.as_table()) {
+    axis.sets.push_back({{}, ParseMotor(parser, *t, "motor")});
+  } else if (const toml::array* a = n.as_array(); a != nullptr && !a->empty()) {
+    for (const toml::node& m : *a) {
+      if (!m.is_table()) parser.Fail(m, "motor", "expected a table of km, ge, r, vmax");
+      axis.sets.push_back({{}, ParseMotor(parser, *m.as_table(), "motor")});
+    }
+  } else {
+    parser.Fail(n, "motor", "expected a [motor] table or [[motor]] tables");
+  }
+  return axis;
+}
+
+// [robot]: an axis per parameter given, or theta0 = "optimize" for an adaptive search.
+void ParseRobot(Parser& parser, const toml::node& n, SweepSpec& spec) {
+  const toml::table* t = n.as_table();
+  if (t == nullptr) parser.Fail(n, "robot", "expected a [robot] table");
+  parser.RejectUnknownKeys(*t, "robot.", {"m", "k", "L", "Ib", "Il", "b", "g", "h", "theta0"});
+  for (const RobotKey& rk : kRobotKeys) {
+    if (auto v = t->get(rk.key)) {
+      const std::string key = std::string("robot.") + rk.key;
+      if (rk.param == AxisParam::kTheta0 && v->is_string()) {
+        if (parser.String(*v, key) != "optimize") {
+          parser.Fail(*v, key, "expected angles in deg, or \"optimize\" for an adaptive search");
+        }
+        spec.optimize = AdaptiveTheta0{};
+        continue;
+      }
+      spec.axes.push_back({rk.param, key, parser.NumericAxis(*v, key), {}, {}});
+    }
+  }
+}
+
+// The axes a spec's checks look at by name.
+struct NamedAxes {
   const Axis* theta = nullptr;
   const Axis* height = nullptr;
   const Axis* length = nullptr;
   const Axis* rows = nullptr;
-  for (const Axis& axis : spec.axes) {
-    if (axis.param == AxisParam::kTheta0) theta = &axis;
-    if (axis.param == AxisParam::kApexHeight) height = &axis;
-    if (axis.param == AxisParam::kLegLength) length = &axis;
-    if (axis.param == AxisParam::kRow) rows = &axis;
-  }
-  bool rows_have_h = rows != nullptr;
-  if (rows) {
-    for (const ParamSet& set : rows->sets) {
-      bool has = false;
-      for (const auto& nv : set.numbers) has = has || nv.first == AxisParam::kApexHeight;
-      rows_have_h = rows_have_h && has;
-    }
-  }
-  if (!theta && !spec.optimize) {
-    fail(0, "robot.theta0", "missing: give the touchdown angles to sweep (deg), or \"optimize\"");
-  }
-  if (!height && !rows_have_h) fail(0, "robot.h", "missing: give the apex height(s), m");
+};
 
+NamedAxes FindNamedAxes(const SweepSpec& spec) {
+  NamedAxes named;
+  for (const Axis& axis : spec.axes) {
+    if (axis.param == AxisParam::kTheta0) named.theta = &axis;
+    if (axis.param == AxisParam::kApexHeight) named.height = &axis;
+    if (axis.param == AxisParam::kLegLength) named.length = &axis;
+    if (axis.param == AxisParam::kRow) named.rows = &axis;
+  }
+  return named;
+}
+
+// The grid's first point: every axis at its first value.
+std::pair<model::HopperParams, model::GaitParams> FirstPoint(const SweepSpec& spec) {
+  model::HopperParams p = spec.base;
+  model::GaitParams g = spec.base_gait;
+  for (const Axis& a : spec.axes) ApplyAxisValue(a, 0, p, g);
+  return {p, g};
+}
+
+template <typename FailFn>
+std::uint64_t CountPoints(const SweepSpec& spec, const SpecLimits& limits, FailFn fail) {
   std::uint64_t total = 1;
   for (const Axis& axis : spec.axes) {
     const std::uint64_t n = axis.size();
@@ -280,16 +338,13 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
     fail(0, "(grid)", "has " + std::to_string(total) + " points, above the cap of " +
                           std::to_string(limits.max_points) + " (raise it with --max-points)");
   }
-  spec.total_points = total;
+  return total;
+}
 
-  // Every value of every axis, with the other axes at their first value: the model's own
-  // Validate() names the field and range. theta0 and h are checked on their own below.
-  auto first_point = [&]() {
-    model::HopperParams p = spec.base;
-    model::GaitParams g = spec.base_gait;
-    for (const Axis& a : spec.axes) ApplyAxisValue(a, 0, p, g);
-    return std::pair{p, g};
-  };
+// Every value of every axis, with the other axes at their first value: the model's own
+// Validate() names the field and range. theta0 and h are checked on their own (CheckCorners).
+template <typename FailFn, typename LineFn>
+void CheckAxisValues(const SweepSpec& spec, const NamedAxes& named, FailFn fail, LineFn line_of) {
   // The key to blame is the one that sets the field the model rejected, which need not be the
   // axis being varied (every other axis sits at its first value meanwhile).
   auto key_of = [&](const std::string& field, const Axis& varied) {
@@ -299,12 +354,12 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
     for (const Axis& a : spec.axes) {
       if (a.name == robot_key) return robot_key;
     }
-    if (rows) return std::string("rows");
+    if (named.rows) return std::string("rows");
     return varied.name;
   };
   for (const Axis& axis : spec.axes) {
     for (std::size_t i = 0; i < axis.size(); ++i) {
-      auto [p, g] = first_point();
+      auto [p, g] = FirstPoint(spec);
       ApplyAxisValue(axis, i, p, g);
       try {
         model::Validate(p);
@@ -316,8 +371,12 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
       }
     }
   }
-  // h > L cos(theta0) must hold at every point; it is monotone in h, L and theta0, so the
-  // corner (smallest h, longest L, smallest theta0) of each row decides.
+}
+
+// h > L cos(theta0) must hold at every point; it is monotone in h, L and theta0, so the corner
+// (smallest h, longest L, smallest theta0) of each row decides.
+template <typename FailFn, typename LineFn>
+void CheckCorners(const SweepSpec& spec, const NamedAxes& named, FailFn fail, LineFn line_of) {
   auto min_of = [](const Axis* a, double fallback) {
     double v = fallback;
     if (a) { v = a->values[0]; for (double x : a->values) v = std::min(v, x); }
@@ -328,26 +387,46 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
     if (a) { v = a->values[0]; for (double x : a->values) v = std::max(v, x); }
     return v;
   };
-  const std::size_t row_count = rows ? rows->size() : 1;
+  const std::size_t row_count = named.rows ? named.rows->size() : 1;
   for (std::size_t r = 0; r < row_count; ++r) {
-    auto [p, g] = first_point();
-    double h = min_of(height, g.apex_height_m);
-    double L = max_of(length, p.robot.leg_length_m);
-    if (rows) {
-      for (const auto& [param, v] : rows->sets[r].numbers) {
+    auto [p, g] = FirstPoint(spec);
+    double h = min_of(named.height, g.apex_height_m);
+    double L = max_of(named.length, p.robot.leg_length_m);
+    if (named.rows) {
+      for (const auto& [param, v] : named.rows->sets[r].numbers) {
         if (param == AxisParam::kApexHeight) h = v;
         if (param == AxisParam::kLegLength) L = v;
       }
     }
     p.robot.leg_length_m = L;
     // An adaptive search starts where flight begins, so only its largest angle must fly.
-    const double theta_min = (spec.optimize ? spec.optimize->to_deg : min_of(theta, 15.0)) * kDegToRad;
+    const double theta_min = (spec.optimize ? spec.optimize->to_deg : min_of(named.theta, 15.0)) * kDegToRad;
     try {
       model::Validate(p, model::GaitParams{h, theta_min});
     } catch (const model::ValidationError& e) {
       fail(line_of("robot.h"), "robot.h", std::string(e.what()) + " (at the grid corner: smallest h, longest L, smallest theta0)");
     }
   }
+}
+
+template <typename FailFn, typename LineFn>
+void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, LineFn line_of) {
+  const NamedAxes named = FindNamedAxes(spec);
+  bool rows_have_h = named.rows != nullptr;
+  if (named.rows) {
+    for (const ParamSet& set : named.rows->sets) {
+      bool has = false;
+      for (const auto& nv : set.numbers) has = has || nv.first == AxisParam::kApexHeight;
+      rows_have_h = rows_have_h && has;
+    }
+  }
+  if (!named.theta && !spec.optimize) {
+    fail(0, "robot.theta0", "missing: give the touchdown angles to sweep (deg), or \"optimize\"");
+  }
+  if (!named.height && !rows_have_h) fail(0, "robot.h", "missing: give the apex height(s), m");
+  spec.total_points = CountPoints(spec, limits, fail);
+  CheckAxisValues(spec, named, fail, line_of);
+  CheckCorners(spec, named, fail, line_of);
 }
 
 }  // namespace
@@ -380,54 +459,9 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
     spec.axes.push_back({AxisParam::kTouchdown, "touchdown", {},
                          parser.Labels(*n, "touchdown", {"matched", "at_rest"}), {}});
   }
-  if (auto n = root.get("rows")) {
-    const toml::array* rows = n->as_array();
-    if (rows == nullptr || rows->empty()) parser.Fail(*n, "rows", "expected [[rows]] tables");
-    Axis axis{AxisParam::kRow, "rows", {}, {}, {}};
-    for (const toml::node& row : *rows) {
-      const toml::table* t = row.as_table();
-      if (t == nullptr) parser.Fail(row, "rows", "expected a table of robot values");
-      parser.RejectUnknownKeys(*t, "rows.", {"m", "k", "L", "Ib", "Il", "b", "g", "h"});
-      ParamSet set;
-      for (const RobotKey& rk : kRobotKeys) {
-        if (auto v = t->get(rk.key)) set.numbers.push_back({rk.param, parser.Number(*v, std::string("rows.") + rk.key)});
-      }
-      axis.sets.push_back(set);
-    }
-    spec.axes.push_back(axis);
-  }
-  if (auto n = root.get("motor")) {
-    Axis axis{AxisParam::kMotor, "motor", {}, {}, {}};
-    if (const toml::table* t = n->as_table()) {
-      axis.sets.push_back({{}, ParseMotor(parser, *t, "motor")});
-    } else if (const toml::array* a = n->as_array(); a != nullptr && !a->empty()) {
-      for (const toml::node& m : *a) {
-        if (!m.is_table()) parser.Fail(m, "motor", "expected a table of km, ge, r, vmax");
-        axis.sets.push_back({{}, ParseMotor(parser, *m.as_table(), "motor")});
-      }
-    } else {
-      parser.Fail(*n, "motor", "expected a [motor] table or [[motor]] tables");
-    }
-    spec.axes.push_back(axis);
-  }
-  if (auto n = root.get("robot")) {
-    const toml::table* t = n->as_table();
-    if (t == nullptr) parser.Fail(*n, "robot", "expected a [robot] table");
-    parser.RejectUnknownKeys(*t, "robot.", {"m", "k", "L", "Ib", "Il", "b", "g", "h", "theta0"});
-    for (const RobotKey& rk : kRobotKeys) {
-      if (auto v = t->get(rk.key)) {
-        const std::string key = std::string("robot.") + rk.key;
-        if (rk.param == AxisParam::kTheta0 && v->is_string()) {
-          if (parser.String(*v, key) != "optimize") {
-            parser.Fail(*v, key, "expected angles in deg, or \"optimize\" for an adaptive search");
-          }
-          spec.optimize = AdaptiveTheta0{};
-          continue;
-        }
-        spec.axes.push_back({rk.param, key, parser.NumericAxis(*v, key), {}, {}});
-      }
-    }
-  }
+  if (auto n = root.get("rows")) spec.axes.push_back(ParseRows(parser, *n));
+  if (auto n = root.get("motor")) spec.axes.push_back(ParseMotors(parser, *n));
+  if (auto n = root.get("robot")) ParseRobot(parser, *n, spec);
   if (auto n = root.get("optimize")) {
     const toml::table* t = n->as_table();
     if (t == nullptr) parser.Fail(*n, "optimize", "expected an [optimize] table");
