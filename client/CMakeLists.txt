@@ -19,6 +19,7 @@ add_library(hopsweep_cli
   cli/command_table.cc
   cli/programs.cc
   cli/runner.cc
+  output/html_escape.cc
   output/report.cc
   output/result_printer.cc
   output/sample_report.cc

@@ -4,6 +4,7 @@
 #include <boost/archive/iterators/transform_width.hpp>
 #include <cstdlib>
 
+#include "client/output/html_escape.h"
 #include "client/output/number_text.h"
 
 namespace hopsweep::client::report {
@@ -27,20 +28,7 @@ std::string CellHtml(const nlohmann::ordered_json& cell) {
 
 }  // namespace
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& text) { return EscapeHtml(text); }
 
 std::string Base64(const std::string& bytes) {
   using namespace boost::archive::iterators;
