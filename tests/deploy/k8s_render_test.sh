@@ -51,7 +51,9 @@ fi
 prefix="$WORK/opt/hopsweep"
 cmake --install "$BUILD" --prefix "$prefix" >/dev/null || fail "cmake --install failed"
 install -D -m 755 "$SRC/deploy/k8s/render-udp-profile.sh" "$prefix/share/hopsweep/k8s/render-udp-profile.sh"
-for f in bin/hopsweep bin/hopsweep-coordinator bin/hopsweep-worker share/hopsweep/dds/hopsweep-local.xml \
+for f in bin/hopsweep bin/hopsweep-coordinator bin/hopsweep-worker libexec/hopsweep/hopsweep-sweeps \
+         libexec/hopsweep/hopsweep-analysis libexec/hopsweep/hopsweep-serve lib/hopsweep/libhopsweep_sqlite.so \
+         share/hopsweep/dds/hopsweep-local.xml \
          share/hopsweep/dds/render-discovery-profile.sh; do
   [ -e "$prefix/$f" ] || fail "the image would lack $f"
 done
@@ -73,7 +75,8 @@ EOF
 pass "installed layout complete; the pod profile renders (UDPv4 only, builtin SHM off, discovery-server client)"
 
 # 3. The runtime stage's packages.
-bash "$SRC/deploy/container/runtime-packages.sh" "$prefix"/bin/* >"$WORK/packages.txt" ||
+bash "$SRC/deploy/container/runtime-packages.sh" "$prefix"/bin/* "$prefix"/libexec/hopsweep/* "$prefix"/lib/hopsweep/* \
+  >"$WORK/packages.txt" ||
   fail "runtime-packages.sh failed"
 extras=$(sed -n 's/^ *fastdds-tools plplot-driver-cairo sqlite3 *\\$/fastdds-tools plplot-driver-cairo sqlite3/p' \
            "$SRC/deploy/container/Containerfile")
@@ -85,6 +88,8 @@ if ! apt-cache show --no-all-versions $(cat "$WORK/packages.txt") $extras >/dev/
   done
 fi
 grep -qx libfastrtps2.9 "$WORK/packages.txt" || fail "runtime packages lack Fast DDS: $(tr '\n' ' ' <"$WORK/packages.txt")"
+# The front end's programs in libexec load what bin/ does not (PLplot for plots and reports).
+grep -q '^libplplot' "$WORK/packages.txt" || fail "runtime packages lack PLplot: $(tr '\n' ' ' <"$WORK/packages.txt")"
 pass "runtime stage: $(wc -l <"$WORK/packages.txt") library packages from ldd + $extras, all known to apt"
 for src in $(awk '$1 == "COPY" && $2 !~ /^--from/ {print $2}' "$SRC/deploy/container/Containerfile"); do
   [ -e "$SRC/$src" ] || fail "the Containerfile copies $src, which does not exist"
