@@ -26,6 +26,12 @@ std::vector<std::string> CreateTables() {
       "job_size INTEGER, created_at REAL, finished_at REAL, duplicates INTEGER DEFAULT 0, message TEXT, "
       "owner TEXT DEFAULT '', request TEXT DEFAULT '')",
       CellsTableSql(),
+      // A filter on a robot parameter finds its cells through these instead of scanning every
+      // cell of every sweep (the sample_rows table's cell constraints: MatchingCells).
+      "CREATE INDEX IF NOT EXISTS cells_by_m ON cells(m)",
+      "CREATE INDEX IF NOT EXISTS cells_by_k ON cells(k)",
+      "CREATE INDEX IF NOT EXISTS cells_by_L ON cells(L)",
+      "CREATE INDEX IF NOT EXISTS cells_by_h ON cells(h)",
       "CREATE TABLE IF NOT EXISTS provenance(id INTEGER PRIMARY KEY, worker_id TEXT NOT NULL, "
       "host TEXT NOT NULL, build_version TEXT NOT NULL, UNIQUE(worker_id, host, build_version))",
       // runs: the block's rows by cell, (first row u32, rows u32, cells.id i64) each.
