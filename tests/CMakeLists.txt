@@ -48,6 +48,8 @@ hopsweep_add_test(client/plot/plot LIBS hopsweep_plot)
 hopsweep_add_test(client/plot/legend_place LIBS hopsweep_plot)
 hopsweep_add_test(client/plot/figure_builders LIBS hopsweep_plot)
 hopsweep_add_test(client/commands/report_command LIBS hopsweep_client)
+hopsweep_add_test(client/commands/sample_command LIBS hopsweep_client)
+hopsweep_add_test(client/commands/optimum_command LIBS hopsweep_client)
 # The front end's own commands load only the science core; the others reach their programs.
 add_test(NAME Cli.FrontEndLoadsOnlyWhatItsCommandsNeed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/client/front_end_test.sh $<TARGET_FILE:hopsweep> ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -14,6 +15,10 @@
 namespace hopsweep::analysis {
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool SelfStable(const StabilityPoint& p) { return std::isfinite(p.eigenvalue) && std::abs(p.eigenvalue) < 1.0; }
+
 struct GridPoint {
   double theta_deg;
   double ehat;
@@ -24,6 +29,7 @@ struct Line {
   CellOptimum info;                        // the cell; the optimum is filled in later
   std::vector<GridPoint> points;           // usable: a gait, and motor-feasible with a V_max
   std::optional<GridPoint> best_any_gait;  // ignoring the motor
+  std::vector<StabilityPoint> stability;   // every stored point
   std::uint64_t first_idx = 0;             // the sweep index of the cell's first point
 };
 
@@ -32,7 +38,8 @@ double OrZero(double v) { return std::isnan(v) ? 0.0 : v; }
 
 // Every stored point of the sweep, grouped by the store's cell id.
 std::map<std::int64_t, Line> ReadLines(store::ResultsStore& store, const std::string& sweep_id) {
-  const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance");
+  const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
+                    eigenvalue = model::SampleFieldIndex("apex_eigenvalue");
   std::map<std::int64_t, Line> lines;
   store.ForEachSample(sweep_id, [&](const store::StoredCell& cell, const store::StoredSample& s) {
     auto [it, inserted] = lines.try_emplace(cell.id);
@@ -47,7 +54,10 @@ std::map<std::int64_t, Line> ReadLines(store::ResultsStore& store, const std::st
     }
     const bool gait = model::HasGait(s.status);
     const GridPoint point{s.theta0_deg, OrZero(s.values[ehat])};
-    if (gait && (!line.info.motor_limited || OrZero(s.values[feasible]) != 0.0)) line.points.push_back(point);
+    const bool usable = gait && (!line.info.motor_limited || OrZero(s.values[feasible]) != 0.0);
+    if (usable) line.points.push_back(point);
+    // The store holds NULL (read as NaN) where no eigenvalue was computed.
+    line.stability.push_back({s.theta0_deg, point.ehat, usable, gait ? s.values[eigenvalue] : kNaN});
     if (gait && (!line.best_any_gait || point.ehat < line.best_any_gait->ehat)) line.best_any_gait = point;
   });
   return lines;
@@ -132,18 +142,83 @@ std::optional<double> PrefactorFree(const CellOptimum& o) {
   return model::PrefactorFreeOptimum(o.params.robot, o.apex_height_m);
 }
 
-std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima) {
+std::string_view Name(FitTarget target) {
+  switch (target) {
+    case FitTarget::kOptimum: return "opt";
+    case FitTarget::kStableFrom: return "stable_from";
+    case FitTarget::kOptStable: return "opt_stable";
+  }
+  return "?";
+}
+
+std::optional<FitTarget> ParseFitTarget(std::string_view name) {
+  for (FitTarget t : {FitTarget::kOptimum, FitTarget::kStableFrom, FitTarget::kOptStable}) {
+    if (Name(t) == name) return t;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> TargetDeg(const CellOptimum& o, FitTarget target) {
+  switch (target) {
+    case FitTarget::kOptimum:
+      return PrefactorFree(o) ? std::optional(o.theta0_opt_deg) : std::nullopt;
+    case FitTarget::kStableFrom:
+      // The motor does not move the boundary; the formula still needs h > L.
+      if (!o.stable_boundary || !model::PrefactorFreeOptimum(o.params.robot, o.apex_height_m)) return std::nullopt;
+      return o.theta0_stable_from_deg;
+    case FitTarget::kOptStable:
+      return PrefactorFree(o) ? o.theta0_opt_stable_deg : std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::vector<FitPoint> FitPointsOf(const std::vector<CellOptimum>& optima, FitTarget target) {
   std::vector<FitPoint> points;
   for (const auto& o : optima) {
-    const auto an = PrefactorFree(o);
-    if (!an) continue;
+    const auto num_deg = TargetDeg(o, target);
+    if (!num_deg) continue;
+    const double an = *model::PrefactorFreeOptimum(o.params.robot, o.apex_height_m);
     const model::RobotParams& r = o.params.robot;
     const model::MotorParams& motor = o.params.motor;
-    points.push_back({o.theta0_opt_deg * model::kDegToRad, *an, r.mass_kg, r.stiffness_N_per_m,
+    points.push_back({*num_deg * model::kDegToRad, an, r.mass_kg, r.stiffness_N_per_m,
                       o.apex_height_m - r.leg_length_m, r.leg_length_m, motor.torque_constant_Nm_per_A,
                       motor.transmission_rad_per_m, motor.resistance_ohm});
   }
   return points;
+}
+
+void SetGridStability(std::vector<StabilityPoint> pts, CellOptimum& o) {
+  o.theta0_stable_from_deg = o.theta0_opt_stable_deg = o.ehat_opt_stable = o.stable_premium_pct = std::nullopt;
+  o.stable_boundary = false;
+  std::sort(pts.begin(), pts.end(), [](const StabilityPoint& a, const StabilityPoint& b) { return a.theta_deg < b.theta_deg; });
+  const auto first_stable = std::find_if(pts.begin(), pts.end(), SelfStable);
+  if (first_stable == pts.end()) return;
+  // The boundary is only as fine as the grid: |lambda| - 1 is interpolated linearly between
+  // the last grid point that is not self-stable and the first that is (the model's own search
+  // locates it to 1e-6 deg; here it is good to a fraction of the grid step, where |lambda| is
+  // smooth). A stable first grid point starts the set at the grid's edge, as the model's scan
+  // does; an unstable neighbour without an eigenvalue (no gait) leaves the stable point itself, which
+  // is not a boundary the fits can use.
+  o.theta0_stable_from_deg = first_stable->theta_deg;
+  if (first_stable != pts.begin()) {
+    const StabilityPoint& a = *(first_stable - 1);
+    const StabilityPoint& b = *first_stable;
+    if (std::isfinite(a.eigenvalue)) {
+      const double ga = std::abs(a.eigenvalue) - 1.0, gb = std::abs(b.eigenvalue) - 1.0;  // ga >= 0 > gb
+      o.theta0_stable_from_deg = a.theta_deg + (b.theta_deg - a.theta_deg) * ga / (ga - gb);
+      o.stable_boundary = true;
+    }
+  }
+  // The cheapest self-stable grid point the optimum could have been (usable: a gait the motor
+  // can compensate, as for the optimum itself).
+  const StabilityPoint* best = nullptr;
+  for (const StabilityPoint& p : pts) {
+    if (p.usable && SelfStable(p) && (!best || p.ehat < best->ehat)) best = &p;
+  }
+  if (!best) return;
+  o.theta0_opt_stable_deg = best->theta_deg;
+  o.ehat_opt_stable = best->ehat;
+  if (o.ehat_min > 0) o.stable_premium_pct = 100.0 * (best->ehat / o.ehat_min - 1.0);
 }
 
 std::string ActiveConstraint(const CellOptimum& o) {
@@ -159,7 +234,8 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
       adaptive_tol_deg ? store.Searches(sweep_id) : std::map<std::uint64_t, store::SearchRow>{};
   std::vector<std::pair<std::string, CellOptimum>> listed;
   for (auto& [id, line] : ReadLines(store, sweep_id)) {
-    const std::optional<CellOptimum> o = adaptive_tol_deg ? SearchOptimum(line, searches, *adaptive_tol_deg) : GridOptimum(line);
+    std::optional<CellOptimum> o = adaptive_tol_deg ? SearchOptimum(line, searches, *adaptive_tol_deg) : GridOptimum(line);
+    if (o && !o->adaptive) SetGridStability(std::move(line.stability), *o);
     if (o) listed.emplace_back(ListingKey(*o), *o);
   }
   std::stable_sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

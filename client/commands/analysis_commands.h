@@ -29,6 +29,7 @@ struct AnalysisCommand {
   std::string solver = "spqr";
   std::string lambda;             // fit surface: smoothing weight >= 0; empty: chosen by GCV
   std::string physics;            // fit: only cells of this physics model (surface default: full)
+  std::string target = "opt";     // fit: opt | stable_from | opt_stable (global and powerlaw)
   std::string out;                // fit: also write the fit file (docs: fit file format) here
   bool json = false;
 };

@@ -73,11 +73,28 @@ std::optional<double> ParseLambda(const std::string& text) {
   return v;
 }
 
-analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_fit_rad) {
-  const double num = o.theta0_opt_deg * model::kDegToRad;
+// theta_num_deg: the fitted target's angle in the cell (the optimum unless --target says).
+analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_num_deg, double theta_fit_rad) {
+  const double num = theta_num_deg * model::kDegToRad;
   const model::RobotParams& r = o.params.robot;
-  return {analysis::ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, o.theta0_opt_deg,
+  return {analysis::ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
           theta_fit_rad / model::kDegToRad, (num - theta_fit_rad) / num};
+}
+
+analysis::FitTarget Target(const AnalysisCommand& c) {
+  const std::optional<analysis::FitTarget> target = analysis::ParseFitTarget(c.target);
+  if (!target) throw model::ValidationError("target", c.target, "one of opt|stable_from|opt_stable");
+  return *target;
+}
+
+// What a target's rows say in the printed fit.
+const char* TargetLabel(analysis::FitTarget target) {
+  switch (target) {
+    case analysis::FitTarget::kOptimum: return "theta0,opt";
+    case analysis::FitTarget::kStableFrom: return "theta0,stable_from";
+    case analysis::FitTarget::kOptStable: return "theta0,opt,stable";
+  }
+  return "?";
 }
 
 void WriteFitOut(const AnalysisCommand& c, const analysis::FitFile& file) {
@@ -162,7 +179,7 @@ SurfaceFitRun FitSurface(const AnalysisCommand& c, const std::vector<analysis::C
   file.surface = analysis::FitFileSurface{fit.surface, physics, fit.lambda, fit.lambda_from_gcv ? "gcv" : "given",
                                           fit.gcv_score, fit.effective_dof, fit.loo_rms_relative};
   for (std::size_t i = 0; i < used.size(); ++i) {
-    file.residuals.push_back(Residual(*used[i], (1.0 + fit.residuals[i]) * points[i].theta_num_rad));
+    file.residuals.push_back(Residual(*used[i], used[i]->theta0_opt_deg, (1.0 + fit.residuals[i]) * points[i].theta_num_rad));
   }
   file.rms_relative_residual = fit.rms_relative_residual;
   file.max_abs_relative_residual = fit.max_abs_relative_residual;
@@ -213,6 +230,14 @@ analysis::LeastSquaresSolver::Kind CheckedFitSolver(const AnalysisCommand& c) {
   }
   const analysis::LeastSquaresSolver::Kind solver_kind = SolverKind(c.solver);
   if (!c.lambda.empty() && c.fit_model != "surface") throw CommandError("--lambda applies to --model surface only");
+  const analysis::FitTarget target = Target(c);
+  if (target != analysis::FitTarget::kOptimum && c.fit_model == "surface") {
+    throw model::ValidationError("target", c.target, "opt with --model surface (global and powerlaw fit the stable targets)");
+  }
+  // A fit file is read as a fit of theta0,opt (predict, plot, report): it holds that target only.
+  if (target != analysis::FitTarget::kOptimum && !c.out.empty()) {
+    throw model::ValidationError("target", c.target, "opt with --out (fit files hold fits of theta0,opt)");
+  }
   return solver_kind;
 }
 
@@ -224,6 +249,7 @@ Registered AddFit(CLI::App& sub) {
   sub.add_option("--model", c->fit_model, "global | powerlaw | surface (default global)");
   sub.add_option("--solver", c->solver, "spqr | dense (default spqr, SuiteSparseQR)");
   sub.add_option("--lambda", c->lambda, "surface smoothing weight >= 0 (default: chosen by GCV)");
+  sub.add_option("--target", c->target, "opt | stable_from | opt_stable: the angle fitted (default opt, the optimum)");
   sub.add_option("--physics", c->physics, "only cells of this model, slip | full (surface default: full)");
   sub.add_option("--out", c->out, "also write the fit file here (for predict, plot, report)");
   sub.add_flag("--json", c->json, "print JSON");
@@ -241,7 +267,18 @@ int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solv
     return 0;
   }
   const auto optima = OfPhysics(all, c.physics);
-  const auto points = analysis::FitPointsOf(optima);
+  const analysis::FitTarget target = Target(c);
+  const auto points = analysis::FitPointsOf(optima, target);
+  if (points.empty() && target == analysis::FitTarget::kStableFrom) {
+    throw model::ValidationError("target", c.target,
+                                 "opt or opt_stable: no cell of sweep " + c.sweep_id +
+                                     " has a stability boundary in its grid (|lambda| never crosses 1 there, or stability is off)");
+  }
+  if (points.empty() && target == analysis::FitTarget::kOptStable) {
+    throw model::ValidationError("target", c.target,
+                                 "opt: no cell of sweep " + c.sweep_id +
+                                     " has a self-stable gait in its grid the fit can use (stability off, none stable, or h <= L)");
+  }
   auto solver = analysis::LeastSquaresSolver::Create(solver_kind);
   analysis::Fit fit;
   try {
@@ -258,16 +295,18 @@ int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solv
   file.cells = fit.observations;
   for (std::size_t j = 0; j < fit.names.size(); ++j) file.coefficients.push_back({fit.names[j], fit.values[j], fit.stderrs[j]});
   file.dropped_terms = fit.dropped;
-  // points holds, in order, the cells PrefactorFree accepts: the fitted ones, motor terms included.
+  // points holds, in order, the cells TargetDeg accepts: the fitted ones, motor terms included.
   std::size_t fitted = 0;
   for (const auto& o : optima) {
-    if (PrefactorFree(o)) file.residuals.push_back(Residual(o, analysis::Predict(fit, points[fitted++])));
+    if (const auto num = analysis::TargetDeg(o, target)) {
+      file.residuals.push_back(Residual(o, *num, analysis::Predict(fit, points[fitted++])));
+    }
   }
   file.rms_relative_residual = fit.rms_relative_residual;
   file.max_abs_relative_residual = fit.max_abs_relative_residual;
   WriteFitOut(c, file);
-  ordered_json json = {{"model", c.fit_model}, {"solver", std::string(analysis::Name(solver_kind))},
-                       {"cells", fit.observations}};
+  ordered_json json = {{"model", c.fit_model}, {"target", std::string(analysis::Name(target))},
+                       {"solver", std::string(analysis::Name(solver_kind))}, {"cells", fit.observations}};
   for (std::size_t j = 0; j < fit.names.size(); ++j) {
     json[fit.names[j]] = fit.values[j];
     json[fit.names[j] + "_stderr"] = fit.stderrs[j];
@@ -279,7 +318,9 @@ int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solv
     out << json.dump() << "\n";
     return 0;
   }
-  out << "fit " << c.fit_model << " over " << fit.observations << " cells (" << json["solver"].get<std::string>() << ")\n";
+  const std::string of = target == analysis::FitTarget::kOptimum ? "" : std::string(" of ") + TargetLabel(target);
+  out << "fit " << c.fit_model << of << " over " << fit.observations << " cells ("
+      << json["solver"].get<std::string>() << ")\n";
   for (std::size_t j = 0; j < fit.names.size(); ++j) {
     char line[128];
     std::snprintf(line, sizeof line, "  %-10s = %.6g +- %.2g\n", fit.names[j].c_str(), fit.values[j], fit.stderrs[j]);
@@ -287,7 +328,7 @@ int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solv
   }
   for (const std::string& d : fit.dropped) out << "  not fitted: " << d << "\n";
   char line[160];
-  std::snprintf(line, sizeof line, "  relative residual of theta0,opt: rms %.3g %%, max %.3g %%\n",
+  std::snprintf(line, sizeof line, "  relative residual of %s: rms %.3g %%, max %.3g %%\n", TargetLabel(target),
                 100 * fit.rms_relative_residual, 100 * fit.max_abs_relative_residual);
   out << line;
   return 0;

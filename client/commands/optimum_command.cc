@@ -34,6 +34,22 @@ std::optional<double> Scaled(std::optional<double> value, double factor) {
   return *value * factor;
 }
 
+// The self-stable set's start, the cheapest self-stable gait and what it costs over the
+// optimum (docs/model.md §10); null without a stable gait in range, without an optimum, or
+// with stability off.
+void AddStability(Report& report, const model::OptimumResult* result) {
+  const model::StableOptimum* stable = result && result->stable ? &*result->stable : nullptr;
+  std::optional<bool> at_opt;
+  if (result && result->at_optimum.stability == model::StabilityStatus::kOk) at_opt = result->at_optimum.self_stable;
+  report.AddBool("self_stable_at_opt", "optimum self-stable (|lambda| < 1)", at_opt);
+  report.Add("theta0_stable_from_deg", "self-stable from theta0",
+             stable ? Degrees(stable->theta0_stable_from_rad) : std::nullopt, "deg");
+  report.Add("theta0_opt_stable_deg", "cheapest self-stable theta0",
+             stable ? Degrees(stable->theta0_opt_stable_rad) : std::nullopt, "deg");
+  report.Add("ehat_opt_stable", "  e_hat there", stable ? stable->ehat_opt_stable_J_per_m : std::nullopt, "J/m");
+  report.Add("stable_premium_pct", "  premium over the optimum", stable ? stable->stable_premium_pct : std::nullopt, "%");
+}
+
 }  // namespace
 
 Registered AddOptimum(CLI::App& sub, StoredOptimaRun stored) {
@@ -99,6 +115,7 @@ int RunOptimum(const OptimumCommand& command, std::ostream& out) {
     report.Add("theta0_crit_td_sim_deg", "theta0,crit simulated (touchdown test)",
                Degrees(result.theta0_crit_touchdown_rad), "deg");
   }
+  AddStability(report, ok ? &result : nullptr);
   report.Add("samples", "samples evaluated", result.samples, "");
   report.AddList("defaults_used", "defaults used", DefaultsUsed(command.robot));
   out << (command.json ? report.ToJson().dump() + "\n" : report.ToTable());

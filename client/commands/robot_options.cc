@@ -45,6 +45,7 @@ void AddRobotOptions(CLI::App& command, RobotOptions& o) {
   add("--gait-tol", s.gait_tol_rad, "gait residual tolerance, rad (default 1e-12)");
   add("--integrator", o.integrator, "arkode | cvode (default arkode)");
   add("--method", o.method, "newton | bracketing: gait root finder (default newton)");
+  add("--stability", s.stability, "true | false: compute the apex eigenvalue, self-stability (default true)");
 }
 
 model::HopperParams ToParams(const RobotOptions& o) {

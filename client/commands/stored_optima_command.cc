@@ -67,7 +67,8 @@ int RunStoredOptima(const StoredOptimaCommand& c, std::ostream& out) {
   const std::vector<std::string> cell_columns = analysis::RobotColumns();
   std::vector<std::string> columns = cell_columns;
   for (const char* c2 : {"theta0_opt_deg", "ehat_min", "error_bound_deg", "on_edge",
-                         "active_constraint", "search", "points"}) {
+                         "active_constraint", "search", "points", "theta0_stable_from_deg",
+                         "theta0_opt_stable_deg", "ehat_opt_stable", "stable_premium_pct"}) {
     columns.emplace_back(c2);
   }
   RowPrinter printer(format, columns, out);
@@ -86,6 +87,10 @@ int RunStoredOptima(const StoredOptimaCommand& c, std::ostream& out) {
     row.push_back(analysis::ActiveConstraint(o));
     row.push_back(o.adaptive ? "adaptive" : "grid+parabola");
     row.push_back(o.points);
+    for (const std::optional<double>& v : {o.theta0_stable_from_deg, o.theta0_opt_stable_deg, o.ehat_opt_stable,
+                                           o.stable_premium_pct}) {
+      row.push_back(v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr));
+    }
     printer.Row(row);
   }
   printer.Finish();

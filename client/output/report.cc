@@ -23,6 +23,11 @@ void Report::AddBool(std::string key, std::string label, bool value) {
   fields_.push_back({std::move(key), std::move(label), value, ""});
 }
 
+void Report::AddBool(std::string key, std::string label, std::optional<bool> value) {
+  if (value) return AddBool(std::move(key), std::move(label), *value);
+  fields_.push_back({std::move(key), std::move(label), std::monostate{}, ""});
+}
+
 void Report::AddText(std::string key, std::string label, std::string value) {
   fields_.push_back({std::move(key), std::move(label), std::move(value), ""});
 }

@@ -22,6 +22,7 @@ class Report {
  public:
   void Add(std::string key, std::string label, std::optional<double> value, std::string unit);
   void AddBool(std::string key, std::string label, bool value);
+  void AddBool(std::string key, std::string label, std::optional<bool> value);  // nullopt: null
   void AddText(std::string key, std::string label, std::string value);
   void AddList(std::string key, std::string label, std::vector<std::string> values);
 

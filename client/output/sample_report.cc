@@ -1,5 +1,7 @@
 #include "client/output/sample_report.h"
 
+#include <vector>
+
 #include "core/model/sample_fields.h"
 
 namespace hopsweep::client {
@@ -31,20 +33,28 @@ void AddInputs(Report& report, const model::HopperParams& params, double apex_he
 }
 
 void AddSample(Report& report, const model::HopperParams& params, const model::Sample& s) {
-  const bool has_gait = model::HasGait(s);
   report.AddText("status", "status", std::string(model::Name(s.status)));
   if (!s.message.empty()) report.AddText("message", "reason", s.message);
   const bool full = params.model.kind == model::ModelKind::kFull;
-  for (const model::SampleField& f : model::SampleFields()) {
+  std::vector<double> values;
+  for (const model::SampleField& f : model::SampleFields()) values.push_back(f.get(s));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const model::SampleField& f = model::SampleFields()[i];
     const bool full_only = f.name == "hip_torque_peak" || f.name == "pitch_excursion_deg";
     if (full_only && !full) continue;
+    // The same null rule as the store's (a field that needs a gait or a computed eigenvalue).
+    const bool known = model::FieldKnown(i, s.status, values);
     if (f.name == "feasible_td" || f.name == "feasible_stance") {
-      report.AddBool(std::string(f.name), std::string(f.label), f.get(s) != 0.0);
+      report.AddBool(std::string(f.name), std::string(f.label), values[i] != 0.0);  // false without a gait
       continue;
     }
-    const bool known = has_gait || !f.gait_only;
+    if (f.name == "self_stable" || f.name == "stability_computed") {
+      report.AddBool(std::string(f.name), std::string(f.label),
+                     known ? std::optional<bool>(values[i] != 0.0) : std::nullopt);
+      continue;
+    }
     report.Add(std::string(f.name), std::string(f.label),
-               known ? std::optional<double>(f.get(s)) : std::nullopt, std::string(f.unit));
+               known ? std::optional<double>(values[i]) : std::nullopt, std::string(f.unit));
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -204,6 +205,96 @@ TEST_F(CellOptimaTest, AdaptiveCellIsItsSearchsOptimum) {
     EXPECT_EQ(o.error_bound_deg, 2 * 0.01);  // twice the search tolerance
     EXPECT_EQ(o.on_edge, idx == 1);
   }
+}
+
+// The planted apex eigenvalue falls linearly through +1 at kStableFromDeg, between the grid
+// points 18.0 and 18.5, and stays above -1 up to the range's end: self-stable beyond it.
+constexpr double kStableFromDeg = 18.2;
+double PlantedEigenvalue(double theta_deg) { return 1.0 + (kStableFromDeg - theta_deg) / 10.0; }
+// Linear interpolation of a linear |lambda| - 1 is exact up to the round-off of the grid
+// angles (kDegreeRoundTrip) amplified by the ratio of the differences (O(1)): 1e-9 deg.
+constexpr double kCrossingToleranceDeg = 1e-9;
+
+void WriteStableSweep(store::ResultsStore& store, const std::string& id) {
+  const spec::SweepSpec spec = spec::ParseSpec(kGridSpec, "planted.toml", {});
+  store.CreateSweep(testing::DoneSweepRow(id, spec));
+  std::vector<store::RecordedSample> batch;
+  for (std::uint64_t idx = 0; idx < spec.total_points; ++idx) {
+    const spec::Point p = spec::PointAt(spec, idx);
+    const double theta = model::RadToDeg(p.gait.touchdown_angle_rad);
+    const bool limited = p.params.motor.max_voltage_V.has_value();
+    const bool saturates = limited && theta > kMotorLimitDeg + 1e-9;
+    const model::SampleStatus status = saturates ? model::SampleStatus::kMotorSaturates : model::SampleStatus::kOk;
+    store::RecordedSample s = Sample(idx, p.params, p.gait, status, Parabola(theta), !saturates);
+    const double lambda = PlantedEigenvalue(theta);
+    s.values[model::SampleFieldIndex("apex_eigenvalue")] = lambda;
+    s.values[model::SampleFieldIndex("self_stable")] = std::abs(lambda) < 1.0 ? 1.0 : 0.0;
+    s.values[model::SampleFieldIndex("stability_computed")] = 1.0;
+    batch.push_back(s);
+  }
+  store.Record(id, {"worker", "host", "test"}, batch);
+}
+
+TEST_F(CellOptimaTest, StableBoundaryIsInterpolatedAndTheCheapestStableGridPointPriced) {
+  store::ResultsStore store(db_, store::ResultsStore::Access::kWrite);
+  WriteStableSweep(store, "s");
+  const CellOptimum& o = Find(CellOptima(store, "s"), 10.0, false);
+  ASSERT_TRUE(o.theta0_stable_from_deg.has_value());
+  EXPECT_NEAR(*o.theta0_stable_from_deg, kStableFromDeg, kCrossingToleranceDeg);
+  // The optimum (17.3 deg) is not self-stable: the cheapest stable grid point is the first one.
+  ASSERT_TRUE(o.theta0_opt_stable_deg.has_value());
+  EXPECT_NEAR(*o.theta0_opt_stable_deg, 18.5, kDegreeRoundTrip);
+  EXPECT_NEAR(*o.ehat_opt_stable, Parabola(18.5), kCurvature * kDegreeRoundTrip);
+  EXPECT_NEAR(*o.stable_premium_pct, 100.0 * (Parabola(18.5) / kMinimum - 1.0), 1e-9);  // ~1e-12 of round-off in e_hat ratios
+  EXPECT_GT(*o.stable_premium_pct, 0.0);
+}
+
+TEST_F(CellOptimaTest, StableGaitsTheMotorCannotCompensateDoNotCount) {
+  store::ResultsStore store(db_, store::ResultsStore::Access::kWrite);
+  WriteStableSweep(store, "s");
+  // The motor saturates above 15 deg, before the stable set starts at 18.2 deg.
+  const CellOptimum& o = Find(CellOptima(store, "s"), 10.0, true);
+  ASSERT_TRUE(o.theta0_stable_from_deg.has_value());
+  EXPECT_NEAR(*o.theta0_stable_from_deg, kStableFromDeg, kCrossingToleranceDeg);
+  EXPECT_FALSE(o.theta0_opt_stable_deg.has_value());
+  EXPECT_FALSE(o.ehat_opt_stable.has_value());
+  EXPECT_FALSE(o.stable_premium_pct.has_value());
+}
+
+TEST_F(CellOptimaTest, CellsWithoutEigenvaluesHaveNoStableQuantities) {
+  store::ResultsStore store(db_, store::ResultsStore::Access::kWrite);
+  WriteGridSweep(store, "g");  // lambda = 1 everywhere: never |lambda| < 1
+  const CellOptimum& o = Find(CellOptima(store, "g"), 10.0, false);
+  EXPECT_FALSE(o.theta0_stable_from_deg.has_value());
+  EXPECT_FALSE(o.theta0_opt_stable_deg.has_value());
+  EXPECT_FALSE(o.stable_premium_pct.has_value());
+}
+
+TEST(SetGridStabilityTest, StableFromTheFirstGridPointStartsAtTheGridsEdge) {
+  // lambda through -1 (period doubling) at 22.5 deg: stable from the first point up to there.
+  std::vector<StabilityPoint> pts;
+  for (double t = 25.0; t >= 20.0; t -= 1.0) pts.push_back({t, 10.0 - t / 10.0, true, -0.5 - (t - 20.0) / 5.0});
+  CellOptimum o;
+  o.ehat_min = 7.0;
+  SetGridStability(pts, o);
+  ASSERT_TRUE(o.theta0_stable_from_deg.has_value());
+  EXPECT_EQ(*o.theta0_stable_from_deg, 20.0);
+  // e_hat falls with theta0: the cheapest stable point is the last stable one, 22 deg.
+  EXPECT_EQ(*o.theta0_opt_stable_deg, 22.0);
+  EXPECT_DOUBLE_EQ(*o.ehat_opt_stable, 7.8);
+  EXPECT_NEAR(*o.stable_premium_pct, 100.0 * (7.8 / 7.0 - 1.0), 1e-12);  // one division's round-off
+}
+
+TEST(SetGridStabilityTest, AnUnstableNeighbourWithoutEigenvalueLeavesTheStablePoint) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<StabilityPoint> pts = {{10.0, 0.0, false, nan}, {11.0, 3.0, true, 0.5}, {12.0, 2.0, true, 1.5}};
+  CellOptimum o;
+  o.ehat_min = 2.0;
+  SetGridStability(pts, o);
+  ASSERT_TRUE(o.theta0_stable_from_deg.has_value());
+  EXPECT_EQ(*o.theta0_stable_from_deg, 11.0);
+  EXPECT_EQ(*o.theta0_opt_stable_deg, 11.0);
+  EXPECT_DOUBLE_EQ(*o.stable_premium_pct, 50.0);
 }
 
 }  // namespace
