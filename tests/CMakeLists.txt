@@ -112,6 +112,8 @@ set_tests_properties(integration.slurm PROPERTIES
 add_test(NAME deploy.k8s_render
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/k8s_render_test.sh ${PROJECT_BINARY_DIR})
 hopsweep_add_integration_test(serve 29)
+# 37: the benchmarks' scripts take 31, 33 and 35.
+hopsweep_add_integration_test(stability 37)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

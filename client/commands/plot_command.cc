@@ -29,7 +29,7 @@ plot::FigureRequest Request(const PlotCommand& c) {
 Registered AddPlot(CLI::App& sub) {
   auto c = std::make_shared<PlotCommand>();
   sub.add_option("id", c->sweep_id, "sweep id")->required();
-  sub.add_option("kind", c->kind, "curves | optimum | errors | motor | surface | residuals")->required();
+  sub.add_option("kind", c->kind, "curves | optimum | errors | motor | surface | residuals | premium")->required();
   sub.add_option("--db", c->db, "results database")->required();
   sub.add_option("--out", c->out, "output file, .png or .svg")->required();
   sub.add_option("--fit", c->fit_path, "fit file from hopsweep fit --out (surface, residuals)");

@@ -135,6 +135,18 @@ Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
     const std::string formula = c.panel_columns.empty() ? " 1.2 (m g h#dd#u/(k L²))#u1/4#d" : "";
     map.subtitle = Subtitle(c, fixed) +
                    (map.contours ? " · red: Eq. (41)" + formula : " · no Eq. (41): h <= L in part of the range");
+  } else if (c.kind == FigureKind::kPremium) {
+    const bool any = std::any_of(data.optima.begin(), data.optima.end(),
+                                 [](const analysis::CellOptimum& o) { return o.stable_premium_pct.has_value(); });
+    if (!any) {
+      throw PlotError(PlotPrefix(c) + ": no selected cell has a self-stable gait in its grid (the sweep's [solver] "
+                      "stability is off, or |lambda| >= 1 at every feasible angle)");
+    }
+    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.stable_premium_pct.value_or(kNaN); });
+    map.title = "What self-stability costs: ê of the cheapest self-stable gait over ê#dmin#u";
+    map.z_label = "premium (%)";
+    map.value_format = "%.2f %%";
+    map.subtitle = Subtitle(c, fixed) + " · grey: no cell, or no self-stable gait";
   } else {
     map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) {
       const double an = Eq41Deg(o);

@@ -8,13 +8,15 @@
 #include <string>
 #include <utility>
 
-// `hopsweep plot ID optimum` and `errors`: one value per selected cell over two cell axes, the
-// numeric theta0,opt (with Eq. 41's contours over it) or Eq. (41)'s relative error s.
+// `hopsweep plot ID optimum`, `errors` and `premium`: one value per selected cell over two cell
+// axes, the numeric theta0,opt (with Eq. 41's contours over it), Eq. (41)'s relative error s,
+// or what self-stability costs (stable_premium_pct, analysis/cell_optima.h).
 
 namespace hopsweep::plot {
 
-// request.kind is kOptimum or kErrors. Every cell column other than the two axes must take one
-// value over the cells; PlotError names one that does not, and how to fix it with --where.
+// request.kind is kOptimum, kErrors or kPremium. Every cell column other than the two axes must
+// take one value over the cells; PlotError names one that does not, and how to fix it with
+// --where. kPremium throws PlotError when no cell has a self-stable gait.
 Heatmap CellHeatmap(const FigureRequest& request, const SweepData& data);
 
 // The two cell columns CellHeatmap draws `data` over: request.x_axis and .y_axis where given,

@@ -13,13 +13,40 @@ namespace hopsweep::plot {
 namespace {
 
 
-plot::Series Curve(const std::vector<SamplePoint>& points, std::string label) {
+bool Stable(double eigenvalue) { return std::abs(eigenvalue) < 1.0; }
+
+// A cell's e_hat curve. Where the samples carry lambda, each segment is dashed unless both
+// its ends are self-stable, and a segment whose ends differ is split where |lambda| = 1 by
+// linear interpolation between the two grid points (grid resolution; so is the mark there).
+// A point without lambda among points with it (no gait) is not drawn, like any such point.
+plot::Series Curve(const std::vector<SamplePoint>& points, std::string label, std::vector<std::pair<double, double>>& boundaries) {
   plot::Series s;
   s.label = std::move(label);
+  std::vector<const SamplePoint*> drawn;
   for (const SamplePoint& p : points) {
-    if (!p.gait || !std::isfinite(p.ehat)) continue;
-    s.x.push_back(p.theta_deg);
-    s.y.push_back(p.ehat);
+    if (p.gait && std::isfinite(p.ehat)) drawn.push_back(&p);
+  }
+  const bool stability = std::any_of(drawn.begin(), drawn.end(), [](const SamplePoint* p) { return std::isfinite(p->eigenvalue); });
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const SamplePoint& b = *drawn[i];
+    if (stability && i > 0) {
+      const SamplePoint& a = *drawn[i - 1];
+      const bool sa = Stable(a.eigenvalue), sb = Stable(b.eigenvalue);
+      if (sa != sb && std::isfinite(a.eigenvalue) && std::isfinite(b.eigenvalue)) {
+        const double ga = std::abs(a.eigenvalue) - 1, gb = std::abs(b.eigenvalue) - 1;
+        const double f = ga / (ga - gb);  // in [0, 1]: ga and gb differ in sign (or one is 0)
+        const double x = a.theta_deg + f * (b.theta_deg - a.theta_deg), y = a.ehat + f * (b.ehat - a.ehat);
+        s.x.push_back(x);
+        s.y.push_back(y);
+        s.segment_dashed.push_back(!sa);
+        boundaries.emplace_back(x, y);
+        s.segment_dashed.push_back(!sb);
+      } else {
+        s.segment_dashed.push_back(!(sa && sb));
+      }
+    }
+    s.x.push_back(b.theta_deg);
+    s.y.push_back(b.ehat);
   }
   return s;
 }
@@ -68,13 +95,18 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
   plot.y_label = "energy per metre ê (J/m)";
   plot.points_label = motor ? "optimum (motor-feasible)" : "optimum (refined)";
   plot.shaded_label = "motor saturates (V > V#dmax#u)";
+  plot.boundaries_label = "self-stability boundary |λ| = 1";
   for (const auto& o : cells) {
     const std::vector<SamplePoint>& points = SamplesOf(data, o);
-    plot::Series s = Curve(points, CellLabel(o, varying));
+    std::vector<std::pair<double, double>> boundaries;
+    plot::Series s = Curve(points, CellLabel(o, varying), boundaries);
     if (s.x.empty()) continue;
-    // SLIP and full model often coincide: the full model is dashed so both stay visible.
+    // SLIP and full model often coincide: the full model is dashed so both stay visible (where
+    // dashes say instead that a gait is not self-stable, the legend's labels tell them apart).
     s.dashed = o.params.model.kind == model::ModelKind::kFull && std::find(varying.begin(), varying.end(), "model") != varying.end();
     plot.series.push_back(s);
+    for (const auto& [x, y] : boundaries) plot.boundaries.push_back({plot.series.size() - 1, x, y});
+    if (!s.segment_dashed.empty()) plot.dashed_label = "dashed: not self-stable (|λ| ≥ 1)";
     plot.points.push_back({plot.series.size() - 1, o.theta0_opt_deg, o.ehat_min});
     plot.series.back().label += ": " + FormatNumber("%.2f°", o.theta0_opt_deg) + (o.on_edge ? " (grid edge)" : "");
     const double vmax = AxisValue(o, "vmax");

@@ -6,13 +6,14 @@
 namespace hopsweep::plot {
 namespace {
 
-constexpr std::array<std::pair<FigureKind, std::string_view>, 6> kNames = {{
+constexpr std::array<std::pair<FigureKind, std::string_view>, 7> kNames = {{
     {FigureKind::kCurves, "curves"},
     {FigureKind::kOptimum, "optimum"},
     {FigureKind::kErrors, "errors"},
     {FigureKind::kMotor, "motor"},
     {FigureKind::kSurface, "surface"},
     {FigureKind::kResiduals, "residuals"},
+    {FigureKind::kPremium, "premium"},
 }};
 
 }  // namespace

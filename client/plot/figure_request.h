@@ -11,7 +11,7 @@
 
 namespace hopsweep::plot {
 
-enum class FigureKind { kCurves, kOptimum, kErrors, kMotor, kSurface, kResiduals };
+enum class FigureKind { kCurves, kOptimum, kErrors, kMotor, kSurface, kResiduals, kPremium };
 
 // "curves", "optimum", ...: the name `hopsweep plot` takes and its messages use.
 std::string_view Name(FigureKind kind);

@@ -17,6 +17,9 @@ struct Series {
   std::string label;
   std::vector<double> x, y;
   bool dashed = false;
+  // Per segment (x[i], x[i+1]): dashed or solid, overriding `dashed` (e.g. dashed where a gait
+  // is not self-stable). Empty: every segment as `dashed` says; else x.size() - 1 entries.
+  std::vector<bool> segment_dashed;
 };
 
 // A marked point of a series (e.g. its optimum), drawn as a filled circle in the series' colour.
@@ -39,6 +42,11 @@ struct LinePlot {
   std::vector<Interval> shaded;      // x-intervals shaded over the full height
   std::string shaded_label;          // legend entry for them
   std::vector<VerticalLine> markers;
+  // Second kind of marked point (e.g. where a curve's stability changes), drawn as a diamond in
+  // the series' colour, with one legend entry.
+  std::vector<PointMark> boundaries;
+  std::string boundaries_label;
+  std::string dashed_label;          // legend entry for a dashed segment (what dashes mean); empty: none
 };
 
 struct ContourSet {

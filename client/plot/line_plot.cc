@@ -65,6 +65,8 @@ struct Legend {
   }
 };
 
+constexpr const char* kBoundarySymbol = "◆";
+
 PLINT SeriesColour(std::size_t k) { return kFirstSeries + static_cast<PLINT>(k % kSeriesColours); }
 PLINT MarkerStyle(std::size_t k) { return static_cast<PLINT>(2 + k % 7); }
 
@@ -75,8 +77,13 @@ Legend LegendOf(const LinePlot& plot) {
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     legend.Add(PL_LEGEND_LINE, plot.series[k].label, SeriesColour(k), plot.series[k].dashed ? 2 : 1);
   }
+  if (!plot.dashed_label.empty()) legend.Add(PL_LEGEND_LINE, plot.dashed_label, kDarkGrey, 2);
   for (std::size_t k = 0; k < plot.markers.size(); ++k) legend.Add(PL_LEGEND_LINE, plot.markers[k].label, kDarkGrey, MarkerStyle(k));
   if (!plot.points.empty() && !plot.points_label.empty()) legend.Add(PL_LEGEND_SYMBOL, plot.points_label, kBlack, 1);
+  if (!plot.boundaries.empty() && !plot.boundaries_label.empty()) {
+    legend.Add(PL_LEGEND_SYMBOL, plot.boundaries_label, kBlack, 1);
+    legend.symbols.back() = kBoundarySymbol;
+  }
   return legend;
 }
 
@@ -157,7 +164,9 @@ std::vector<Segment> DataSegments(const LinePlot& plot, const Window& w, double 
     if (s.x.size() == 1) out.push_back({u(s.x[0]), v(s.y[0]), u(s.x[0]), v(s.y[0])});
   }
   for (const VerticalLine& m : plot.markers) out.push_back({u(m.x), 0, u(m.x), 1});
-  for (const PointMark& p : plot.points) {
+  std::vector<PointMark> marks = plot.points;
+  marks.insert(marks.end(), plot.boundaries.begin(), plot.boundaries.end());
+  for (const PointMark& p : marks) {
     const double pu = u(p.x), pv = v(p.y);
     out.push_back({pu - du, pv - dv, pu + du, pv - dv});
     out.push_back({pu + du, pv - dv, pu + du, pv + dv});
@@ -180,8 +189,19 @@ void DrawData(const LinePlot& plot, const Window& w) {
     const Series& s = plot.series[k];
     plcol0(SeriesColour(k));
     plwidth(2.0);
-    pllsty(s.dashed ? 2 : 1);
-    plline(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+    if (s.segment_dashed.empty()) {
+      pllsty(s.dashed ? 2 : 1);
+      plline(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+      continue;
+    }
+    // Runs of segments of one style, each drawn as one line so dashes flow along it.
+    for (std::size_t begin = 0; begin < s.segment_dashed.size();) {
+      std::size_t end = begin + 1;
+      while (end < s.segment_dashed.size() && s.segment_dashed[end] == s.segment_dashed[begin]) ++end;
+      pllsty(s.segment_dashed[begin] ? 2 : 1);
+      plline(static_cast<PLINT>(end - begin + 1), s.x.data() + begin, s.y.data() + begin);
+      begin = end;
+    }
   }
   plwidth(1.5);
   for (std::size_t k = 0; k < plot.markers.size(); ++k) {
@@ -196,12 +216,20 @@ void DrawData(const LinePlot& plot, const Window& w) {
     plcol0(SeriesColour(p.series));
     plstring(1, &x, &y, "●");
   }
+  for (const PointMark& p : plot.boundaries) {
+    PLFLT x = p.x, y = p.y;
+    plcol0(SeriesColour(p.series));
+    plstring(1, &x, &y, kBoundarySymbol);
+  }
 }
 
 Window WindowOf(const LinePlot& plot) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (const Series& s : plot.series) {
     if (s.x.size() != s.y.size()) throw PlotError("series '" + s.label + "': x and y differ in length");
+    if (!s.segment_dashed.empty() && s.segment_dashed.size() + 1 != s.x.size()) {
+      throw PlotError("series '" + s.label + "': segment styles do not match its points");
+    }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       x_lo = std::min(x_lo, s.x[i]);

@@ -14,12 +14,13 @@ namespace hopsweep::plot {
 std::map<std::int64_t, std::vector<SamplePoint>> ReadSamples(store::ResultsStore& store, const std::string& sweep_id,
                                                              const std::optional<std::vector<std::int64_t>>& cells) {
   const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
-                    v_peak = model::SampleFieldIndex("v_peak");
+                    v_peak = model::SampleFieldIndex("v_peak"), eigenvalue = model::SampleFieldIndex("apex_eigenvalue");
   std::map<std::int64_t, std::vector<SamplePoint>> samples;
   store.ForEachSample(sweep_id, [&](const store::StoredCell& cell, const store::StoredSample& s) {
     // A NULL feasibility (no gait) is not 0: only a stored 0 or a saturated motor is infeasible.
     samples[cell.id].push_back({s.theta0_deg, s.values[ehat], s.values[v_peak], model::HasGait(s.status),
-                                s.status != model::SampleStatus::kMotorSaturates && s.values[feasible] != 0.0});
+                                s.status != model::SampleStatus::kMotorSaturates && s.values[feasible] != 0.0,
+                                model::HasGait(s.status) ? s.values[eigenvalue] : std::numeric_limits<double>::quiet_NaN()});
   }, cells);
   for (auto& [id, points] : samples) {
     std::sort(points.begin(), points.end(),

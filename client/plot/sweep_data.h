@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,6 +19,8 @@ namespace hopsweep::plot {
 struct SamplePoint {
   double theta_deg, ehat, v_peak;  // deg, J/m, V
   bool gait, motor_feasible;
+  // lambda of the apex return map; NaN where none was computed (no gait, or stability off).
+  double eigenvalue = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SweepData {

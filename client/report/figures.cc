@@ -156,6 +156,12 @@ std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
     }
     html += HeatmapFigures(data.sweep.id, FigureKind::kOptimum, cells, "theta0,opt over two cell axes with Eq. (41) contours" + tag, figures);
     html += HeatmapFigures(data.sweep.id, FigureKind::kErrors, cells, "relative error s of Eq. (41)" + tag, figures);
+    const bool stable = std::any_of(cells.optima.begin(), cells.optima.end(),
+                                    [](const analysis::CellOptimum& o) { return o.stable_premium_pct.has_value(); });
+    if (stable) {
+      html += HeatmapFigures(data.sweep.id, FigureKind::kPremium, cells,
+                             "premium of the cheapest self-stable gait over the optimum, % of e_hat" + tag, figures);
+    }
   }
   return html;
 }

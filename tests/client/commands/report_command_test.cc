@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -84,9 +85,15 @@ constexpr double kPlantedS = 1e-8;
 
 std::size_t Lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
+// With stability, the planted apex eigenvalue falls linearly through +1 at this multiple of the
+// planted optimum: 1.2 x 1.1 = 1.32 x the prefactor-free angle, self-stable above it.
+constexpr double kStableFromOverOptimum = 1.1;
+double PlantedEigenvalue(double theta_deg, double opt_deg) { return 1.0 + (kStableFromOverOptimum * opt_deg - theta_deg) / 10.0; }
+
 // Writes every point of examples/<spec> as sweep `id`; `gait` false stores "no_periodic_gait"
-// everywhere.
-void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true) {
+// everywhere; `stability` plants PlantedEigenvalue (else lambda = 1, never self-stable).
+void WriteSweep(const std::string& db, const std::string& id, const std::string& spec_file, bool gait = true,
+                bool stability = false) {
   const spec::SweepSpec spec = spec::LoadSpecFile(std::string(HOPSWEEP_SOURCE_DIR) + "/examples/" + spec_file, {});
   store::ResultsStore store(db, store::ResultsStore::Access::kWrite);
   store.CreateSweep(testing::DoneSweepRow(id, spec));
@@ -110,6 +117,11 @@ void WriteSweep(const std::string& db, const std::string& id, const std::string&
     s.values[model::SampleFieldIndex("v_peak")] = v_peak;
     s.values[model::SampleFieldIndex("feasible_stance")] = saturates ? 0.0 : 1.0;
     s.values[model::SampleFieldIndex("feasible_td")] = saturates ? 0.0 : 1.0;
+    if (stability) {
+      const double lambda = PlantedEigenvalue(theta_deg, opt_deg);
+      s.values[model::SampleFieldIndex("apex_eigenvalue")] = lambda;
+      s.values[model::SampleFieldIndex("self_stable")] = std::abs(lambda) < 1.0 ? 1.0 : 0.0;
+    }
     s.wall_time_us = 1.0;
     batch.push_back(s);
   }
@@ -154,6 +166,97 @@ TEST_F(PlotReportTest, EveryDataPlotKindWritesAPng) {
   }
   EXPECT_EQ(ReadFile(dir_.path() + "/motor.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_NE(ReadFile(dir_.path() + "/errors.svg").find("<svg"), std::string::npos);
+}
+
+// The boundary of a linear |lambda| - 1 interpolated linearly is exact up to round-off (~1e-13
+// deg); the CSV prints 12 significant digits, so 1e-10 relative bounds both.
+constexpr double kPlantedBoundaryRelative = 1e-10;
+
+TEST_F(PlotReportTest, StoredOptimaAppendTheStableColumns) {
+  WriteSweep(db_, "st", "paper-table1.toml", true, true);
+  Result r = Cli({"optimum", "st", "--db", db_, "--format", "csv"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  // The columns before them keep their places.
+  const std::string before = "theta0_opt_deg,ehat_min,error_bound_deg,on_edge,active_constraint,search,points";
+  EXPECT_NE(header.find(before + ",theta0_stable_from_deg,theta0_opt_stable_deg,ehat_opt_stable,stable_premium_pct"),
+            std::string::npos) << header;
+  EXPECT_EQ(header.size(), header.find("stable_premium_pct") + std::string("stable_premium_pct").size());
+  const std::vector<std::map<std::string, std::string>> rows = CsvRows(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  for (const auto& row : rows) {
+    const double from = kStableFromOverOptimum * PlantedOptimumDeg(row);
+    EXPECT_NEAR(std::stod(row.at("theta0_stable_from_deg")), from, kPlantedBoundaryRelative * from);
+    // The cheapest stable grid point is the first 0.5 deg grid point at or above the boundary.
+    const double opt_stable = std::stod(row.at("theta0_opt_stable_deg"));
+    EXPECT_GE(opt_stable, from);
+    EXPECT_LT(opt_stable, from + 0.5);
+    EXPECT_GT(std::stod(row.at("stable_premium_pct")), 0.0);
+  }
+  // A sweep without eigenvalues has the columns, empty.
+  r = Cli({"optimum", "t1", "--db", db_, "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(json[0].contains("stable_premium_pct"));
+  EXPECT_TRUE(json[0]["stable_premium_pct"].is_null());
+  EXPECT_TRUE(json[0]["theta0_stable_from_deg"].is_null());
+  // errors reads the same optima and still works.
+  EXPECT_EQ(Cli({"errors", "st", "--db", db_}).code, 0);
+}
+
+TEST_F(PlotReportTest, FitOfTheStableBoundaryFindsThePlantedFactor) {
+  WriteSweep(db_, "st", "paper-table1.toml", true, true);
+  Result r = Cli({"fit", "st", "--db", db_, "--target", "stable_from", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["target"], "stable_from");
+  EXPECT_EQ(json["cells"], 12);
+  const double planted = model::kPrefactorEq41 * kStableFromOverOptimum;
+  EXPECT_NEAR(json["c"].get<double>(), planted, kPlantedBoundaryRelative * planted);
+  EXPECT_LT(json["max_abs_relative_residual"].get<double>(), kPlantedBoundaryRelative);
+  // The power law of the same boundary, and the table's residual line for comparing the two.
+  r = Cli({"fit", "st", "--db", db_, "--target", "stable_from", "--model", "powerlaw"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("fit powerlaw of theta0,stable_from over 12 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("relative residual of theta0,stable_from: rms"), std::string::npos) << r.out;
+  // The cheapest stable gait sits within a grid step above the boundary: c within 0.5 deg / 14 deg.
+  r = Cli({"fit", "st", "--db", db_, "--target", "opt_stable", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  json = nlohmann::json::parse(r.out);
+  EXPECT_GT(json["c"].get<double>(), planted);
+  EXPECT_LT(json["c"].get<double>(), planted * (1 + 0.5 / 14));
+}
+
+TEST_F(PlotReportTest, FitOfAStableTargetWithoutBoundariesIsRefused) {
+  Result r = Cli({"fit", "t1", "--db", db_, "--target", "stable_from"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("target = stable_from"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no cell of sweep t1 has a stability boundary"), std::string::npos) << r.err;
+  r = Cli({"fit", "t1", "--db", db_, "--target", "stable"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("opt|stable_from|opt_stable"), std::string::npos) << r.err;
+  r = Cli({"fit", "t1", "--db", db_, "--target", "stable_from", "--model", "surface"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST_F(PlotReportTest, PremiumPlotAndReportOfAStabilitySweep) {
+  WriteSweep(db_, "st", "paper-table1.toml", true, true);
+  const std::string png = dir_.path() + "/premium.png";
+  Result r = Cli({"plot", "st", "premium", "--db", db_, "--out", png, "--where", "model = 'full'"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(fs::file_size(png), 5000u);  // a drawn page, not an empty one (see plot_test.cc)
+  r = Cli({"plot", "st", "curves", "--db", db_, "--out", dir_.path() + "/curves.png", "--where", "model = 'full'"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Without eigenvalues there is no premium to draw.
+  r = Cli({"plot", "t1", "premium", "--db", db_, "--out", dir_.path() + "/none.png", "--where", "model = 'full'"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no selected cell has a self-stable gait"), std::string::npos) << r.err;
+  const std::string out = dir_.path() + "/report";
+  r = Cli({"report", "st", "--db", db_, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(out + "/index.html");
+  EXPECT_EQ(Count(html, "<figcaption>premium of the cheapest self-stable gait"), 2u);  // one per model
+  EXPECT_EQ(html.find("not drawn"), std::string::npos);
 }
 
 TEST_F(PlotReportTest, BadKindAxisOrUnfixedColumnExitsTwoAndWritesNothing) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,63 @@ TEST(FigureBuilders, HeatmapRefusesAnUnfixedColumnUnlessItIsAPanels) {
   cells.resize(2);
   const Heatmap panel = CellHeatmap({"s1", FigureKind::kErrors, "m", "k", "", {"ge"}}, Data(cells));
   EXPECT_EQ(panel.subtitle, "model full, L = 0.5 m, h = 0.57 m, g#de#u = 20 rad/m · grey: no cell (or h <= L)");
+}
+
+// lambda falling linearly through +1 at 20.5 deg: self-stable above it.
+double Eigenvalue(double theta) { return 1.0 + (20.5 - theta) / 10.0; }
+
+TEST(FigureBuilders, CurvesAreDashedWhereNotSelfStableAndMarkTheBoundary) {
+  SweepData data = Data({Cell(1, 10, 10000, 0.57, 17.3)});
+  for (SamplePoint& p : data.samples[1]) p.eigenvalue = Eigenvalue(p.theta_deg);
+  const LinePlot plot = CurvePlot({"s1", FigureKind::kCurves, "", "", "", {}}, data);
+  ASSERT_EQ(plot.series.size(), 1u);
+  const Series& s = plot.series[0];
+  // 21 grid points and the boundary between 20 and 21 deg.
+  ASSERT_EQ(s.x.size(), 22u);
+  ASSERT_EQ(s.segment_dashed.size(), 21u);
+  ASSERT_EQ(plot.boundaries.size(), 1u);
+  // Linear |lambda| - 1 interpolated linearly: exact up to round-off of a few operations on ~20.
+  EXPECT_NEAR(plot.boundaries[0].x, 20.5, 1e-12);
+  EXPECT_EQ(s.x[11], plot.boundaries[0].x);
+  for (std::size_t i = 0; i < s.segment_dashed.size(); ++i) {
+    EXPECT_EQ(s.segment_dashed[i], i < 11) << "segment from " << s.x[i];  // 10..20 deg, then the boundary
+  }
+  EXPECT_FALSE(plot.dashed_label.empty());
+  EXPECT_FALSE(plot.boundaries_label.empty());
+}
+
+TEST(FigureBuilders, CurvesWithoutEigenvaluesStayAsTheyWere) {
+  const LinePlot plot = CurvePlot({"s1", FigureKind::kCurves, "", "", "", {}}, Data({Cell(1, 10, 10000, 0.57, 17.3)}));
+  EXPECT_TRUE(plot.series[0].segment_dashed.empty());
+  EXPECT_TRUE(plot.boundaries.empty());
+  EXPECT_TRUE(plot.dashed_label.empty());
+}
+
+TEST(FigureBuilders, PremiumHeatmapPutsEachCellsPremiumAndGreysCellsWithoutAStableGait) {
+  std::vector<analysis::CellOptimum> cells = {Cell(1, 10, 8000, 0.57, 17.0), Cell(2, 20, 8000, 0.57, 19.0),
+                                              Cell(3, 10, 12000, 0.57, 16.0), Cell(4, 20, 12000, 0.57, 18.0)};
+  cells[0].stable_premium_pct = 1.5;
+  cells[1].stable_premium_pct = 0.0;
+  cells[2].stable_premium_pct = 4.25;
+  const Heatmap map = CellHeatmap({"s1", FigureKind::kPremium, "", "", "", {}}, Data(cells));
+  EXPECT_EQ(map.field.at(0, 0), 1.5);   // m = 10, k = 8000
+  EXPECT_EQ(map.field.at(1, 0), 0.0);   // m = 20, k = 8000
+  EXPECT_EQ(map.field.at(0, 1), 4.25);  // m = 10, k = 12000
+  EXPECT_TRUE(std::isnan(map.field.at(1, 1)));
+  EXPECT_EQ(map.z_label, "premium (%)");
+  for (auto& o : cells) o.stable_premium_pct.reset();
+  try {
+    CellHeatmap({"s1", FigureKind::kPremium, "", "", "", {}}, Data(cells));
+    FAIL() << "no cell has a premium";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("plot premium: no selected cell has a self-stable gait"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FigureBuilders, PremiumIsAFigureKind) {
+  EXPECT_EQ(ParseFigureKind("premium"), FigureKind::kPremium);
+  EXPECT_EQ(Name(FigureKind::kPremium), "premium");
+  EXPECT_NE(FigureKindNames().find("premium"), std::string::npos);
 }
 
 }  // namespace

@@ -217,6 +217,33 @@ TEST(PlotTest, CrowdedLegendGoesBelowThePlotOnATallerPage) {
                                                        << drawn.y0 << ".." << drawn.y1;
 }
 
+TEST(PlotTest, SegmentStylesDrawDashedRunsAndAreChecked) {
+  ScratchDir dir;
+  LinePlot plot;
+  plot.title = "one parabola";
+  Series s;
+  s.label = "stable above 15";
+  for (double x = 0; x <= 30; x += 1) {
+    s.x.push_back(x);
+    s.y.push_back(5 + 0.01 * (x - 10) * (x - 10));
+  }
+  plot.series.push_back(s);
+  Render(plot, dir.path() + "/solid.svg");
+  for (std::size_t i = 0; i + 1 < s.x.size(); ++i) plot.series[0].segment_dashed.push_back(s.x[i] < 15);
+  plot.boundaries = {{0, 15.0, 5.25}};
+  plot.boundaries_label = "boundary";
+  plot.dashed_label = "dashed: not self-stable";
+  Render(plot, dir.path() + "/split.svg");
+  // The solid curve is one path (and its legend sample); the split one adds its dashed run's
+  // dashes (PLplot draws dashes as pieces) or at least a second run.
+  const std::size_t solid = SeriesPaths(ReadFile(dir.path() + "/solid.svg")).size();
+  const std::size_t split = SeriesPaths(ReadFile(dir.path() + "/split.svg")).size();
+  EXPECT_GT(split, solid);
+  plot.series[0].segment_dashed.pop_back();
+  EXPECT_THROW(Render(plot, dir.path() + "/bad.svg"), PlotError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/bad.svg"));
+}
+
 TEST(PlotTest, SeveralStreamsInOneProcessEachWriteTheirFile) {
   ScratchDir dir;
   for (int i = 0; i < 3; ++i) {
