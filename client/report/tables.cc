@@ -18,7 +18,8 @@ using nlohmann::ordered_json;
 const std::vector<std::string>& OptimaColumns() {
   static const std::vector<std::string> columns = {
       "model", "m", "k", "L", "h", "b", "km", "ge", "r", "vmax", "theta0_grid_deg", "theta0_opt_deg",
-      "ehat_min", "error_bound_deg", "on_edge", "motor_limited", "points"};
+      "ehat_min", "error_bound_deg", "on_edge", "motor_limited", "points", "theta0_stable_from_deg",
+      "theta0_opt_stable_deg", "ehat_opt_stable", "stable_premium_pct"};
   return columns;
 }
 
@@ -32,6 +33,11 @@ Row OptimaRow(const analysis::CellOptimum& o) {
   row.push_back(o.on_edge ? "yes" : "no");
   row.push_back(o.motor_limited ? "yes" : "no");
   row.push_back(std::to_string(o.points));
+  // Self-stability (analysis/cell_optima.h), empty where there is none.
+  for (const std::optional<double>& v : {o.theta0_stable_from_deg, o.theta0_opt_stable_deg, o.ehat_opt_stable,
+                                         o.stable_premium_pct}) {
+    row.push_back(v ? NumberText("%.10g", *v) : "");
+  }
   return row;
 }
 
