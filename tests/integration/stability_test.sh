@@ -39,9 +39,10 @@ pass "84 points stored once, $computed with an apex eigenvalue"
 # gait to the gait tolerance (the workers warm-started from their neighbours) and integrate the
 # same variational equations; their step sequences may differ, so they agree to that
 # integration's global error, which 100 x its rtol (1e-8) bounds: 1e-6 (tests/test_tolerances.h,
-# kEigenvalueBound).
+# kEigenvalueBound). Grid angles are stored in degrees after the radian decoding, a few ulps
+# from the spec's values, hence the rounding to pick them (sample gets the stored value).
 rows "$db" "SELECT k, h, theta0_deg, apex_eigenvalue FROM sample_rows WHERE sweep_id = '$id'
-            AND theta0_deg IN (12, 19, 25, 29) AND stability_computed = 1" >"$WORK/stored.txt"
+            AND round(theta0_deg, 9) IN (12, 19, 25, 29) AND stability_computed = 1" >"$WORK/stored.txt"
 [ "$(wc -l <"$WORK/stored.txt")" -ge 12 ] || fail "expected the 16 chosen points, got $(wc -l <"$WORK/stored.txt")"
 while IFS='|' read -r k h theta stored; do
   direct=$("$HOPSWEEP" sample --model slip --m 10 --k "$k" --L 0.5 --b 5 --h "$h" --theta0 "$theta" --json |
