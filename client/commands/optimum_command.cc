@@ -40,7 +40,12 @@ std::optional<double> Scaled(std::optional<double> value, double factor) {
 void AddStability(Report& report, const model::OptimumResult* result) {
   const model::StableOptimum* stable = result && result->stable ? &*result->stable : nullptr;
   std::optional<bool> at_opt;
-  if (result && result->at_optimum.stability == model::StabilityStatus::kOk) at_opt = result->at_optimum.self_stable;
+  std::optional<double> lambda;
+  if (result && result->at_optimum.stability == model::StabilityStatus::kOk) {
+    at_opt = result->at_optimum.self_stable;
+    lambda = result->at_optimum.apex_eigenvalue;
+  }
+  report.Add("apex_eigenvalue_at_opt", "apex eigenvalue lambda at the optimum", lambda, "");
   report.AddBool("self_stable_at_opt", "optimum self-stable (|lambda| < 1)", at_opt);
   report.Add("theta0_stable_from_deg", "self-stable from theta0",
              stable ? Degrees(stable->theta0_stable_from_rad) : std::nullopt, "deg");

@@ -143,7 +143,7 @@ Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
                       "stability is off, or |lambda| >= 1 at every feasible angle)");
     }
     map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.stable_premium_pct.value_or(kNaN); });
-    map.title = "What self-stability costs: ê of the cheapest self-stable gait over ê#dmin#u";
+    map.title = "What self-stability costs: ê premium over ê#dmin#u";
     map.z_label = "premium (%)";
     map.value_format = "%.2f %%";
     map.subtitle = Subtitle(c, fixed) + " · grey: no cell, or no self-stable gait";

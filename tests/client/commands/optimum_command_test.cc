@@ -49,7 +49,10 @@ TEST(OptimumCommand, StableQuantitiesAreTheModelsInDegrees) {
               kPrintedRelative * *r.stable->ehat_opt_stable_J_per_m);
   EXPECT_NEAR(json["stable_premium_pct"].get<double>(), *r.stable->stable_premium_pct,
               kPrintedRelative * *r.stable->stable_premium_pct);
+  EXPECT_NEAR(json["apex_eigenvalue_at_opt"].get<double>(), r.at_optimum.apex_eigenvalue,
+              kPrintedRelative * r.at_optimum.apex_eigenvalue);
   // The Fig. 3 robot's optimum is not self-stable (docs/validation.md §9): stability costs.
+  EXPECT_GT(json["apex_eigenvalue_at_opt"].get<double>(), 1.0);
   EXPECT_EQ(json["self_stable_at_opt"], false);
   EXPECT_GT(json["theta0_opt_stable_deg"].get<double>(), json["theta0_opt_deg"].get<double>());
   EXPECT_GT(json["stable_premium_pct"].get<double>(), 0.0);
@@ -71,7 +74,7 @@ TEST(OptimumCommand, StabilityOffLeavesTheStableFieldsNull) {
   ASSERT_EQ(run.code, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_TRUE(json["theta0_opt_deg"].is_number());
-  for (const char* key : {"self_stable_at_opt", "theta0_stable_from_deg", "theta0_opt_stable_deg", "ehat_opt_stable",
+  for (const char* key : {"apex_eigenvalue_at_opt", "self_stable_at_opt", "theta0_stable_from_deg", "theta0_opt_stable_deg", "ehat_opt_stable",
                           "stable_premium_pct"}) {
     EXPECT_TRUE(json[key].is_null()) << key;
   }
