@@ -26,9 +26,10 @@ std::vector<std::string> CreateTables() {
       "job_size INTEGER, created_at REAL, finished_at REAL, duplicates INTEGER DEFAULT 0, message TEXT, "
       "owner TEXT DEFAULT '', request TEXT DEFAULT '')",
       CellsTableSql(),
-      // A filter on a robot parameter finds its cells through these instead of scanning every
-      // cell of every sweep (the sample_rows table's cell constraints: MatchingCells).
-      "CREATE INDEX IF NOT EXISTS cells_by_m ON cells(m)",
+      // A filter on robot parameters finds its cells through these instead of scanning every
+      // cell of every sweep (the sample_rows table's cell constraints: MatchingCells); one cell
+      // (m, k, h given) through the covering cells_by_robot.
+      "CREATE INDEX IF NOT EXISTS cells_by_robot ON cells(m, k, L, h)",
       "CREATE INDEX IF NOT EXISTS cells_by_k ON cells(k)",
       "CREATE INDEX IF NOT EXISTS cells_by_L ON cells(L)",
       "CREATE INDEX IF NOT EXISTS cells_by_h ON cells(h)",
