@@ -68,5 +68,5 @@ endif()
 # profiles and systemd units in share/hopsweep/ (deploy/systemd/*.service expect /usr/local/bin).
 install(TARGETS hopsweep hopsweep-coordinator hopsweep-worker RUNTIME DESTINATION bin)
 install(TARGETS hopsweep_sqlite LIBRARY DESTINATION lib/hopsweep)
-install(TARGETS hopsweep-sweeps hopsweep-analysis hopsweep-serve RUNTIME DESTINATION libexec/hopsweep)
+install(TARGETS hopsweep-sweeps hopsweep-results hopsweep-analysis hopsweep-serve RUNTIME DESTINATION libexec/hopsweep)
 install(DIRECTORY deploy/dds deploy/systemd DESTINATION share/hopsweep)

@@ -6,6 +6,7 @@
 # One command for the user, several programs behind it, each linking only what its commands
 # need (cli/command_table.cc says which command runs where; docs/architecture.md, "Programs"):
 #   hopsweep           sample, optimum, curve, plan, --help: the science core and specs
+#   hopsweep-results   query --db, list --db, export: + SQLite (a database read directly)
 #   hopsweep-sweeps    submit, watch, status, list, cancel, query, run, certs: + Fast DDS, SQLite, OpenSSL
 #   hopsweep-analysis  optimum ID, errors, fit, plot, report, predict: + SQLite, SuiteSparse, PLplot
 #   hopsweep-serve     serve: the web dashboard (client/serve/) + cpp-httplib
@@ -17,6 +18,7 @@ add_subdirectory(serve)
 # The runner, the command table and the output formats every program uses.
 add_library(hopsweep_cli
   cli/command_table.cc
+  cli/dds_options.cc
   cli/programs.cc
   cli/runner.cc
   output/html_escape.cc
@@ -41,6 +43,8 @@ target_link_libraries(hopsweep_core_commands
 
 # A results database read directly (query --db, list --db, the report's samples.csv).
 add_library(hopsweep_stored_commands
+  commands/export_command.cc
+  commands/stored_commands.cc
   commands/stored_rows.cc
   commands/stored_sweep.cc
 )
@@ -49,7 +53,6 @@ target_link_libraries(hopsweep_stored_commands
 
 add_library(hopsweep_sweep_commands
   commands/certs_command.cc
-  commands/export_command.cc
   commands/run_command.cc
   commands/sweep_command_list.cc
   commands/sweep_commands.cc
@@ -97,6 +100,8 @@ target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_w
 add_executable(hopsweep-analysis programs/analysis_main.cc)
 target_link_libraries(hopsweep-analysis PRIVATE hopsweep_analysis_commands hopsweep_warnings)
 # Building the front end builds the programs it hands commands to.
+add_executable(hopsweep-results programs/results_main.cc)
+target_link_libraries(hopsweep-results PRIVATE hopsweep_stored_commands hopsweep_warnings)
 add_executable(hopsweep-serve programs/serve_main.cc)
 target_link_libraries(hopsweep-serve PRIVATE hopsweep_serve hopsweep_warnings)
-add_dependencies(hopsweep hopsweep-sweeps hopsweep-analysis hopsweep-serve)
+add_dependencies(hopsweep hopsweep-sweeps hopsweep-results hopsweep-analysis hopsweep-serve)

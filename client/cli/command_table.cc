@@ -14,10 +14,11 @@ constexpr std::array kCommands = {
     CommandInfo{"submit", "Submit a sweep spec to the coordinator", Program::kSweeps},
     CommandInfo{"watch", "Follow a sweep's progress until it ends", Program::kSweeps},
     CommandInfo{"status", "Coordinator, workers and sweeps now", Program::kSweeps},
-    CommandInfo{"list", "Every sweep with its counts", Program::kSweeps},
+    // list and query with --db read the database in hopsweep-results, else hand on to hopsweep-sweeps.
+    CommandInfo{"list", "Every sweep with its counts", Program::kResults},
     CommandInfo{"cancel", "Cancel a running sweep", Program::kSweeps},
-    CommandInfo{"query", "A sweep's samples, filtered", Program::kSweeps},
-    CommandInfo{"export", "Stream a stored sweep's samples as CSV or JSON lines, numbers exact", Program::kSweeps},
+    CommandInfo{"query", "A sweep's samples, filtered", Program::kResults},
+    CommandInfo{"export", "Stream a stored sweep's samples as CSV or JSON lines, numbers exact", Program::kResults},
     CommandInfo{"run", "Run a sweep here: embedded coordinator + local workers, then exit", Program::kSweeps},
     CommandInfo{"certs", "Make the CAs and identities of a secured domain (docs/security.md)", Program::kSweeps},
     CommandInfo{"errors", "Table-1-style errors of the paper's formulas for every cell of a stored sweep",
@@ -37,6 +38,7 @@ std::string_view ProgramName(Program program) {
     case Program::kSweeps: return "hopsweep-sweeps";
     case Program::kAnalysis: return "hopsweep-analysis";
     case Program::kServe: return "hopsweep-serve";
+    case Program::kResults: return "hopsweep-results";
   }
   return "hopsweep";
 }

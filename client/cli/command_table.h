@@ -16,6 +16,7 @@ enum class Program {
   kSweeps,    // hopsweep-sweeps: the coordinator's commands and `run` (Fast DDS)
   kAnalysis,  // hopsweep-analysis: stored sweeps' optima, errors, fits and figures
   kServe,     // hopsweep-serve: the web dashboard
+  kResults,   // hopsweep-results: a results database read directly (query --db, list --db, export)
 };
 
 // The program's file name, "hopsweep", "hopsweep-sweeps", ...

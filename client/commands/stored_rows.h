@@ -23,4 +23,7 @@ void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id,
 // Every sweep of the database with its counts, as the coordinator's list reply holds them.
 nlohmann::ordered_json StoredSweeps(const std::string& db);
 
+// `list`'s rows: a list as StoredSweeps or the coordinator's reply holds it.
+void PrintSweeps(const nlohmann::ordered_json& list, const std::string& format, std::ostream& out);
+
 }  // namespace hopsweep::client

@@ -33,19 +33,6 @@ ControlAnswer Ask(ControlClient& client, protocol::ControlCommand command, const
   return answer;
 }
 
-void PrintSweeps(const ordered_json& list, const std::string& format, std::ostream& out) {
-  // owner last: the certificate subject of who submitted it, empty on an unsecured domain.
-  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
-                                            "duplicates", "message", "owner"};
-  RowPrinter printer(ParseRowFormat(format), columns, out);
-  for (const auto& sweep : list) {
-    ordered_json row = ordered_json::array();
-    for (const std::string& c : columns) row.push_back(sweep.value(c, ordered_json()));
-    printer.Row(row);
-  }
-  printer.Finish();
-}
-
 // A state as the coordinator's JSON names it; one this build does not know counts as ended.
 protocol::SweepState ParsedState(const ordered_json& name) {
   return protocol::ParseSweepState(name.get<std::string>()).value_or(protocol::SweepState::kDone);
@@ -59,16 +46,6 @@ std::string ReadFile(const std::string& path) {
 }
 
 }  // namespace
-
-void AddDdsOptions(CLI::App& sub, DdsOptions& dds, bool with_identity) {
-  sub.add_option("--domain", dds.domain, "DDS domain id (default $HOPSWEEP_DOMAIN or 0)");
-  sub.add_option("--dds-profile", dds.profile, "Fast DDS XML profile file");
-  sub.add_option("--timeout", dds.timeout_s, "seconds to wait for the coordinator (default 10)");
-  if (with_identity) {
-    sub.add_option("--identity", dds.identity,
-                   "identity folder of a secured domain (default $HOPSWEEP_IDENTITY; none: unsecured)");
-  }
-}
 
 Registered AddSubmit(CLI::App& sub) {
   auto c = std::make_shared<SweepCommand>();

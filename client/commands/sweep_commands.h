@@ -7,24 +7,13 @@
 #include <string>
 
 #include "client/cli/command_list.h"
+#include "client/cli/dds_options.h"
 #include "core/spec/sweep_spec.h"
 
 // The commands that talk to a coordinator over DDS (or read its database directly with --db),
 // and `run`, which embeds one: what hopsweep-sweeps runs.
 
 namespace hopsweep::client {
-
-// Where to find the coordinator over DDS.
-struct DdsOptions {
-  int domain = -1;             // -1: $HOPSWEEP_DOMAIN, then 0
-  std::string profile;         // empty: $HOPSWEEP_DDS_PROFILE, then deploy/dds/hopsweep-local.xml
-  double timeout_s = 10.0;     // bounded wait for the coordinator
-  std::string identity;        // identity folder; empty: $HOPSWEEP_IDENTITY; "none": unsecured
-};
-
-// --domain, --dds-profile, --timeout, --identity.
-// `run` has no --identity: its processes are unsecured, or secured by identities of its own.
-void AddDdsOptions(CLI::App& subcommand, DdsOptions& dds, bool with_identity = true);
 
 struct SweepCommand {          // submit, watch, status, list, cancel, query
   std::string spec_path;
@@ -44,7 +33,6 @@ Registered AddList(CLI::App& subcommand);
 Registered AddCancel(CLI::App& subcommand);
 Registered AddQuery(CLI::App& subcommand);
 Registered AddCerts(CLI::App& subcommand);   // certs_command.cc
-Registered AddExport(CLI::App& subcommand);  // export_command.cc
 int RunSubmit(const SweepCommand& command, std::ostream& out);
 int RunWatch(const SweepCommand& command, std::ostream& out);
 int RunStatus(const SweepCommand& command, std::ostream& out);

@@ -4,6 +4,7 @@
 #include "client/cli/runner.h"
 #include "client/commands/analysis_commands.h"
 #include "client/commands/core_commands.h"
+#include "client/commands/stored_commands.h"
 #include "client/commands/sweep_commands.h"
 
 namespace hopsweep::client {
@@ -16,6 +17,10 @@ std::vector<CommandDef> AllCommands() {
     if (def.name != "optimum") all.push_back(def);
   }
   for (std::span<const CommandDef> defs : {AnalysisCommands(), SweepCommands()}) all.insert(all.end(), defs.begin(), defs.end());
+  // query and list as hopsweep-sweeps has them (with or without --db); export is the results program's.
+  for (const CommandDef& def : StoredCommands()) {
+    if (def.name == "export") all.push_back(def);
+  }
   return all;
 }
 

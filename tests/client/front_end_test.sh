@@ -17,10 +17,19 @@ for args in "--help" "sample --model slip --h 0.57 --theta0 15 --json" \
   if grep -Eq "$heavy" <<<"$loaded"; then fail "hopsweep $args loads $(grep -Eo "$heavy" <<<"$loaded" | tr '\n' ' ')"; fi
 done
 
+# A database read directly (query/list --db, export) goes to hopsweep-results, which loads SQLite
+# but no Fast DDS (a one-cell query would otherwise pay for its start).
+for args in "list --db /nonexistent.db" "query x --db /nonexistent.db" "export x --db /nonexistent.db"; do
+  # shellcheck disable=SC2086
+  loaded=$(LD_DEBUG=files "$hopsweep" $args 2>&1 >/dev/null | grep -o 'file=[^ ]*' | sort -u | tr '\n' ' ' || true)
+  grep -q libsqlite3 <<<"$loaded" || fail "hopsweep $args did not reach the program that reads databases: $loaded"
+  if grep -Eq 'libfastrtps|libfastcdr' <<<"$loaded"; then fail "hopsweep $args loads Fast DDS"; fi
+done
+
 # The same --help from the front end and from a program behind it: one table lists every command.
 dir=$(dirname "$hopsweep")
 diff <("$hopsweep" --help) <("$dir/hopsweep-analysis" --help) || fail "--help differs between programs"
-for command in sample optimum curve plan submit watch status list cancel query run errors fit plot report predict serve; do
+for command in sample optimum curve plan submit watch status list cancel query export run certs errors fit plot report predict serve; do
   "$hopsweep" --help | grep -Eq "^  $command " || fail "--help does not list $command"
 done
 
