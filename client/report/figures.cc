@@ -113,11 +113,24 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
   for (const std::string& column : plot::VaryingColumns(cells.optima)) {
     if (column != request.x_axis && column != request.y_axis) request.panel_columns.push_back(column);
   }
-  std::vector<std::string> drawn;
+  std::vector<std::string> drawn, without_stable_gait;
   for (const plot::SweepData& group : SplitBy(cells, request.panel_columns)) {
-    const std::string panel = request.panel_columns.empty() ? "" : ": " + PlainLabel(group.optima[0], request.panel_columns);
+    const std::string label = request.panel_columns.empty() ? "" : PlainLabel(group.optima[0], request.panel_columns);
+    // A premium needs a self-stable gait: a panel with none in any cell has nothing to show,
+    // which is a result (said once below), not a figure that failed.
+    if (kind == FigureKind::kPremium &&
+        std::none_of(group.optima.begin(), group.optima.end(),
+                     [](const analysis::CellOptimum& o) { return o.stable_premium_pct.has_value(); })) {
+      without_stable_gait.push_back(label);
+      continue;
+    }
     drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CellHeatmap(request, group); },
-                                  caption + panel));
+                                  caption + (label.empty() ? "" : ": " + label)));
+  }
+  if (!without_stable_gait.empty()) {
+    std::string list;
+    for (const std::string& l : without_stable_gait) list += (list.empty() ? "" : "; ") + l;
+    drawn.push_back(Note(caption + ": no cell has a self-stable gait in its grid at " + list));
   }
   return Joined(drawn);
 }
