@@ -128,10 +128,11 @@ const Provenance& BlockCache::ProvenanceOf(std::int64_t id) {
 }
 
 PointReader::PointReader(Database& db, BlockCache& cache, const std::string& sweep_id,
-                         std::optional<std::unordered_set<std::int64_t>> cells)
+                         std::optional<std::unordered_set<std::int64_t>> cells, std::uint64_t min_idx)
     : cache_(cache),
       cells_(std::move(cells)),
-      links_(db.Prepare("SELECT idx, block, row, cell FROM links WHERE sweep_id = ? ORDER BY idx")) {
+      min_idx_(min_idx),
+      links_(db.Prepare("SELECT idx, block, row, cell FROM links WHERE sweep_id = ? AND idx >= ? ORDER BY idx")) {
   // With a cell filter, only blocks that hold one of the cells are opened at all.
   std::optional<std::unordered_set<std::int64_t>> wanted_blocks;
   if (cells_) {
@@ -143,17 +144,21 @@ PointReader::PointReader(Database& db, BlockCache& cache, const std::string& swe
       of_cell.Reset();
     }
   }
-  Statement blocks = db.Prepare("SELECT id, job FROM blocks WHERE sweep_id = ? ORDER BY job, id");
+  Statement blocks = db.Prepare("SELECT id, job, begin FROM blocks WHERE sweep_id = ? ORDER BY job, id");
   blocks.Bind(1, sweep_id);
   std::int64_t last_job = -1;
   while (blocks.Step()) {
     const std::int64_t id = blocks.Int(0), job = blocks.Int(1);
+    // Jobs are contiguous idx ranges in job order: once a job begins at or before min_idx, every
+    // job before it ends before min_idx and holds no point wanted.
+    if (static_cast<std::uint64_t>(blocks.Int(2)) <= min_idx_ && job != last_job) jobs_.clear();
     if (wanted_blocks && !wanted_blocks->count(id)) continue;
     if (job != last_job) jobs_.emplace_back();
     jobs_.back().push_back(id);
     last_job = job;
   }
   links_.Bind(1, sweep_id);
+  links_.Bind(2, static_cast<std::int64_t>(std::min<std::uint64_t>(min_idx_, INT64_MAX)));
 }
 
 bool PointReader::LoadNextJob() {
@@ -168,7 +173,7 @@ bool PointReader::LoadNextJob() {
         std::shared_ptr<const StoredCell> cell = cache_.Cell(run.cell);
         const std::size_t end = std::min<std::size_t>(run.first + run.rows, s.size());
         for (std::size_t row = run.first; row < end; ++row) {
-          if (!IsPoint(s.roles[row])) continue;
+          if (!IsPoint(s.roles[row]) || block->begin + s.offsets[row] < min_idx_) continue;
           job_points_.push_back({block->begin + s.offsets[row], block, static_cast<std::uint32_t>(row), cell});
         }
       }

@@ -73,11 +73,12 @@ struct PointRef {
   std::shared_ptr<const StoredCell> cell;
 };
 
-// The points of one sweep in idx order; with `cells`, only those of these cells.
+// The points of one sweep in idx order; with `cells`, only those of these cells; from `min_idx`
+// on (the jobs wholly before it are not opened).
 class PointReader {
  public:
   PointReader(Database& db, BlockCache& cache, const std::string& sweep_id,
-              std::optional<std::unordered_set<std::int64_t>> cells = std::nullopt);
+              std::optional<std::unordered_set<std::int64_t>> cells = std::nullopt, std::uint64_t min_idx = 0);
   // The next point, or false at the end.
   bool Next(PointRef& out);
 
@@ -87,6 +88,7 @@ class PointReader {
 
   BlockCache& cache_;
   std::optional<std::unordered_set<std::int64_t>> cells_;
+  std::uint64_t min_idx_ = 0;
   std::vector<std::vector<std::int64_t>> jobs_;  // block ids per job, in job order
   std::size_t next_job_ = 0;
   std::vector<PointRef> job_points_;             // of the job open now, by idx

@@ -1,5 +1,7 @@
 #include "core/store/sample_rows_table.h"
 
+#include <cmath>
+
 #include <memory>
 #include <sstream>
 #include <string>
@@ -52,6 +54,7 @@ struct Cursor : sqlite3_vtab_cursor {
   std::size_t next_sweep = 0;
   std::string sweep;  // whose points the reader gives (a linked one's block is another sweep's)
   std::optional<std::unordered_set<std::int64_t>> cells;
+  std::uint64_t min_idx = 0;  // from idx > / >= constraints: earlier points are not read at all
   std::unique_ptr<PointReader> reader;
   PointRef point;
   bool eof = true;
@@ -113,7 +116,9 @@ int BestIndex(sqlite3_vtab* vtab, sqlite3_index_info* info) {
   argument = sweep ? 1 : 0;
   for (int i = 0; i < info->nConstraint; ++i) {
     const auto& c = info->aConstraint[i];
-    if (!c.usable || !SqlOp(c.op) || !IsCellParamColumn(l, c.iColumn)) continue;
+    // idx > N or >= N (a keyset page: `after=`): the walk starts at N instead of reading past it.
+    const bool idx_from = c.iColumn == 1 && (c.op == SQLITE_INDEX_CONSTRAINT_GT || c.op == SQLITE_INDEX_CONSTRAINT_GE);
+    if (!c.usable || !SqlOp(c.op) || !(IsCellParamColumn(l, c.iColumn) || idx_from)) continue;
     info->aConstraintUsage[i].argvIndex = ++argument;
     plan << c.iColumn << ":" << static_cast<int>(c.op) << " ";
     ++prune;
@@ -165,7 +170,7 @@ void Advance(Cursor& c) {
       return;
     }
     c.sweep = c.sweeps[c.next_sweep++];
-    c.reader = std::make_unique<PointReader>(*c.db, *c.cache, c.sweep, c.cells);
+    c.reader = std::make_unique<PointReader>(*c.db, *c.cache, c.sweep, c.cells, c.min_idx);
   }
 }
 
@@ -212,8 +217,23 @@ int Filter(sqlite3_vtab_cursor* vc, int idx_num, const char* idx_str, int argc, 
       pushed.push_back({std::stoi(item.substr(0, colon)), std::stoi(item.substr(colon + 1))});
     }
     c.cells.reset();
-    if (!pushed.empty() && static_cast<int>(pushed.size()) + first_prune == argc) {
-      c.cells = MatchingCells(*c.db, l, pushed, argv + first_prune);
+    c.min_idx = 0;
+    if (static_cast<int>(pushed.size()) + first_prune == argc) {
+      std::vector<Pushed> on_cells;
+      std::vector<sqlite3_value*> cell_args;
+      for (std::size_t i = 0; i < pushed.size(); ++i) {
+        sqlite3_value* value = argv[first_prune + static_cast<int>(i)];
+        if (pushed[i].column == 1) {
+          // floor: a bound that is not a whole number keeps the point below it, which SQLite's
+          // own check of the constraint then drops; never a point too few.
+          const double from = sqlite3_value_numeric_type(value) == SQLITE_NULL ? 0.0 : sqlite3_value_double(value);
+          if (from > 0) c.min_idx = std::max(c.min_idx, static_cast<std::uint64_t>(std::floor(std::min(from, 1.8e19))));
+          continue;
+        }
+        on_cells.push_back(pushed[i]);
+        cell_args.push_back(value);
+      }
+      if (!on_cells.empty()) c.cells = MatchingCells(*c.db, l, on_cells, cell_args.data());
     }
     Advance(c);
     return SQLITE_OK;

@@ -447,6 +447,33 @@ TEST_F(ResultsStoreTest, QueryWithACompiledFilter) {
       QueryAll(store, "s", CompileFilter("status = \"ok' OR '1'='1\"", columns)).empty());
 }
 
+// idx > N and idx >= N start the walk at N (jobs wholly before it are not opened): the rows are
+// exactly those of the filter, whole or fractional bounds, alone or with a cell filter.
+TEST_F(ResultsStoreTest, QueryFromAnIdxBoundGivesExactlyTheRowsAfterIt) {
+  ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+  store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
+  for (std::uint64_t job = 0; job < 4; ++job) {  // job_size 51: one block per job
+    std::vector<RecordedSample> batch;
+    for (std::uint64_t i = job * 51; i < job * 51 + 51 && i < fig3_.total_points; ++i) batch.push_back(MakeSample(fig3_, i));
+    store.Record("s", kWorker, batch);
+  }
+  const std::vector<std::string> columns = ResultsStore::QueryColumns();
+  auto from = [&](std::uint64_t first) {
+    std::vector<std::uint64_t> v;
+    for (std::uint64_t i = first; i < std::min<std::uint64_t>(204, fig3_.total_points); ++i) v.push_back(i);
+    return v;
+  };
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx > 60", columns))), from(61));
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx >= 51", columns))), from(51));  // a job's first
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx >= 50", columns))), from(50));  // a job's last
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx > 101.5", columns))), from(102));
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx > -3", columns))), from(0));
+  EXPECT_TRUE(QueryAll(store, "s", CompileFilter("idx > 100000", columns)).empty());
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx > 160 and model = 'full'", columns))), from(161));
+  EXPECT_EQ(Indices(QueryAll(store, "s", CompileFilter("idx > 30 and idx < 33", columns))),
+            (std::vector<std::uint64_t>{31, 32}));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Concurrency and the file.
 
