@@ -26,13 +26,10 @@ std::vector<std::string> CreateTables() {
       "job_size INTEGER, created_at REAL, finished_at REAL, duplicates INTEGER DEFAULT 0, message TEXT, "
       "owner TEXT DEFAULT '', request TEXT DEFAULT '')",
       CellsTableSql(),
-      // A filter on robot parameters finds its cells through these instead of scanning every
-      // cell of every sweep (the sample_rows table's cell constraints: MatchingCells); one cell
-      // (m, k, h given) through the covering cells_by_robot.
+      // A filter on the robot's m and k (a cell, a robot) finds its cells through this covering
+      // index instead of scanning every cell of every sweep (the sample_rows table's cell
+      // constraints: MatchingCells). One index only: each is paid at every new cell's insert.
       "CREATE INDEX IF NOT EXISTS cells_by_robot ON cells(m, k, L, h)",
-      "CREATE INDEX IF NOT EXISTS cells_by_k ON cells(k)",
-      "CREATE INDEX IF NOT EXISTS cells_by_L ON cells(L)",
-      "CREATE INDEX IF NOT EXISTS cells_by_h ON cells(h)",
       "CREATE TABLE IF NOT EXISTS provenance(id INTEGER PRIMARY KEY, worker_id TEXT NOT NULL, "
       "host TEXT NOT NULL, build_version TEXT NOT NULL, UNIQUE(worker_id, host, build_version))",
       // runs: the block's rows by cell, (first row u32, rows u32, cells.id i64) each.
