@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
+#include <unordered_set>
 
 #include "core/model/analytic.h"
 #include "core/model/optimum.h"
@@ -36,31 +38,42 @@ struct Line {
 // A stored output; 0 for NULL, as a cell's feasibility test has always read a missing value.
 double OrZero(double v) { return std::isnan(v) ? 0.0 : v; }
 
-// Every stored point of the sweep, grouped by the store's cell id.
-std::map<std::int64_t, Line> ReadLines(store::ResultsStore& store, const std::string& sweep_id) {
+// Every stored point of the sweep, one cell's line at a time: `done` gets each line once it is
+// complete, so only one line's points are held, however large the sweep. A cell's points come
+// together (theta0 is the grid's fastest axis); a cell met again later is a repeat of the same
+// parameters at the same angles (the cell id is the hash of every parameter but theta0) and is
+// not counted twice.
+void ReadLines(store::ResultsStore& store, const std::string& sweep_id, const std::function<void(Line&)>& done) {
   const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
                     eigenvalue = model::SampleFieldIndex("apex_eigenvalue");
-  std::map<std::int64_t, Line> lines;
+  std::optional<Line> line;
+  std::unordered_set<std::int64_t> finished;
+  bool repeat = false;
   store.ForEachSample(sweep_id, [&](const store::StoredCell& cell, const store::StoredSample& s) {
-    auto [it, inserted] = lines.try_emplace(cell.id);
-    Line& line = it->second;
-    if (inserted) {
-      line.info.params = cell.params;
-      line.info.apex_height_m = cell.gait.apex_height_m;
-      line.info.cell_id = cell.id;
-      line.info.cell_key = cell.key;
-      line.info.motor_limited = cell.params.motor.max_voltage_V.has_value();
-      line.first_idx = s.idx;
+    if (!line || line->info.cell_id != cell.id) {
+      if (line && !repeat) {
+        finished.insert(line->info.cell_id);
+        done(*line);
+      }
+      repeat = finished.count(cell.id) > 0;
+      line.emplace();
+      line->info.params = cell.params;
+      line->info.apex_height_m = cell.gait.apex_height_m;
+      line->info.cell_id = cell.id;
+      line->info.cell_key = cell.key;
+      line->info.motor_limited = cell.params.motor.max_voltage_V.has_value();
+      line->first_idx = s.idx;
     }
+    if (repeat) return;
     const bool gait = model::HasGait(s.status);
     const GridPoint point{s.theta0_deg, OrZero(s.values[ehat])};
-    const bool usable = gait && (!line.info.motor_limited || OrZero(s.values[feasible]) != 0.0);
-    if (usable) line.points.push_back(point);
+    const bool usable = gait && (!line->info.motor_limited || OrZero(s.values[feasible]) != 0.0);
+    if (usable) line->points.push_back(point);
     // The store holds NULL (read as NaN) where no eigenvalue was computed.
-    line.stability.push_back({s.theta0_deg, point.ehat, usable, gait ? s.values[eigenvalue] : kNaN});
-    if (gait && (!line.best_any_gait || point.ehat < line.best_any_gait->ehat)) line.best_any_gait = point;
+    line->stability.push_back({s.theta0_deg, point.ehat, usable, gait ? s.values[eigenvalue] : kNaN});
+    if (gait && (!line->best_any_gait || point.ehat < line->best_any_gait->ehat)) line->best_any_gait = point;
   });
-  return lines;
+  if (line && !repeat) done(*line);
 }
 
 // The optimum of a grid line: the best usable point, refined by the parabola through its
@@ -233,11 +246,11 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   const std::map<std::uint64_t, store::SearchRow> searches =
       adaptive_tol_deg ? store.Searches(sweep_id) : std::map<std::uint64_t, store::SearchRow>{};
   std::vector<std::pair<std::string, CellOptimum>> listed;
-  for (auto& [id, line] : ReadLines(store, sweep_id)) {
+  ReadLines(store, sweep_id, [&](Line& line) {
     std::optional<CellOptimum> o = adaptive_tol_deg ? SearchOptimum(line, searches, *adaptive_tol_deg) : GridOptimum(line);
     if (o && !o->adaptive) SetGridStability(std::move(line.stability), *o);
     if (o) listed.emplace_back(ListingKey(*o), *o);
-  }
+  });
   std::stable_sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<CellOptimum> out;
   for (auto& [key, o] : listed) out.push_back(std::move(o));

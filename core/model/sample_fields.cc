@@ -1,5 +1,7 @@
 #include "core/model/sample_fields.h"
 
+#include <vector>
+
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -54,11 +56,28 @@ std::size_t SampleFieldIndex(std::string_view name) {
   throw std::out_of_range("no sample field " + std::string(name));
 }
 
+namespace {
+
+// Each field's known_if flag as an index, looked up by name once: FieldKnown runs for every
+// output of every stored sample read back.
+constexpr std::size_t kAlwaysKnown = static_cast<std::size_t>(-1);
+
+const std::vector<std::size_t>& KnownIfFlags() {
+  static const std::vector<std::size_t> flags = [] {
+    std::vector<std::size_t> f;
+    for (const SampleField& field : kFields) f.push_back(field.known_if.empty() ? kAlwaysKnown : SampleFieldIndex(field.known_if));
+    return f;
+  }();
+  return flags;
+}
+
+}  // namespace
+
 bool FieldKnown(std::size_t field, SampleStatus status, std::span<const double> values) {
   const SampleField& f = kFields[field];
   if (f.gait_only && !HasGait(status)) return false;
-  if (f.known_if.empty()) return true;
-  const std::size_t flag = SampleFieldIndex(f.known_if);
+  const std::size_t flag = KnownIfFlags()[field];
+  if (flag == kAlwaysKnown) return true;
   return flag < values.size() && values[flag] == 1.0;
 }
 
