@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cstring>
+#include <memory>
 
 namespace hopsweep::protocol {
 namespace {
@@ -94,6 +95,22 @@ void SampleColumns::AppendRow(const SampleColumns& other, std::size_t row) {
          other.row_values(row), other.message(row));
 }
 
+namespace {
+
+// One zstd context per thread, kept: ZSTD_compress and ZSTD_decompress make and free one per
+// call (a few hundred kB each), which a coordinator receiving hundreds of blocks a second pays.
+ZSTD_CCtx* ThreadCompressor() {
+  thread_local std::unique_ptr<ZSTD_CCtx, decltype(&ZSTD_freeCCtx)> context(ZSTD_createCCtx(), &ZSTD_freeCCtx);
+  return context.get();
+}
+
+ZSTD_DCtx* ThreadDecompressor() {
+  thread_local std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> context(ZSTD_createDCtx(), &ZSTD_freeDCtx);
+  return context.get();
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   const std::size_t n = s.size(), fields = s.field_count;
   std::size_t raw_size = FixedBytes(n, fields);
@@ -137,7 +154,8 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   Put<std::uint16_t>(header, 0);
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(s.messages.size()));
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(raw_size));
-  const std::size_t frame = ZSTD_compress(out.data() + kHeaderBytes, out.size() - kHeaderBytes, raw.data(), raw_size, zstd_level);
+  const std::size_t frame = ZSTD_compressCCtx(ThreadCompressor(), out.data() + kHeaderBytes, out.size() - kHeaderBytes,
+                                               raw.data(), raw_size, zstd_level);
   // Compressing into a buffer of ZSTD_compressBound bytes cannot fail for a valid level.
   out.resize(kHeaderBytes + (ZSTD_isError(frame) ? 0 : frame));
   return out;
@@ -167,7 +185,7 @@ bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
   if (ZSTD_getFrameContentSize(frame, frame_size) != raw_size) return false;
   thread_local std::vector<std::uint8_t> raw;
   raw.resize(raw_size);
-  const std::size_t got = ZSTD_decompress(raw.data(), raw_size, frame, frame_size);
+  const std::size_t got = ZSTD_decompressDCtx(ThreadDecompressor(), raw.data(), raw_size, frame, frame_size);
   if (ZSTD_isError(got) || got != raw_size) return false;
 
   // Every column is overwritten below: resized, not cleared first, so a reused batch's buffers
