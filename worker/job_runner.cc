@@ -54,6 +54,7 @@ void SearchCell(const spec::SweepSpec& spec, std::uint32_t offset, const spec::P
   const std::size_t first = samples.size();
   model::OptimumOptions options = model::AdaptiveOptimumOptions(
       o.from_deg * kDegToRad, o.to_deg * kDegToRad, o.tol_deg * kDegToRad, o.scan_step_deg * kDegToRad);
+  options.stable_search = o.stable;  // its extra samples are evaluations like the others
   auto start = Clock::now();
   options.on_sample = [&](double theta0_rad, const model::Sample& sample) {
     Record(offset, theta0_rad, sample, MicrosecondsSince(start), protocol::SampleRole::kEvaluation, samples);

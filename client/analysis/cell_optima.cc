@@ -43,7 +43,10 @@ double OrZero(double v) { return std::isnan(v) ? 0.0 : v; }
 // together (theta0 is the grid's fastest axis); a cell met again later is a repeat of the same
 // parameters at the same angles (the cell id is the hash of every parameter but theta0) and is
 // not counted twice.
-void ReadLines(store::ResultsStore& store, const std::string& sweep_id, const std::function<void(Line&)>& done) {
+// With `evaluations` (an adaptive sweep that located its stable set), a search's other samples
+// go into the line's stability points only.
+void ReadLines(store::ResultsStore& store, const std::string& sweep_id, bool evaluations,
+               const std::function<void(Line&)>& done) {
   const std::size_t ehat = model::SampleFieldIndex("ehat"), feasible = model::SampleFieldIndex("feasible_stance"),
                     eigenvalue = model::SampleFieldIndex("apex_eigenvalue");
   std::optional<Line> line;
@@ -66,13 +69,19 @@ void ReadLines(store::ResultsStore& store, const std::string& sweep_id, const st
     }
     if (repeat) return;
     const bool gait = model::HasGait(s.status);
+    if (s.role == protocol::SampleRole::kEvaluation) {
+      const double e = OrZero(s.values[ehat]);
+      const bool usable = gait && (!line->info.motor_limited || OrZero(s.values[feasible]) != 0.0);
+      line->stability.push_back({s.theta0_deg, e, usable, gait ? s.values[eigenvalue] : kNaN});
+      return;
+    }
     const GridPoint point{s.theta0_deg, OrZero(s.values[ehat])};
     const bool usable = gait && (!line->info.motor_limited || OrZero(s.values[feasible]) != 0.0);
     if (usable) line->points.push_back(point);
     // The store holds NULL (read as NaN) where no eigenvalue was computed.
     line->stability.push_back({s.theta0_deg, point.ehat, usable, gait ? s.values[eigenvalue] : kNaN});
     if (gait && (!line->best_any_gait || point.ehat < line->best_any_gait->ehat)) line->best_any_gait = point;
-  });
+  }, std::nullopt, evaluations);
   if (line && !repeat) done(*line);
 }
 
@@ -127,12 +136,11 @@ std::optional<CellOptimum> SearchOptimum(const Line& line, const std::map<std::u
 }
 
 // The search tolerance of an adaptive sweep (theta0 = "optimize"), deg; none for a grid.
-std::optional<double> AdaptiveTolerance(store::ResultsStore& store, const std::string& sweep_id) {
+std::optional<spec::AdaptiveTheta0> AdaptiveSearch(store::ResultsStore& store, const std::string& sweep_id) {
   const std::optional<store::SweepRow> sweep = store.Sweep(sweep_id);
   if (!sweep) return std::nullopt;
   const spec::SweepSpec spec = spec::ParseSpec(sweep->spec_text, sweep->name, {UINT64_MAX, UINT64_MAX});
-  if (!spec.optimize) return std::nullopt;
-  return spec.optimize->tol_deg;
+  return spec.optimize;
 }
 
 }  // namespace
@@ -241,14 +249,18 @@ std::string ActiveConstraint(const CellOptimum& o) {
 }
 
 std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::string& sweep_id) {
-  const std::optional<double> adaptive_tol_deg = AdaptiveTolerance(store, sweep_id);
+  const std::optional<spec::AdaptiveTheta0> search = AdaptiveSearch(store, sweep_id);
+  const std::optional<double> adaptive_tol_deg = search ? std::optional<double>(search->tol_deg) : std::nullopt;
+  // A search that located its stable set ([optimize] stable) stored the samples it took near
+  // |lambda| = 1 among its evaluations: the cell's stable quantities come from all of them.
+  const bool stable_search = search && search->stable;
   // An adaptive sweep stores one point per cell, at the optimum its search found.
   const std::map<std::uint64_t, store::SearchRow> searches =
       adaptive_tol_deg ? store.Searches(sweep_id) : std::map<std::uint64_t, store::SearchRow>{};
   std::vector<std::pair<std::string, CellOptimum>> listed;
-  ReadLines(store, sweep_id, [&](Line& line) {
+  ReadLines(store, sweep_id, stable_search, [&](Line& line) {
     std::optional<CellOptimum> o = adaptive_tol_deg ? SearchOptimum(line, searches, *adaptive_tol_deg) : GridOptimum(line);
-    if (o && !o->adaptive) SetGridStability(std::move(line.stability), *o);
+    if (o && (!o->adaptive || stable_search)) SetGridStability(std::move(line.stability), *o);
     if (o) listed.emplace_back(ListingKey(*o), *o);
   });
   std::stable_sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -215,14 +215,13 @@ void ParseSolver(const Parser& parser, const toml::table& table, model::SolverOp
   }
   if (auto n = table.get("stability")) {
     // The apex eigenvalue of every sample (on by default; off saves a third of a sample's cost).
-    const auto flag = n->value<bool>();
-    if (!flag) parser.Fail(*n, "solver.stability", "expected true or false");
-    solver.stability = *flag;
+    if (!n->is_boolean()) parser.Fail(*n, "solver.stability", "expected true or false");
+    solver.stability = *n->value<bool>();
   }
 }
 
 void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta0& o) {
-  parser.RejectUnknownKeys(table, "optimize.", {"from", "to", "tol", "scan_step"});
+  parser.RejectUnknownKeys(table, "optimize.", {"from", "to", "tol", "scan_step", "stable"});
   auto number = [&](const char* key, double& value) {
     if (auto n = table.get(key)) value = parser.Number(*n, std::string("optimize.") + key);
   };
@@ -230,6 +229,10 @@ void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta
   number("to", o.to_deg);
   number("tol", o.tol_deg);
   number("scan_step", o.scan_step_deg);
+  if (auto n = table.get("stable")) {
+    if (!n->is_boolean()) parser.Fail(*n, "optimize.stable", "expected true or false");
+    o.stable = *n->value<bool>();
+  }
   auto check = [&](const char* key, bool ok, const std::string& range) {
     if (!ok) parser.Fail(*table.get(key), std::string("optimize.") + key, "out of range: " + range);
   };
@@ -473,6 +476,10 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
     const toml::table* t = n->as_table();
     if (t == nullptr) parser.Fail(*n, "solver", "expected a [solver] table");
     ParseSolver(parser, *t, spec.base.solver);
+  }
+  if (spec.optimize && spec.optimize->stable && !spec.base.solver.stability) {
+    parser.Fail(*root["optimize"]["stable"].node(), "optimize.stable",
+                "needs the eigenvalue of every sample: [solver] stability = true (the default)");
   }
   ValidateAndCount(spec, limits, [&](int line, const std::string& key, const std::string& why) {
     parser.Fail(line, key, why);

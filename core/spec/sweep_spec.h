@@ -44,6 +44,9 @@ struct AdaptiveTheta0 {
   double to_deg = 35.0;
   double tol_deg = 0.01;        // theta0,opt to about this
   double scan_step_deg = 7.5;   // the bracketing scan (tests/bench/adaptive_bench: 3x fewer samples than a grid)
+  // Also locate the self-stable set and the cheapest stable gait ([solver] stability must be on):
+  // the search's extra samples near |lambda| = 1 are stored with the others.
+  bool stable = false;
 };
 
 struct SweepSpec {

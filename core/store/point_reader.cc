@@ -128,10 +128,12 @@ const Provenance& BlockCache::ProvenanceOf(std::int64_t id) {
 }
 
 PointReader::PointReader(Database& db, BlockCache& cache, const std::string& sweep_id,
-                         std::optional<std::unordered_set<std::int64_t>> cells, std::uint64_t min_idx)
+                         std::optional<std::unordered_set<std::int64_t>> cells, std::uint64_t min_idx,
+                         bool evaluations)
     : cache_(cache),
       cells_(std::move(cells)),
       min_idx_(min_idx),
+      evaluations_(evaluations),
       links_(db.Prepare("SELECT idx, block, row, cell FROM links WHERE sweep_id = ? AND idx >= ? ORDER BY idx")) {
   // With a cell filter, only blocks that hold one of the cells are opened at all.
   std::optional<std::unordered_set<std::int64_t>> wanted_blocks;
@@ -173,7 +175,7 @@ bool PointReader::LoadNextJob() {
         std::shared_ptr<const StoredCell> cell = cache_.Cell(run.cell);
         const std::size_t end = std::min<std::size_t>(run.first + run.rows, s.size());
         for (std::size_t row = run.first; row < end; ++row) {
-          if (!IsPoint(s.roles[row]) || block->begin + s.offsets[row] < min_idx_) continue;
+          if ((!evaluations_ && !IsPoint(s.roles[row])) || block->begin + s.offsets[row] < min_idx_) continue;
           job_points_.push_back({block->begin + s.offsets[row], block, static_cast<std::uint32_t>(row), cell});
         }
       }

@@ -78,7 +78,8 @@ struct PointRef {
 class PointReader {
  public:
   PointReader(Database& db, BlockCache& cache, const std::string& sweep_id,
-              std::optional<std::unordered_set<std::int64_t>> cells = std::nullopt, std::uint64_t min_idx = 0);
+              std::optional<std::unordered_set<std::int64_t>> cells = std::nullopt, std::uint64_t min_idx = 0,
+              bool evaluations = false);
   // The next point, or false at the end.
   bool Next(PointRef& out);
 
@@ -89,6 +90,7 @@ class PointReader {
   BlockCache& cache_;
   std::optional<std::unordered_set<std::int64_t>> cells_;
   std::uint64_t min_idx_ = 0;
+  bool evaluations_ = false;  // also a search's other samples (they share their cell's idx)
   std::vector<std::vector<std::int64_t>> jobs_;  // block ids per job, in job order
   std::size_t next_job_ = 0;
   std::vector<PointRef> job_points_;             // of the job open now, by idx

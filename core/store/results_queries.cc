@@ -68,11 +68,11 @@ std::vector<std::int64_t> ResultsStore::CellsMatching(const std::string& sweep_i
 }
 
 void ResultsStore::ForEachSample(const std::string& sweep_id, const SampleVisitor& visit,
-                                 const std::optional<std::vector<std::int64_t>>& cells) {
+                                 const std::optional<std::vector<std::int64_t>>& cells, bool evaluations) {
   std::optional<std::unordered_set<std::int64_t>> only;
   if (cells) only.emplace(cells->begin(), cells->end());
   BlockCache cache(db_);
-  PointReader reader(db_, cache, sweep_id, std::move(only));
+  PointReader reader(db_, cache, sweep_id, std::move(only), 0, evaluations);
   const std::span<const model::SampleField> fields = model::SampleFields();
   StoredCell cell;
   StoredSample sample;
@@ -84,6 +84,7 @@ void ResultsStore::ForEachSample(const std::string& sweep_id, const SampleVisito
     sample.idx = p.idx;
     sample.theta0_deg = model::RadToDeg(s.theta0_rad[p.row]);
     sample.status = s.statuses[p.row];
+    sample.role = s.roles[p.row];
     const std::span<const double> row = s.row_values(p.row);
     for (std::size_t f = 0; f < fields.size(); ++f) {
       sample.values[f] = model::FieldKnown(f, sample.status, row) ? row[f] : std::numeric_limits<double>::quiet_NaN();

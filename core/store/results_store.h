@@ -123,6 +123,7 @@ struct StoredSample {
   double theta0_deg = 0;
   model::SampleStatus status = model::SampleStatus::kOk;
   std::vector<double> values;  // model::SampleFields() order; NaN where the value is NULL
+  protocol::SampleRole role = protocol::SampleRole::kGridPoint;
 };
 
 struct QuarantinedJob {
@@ -202,8 +203,10 @@ class ResultsStore {
   // consecutive points of one cell), read straight from the blocks: what analysis reads. With
   // `cells`, only the points of those cells (cells.id).
   using SampleVisitor = std::function<void(const StoredCell&, const StoredSample&)>;
+  // With `evaluations`, also the other samples of adaptive searches (role kEvaluation), each
+  // beside its cell's point.
   void ForEachSample(const std::string& sweep_id, const SampleVisitor& visit,
-                     const std::optional<std::vector<std::int64_t>>& cells = std::nullopt);
+                     const std::optional<std::vector<std::int64_t>>& cells = std::nullopt, bool evaluations = false);
   // The cells (cells.id) with at least one point of the sweep matching the filter.
   std::vector<std::int64_t> CellsMatching(const std::string& sweep_id, const SqlFilter& filter);
 

@@ -88,3 +88,34 @@ pass "query --where \"self_stable = 1\" returns the $returned self-stable points
 "$HOPSWEEP" report "$id" --db "$db" --out "$WORK/report" >/dev/null 2>>"$WORK/run.log" || fail "report failed"
 grep -q "premium of the cheapest self-stable gait" "$WORK/report/index.html" || fail "the report has no premium figure"
 pass "plot premium and the report's premium figure"
+
+# The adaptive mode with [optimize] stable = true: each cell's search also locates its stable
+# set, and its extra samples near |lambda| = 1 are stored with its others; the stored optimum's
+# stable columns are those of the single-robot `optimum`. Both locate the boundary with the same
+# root finder to 1e-6 deg (the stored value interpolates between its two bracketing samples,
+# closer than that), so 1e-4 deg is a wide margin that a coarse scan-only estimate (7.5 deg
+# steps) would still miss by degrees.
+cat >"$WORK/adaptive.toml" <<'TOML'
+name = "adaptive-stable"
+model = "full"
+[robot]
+m = 10.0
+k = 10000.0
+h = [0.57, 0.70]
+theta0 = "optimize"
+[optimize]
+stable = true
+TOML
+"$HOPSWEEP" run "$WORK/adaptive.toml" --workers 2 --db "$WORK/adaptive.db" >"$WORK/run-adaptive.out" 2>>"$WORK/run.log" ||
+  fail "adaptive stable run exited $?"
+aid=$(sql "$WORK/adaptive.db" "SELECT id FROM sweeps")
+"$HOPSWEEP" optimum "$aid" --db "$WORK/adaptive.db" --format csv >"$WORK/adaptive-opt.csv" || fail "optimum of the adaptive sweep"
+for h in 0.57 0.7; do
+  stored=$(awk -F, -v h="$h" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+                              $col["h"] == h { print $col["theta0_stable_from_deg"] }' "$WORK/adaptive-opt.csv")
+  direct=$("$HOPSWEEP" optimum --model full --h "$h" --json | sed -E 's/.*"theta0_stable_from_deg":([^,]*).*/\1/')
+  [ -n "$stored" ] || fail "h = $h: the adaptive sweep stored no stability boundary"
+  awk -v a="$stored" -v b="$direct" 'BEGIN { d = a - b; exit !(d < 1e-4 && d > -1e-4) }' ||
+    fail "h = $h: adaptive stable-from $stored deg vs science core $direct deg"
+done
+pass "adaptive sweep with [optimize] stable: each cell's stability boundary as the science core finds it"

@@ -704,7 +704,20 @@ TEST(AdaptiveSpec, BadOptimizeValuesNameTheKeyValueAndRange) {
   EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nfrom = 30.0\nto = 20.0\n"),
             "t.toml:8: optimize.to = 20: out of range: from < to < 80 deg");
   EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nsteps = 3\n"),
-            "t.toml:7: optimize.steps = 3: unknown key (allowed: from, to, tol, scan_step)");
+            "t.toml:7: optimize.steps = 3: unknown key (allowed: from, to, tol, scan_step, stable)");
+}
+
+TEST(AdaptiveSpec, StableAsksForTheStableSetAndNeedsTheEigenvalue) {
+  EXPECT_FALSE(Parse(kAdaptive).optimize->stable);
+  EXPECT_TRUE(Parse(std::string(kAdaptive) + "[optimize]\nstable = true\n").optimize->stable);
+  EXPECT_FALSE(Parse(std::string(kAdaptive) + "[optimize]\nstable = false\n").optimize->stable);
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nstable = 1\n"),
+            "t.toml:7: optimize.stable = 1: expected true or false");
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[optimize]\nstable = true\n[solver]\nstability = false\n"),
+            "t.toml:7: optimize.stable = true: needs the eigenvalue of every sample: [solver] stability = true (the "
+            "default)");
+  EXPECT_EQ(ErrorOf(std::string(kAdaptive) + "[solver]\nstability = 1\n"),
+            "t.toml:7: solver.stability = 1: expected true or false");
 }
 
 TEST(AdaptiveSpec, OtherStringsAndAnOrphanOptimizeTableAreRejected) {
