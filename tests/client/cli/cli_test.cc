@@ -1,4 +1,5 @@
 #include "client/cli/cli.h"
+#include "tests/client/cli_run.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,18 +18,8 @@ namespace {
 
 using testing::kRoundOff;
 
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-CliRun Hopsweep(std::vector<const char*> args) {
-  args.insert(args.begin(), "hopsweep");
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(args.size()), args.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using hopsweep::testing::CliRun;
+using hopsweep::testing::Hopsweep;
 
 // The robot the flags default to (the paper's Sec. V robot) and g.
 constexpr double kM = 10.0, kK = 10000.0, kL = 0.5, kG = 9.81;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "client/cli/cli.h"
+#include "tests/client/cli_run.h"
 #include "core/model/optimum.h"
 #include "core/model/units.h"
 
@@ -18,17 +19,8 @@ namespace {
 // The JSON carries doubles to 17 digits; degrees and percent go through one multiplication.
 constexpr double kPrintedRelative = 1e-12;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun Hopsweep(std::vector<const char*> args) {
-  args.insert(args.begin(), "hopsweep");
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(args.size()), args.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using hopsweep::testing::CliRun;
+using hopsweep::testing::Hopsweep;
 
 TEST(OptimumCommand, StableQuantitiesAreTheModelsInDegrees) {
   const CliRun run = Hopsweep({"optimum", "--model", "slip", "--h", "0.57", "--json"});

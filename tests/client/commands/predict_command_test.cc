@@ -9,6 +9,7 @@
 
 #include "client/analysis/fit_file.h"
 #include "client/cli/cli.h"
+#include "tests/client/cli_run.h"
 #include "tests/scratch_dir.h"
 
 // `hopsweep predict` end to end through the CLI, on fit files written by the analysis library.
@@ -19,17 +20,8 @@ namespace {
 // The CLI prints JSON doubles exactly; the only difference to the library's value is round-off.
 constexpr double kRoundOff = 1e-12;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun Hopsweep(std::vector<const char*> args) {
-  args.insert(args.begin(), "hopsweep");
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(args.size()), args.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using hopsweep::testing::CliRun;
+using hopsweep::testing::Hopsweep;
 
 std::string WriteSurface(const std::string& dir) {
   analysis::FitFile f;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "client/cli/cli.h"
+#include "tests/client/cli_run.h"
 
 // `hopsweep sample` through the CLI: the self-stability fields are a JSON boolean and a
 // number, null where no eigenvalue was computed, and the table names them.
@@ -14,17 +15,8 @@
 namespace hopsweep::client {
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun Hopsweep(std::vector<const char*> args) {
-  args.insert(args.begin(), "hopsweep");
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(args.size()), args.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using hopsweep::testing::CliRun;
+using hopsweep::testing::Hopsweep;
 
 TEST(SampleCommand, SelfStableIsABooleanThatAgreesWithTheEigenvalue) {
   // Two angles of the paper's robot at h = 0.57 m either side of its stability boundary
