@@ -132,7 +132,8 @@ void Coordinator::Handle(Event& event, double now) {
     workers_by_participant_[e->participant].insert(e->request.worker.id);
     scheduler_->OnWorkRequest(e->request, now);
   } else if (auto* r = std::get_if<ResultEvent>(&event)) {
-    scheduler_->OnResults(std::move(r->batch), now);
+    scheduler_->OnResults(r->batch, now);
+    edge_->GiveBack(std::move(r->batch.samples));
   } else if (auto* lost = std::get_if<ParticipantLostEvent>(&event)) {
     auto it = workers_by_participant_.find(lost->participant);
     if (it == workers_by_participant_.end()) return;

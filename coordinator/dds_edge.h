@@ -1,8 +1,11 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "coordinator/events.h"
 #include "coordinator/job_transport.h"
@@ -37,6 +40,11 @@ class DdsEdge final : public JobTransport {
   void Reply(const protocol::ControlReply& reply);
   void PublishProgress(const protocol::Progress& progress);
 
+  // A result batch's sample buffer, handed back by the loop once the batch is stored: the
+  // results listener deserializes the next batch into it, so a batch of a few hundred kB costs
+  // no fresh allocation, zero fill and page faults (a tenth of the coordinator's time).
+  void GiveBack(std::vector<std::uint8_t>&& buffer);
+
   std::uint64_t wrong_version() const { return wrong_version_; }
   std::uint64_t malformed() const { return malformed_; }
   RoleRefusals refusals() const;
@@ -47,7 +55,11 @@ class DdsEdge final : public JobTransport {
   void Deliver(ResultEvent&& event);
   void Deliver(ControlEvent&& event);
 
+  std::vector<std::uint8_t> TakeBuffer();
+
   EventQueue& queue_;
+  std::mutex buffers_mutex_;
+  std::vector<std::vector<std::uint8_t>> buffers_;  // at most kKeptBuffers
   std::atomic<std::uint64_t> wrong_version_{0};
   std::atomic<std::uint64_t> malformed_{0};
   std::atomic<std::uint64_t> refused_work_requests_{0};

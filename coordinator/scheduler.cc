@@ -302,17 +302,26 @@ void Scheduler::LinkStoredPoints(Sweep& sweep, const spec::JobRange& range, std:
   // stored already if its cell (theta0 line) is: one lookup per line instead of one per point
   // spares a fresh sweep the reuse lookups altogether.
   std::vector<store::WantedPoint> missing;
-  std::optional<std::pair<std::uint64_t, bool>> cell;  // (cell index, stored)
   spec::PointCursor points(sweep.spec);
+  const std::uint64_t line = spec::Theta0Count(sweep.spec);  // a grid cell is idx / line
   std::size_t d = 0;
-  for (std::uint64_t idx = range.begin; idx < range.end; ++idx) {
-    if (d < done.size() && done[d] == idx) {
-      ++d;
-      continue;
+  for (std::uint64_t idx = range.begin; idx < range.end;) {
+    const std::uint64_t line_end = std::min(range.end, (idx / line + 1) * line);
+    const std::size_t first_done = d;
+    while (d < done.size() && done[d] < line_end) ++d;
+    if (d - first_done < line_end - idx) {  // some point of this line is not stored yet
+      points.At(idx);
+      if (store_.HasCell(points.cell_hash())) {
+        for (std::size_t k = first_done; idx < line_end; ++idx) {
+          if (k < d && done[k] == idx) {
+            ++k;
+            continue;
+          }
+          missing.push_back({idx, points.cell_hash(), points.At(idx).gait.touchdown_angle_rad});
+        }
+      }
     }
-    const spec::Point& p = points.At(idx);
-    if (!cell || cell->first != p.cell) cell = {p.cell, store_.HasCell(points.cell_hash())};
-    if (cell->second) missing.push_back({idx, points.cell_hash(), p.gait.touchdown_angle_rad});
+    idx = line_end;
   }
   const std::uint64_t linked = missing.empty() ? 0 : store_.LinkExisting(sweep.row.id, missing);
   if (linked == 0) return;

@@ -103,7 +103,7 @@ class Scheduler {
   // takes back the ones it released, and hands it as many jobs as its credits allow.
   void OnWorkRequest(const protocol::WorkRequest& request, double now);
   // Checks the batch; what fails is counted and dropped, never thrown.
-  void OnResults(protocol::ResultBatch batch, double now);
+  void OnResults(const protocol::ResultBatch& batch, double now);
   void OnWorkerLost(const std::string& worker_id, double now);
   // Lease expiry, worker timeouts, dispatch to idle workers.
   void Tick(double now);
@@ -156,7 +156,7 @@ class Scheduler {
   std::map<std::string, std::unique_ptr<Worker>> workers_;
   std::priority_queue<Deadline, std::vector<Deadline>, std::greater<Deadline>> deadlines_;
   double adopt_until_ = 0;  // no new jobs before this: workers are telling what they hold
-  protocol::SampleColumns scratch_;  // a batch's samples, unpacked (reused)
+  protocol::SampleSummary summary_;  // a batch's samples, their summary unpacked (reused)
   SchedulerCounters counters_;
 };
 

@@ -8,8 +8,8 @@
 #include "core/model/units.h"
 
 // Results, checked before anything is stored: from the worker that holds the job's current
-// attempt, by this model version, unpacked whole, each row in the job's range with the role and
-// angle this sweep asks for and finite outputs, each point new (a re-sent or re-issued batch
+// attempt, by this model version, each row in the job's range with the role and angle this sweep
+// asks for and finite outputs, each point new (a re-sent or re-issued batch
 // changes nothing). What passes is written as one block; what fails is counted and dropped.
 
 namespace hopsweep::coordinator {
@@ -17,10 +17,6 @@ namespace {
 
 // An adaptive search's angle must lie in its range, up to the rounding of the degree conversion.
 constexpr double kRangeSlackRad = 1e-9;
-
-bool Finite(std::span<const double> values) {
-  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
-}
 
 }  // namespace
 
@@ -37,7 +33,7 @@ std::vector<bool>& Scheduler::Coverage(Sweep& sweep, std::uint64_t j, const spec
 }
 
 bool Scheduler::CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, const spec::JobRange& range, Checked& out) {
-  const protocol::SampleColumns& s = scratch_;
+  const protocol::SampleSummary& s = summary_;
   const spec::SweepSpec& spec = sweep.spec;
   const bool adaptive = spec.optimize.has_value();
   const std::size_t size = range.end - range.begin;
@@ -49,7 +45,7 @@ bool Scheduler::CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, con
   // whose point is new in this batch: so the first pass settles the points.
   auto well_formed = [&](std::size_t i) {
     const std::uint32_t offset = s.offsets[i];
-    if (offset >= size || !Finite(s.row_values(i))) return false;
+    if (offset >= size || !s.finite[i]) return false;
     if (adaptive) {
       return s.roles[i] != protocol::SampleRole::kGridPoint && std::isfinite(s.theta0_rad[i]) &&
              s.theta0_rad[i] >= model::DegToRad(spec.optimize->from_deg) - kRangeSlackRad &&
@@ -110,7 +106,7 @@ bool Scheduler::CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, con
   return !out.rows.empty();
 }
 
-void Scheduler::OnResults(protocol::ResultBatch batch, double now) {
+void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   Sweep* sweep = Find(batch.sweep_id);
   if (!sweep || sweep->jobs.empty()) {
     ++counters_.stale;
@@ -143,7 +139,7 @@ void Scheduler::OnResults(protocol::ResultBatch batch, double now) {
     ++counters_.not_holder;  // not this job's current attempt: its holder's results count
     return;
   }
-  if (!protocol::Unpack(batch.samples, scratch_) || scratch_.field_count != model::SampleFields().size()) {
+  if (!protocol::UnpackSummary(batch.samples, summary_) || summary_.field_count != model::SampleFields().size()) {
     ++counters_.malformed;
     return;
   }
@@ -157,10 +153,11 @@ void Scheduler::OnResults(protocol::ResultBatch batch, double now) {
   if (!any) return;
   {
     std::vector<std::uint8_t> filtered;
-    if (checked.rows.size() != scratch_.size()) {  // something was dropped: store only the rest
-      protocol::SampleColumns kept;
-      kept.Clear(scratch_.field_count);
-      for (std::uint32_t i : checked.rows) kept.AppendRow(scratch_, i);
+    if (checked.rows.size() != summary_.size()) {  // something was dropped: store only the rest
+      protocol::SampleColumns all, kept;
+      protocol::Unpack(batch.samples, all);  // accepts what UnpackSummary accepted
+      kept.Clear(all.field_count);
+      for (std::uint32_t i : checked.rows) kept.AppendRow(all, i);
       filtered = protocol::Pack(kept);
     }
     store::BlockWrite block{batch.sweep_id, batch.job, range.begin,

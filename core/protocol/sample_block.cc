@@ -2,9 +2,11 @@
 
 #include <zstd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 namespace hopsweep::protocol {
 namespace {
@@ -115,10 +117,15 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   const std::size_t n = s.size(), fields = s.field_count;
   std::size_t raw_size = FixedBytes(n, fields);
   for (const auto& [row, text] : s.messages) raw_size += 8 + text.size();
-  std::vector<std::uint8_t> raw(raw_size);
+  // This thread's buffers, kept between calls: each is fully overwritten, and a fresh one of
+  // half a megabyte per batch costs a worker its zero fill and page faults every time.
+  thread_local std::vector<std::uint8_t> raw, frame;
+  thread_local std::vector<std::uint64_t> words;
+  thread_local std::vector<std::uint32_t> small;
+  if (raw.size() < raw_size) raw.resize(raw_size);
+  if (words.size() < n) words.resize(n);
+  if (small.size() < n) small.resize(n);
   std::uint8_t* at = raw.data();
-  std::vector<std::uint64_t> words(n);
-  std::vector<std::uint32_t> small(n);
   for (std::size_t i = 0; i < n; ++i) small[i] = s.offsets[i] - (i ? s.offsets[i - 1] : 0);
   PutPlanes(at, n, small.data());
   for (std::size_t i = 0; i < n; ++i) {
@@ -146,7 +153,12 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
     std::memcpy(at, text.data(), text.size());
     at += text.size();
   }
-  std::vector<std::uint8_t> out(kHeaderBytes + ZSTD_compressBound(raw_size));
+  const std::size_t bound = ZSTD_compressBound(raw_size);
+  if (frame.size() < bound) frame.resize(bound);
+  std::size_t frame_size = ZSTD_compressCCtx(ThreadCompressor(), frame.data(), bound, raw.data(), raw_size, zstd_level);
+  // Compressing into a buffer of ZSTD_compressBound bytes cannot fail for a valid level.
+  if (ZSTD_isError(frame_size)) frame_size = 0;
+  std::vector<std::uint8_t> out(kHeaderBytes + frame_size);
   std::uint8_t* header = out.data();
   Put<std::uint32_t>(header, kMagic);
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(n));
@@ -154,10 +166,7 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   Put<std::uint16_t>(header, 0);
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(s.messages.size()));
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(raw_size));
-  const std::size_t frame = ZSTD_compressCCtx(ThreadCompressor(), out.data() + kHeaderBytes, out.size() - kHeaderBytes,
-                                               raw.data(), raw_size, zstd_level);
-  // Compressing into a buffer of ZSTD_compressBound bytes cannot fail for a valid level.
-  out.resize(kHeaderBytes + (ZSTD_isError(frame) ? 0 : frame));
+  std::memcpy(out.data() + kHeaderBytes, frame.data(), frame_size);
   return out;
 }
 
@@ -168,31 +177,51 @@ std::size_t PackedSampleCount(std::span<const std::uint8_t> packed) {
   return Get<std::uint32_t>(at);
 }
 
-bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
-  if (packed.size() < kHeaderBytes) return false;
+namespace {
+
+struct Header {
+  std::size_t n = 0, fields = 0, message_count = 0, raw_size = 0;
+};
+
+// The header of `packed` within the limits, or nothing when it is not a block this build packs.
+std::optional<Header> ReadHeader(std::span<const std::uint8_t> packed) {
+  if (packed.size() < kHeaderBytes) return std::nullopt;
   const std::uint8_t* at = packed.data();
-  if (Get<std::uint32_t>(at) != kMagic) return false;
-  const std::size_t n = Get<std::uint32_t>(at), fields = Get<std::uint16_t>(at);
+  if (Get<std::uint32_t>(at) != kMagic) return std::nullopt;
+  Header h;
+  h.n = Get<std::uint32_t>(at);
+  h.fields = Get<std::uint16_t>(at);
   Get<std::uint16_t>(at);
-  const std::size_t message_count = Get<std::uint32_t>(at), raw_size = Get<std::uint32_t>(at);
-  const std::size_t fixed = FixedBytes(n, fields);
-  if (n > kMaxBlockSamples || fields > kMaxBlockFields || message_count > n || raw_size < fixed ||
-      raw_size > fixed + message_count * (8 + kMaxMessageBytes)) {
-    return false;
+  h.message_count = Get<std::uint32_t>(at);
+  h.raw_size = Get<std::uint32_t>(at);
+  const std::size_t fixed = FixedBytes(h.n, h.fields);
+  if (h.n > kMaxBlockSamples || h.fields > kMaxBlockFields || h.message_count > h.n || h.raw_size < fixed ||
+      h.raw_size > fixed + h.message_count * (8 + kMaxMessageBytes)) {
+    return std::nullopt;
   }
+  return h;
+}
+
+// The block's planes, decompressed into this thread's buffer; nullptr when the frame is not the
+// size its header says.
+const std::uint8_t* Decompress(std::span<const std::uint8_t> packed, const Header& h) {
   const std::uint8_t* frame = packed.data() + kHeaderBytes;
   const std::size_t frame_size = packed.size() - kHeaderBytes;
-  if (ZSTD_getFrameContentSize(frame, frame_size) != raw_size) return false;
+  if (ZSTD_getFrameContentSize(frame, frame_size) != h.raw_size) return nullptr;
   thread_local std::vector<std::uint8_t> raw;
-  raw.resize(raw_size);
-  const std::size_t got = ZSTD_decompressDCtx(ThreadDecompressor(), raw.data(), raw_size, frame, frame_size);
-  if (ZSTD_isError(got) || got != raw_size) return false;
+  // At least one byte, so an empty block's planes are a real (non-null) address.
+  if (raw.size() < std::max<std::size_t>(h.raw_size, 1)) raw.resize(std::max<std::size_t>(h.raw_size, 1));
+  const std::size_t got = ZSTD_decompressDCtx(ThreadDecompressor(), raw.data(), h.raw_size, frame, frame_size);
+  if (ZSTD_isError(got) || got != h.raw_size) return nullptr;
+  return raw.data();
+}
 
-  // Every column is overwritten below: resized, not cleared first, so a reused batch's buffers
-  // are not zero-filled again (that fill was a tenth of a receiver's time).
-  s.field_count = fields;
-  s.messages.clear();
-  const std::uint8_t* in = raw.data();
+// Decodes the columns every reader needs (offsets, angles, statuses, roles) into `s`, a
+// SampleColumns or a SampleSummary. False for a status or role number beyond its enum.
+template <typename Columns>
+bool DecodeKeys(const std::uint8_t*& in, std::size_t n, Columns& s) {
+  // Every column is overwritten: resized, not cleared first, so a reused batch's buffers are not
+  // zero-filled again (that fill was a tenth of a receiver's time).
   s.offsets.resize(n);
   GetPlanes(in, n, s.offsets.data());
   for (std::size_t i = 1; i < n; ++i) s.offsets[i] += s.offsets[i - 1];
@@ -216,6 +245,97 @@ bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
     s.roles[i] = static_cast<SampleRole>(in[i]);
   }
   in += n;
+  return true;
+}
+
+// Checks the messages that end a block, from `in` to `end` exactly, and keeps them in `out` when
+// given: each a row in range, ascending, within the length limit.
+bool ReadMessages(const std::uint8_t* in, const std::uint8_t* end, std::size_t n, std::size_t count,
+                  std::vector<std::pair<std::uint32_t, std::string>>* out) {
+  std::int64_t last_row = -1;
+  for (std::size_t m = 0; m < count; ++m) {
+    if (end - in < 8) return false;
+    const std::uint32_t row = Get<std::uint32_t>(in), length = Get<std::uint32_t>(in);
+    if (row >= n || static_cast<std::int64_t>(row) <= last_row || length > kMaxMessageBytes ||
+        static_cast<std::size_t>(end - in) < length) {
+      return false;
+    }
+    if (out) out->emplace_back(row, std::string(reinterpret_cast<const char*>(in), length));
+    last_row = row;
+    in += length;
+  }
+  return in == end;
+}
+
+// Marks which rows have only finite outputs, from the value planes (one output after another,
+// 8 byte planes each). An output's bits are the running XOR of its delta words, and XOR works
+// byte by byte, so byte plane p alone gives byte p of every value. A double is NaN or infinite
+// exactly when its 11 exponent bits are all ones: the low 7 bits of byte 7 and the high 4 of byte 6.
+// Eight rows at a time, as the bytes of one 64-bit word (SWAR); the rest one by one.
+void MarkFinite(const std::uint8_t* values, std::size_t n, std::size_t fields, std::vector<std::uint8_t>& finite) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101u, kHigh = 0x8080808080808080u, kLow7 = 0x7f7f7f7f7f7f7f7fu;
+  const std::size_t words = n / 8;
+  thread_local std::vector<std::uint64_t> bad;  // 0x80 in byte j of word w: row 8w + j is not finite
+  bad.assign(words, 0);
+  finite.assign(n, 1);
+  // The XOR of bytes 0..j of `x` in each byte j, continued from the last byte before it.
+  auto running_xor = [](std::uint64_t x, std::uint8_t before) {
+    x ^= x << 8;
+    x ^= x << 16;
+    x ^= x << 32;
+    return x ^ (before * kOnes);
+  };
+  for (std::size_t f = 0; f < fields; ++f) {
+    const std::uint8_t* byte6 = values + (f * 8 + 6) * n;
+    const std::uint8_t* byte7 = byte6 + n;
+    std::uint8_t low = 0, high = 0;
+    for (std::size_t w = 0; w < words; ++w) {
+      std::uint64_t lo, hi;
+      std::memcpy(&lo, byte6 + 8 * w, 8);
+      std::memcpy(&hi, byte7 + 8 * w, 8);
+      lo = running_xor(lo, low);
+      hi = running_xor(hi, high);
+      low = static_cast<std::uint8_t>(lo >> 56);
+      high = static_cast<std::uint8_t>(hi >> 56);
+      // A byte of `v` is zero exactly when that row's exponent is all ones; the classic exact
+      // zero-byte test then sets its top bit.
+      const std::uint64_t v = ~((hi | kHigh) & (lo | 0x0f0f0f0f0f0f0f0fu));
+      bad[w] |= ~(((v & kLow7) + kLow7) | v | kLow7);
+    }
+    for (std::size_t i = 8 * words; i < n; ++i) {
+      low ^= byte6[i];
+      high ^= byte7[i];
+      if (((high | 0x80) & (low | 0x0f)) == 0xff) finite[i] = 0;
+    }
+  }
+  for (std::size_t i = 0; i < 8 * words; ++i) {
+    if ((bad[i / 8] >> (8 * (i % 8) + 7)) & 1) finite[i] = 0;
+  }
+}
+
+// Reads the header, decompresses, and decodes the key columns into `s`: the planes after the
+// keys (wall times, then outputs), or nullptr when the bytes are refused. `raw` is the buffer.
+template <typename Columns>
+const std::uint8_t* OpenBlock(std::span<const std::uint8_t> packed, Header& h, const std::uint8_t*& raw, Columns& s) {
+  const std::optional<Header> header = ReadHeader(packed);
+  if (!header) return nullptr;
+  h = *header;
+  raw = Decompress(packed, h);
+  if (!raw) return nullptr;
+  s.field_count = h.fields;
+  const std::uint8_t* in = raw;
+  return DecodeKeys(in, h.n, s) ? in : nullptr;
+}
+
+}  // namespace
+
+bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
+  Header h;
+  const std::uint8_t* raw = nullptr;
+  s.messages.clear();
+  const std::uint8_t* in = OpenBlock(packed, h, raw, s);
+  if (!in) return false;
+  const std::size_t n = h.n, fields = h.fields;
   thread_local std::vector<std::uint32_t> small;
   small.resize(n);
   GetPlanes(in, n, small.data());
@@ -224,6 +344,8 @@ bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
     if (i) small[i] ^= small[i - 1];
     s.wall_time_us[i] = std::bit_cast<float>(small[i]);
   }
+  thread_local std::vector<std::uint64_t> words;
+  words.resize(n);
   s.values.resize(n * fields);
   for (std::size_t f = 0; f < fields; ++f) {
     GetPlanes(in, n, words.data());
@@ -233,16 +355,18 @@ bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
       s.values[i * fields + f] = std::bit_cast<double>(previous);
     }
   }
-  const std::uint8_t* end = raw.data() + raw_size;
-  for (std::size_t m = 0; m < message_count; ++m) {
-    if (end - in < 8) return false;
-    const std::uint32_t row = Get<std::uint32_t>(in), length = Get<std::uint32_t>(in);
-    const bool ascending = s.messages.empty() || row > s.messages.back().first;
-    if (row >= n || !ascending || length > kMaxMessageBytes || static_cast<std::size_t>(end - in) < length) return false;
-    s.messages.emplace_back(row, std::string(reinterpret_cast<const char*>(in), length));
-    in += length;
-  }
-  return in == end;
+  return ReadMessages(in, raw + h.raw_size, n, h.message_count, &s.messages);
+}
+
+bool UnpackSummary(std::span<const std::uint8_t> packed, SampleSummary& s) {
+  Header h;
+  const std::uint8_t* raw = nullptr;
+  const std::uint8_t* in = OpenBlock(packed, h, raw, s);
+  if (!in) return false;
+  in += h.n * sizeof(std::uint32_t);  // wall times: a diagnostic, any bits are accepted
+  MarkFinite(in, h.n, h.fields, s.finite);
+  in += h.n * h.fields * sizeof(std::uint64_t);
+  return ReadMessages(in, raw + h.raw_size, h.n, h.message_count, nullptr);
 }
 
 }  // namespace hopsweep::protocol

@@ -60,6 +60,24 @@ std::vector<std::uint8_t> Pack(const SampleColumns& samples, int zstd_level = 1)
 // not a block this build packs or break a limit above; never throws or reads out of bounds.
 bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& out);
 
+// What a receiver checks of each sample of a block, without expanding its outputs: its offset,
+// angle, status and role, and whether every output is finite. Reused like SampleColumns.
+struct SampleSummary {
+  std::size_t field_count = 0;
+  std::vector<std::uint32_t> offsets;
+  std::vector<double> theta0_rad;
+  std::vector<model::SampleStatus> statuses;
+  std::vector<SampleRole> roles;
+  std::vector<std::uint8_t> finite;  // 1 when every output of the row is finite
+
+  std::size_t size() const { return offsets.size(); }
+};
+
+// Unpacks the summary of a block: true exactly when Unpack would accept the same bytes, with the
+// same offsets, angles, statuses and roles. Cheaper than Unpack by most of its work: the outputs'
+// finiteness is read from two byte planes per output (the sign-and-exponent bytes), not decoded.
+bool UnpackSummary(std::span<const std::uint8_t> packed, SampleSummary& out);
+
 // The sample count of a packed block from its header alone; 0 when it is not one.
 std::size_t PackedSampleCount(std::span<const std::uint8_t> packed);
 

@@ -132,13 +132,13 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
   }
   // 16 KiB pages (set before the first table; no-op on an existing file): every WAL frame is a
   // write system call, and the calls, not the bytes, dominate a writer's kernel time.
-  db_.Execute("PRAGMA page_size=16384");
+  db_.Execute("PRAGMA page_size=65536");
   db_.Execute("PRAGMA journal_mode=WAL");
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
   // the last transactions, which the coordinator then recomputes.
   db_.Execute("PRAGMA synchronous=NORMAL");
   db_.Execute("PRAGMA cache_size=-32768");
-  db_.Execute("PRAGMA wal_autocheckpoint=10000");
+  db_.Execute("PRAGMA wal_autocheckpoint=2500");
   db_.Execute("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT)");
   db_.Execute("INSERT OR IGNORE INTO meta VALUES('schema_version','" + std::to_string(schema::kVersion) + "')");
   CheckSchemaVersion(db_, path, false);
@@ -280,11 +280,16 @@ std::int64_t ResultsStore::CellId(const CellRun& run) {
     if (p.per_cell) BindValue(insert, i++, p.get(run.params, run.gait));
   }
   insert.Run();
-  Statement& select = CachedStatement(StatementKind::kSelectCell);
-  select.Bind(1, KeyColumn(run.cell_key));
-  select.Step();
-  const std::int64_t id = select.Int(0);
-  select.Reset();
+  std::int64_t id = 0;
+  if (db_.Changes() == 1) {
+    id = sqlite3_last_insert_rowid(db_.get());  // a new cell: its id without a second lookup
+  } else {
+    Statement& select = CachedStatement(StatementKind::kSelectCell);
+    select.Bind(1, KeyColumn(run.cell_key));
+    select.Step();
+    id = select.Int(0);
+    select.Reset();
+  }
   if (cell_ids_.size() >= kRememberedCells) cell_ids_.clear();
   cell_ids_.emplace(run.cell_key, id);
   return id;

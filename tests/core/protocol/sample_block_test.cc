@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -109,6 +111,62 @@ TEST(SampleBlockTest, RandomBytesNeverCrashTheReader) {
     for (auto& b : noise) b = static_cast<std::uint8_t>(rng());
     EXPECT_FALSE(Unpack(noise, out) && out.size() > kMaxBlockSamples);
   }
+}
+
+// The summary a receiver checks must agree with the whole unpacking: same keys, and a row is
+// finite exactly when every one of its decoded outputs is.
+void ExpectSummaryAgrees(const std::vector<std::uint8_t>& packed) {
+  SampleColumns whole;
+  SampleSummary summary;
+  const bool unpacked = Unpack(packed, whole);
+  ASSERT_EQ(UnpackSummary(packed, summary), unpacked);
+  if (!unpacked) return;
+  EXPECT_EQ(summary.field_count, whole.field_count);
+  EXPECT_EQ(summary.offsets, whole.offsets);
+  EXPECT_EQ(summary.statuses, whole.statuses);
+  EXPECT_EQ(summary.roles, whole.roles);
+  ASSERT_EQ(summary.theta0_rad.size(), whole.theta0_rad.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(summary.theta0_rad[i]), std::bit_cast<std::uint64_t>(whole.theta0_rad[i]));
+    const auto row = whole.row_values(i);
+    const bool finite = std::all_of(row.begin(), row.end(), [](double v) { return std::isfinite(v); });
+    ASSERT_EQ(summary.finite[i] != 0, finite) << "row " << i;
+  }
+}
+
+TEST(SampleBlockTest, TheSummaryFindsEveryNonFiniteOutput) {
+  SampleColumns c = Line(300, 7);
+  const double specials[] = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::bit_cast<double>(std::uint64_t{0x7ff0000000000001}),  // a signalling NaN
+                             std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::denorm_min(), -0.0};
+  // Each special value in a different row and output; the finite extremes next to them must stay
+  // finite (their exponent bytes differ from all ones by one bit).
+  for (std::size_t k = 0; k < std::size(specials); ++k) c.values[(10 + 31 * k) * 7 + k % 7] = specials[k];
+  ExpectSummaryAgrees(Pack(c));
+  SampleSummary summary;
+  ASSERT_TRUE(UnpackSummary(Pack(c), summary));
+  EXPECT_EQ(std::count(summary.finite.begin(), summary.finite.end(), 0), 5);
+}
+
+TEST(SampleBlockTest, TheSummaryAgreesWithUnpackOnRandomBitsAndDamagedBlocks) {
+  std::mt19937_64 rng(11);
+  SampleColumns c = Line(261, 5);  // not a multiple of 8: the summary reads 8 rows at a time
+  // Random bit patterns: about one in 2048 has an all-ones exponent; force more of them.
+  for (double& v : c.values) {
+    std::uint64_t bits = rng();
+    if (rng() % 8 == 0) bits |= std::uint64_t{0x7ff} << 52;
+    v = std::bit_cast<double>(bits);
+  }
+  const std::vector<std::uint8_t> good = Pack(c);
+  ExpectSummaryAgrees(good);
+  for (int k = 0; k < 1000; ++k) {
+    std::vector<std::uint8_t> bad = good;
+    bad[rng() % bad.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+    ExpectSummaryAgrees(bad);
+  }
+  ExpectSummaryAgrees(Pack(Line(0, 3)));
 }
 
 }  // namespace
