@@ -185,12 +185,28 @@ void DdsEdge::Deliver(ControlEvent&& event) {
     // whatever the loop does; the reply writer is safe to use from any thread.
     const std::string refusal = ControlRefusal(event.sender, event);
     if (!refusal.empty()) {
-      ++refused_controls_;
+      if (FirstRefusal(event)) ++refused_controls_;  // a resend is answered again, not counted again
       Reply({event.request.client_id, event.request.request_id, false, refusal, 0, true, ""});
       return;
     }
   }
   queue_.Push(std::move(event));
+}
+
+bool DdsEdge::FirstRefusal(const ControlEvent& event) {
+  // Remembered per sender and request: a client resends until it hears back, and on a loaded
+  // machine a secured reply can take longer than its 1 s resend interval.
+  constexpr std::size_t kRemembered = 1024;
+  std::string key = (event.sender ? event.sender->subject : std::string()) + '\n' + event.request.client_id + '\n' +
+                    event.request.request_id;
+  std::lock_guard lock(refused_mutex_);
+  if (!refused_seen_.insert(key).second) return false;
+  refused_order_.push_back(std::move(key));
+  if (refused_order_.size() > kRemembered) {
+    refused_seen_.erase(refused_order_.front());
+    refused_order_.pop_front();
+  }
+  return true;
 }
 
 RoleRefusals DdsEdge::refusals() const {

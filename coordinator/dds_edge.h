@@ -2,9 +2,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "coordinator/events.h"
@@ -56,6 +58,8 @@ class DdsEdge final : public JobTransport {
   void Deliver(ControlEvent&& event);
 
   std::vector<std::uint8_t> TakeBuffer();
+  // True the first time this (sender, client, request id) is refused.
+  bool FirstRefusal(const ControlEvent& event);
 
   EventQueue& queue_;
   std::mutex buffers_mutex_;
@@ -64,7 +68,10 @@ class DdsEdge final : public JobTransport {
   std::atomic<std::uint64_t> malformed_{0};
   std::atomic<std::uint64_t> refused_work_requests_{0};
   std::atomic<std::uint64_t> refused_results_{0};
-  std::atomic<std::uint64_t> refused_controls_{0};
+  std::atomic<std::uint64_t> refused_controls_{0};  // once per refused request, not per resend
+  std::mutex refused_mutex_;
+  std::deque<std::string> refused_order_;  // the remembered refusals, oldest first
+  std::unordered_set<std::string> refused_seen_;
   std::unique_ptr<Listeners> listeners_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* assignment_writer_ = nullptr;

@@ -78,12 +78,12 @@ grep -q "results: written, acknowledged" "$WORK/inject-client-everything.log" ||
 as val "$HOPSWEEP" cancel "$id" --timeout 20 >"$WORK/viewer-cancel.out" 2>&1 && fail "the viewer's cancel succeeded"
 grep -q "refused: identity CN=val,OU=viewer,O=hopsweep is a viewer" "$WORK/viewer-cancel.out" || fail "viewer: $(cat "$WORK/viewer-cancel.out")"
 unchanged
-# At least one refusal each for the submit, the cancel and the viewer's cancel. A sender resends
-# a request it has had no answer to after 1 s (the CLI and the injector alike), and a secured
-# reply can take longer than that on a loaded machine, so a request may be refused twice.
+# One refusal each for the submit, the cancel and the viewer's cancel. A sender resends a request
+# it has had no answer to after 1 s (the CLI and the injector alike), and a secured reply can take
+# longer than that on a loaded machine: the coordinator answers every copy but counts a request once.
 refused_controls=$(refused controls)
-[ "$refused_controls" -ge 3 ] ||
-  fail "refused control requests: $refused_controls, expected at least 3 (submit, cancel, viewer cancel)"
+[ "$refused_controls" = 3 ] ||
+  fail "refused control requests: $refused_controls, expected 3 (submit, cancel, viewer cancel)"
 [ "$(refused results)" = 1 ] || fail "refused results: $(refused results), expected 1"
 pass "allow-everything permissions: submit, cancel, results and the viewer's cancel refused by the receiver and counted"
 
