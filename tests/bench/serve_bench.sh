@@ -46,6 +46,8 @@ serve() {  # serve DB -> sets url, pid
   pid=$!; started+=("$pid")
   for _ in $(seq 100); do grep -q "^hopsweep serve: http" "$work/serve.out" 2>/dev/null && break; sleep 0.1; done
   url=$(sed -nE 's|^hopsweep serve: (http://127.0.0.1:[0-9]+)/.*|\1|p' "$work/serve.out")
+  # A database of another schema (made by an older build) is refused: say so, and how to remake it.
+  [ -n "$url" ] || { echo "serve_bench: hopsweep serve did not start on $1: $(cat "$work/serve.log") (delete it to remake it)" >&2; exit 1; }
 }
 sweep_of() { sqlite3 -batch -noheader "$1" "SELECT id FROM sweeps LIMIT 1"; }
 ttfb() { curl -s -o /dev/null -w '%{time_starttransfer}' "$1" | awk '{print $1 * 1000}'; }
