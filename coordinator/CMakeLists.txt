@@ -2,6 +2,7 @@
 # hopsweep_coordinator: scheduling, leases and recording (scheduler.cc, testable without DDS),
 # the DDS edge and the process around them.
 add_library(hopsweep_coordinator
+  buffer_pool.cc
   coordinator.cc
   dds_edge.cc
   query_pool.cc

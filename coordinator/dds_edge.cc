@@ -104,7 +104,7 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
                                                const wire::Decoded decoded = wire::Decode(in, e.batch);
                                                // Decode moved the samples out: the next batch is
                                                // read into a buffer the loop has finished with.
-                                               if (in.samples().capacity() == 0) in.samples() = edge.TakeBuffer();
+                                               if (in.samples().capacity() == 0) in.samples() = edge.buffers_.Take();
                                                return decoded;
                                              });
     }
@@ -156,28 +156,6 @@ DdsEdge::~DdsEdge() {
 void DdsEdge::Deliver(WorkRequestEvent&& event) { queue_.Push(std::move(event)); }
 
 void DdsEdge::Deliver(ResultEvent&& event) { queue_.Push(std::move(event)); }
-
-namespace {
-// Enough for the batches in flight between the listener and the loop; more are freed.
-constexpr std::size_t kKeptBuffers = 16;
-}  // namespace
-
-void DdsEdge::GiveBack(std::vector<std::uint8_t>&& buffer) {
-  if (buffer.capacity() == 0) return;
-  // Its whole capacity in use, so deserializing a batch no larger writes over it without first
-  // filling it with zeros (a vector grows by value-initializing).
-  buffer.resize(buffer.capacity());
-  std::lock_guard lock(buffers_mutex_);
-  if (buffers_.size() < kKeptBuffers) buffers_.push_back(std::move(buffer));
-}
-
-std::vector<std::uint8_t> DdsEdge::TakeBuffer() {
-  std::lock_guard lock(buffers_mutex_);
-  if (buffers_.empty()) return {};
-  std::vector<std::uint8_t> buffer = std::move(buffers_.back());
-  buffers_.pop_back();
-  return buffer;
-}
 
 void DdsEdge::Deliver(ControlEvent&& event) {
   if (participant_->secured()) {

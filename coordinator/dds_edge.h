@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "coordinator/buffer_pool.h"
 #include "coordinator/events.h"
 #include "coordinator/job_transport.h"
 #include "idl/participant.h"
@@ -43,9 +44,8 @@ class DdsEdge final : public JobTransport {
   void PublishProgress(const protocol::Progress& progress);
 
   // A result batch's sample buffer, handed back by the loop once the batch is stored: the
-  // results listener deserializes the next batch into it, so a batch of a few hundred kB costs
-  // no fresh allocation, zero fill and page faults (a tenth of the coordinator's time).
-  void GiveBack(std::vector<std::uint8_t>&& buffer);
+  // results listener deserializes the next batch into it (buffer_pool.h).
+  void GiveBack(std::vector<std::uint8_t>&& buffer) { buffers_.GiveBack(std::move(buffer)); }
 
   std::uint64_t wrong_version() const { return wrong_version_; }
   std::uint64_t malformed() const { return malformed_; }
@@ -57,13 +57,11 @@ class DdsEdge final : public JobTransport {
   void Deliver(ResultEvent&& event);
   void Deliver(ControlEvent&& event);
 
-  std::vector<std::uint8_t> TakeBuffer();
   // True the first time this (sender, client, request id) is refused.
   bool FirstRefusal(const ControlEvent& event);
 
   EventQueue& queue_;
-  std::mutex buffers_mutex_;
-  std::vector<std::vector<std::uint8_t>> buffers_;  // at most kKeptBuffers
+  BufferPool buffers_{16};  // enough for the batches between the listener and the loop
   std::atomic<std::uint64_t> wrong_version_{0};
   std::atomic<std::uint64_t> malformed_{0};
   std::atomic<std::uint64_t> refused_work_requests_{0};

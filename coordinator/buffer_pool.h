@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+// Byte buffers handed from the thread that is done with them to the thread that fills the next
+// one: the coordinator's loop gives back a stored batch's sample buffer, and the DDS results
+// listener deserializes the next batch into it. A batch is a few hundred kB; a fresh buffer each
+// time costs an allocation, a zero fill and page faults (a tenth of the coordinator's CPU), a kept
+// one costs none of them. Thread-safe; at most `capacity` buffers are kept, the rest are freed.
+
+namespace hopsweep::coordinator {
+
+class BufferPool {
+ public:
+  explicit BufferPool(std::size_t capacity) : capacity_(capacity) {}
+
+  // Keeps `buffer` (an empty one is dropped) with its whole capacity in use, so that filling it
+  // with no more bytes than that writes over it without first zeroing it (a vector grows by
+  // value-initializing; it shrinks for free).
+  void GiveBack(std::vector<std::uint8_t>&& buffer);
+  // A kept buffer, or an empty one when none is kept.
+  std::vector<std::uint8_t> Take();
+
+  std::size_t kept() const;
+
+ private:
+  const std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::vector<std::vector<std::uint8_t>> buffers_;
+};
+
+}  // namespace hopsweep::coordinator
