@@ -9,8 +9,9 @@
 
 // Results, checked before anything is stored: from the worker that holds the job's current
 // attempt, by this model version, each row in the job's range with the role and angle this sweep
-// asks for and finite outputs, each point new (a re-sent or re-issued batch
-// changes nothing). What passes is written as one block; what fails is counted and dropped.
+// asks for and finite outputs, each point new (a re-sent or re-issued batch changes nothing).
+// What passes is written as one block, the worker's bytes as they are unless rows were dropped;
+// what fails is counted and dropped.
 
 namespace hopsweep::coordinator {
 namespace {

@@ -130,15 +130,16 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
     CheckSchemaVersion(db_, path, true);
     return;
   }
-  // 16 KiB pages (set before the first table; no-op on an existing file): every WAL frame is a
-  // write system call, and the calls, not the bytes, dominate a writer's kernel time.
+  // 64 KiB pages, SQLite's largest (set before the first table; no-op on an existing file): every
+  // WAL frame and every page a checkpoint copies is a system call, and the calls, not the bytes,
+  // dominate a writer's kernel time; a result batch's ~200 kB block spans 3-4 pages.
   db_.Execute("PRAGMA page_size=65536");
   db_.Execute("PRAGMA journal_mode=WAL");
   // NORMAL is durable across process crashes (kill -9) in WAL mode; only an OS crash can lose
   // the last transactions, which the coordinator then recomputes.
   db_.Execute("PRAGMA synchronous=NORMAL");
   db_.Execute("PRAGMA cache_size=-32768");
-  db_.Execute("PRAGMA wal_autocheckpoint=2500");
+  db_.Execute("PRAGMA wal_autocheckpoint=2500");  // pages: a checkpoint per ~160 MB of WAL
   db_.Execute("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT)");
   db_.Execute("INSERT OR IGNORE INTO meta VALUES('schema_version','" + std::to_string(schema::kVersion) + "')");
   CheckSchemaVersion(db_, path, false);
