@@ -3,7 +3,7 @@
 namespace hopsweep::coordinator {
 
 void BufferPool::GiveBack(std::vector<std::uint8_t>&& buffer) {
-  if (buffer.capacity() == 0) return;
+  if (buffer.capacity() == 0 || buffer.capacity() > max_bytes_) return;
   buffer.resize(buffer.capacity());
   std::lock_guard lock(mutex_);
   if (buffers_.size() < capacity_) buffers_.push_back(std::move(buffer));

@@ -61,7 +61,8 @@ class DdsEdge final : public JobTransport {
   bool FirstRefusal(const ControlEvent& event);
 
   EventQueue& queue_;
-  BufferPool buffers_{16};  // enough for the batches between the listener and the loop
+  // Enough for the batches between the listener and the loop; a typical batch is ~200 kB.
+  BufferPool buffers_{16, 4u << 20};
   std::atomic<std::uint64_t> wrong_version_{0};
   std::atomic<std::uint64_t> malformed_{0};
   std::atomic<std::uint64_t> refused_work_requests_{0};

@@ -11,7 +11,7 @@ namespace hopsweep::coordinator {
 namespace {
 
 TEST(BufferPoolTest, AGivenBufferComesBackWithItsStorageAndWholeCapacityInUse) {
-  BufferPool pool(4);
+  BufferPool pool(4, 1 << 20);
   std::vector<std::uint8_t> buffer(1000, 7);
   buffer.resize(600);  // a smaller batch was read into it last
   const std::uint8_t* storage = buffer.data();
@@ -25,10 +25,14 @@ TEST(BufferPoolTest, AGivenBufferComesBackWithItsStorageAndWholeCapacityInUse) {
   EXPECT_TRUE(pool.Take().empty()) << "nothing left";
 }
 
-TEST(BufferPoolTest, KeepsAtMostItsCapacityAndDropsEmptyBuffers) {
-  BufferPool pool(2);
+TEST(BufferPoolTest, KeepsAtMostItsCapacityAndDropsEmptyAndOutsizedBuffers) {
+  BufferPool pool(2, 1000);
   pool.GiveBack({});  // a moved-from vector: nothing to keep
+  pool.GiveBack(std::vector<std::uint8_t>(1001));  // a batch far larger than any real one
   EXPECT_EQ(pool.kept(), 0u);
+  pool.GiveBack(std::vector<std::uint8_t>(1000));
+  EXPECT_EQ(pool.kept(), 1u);
+  EXPECT_EQ(pool.Take().size(), 1000u);
   for (int i = 0; i < 5; ++i) pool.GiveBack(std::vector<std::uint8_t>(64));
   EXPECT_EQ(pool.kept(), 2u);
   EXPECT_EQ(pool.Take().size(), 64u);
@@ -38,7 +42,7 @@ TEST(BufferPoolTest, KeepsAtMostItsCapacityAndDropsEmptyBuffers) {
 
 TEST(BufferPoolTest, OneThreadGivesBackWhileAnotherTakes) {
   // The loop gives back, the listener takes: every buffer taken is one that was given, whole.
-  BufferPool pool(8);
+  BufferPool pool(8, 1 << 20);
   constexpr int kBuffers = 2000;
   std::thread giver([&] {
     for (int i = 0; i < kBuffers; ++i) pool.GiveBack(std::vector<std::uint8_t>(128, 1));
