@@ -39,7 +39,7 @@ double MonotonicSeconds() {
 Coordinator::Coordinator(CoordinatorOptions options)
     : options_(std::move(options)), store_(options_.db_path, store::ResultsStore::Access::kWrite) {
   store_.SetCommitInterval(options_.commit_interval_s);
-  edge_ = std::make_unique<DdsEdge>(options_.dds, queue_);
+  edge_ = std::make_unique<DdsEdge>(options_.dds, queue_, options_.check_sender_roles);
   scheduler_ = std::make_unique<Scheduler>(store_, *edge_, options_.scheduler);
   scheduler_->Resume(MonotonicSeconds());
 }

@@ -25,6 +25,10 @@ struct CoordinatorOptions {
   double progress_period_s = 0.5;  // how often progress is published
   double tick_period_s = 0.1;      // lease and timeout checks
   double commit_interval_s = 0.25; // result writes grouped per transaction (ResultsStore)
+  // The receiver's own check of each sender's role on a secured domain (dds_edge.h). Always on
+  // in hopsweep-coordinator, which has no flag for it; off only in the test that shows what the
+  // check stops (tests/integration/unchecked_coordinator.cc).
+  bool check_sender_roles = true;
 };
 
 struct CoordinatorStatus {

@@ -72,7 +72,7 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
     while (reader->take_next_sample(&message, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const std::optional<dds::PeerIdentity> sender = participant.SenderOf(info);
-      if (participant.secured() && !may_send(sender)) { ++refused; continue; }
+      if (edge.check_roles_ && participant.secured() && !may_send(sender)) { ++refused; continue; }
       Event event;
       const wire::Decoded decoded = make(message, event);
       if (decoded == wire::Decoded::kWrongVersion) { ++edge.wrong_version_; continue; }
@@ -132,8 +132,8 @@ class DdsEdge::Listeners : public fdds::DomainParticipantListener {
   DdsEdge& edge_;
 };
 
-DdsEdge::DdsEdge(const dds::DdsConfig& config, EventQueue& queue)
-    : queue_(queue), listeners_(std::make_unique<Listeners>(*this)) {
+DdsEdge::DdsEdge(const dds::DdsConfig& config, EventQueue& queue, bool check_sender_roles)
+    : queue_(queue), check_roles_(check_sender_roles), listeners_(std::make_unique<Listeners>(*this)) {
   participant_ = std::make_unique<dds::Participant>(config, "hopsweep-coordinator", listeners_.get());
   dds::Participant& p = *participant_;
   assignment_writer_ = p.CreateWriter(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()));
@@ -158,7 +158,7 @@ void DdsEdge::Deliver(WorkRequestEvent&& event) { queue_.Push(std::move(event));
 void DdsEdge::Deliver(ResultEvent&& event) { queue_.Push(std::move(event)); }
 
 void DdsEdge::Deliver(ControlEvent&& event) {
-  if (participant_->secured()) {
+  if (check_roles_ && participant_->secured()) {
     // Refused here, on the listener's thread, so a refused request never reaches the loop
     // whatever the loop does; the reply writer is safe to use from any thread.
     const std::string refusal = ControlRefusal(event.sender, event);

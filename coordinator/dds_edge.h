@@ -36,7 +36,8 @@ struct RoleRefusals {
 
 class DdsEdge final : public JobTransport {
  public:
-  DdsEdge(const dds::DdsConfig& config, EventQueue& queue);
+  // `check_sender_roles` false skips the role checks below (a test's counterpart only).
+  DdsEdge(const dds::DdsConfig& config, EventQueue& queue, bool check_sender_roles = true);
   ~DdsEdge() override;
 
   void Assign(const protocol::Assignment& assignment) override;
@@ -61,6 +62,7 @@ class DdsEdge final : public JobTransport {
   bool FirstRefusal(const ControlEvent& event);
 
   EventQueue& queue_;
+  const bool check_roles_;
   // Enough for the batches between the listener and the loop; a typical batch is ~200 kB.
   BufferPool buffers_{16, 4u << 20};
   std::atomic<std::uint64_t> wrong_version_{0};

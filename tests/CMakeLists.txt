@@ -71,11 +71,14 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_COORDINATOR=$<TARGET_FILE:hopsweep-coordinator>
   HOPSWEEP_WORKER=$<TARGET_FILE:hopsweep-worker>
   HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
+  HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
+add_executable(hopsweep_unchecked_coordinator integration/unchecked_coordinator.cc)
+target_link_libraries(hopsweep_unchecked_coordinator PRIVATE hopsweep_coordinator hopsweep_warnings)
 function(hopsweep_add_integration_test name domain)
   add_test(NAME integration.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/in-netns.sh

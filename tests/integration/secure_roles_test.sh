@@ -9,7 +9,8 @@
 #   coordinator's access control (never matched);
 # - the application layer: identities whose permissions, signed by the real permissions CA,
 #   allow everything (the DDS layer switched off) are still refused, by the receiver's own
-#   check of the sender's role, and counted.
+#   check of the sender's role, and counted; and the same submit to a coordinator built without
+#   that check (tests/integration/unchecked_coordinator.cc) goes through.
 # Afterwards a real worker completes the sweep, every point once, none from the forger.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/secure_lib.sh"
@@ -107,3 +108,21 @@ kill -TERM "$worker"
 wait_until 20 grep -q "w1: stopped; " "$WORK/w1.log"
 grep -q "w1: stopped; 0 message(s) ignored, 2 refused" "$WORK/w1.log" || fail "the worker: $(grep stopped "$WORK/w1.log")"
 pass "the worker refused the client's forged assignment and cancel (2 refused); the sweep completed, every point once, all from w1"
+
+# The counterpart: the same allow-everything submit, to a coordinator whose receiver does not check
+# roles (a test-only build; hopsweep-coordinator has no such switch). It goes through: a worker
+# identity creates a sweep. So the refusal above is the receiver's check, and nothing else.
+kill -TERM "$COORDINATOR_PID"
+wait "$COORDINATOR_PID" 2>/dev/null || true
+unchecked_db="$WORK/unchecked.db"
+"$HOPSWEEP_UNCHECKED_COORDINATOR" "$unchecked_db" "$ca/coord" >>"$WORK/unchecked.log" 2>&1 & unchecked=$!
+PIDS+=("$unchecked")
+wait_until 20 grep -q "unchecked coordinator: ready" "$WORK/unchecked.log"
+: >"$WORK/inject-worker-everything.log"
+inject worker-everything submit "$WORK/spec.toml" || fail "worker-everything's submit was not answered"
+grep -q "reply ok=1" "$WORK/inject-worker-everything.log" ||
+  fail "with the receiver's check off the submit was still refused: $(cat "$WORK/inject-worker-everything.log")"
+[ "$(sql "$unchecked_db" "SELECT count(*) FROM sweeps")" = 1 ] || fail "no sweep was created with the check off"
+kill -TERM "$unchecked"
+wait "$unchecked" 2>/dev/null || true
+pass "with the receiver's role check off, the worker identity's submit creates a sweep: the check is what refused it"
