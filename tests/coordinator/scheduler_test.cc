@@ -931,6 +931,45 @@ TEST_F(SchedulerTest, ALargerSpecOverStoredPointsAssignsOnlyTheMissingOnes) {
   EXPECT_EQ(scheduler_->counters().duplicates, 0u);
 }
 
+TEST_F(SchedulerTest, AJobOfSeveralLinesLinksItsStoredLinesAndAssignsOnlyTheOthers) {
+  // 8 k x 8 h lines of 4 angles: 4 lines per job (JobSize: a sixteenth of the lines), so with
+  // every other h stored by a first sweep, each job of the second mixes stored and new lines.
+  auto spec = [](const std::string& name, const std::string& h) {
+    return "name = \"" + name + "\"\nmodel = \"slip\"\n[robot]\nm = 10.0\n"
+           "k = [6000.0, 7000.0, 8000.0, 9000.0, 10000.0, 11000.0, 12000.0, 13000.0]\nL = 0.5\nb = 5.0\n"
+           "h = " + h + "\ntheta0 = [5.0, 10.0, 15.0, 20.0]\n";
+  };
+  const std::string first = SubmitOk(spec("every-other-h", "[0.55, 0.65, 0.75, 0.85]"), 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  RunWorker(w, now);
+  ASSERT_EQ(StoredState(first), "done");
+  constexpr std::uint64_t kStored = 8 * 4 * 4, kAll = 8 * 8 * 4;
+
+  const SubmitResult r = scheduler_->Submit(spec("all-h", "[0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90]"),
+                                            "all.toml", now);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.total, kAll);
+  ASSERT_EQ(r.jobs, 16u);
+  const std::vector<Assignment> rest = RunWorker(w, now);
+  ASSERT_EQ(rest.size(), 16u) << "every job has new lines";
+  for (const Assignment& a : rest) {
+    ASSERT_EQ(a.end - a.begin, 16u);
+    // Two of its four lines are stored: only the other two lines' 8 points are asked for, each
+    // one a whole line (4 consecutive offsets).
+    ASSERT_EQ(a.offsets.size(), 8u) << "job " << a.job;
+    for (std::size_t i = 0; i < a.offsets.size(); i += 4) {
+      EXPECT_EQ(a.offsets[i] % 4, 0u) << "job " << a.job;
+      EXPECT_EQ(a.offsets[i + 3], a.offsets[i] + 3) << "job " << a.job;
+    }
+  }
+  EXPECT_EQ(scheduler_->counters().reused, kStored);
+  EXPECT_EQ(StoredState(r.sweep_id), "done");
+  EXPECT_EQ(store_->Counts(r.sweep_id).done, kAll);
+  EXPECT_EQ(Stored(r.sweep_id).size(), kAll);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+}
+
 // 12. -----------------------------------------------------------------------------------------
 
 TEST_F(SchedulerTest, OneWorkerAskingForOneJobAtATimeAlternatesBetweenSweeps) {
