@@ -69,17 +69,12 @@ void ReadLines(store::ResultsStore& store, const std::string& sweep_id, bool eva
     }
     if (repeat) return;
     const bool gait = model::HasGait(s.status);
-    if (s.role == protocol::SampleRole::kEvaluation) {
-      const double e = OrZero(s.values[ehat]);
-      const bool usable = gait && (!line->info.motor_limited || OrZero(s.values[feasible]) != 0.0);
-      line->stability.push_back({s.theta0_deg, e, usable, gait ? s.values[eigenvalue] : kNaN});
-      return;
-    }
     const GridPoint point{s.theta0_deg, OrZero(s.values[ehat])};
     const bool usable = gait && (!line->info.motor_limited || OrZero(s.values[feasible]) != 0.0);
-    if (usable) line->points.push_back(point);
     // The store holds NULL (read as NaN) where no eigenvalue was computed.
     line->stability.push_back({s.theta0_deg, point.ehat, usable, gait ? s.values[eigenvalue] : kNaN});
+    if (s.role == protocol::SampleRole::kEvaluation) return;  // a search's: its stability only
+    if (usable) line->points.push_back(point);
     if (gait && (!line->best_any_gait || point.ehat < line->best_any_gait->ehat)) line->best_any_gait = point;
   }, std::nullopt, evaluations);
   if (line && !repeat) done(*line);

@@ -1,10 +1,9 @@
 #include "core/model/sample_fields.h"
 
-#include <vector>
-
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hopsweep::model {
 namespace {

@@ -75,6 +75,12 @@ class Parser {
     return v;
   }
 
+  // A TOML boolean only: `stable = 1` or `"true"` is refused, not read as true.
+  bool Boolean(const toml::node& node, const std::string& key) const {
+    if (!node.is_boolean()) Fail(node, key, "expected true or false");
+    return *node.value<bool>();
+  }
+
   std::string String(const toml::node& node, const std::string& key) const {
     if (!node.is_string()) Fail(node, key, "expected a string");
     return *node.value<std::string>();
@@ -215,8 +221,7 @@ void ParseSolver(const Parser& parser, const toml::table& table, model::SolverOp
   }
   if (auto n = table.get("stability")) {
     // The apex eigenvalue of every sample (on by default; off saves a third of a sample's cost).
-    if (!n->is_boolean()) parser.Fail(*n, "solver.stability", "expected true or false");
-    solver.stability = *n->value<bool>();
+    solver.stability = parser.Boolean(*n, "solver.stability");
   }
 }
 
@@ -229,10 +234,7 @@ void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta
   number("to", o.to_deg);
   number("tol", o.tol_deg);
   number("scan_step", o.scan_step_deg);
-  if (auto n = table.get("stable")) {
-    if (!n->is_boolean()) parser.Fail(*n, "optimize.stable", "expected true or false");
-    o.stable = *n->value<bool>();
-  }
+  if (auto n = table.get("stable")) o.stable = parser.Boolean(*n, "optimize.stable");
   auto check = [&](const char* key, bool ok, const std::string& range) {
     if (!ok) parser.Fail(*table.get(key), std::string("optimize.") + key, "out of range: " + range);
   };
