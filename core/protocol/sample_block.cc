@@ -158,7 +158,9 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   std::size_t frame_size = ZSTD_compressCCtx(ThreadCompressor(), frame.data(), bound, raw.data(), raw_size, zstd_level);
   // Compressing into a buffer of ZSTD_compressBound bytes cannot fail for a valid level.
   if (ZSTD_isError(frame_size)) frame_size = 0;
-  std::vector<std::uint8_t> out(kHeaderBytes + frame_size);
+  std::vector<std::uint8_t> out;
+  out.reserve(kHeaderBytes + frame_size);
+  out.resize(kHeaderBytes);
   std::uint8_t* header = out.data();
   Put<std::uint32_t>(header, kMagic);
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(n));
@@ -166,7 +168,7 @@ std::vector<std::uint8_t> Pack(const SampleColumns& s, int zstd_level) {
   Put<std::uint16_t>(header, 0);
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(s.messages.size()));
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(raw_size));
-  std::memcpy(out.data() + kHeaderBytes, frame.data(), frame_size);
+  out.insert(out.end(), frame.data(), frame.data() + frame_size);  // copied once, not zeroed first
   return out;
 }
 
@@ -313,29 +315,36 @@ void MarkFinite(const std::uint8_t* values, std::size_t n, std::size_t fields, s
   }
 }
 
-// Reads the header, decompresses, and decodes the key columns into `s`: the planes after the
-// keys (wall times, then outputs), or nullptr when the bytes are refused. `raw` is the buffer.
+// A block read as far as its key columns: the header, where the planes after the keys begin (wall
+// times, then outputs, then messages) and where they end.
+struct Opened {
+  Header header;
+  const std::uint8_t* after_keys;
+  const std::uint8_t* end;
+};
+
+// Reads the header, decompresses, and decodes the key columns into `s`; nothing when the bytes
+// are refused.
 template <typename Columns>
-const std::uint8_t* OpenBlock(std::span<const std::uint8_t> packed, Header& h, const std::uint8_t*& raw, Columns& s) {
-  const std::optional<Header> header = ReadHeader(packed);
-  if (!header) return nullptr;
-  h = *header;
-  raw = Decompress(packed, h);
-  if (!raw) return nullptr;
-  s.field_count = h.fields;
+std::optional<Opened> OpenBlock(std::span<const std::uint8_t> packed, Columns& s) {
+  const std::optional<Header> h = ReadHeader(packed);
+  if (!h) return std::nullopt;
+  const std::uint8_t* raw = Decompress(packed, *h);
+  if (!raw) return std::nullopt;
+  s.field_count = h->fields;
   const std::uint8_t* in = raw;
-  return DecodeKeys(in, h.n, s) ? in : nullptr;
+  if (!DecodeKeys(in, h->n, s)) return std::nullopt;
+  return Opened{*h, in, raw + h->raw_size};
 }
 
 }  // namespace
 
 bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
-  Header h;
-  const std::uint8_t* raw = nullptr;
   s.messages.clear();
-  const std::uint8_t* in = OpenBlock(packed, h, raw, s);
-  if (!in) return false;
-  const std::size_t n = h.n, fields = h.fields;
+  const std::optional<Opened> block = OpenBlock(packed, s);
+  if (!block) return false;
+  const std::size_t n = block->header.n, fields = block->header.fields;
+  const std::uint8_t* in = block->after_keys;
   thread_local std::vector<std::uint32_t> small;
   small.resize(n);
   GetPlanes(in, n, small.data());
@@ -355,18 +364,17 @@ bool Unpack(std::span<const std::uint8_t> packed, SampleColumns& s) {
       s.values[i * fields + f] = std::bit_cast<double>(previous);
     }
   }
-  return ReadMessages(in, raw + h.raw_size, n, h.message_count, &s.messages);
+  return ReadMessages(in, block->end, n, block->header.message_count, &s.messages);
 }
 
 bool UnpackSummary(std::span<const std::uint8_t> packed, SampleSummary& s) {
-  Header h;
-  const std::uint8_t* raw = nullptr;
-  const std::uint8_t* in = OpenBlock(packed, h, raw, s);
-  if (!in) return false;
-  in += h.n * sizeof(std::uint32_t);  // wall times: a diagnostic, any bits are accepted
+  const std::optional<Opened> block = OpenBlock(packed, s);
+  if (!block) return false;
+  const Header& h = block->header;
+  const std::uint8_t* in = block->after_keys + h.n * sizeof(std::uint32_t);  // wall times: any bits are accepted
   MarkFinite(in, h.n, h.fields, s.finite);
   in += h.n * h.fields * sizeof(std::uint64_t);
-  return ReadMessages(in, raw + h.raw_size, h.n, h.message_count, nullptr);
+  return ReadMessages(in, block->end, h.n, h.message_count, nullptr);
 }
 
 }  // namespace hopsweep::protocol
