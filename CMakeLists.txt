@@ -32,7 +32,21 @@ if(NOT HOPSWEEP_GIT_VERSION)
 endif()
 set(HOPSWEEP_BUILD_VERSION "${PROJECT_VERSION}+${HOPSWEEP_GIT_VERSION}")
 
-find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+# SUNDIALS: by default the project's own -O2 build of Debian's 6.4.1 (deploy/build-sundials.sh;
+# Debian's package is compiled without optimisation, docs/benchmarks.md). SUNDIALS_DIR or
+# CMAKE_PREFIX_PATH point elsewhere; system locations are not searched, so a missing project build
+# fails here instead of silently linking the slow library. HOPSWEEP_SYSTEM_SUNDIALS=ON takes
+# Debian's libsundials-dev instead.
+option(HOPSWEEP_SYSTEM_SUNDIALS "Link Debian's libsundials-dev instead of the project's -O2 build" OFF)
+set(HOPSWEEP_SUNDIALS_PREFIX /opt/hopsweep/sundials-6.4.1 CACHE PATH
+    "Prefix of the project's SUNDIALS build (deploy/build-sundials.sh)")
+if(HOPSWEEP_SYSTEM_SUNDIALS)
+  find_package(SUNDIALS 6.4 REQUIRED CONFIG PATHS /usr NO_DEFAULT_PATH)
+else()
+  find_package(SUNDIALS 6.4 REQUIRED CONFIG HINTS ${HOPSWEEP_SUNDIALS_PREFIX}
+               NO_SYSTEM_ENVIRONMENT_PATH NO_CMAKE_SYSTEM_PATH)
+endif()
+message(STATUS "SUNDIALS ${SUNDIALS_VERSION} from ${SUNDIALS_DIR}")
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

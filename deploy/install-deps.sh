@@ -7,7 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake git pkg-config
-  # science core
+  # science core (libsundials-dev: its sources are rebuilt with -O2 by build-sundials.sh below;
+  # the package itself serves HOPSWEEP_SYSTEM_SUNDIALS=ON)
   libsundials-dev libsuitesparse-dev libeigen3-dev libboost-math-dev
   libopenblas0-pthread  # optimised BLAS/LAPACK alternative: SPQR/CHOLMOD's dense kernels ~10x faster than netlib
   # DDS transport and its code generator
@@ -46,15 +47,17 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: missing packages (${missing[*]}); run this script as root" >&2
+    exit 1
+  fi
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install-deps: missing packages (${missing[*]}); run this script as root" >&2
-  exit 1
-fi
-
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# SUNDIALS with optimisation (Debian's libsundials-dev above is built at -O0; CMake links the
+# project's build unless HOPSWEEP_SYSTEM_SUNDIALS=ON). Skips itself when already built.
+bash "$(dirname "$0")/build-sundials.sh"

@@ -5,6 +5,12 @@ add_executable(model_bench model_bench.cc)
 target_include_directories(model_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model_bench PRIVATE hopsweep_model benchmark::benchmark hopsweep_warnings)
 
+# Every output bit of the warm lines, cold samples and two optima: diff two builds' output
+# (docs/benchmarks.md). build/tests/bench/model_digest
+add_executable(model_digest model_digest.cc)
+target_include_directories(model_digest PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(model_digest PRIVATE hopsweep_model hopsweep_warnings)
+
 add_executable(inprocess_sweep inprocess_sweep.cc)
 target_include_directories(inprocess_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(inprocess_sweep PRIVATE hopsweep_worker hopsweep_warnings)
