@@ -15,6 +15,7 @@ add_library(hopsweep_model
   pitch.cc
   sample.cc
   sample_fields.cc
+  small_vector.cc
   stable_optimum.cc
   stance_callbacks.cc
   stance_dynamics.cc

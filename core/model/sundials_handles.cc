@@ -1,5 +1,7 @@
 #include "core/model/sundials_handles.h"
 
+#include "core/model/small_vector.h"
+
 namespace hopsweep::model {
 
 SundialsContext::SundialsContext() {
@@ -8,9 +10,9 @@ SundialsContext::SundialsContext() {
 
 SundialsContext::~SundialsContext() { SUNContext_Free(&context_); }
 
-UniqueVector MakeSerialVector(std::size_t size, const SundialsContext& context) {
-  N_Vector v = N_VNew_Serial(static_cast<sunindextype>(size), context.get());
-  CheckSetup(v, "N_VNew_Serial");
+UniqueVector MakeStateVector(std::size_t size, const SundialsContext& context) {
+  N_Vector v = NewSmallVector(size, context.get());
+  CheckSetup(v, "NewSmallVector");
   return UniqueVector(v);
 }
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <nvector/nvector_serial.h>
+#include <sundials/sundials_nvector.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
@@ -38,7 +38,8 @@ struct NonlinearSolverDeleter {
 using UniqueNonlinearSolver =
     std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
 
-UniqueVector MakeSerialVector(std::size_t size, const SundialsContext& context);
+// A zero-filled state vector of `size` doubles (small_vector.h: the project's N_Vector).
+UniqueVector MakeStateVector(std::size_t size, const SundialsContext& context);
 
 // Throws std::runtime_error when a SUNDIALS setup call returns a negative flag: that is a bug
 // in our use of the library, not an outcome of physics.

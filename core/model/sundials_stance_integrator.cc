@@ -21,8 +21,8 @@ void CopyState(N_Vector from, std::size_t size, StanceState& to) {
 SundialsStanceIntegrator::SundialsStanceIntegrator(const SundialsContext& context) {
   for (Slot slot : kSlots) {
     const int i = static_cast<int>(slot);
-    state_[i] = MakeSerialVector(Size(slot), context);
-    abstol_[i] = MakeSerialVector(Size(slot), context);
+    state_[i] = MakeStateVector(Size(slot), context);
+    abstol_[i] = MakeStateVector(Size(slot), context);
     N_VConst(0.0, state_[i].get());
   }
 }
