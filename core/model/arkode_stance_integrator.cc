@@ -24,9 +24,8 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
       CheckSetup(memory, "ERKStepCreate");
       memory_[i].reset(memory);
       CheckSetup(ERKStepSetTableNum(memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-      stance_callbacks::SetAbsoluteTolerances(
-          StanceConstants{9.81, 1000.0, 1.0, 0.0}, 1e-9, Size(slot), AbsTol(slot));
-      CheckSetup(ERKStepSVtolerances(memory, 1e-9, AbsTol(slot)), "ERKStepSVtolerances");
+      CheckSetup(ERKStepWFtolerances(memory, stance_callbacks::ErrorWeights),
+                 "ERKStepWFtolerances");
       CheckSetup(ERKStepRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
                  "ERKStepRootInit");
       int directions[stance_callbacks::kRootCount];
@@ -43,13 +42,9 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
  private:
   void* Memory(Slot slot) { return memory_[static_cast<int>(slot)].get(); }
 
-  void Reset(Slot slot, double rtol, bool tolerances_changed, stance_callbacks::UserData* data,
-             double stop_time) override {
+  void Reset(Slot slot, stance_callbacks::UserData* data, double stop_time) override {
     void* memory = Memory(slot);
     CheckSetup(ERKStepReInit(memory, stance_callbacks::Rhs, 0.0, State(slot)), "ERKStepReInit");
-    if (tolerances_changed) {
-      CheckSetup(ERKStepSVtolerances(memory, rtol, AbsTol(slot)), "ERKStepSVtolerances");
-    }
     CheckSetup(ERKStepSetUserData(memory, data), "ERKStepSetUserData");
     CheckSetup(ERKStepSetStopTime(memory, stop_time), "ERKStepSetStopTime");
   }

@@ -27,9 +27,7 @@ class CvodeStanceIntegrator final : public SundialsStanceIntegrator {
       CheckSetup(memory, "CVodeCreate");
       memory_[i].reset(memory);
       CheckSetup(CVodeInit(memory, stance_callbacks::Rhs, 0.0, State(slot)), "CVodeInit");
-      stance_callbacks::SetAbsoluteTolerances(
-          StanceConstants{9.81, 1000.0, 1.0, 0.0}, 1e-9, Size(slot), AbsTol(slot));
-      CheckSetup(CVodeSVtolerances(memory, 1e-9, AbsTol(slot)), "CVodeSVtolerances");
+      CheckSetup(CVodeWFtolerances(memory, stance_callbacks::ErrorWeights), "CVodeWFtolerances");
       SUNNonlinearSolver solver = SUNNonlinSol_FixedPoint(State(slot), 0, context.get());
       CheckSetup(solver, "SUNNonlinSol_FixedPoint");
       solver_[i].reset(solver);
@@ -50,13 +48,9 @@ class CvodeStanceIntegrator final : public SundialsStanceIntegrator {
  private:
   void* Memory(Slot slot) { return memory_[static_cast<int>(slot)].get(); }
 
-  void Reset(Slot slot, double rtol, bool tolerances_changed, stance_callbacks::UserData* data,
-             double stop_time) override {
+  void Reset(Slot slot, stance_callbacks::UserData* data, double stop_time) override {
     void* memory = Memory(slot);
     CheckSetup(CVodeReInit(memory, 0.0, State(slot)), "CVodeReInit");
-    if (tolerances_changed) {
-      CheckSetup(CVodeSVtolerances(memory, rtol, AbsTol(slot)), "CVodeSVtolerances");
-    }
     CheckSetup(CVodeSetUserData(memory, data), "CVodeSetUserData");
     CheckSetup(CVodeSetStopTime(memory, stop_time), "CVodeSetStopTime");
   }

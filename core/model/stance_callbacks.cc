@@ -14,12 +14,29 @@ int Roots(double /*t*/, N_Vector y, double* g, void* user_data) {
   const auto* data = static_cast<const UserData*>(user_data);
   const double* s = N_VGetArrayPointer(y);
   const StanceConstants& c = data->constants;
+  // l_ddot as ComputeAccelerations has it, to the bit, with the one cosine the fall guard needs
+  // too (theta_ddot and its sine are not needed here: evaluated at every step).
+  const double l = s[kLength];
+  const double w = s[kAngleRate];
+  const double cos_t = std::cos(s[kAngle]);
   g[kRootMidStance] = s[kLengthRate];
   g[kRootPeakSpeed] =
-      ComputeAccelerations(c, s[kLength], s[kAngle], s[kLengthRate], s[kAngleRate]).length_m_per_s2;
-  g[kRootFall] = std::cos(s[kAngle]);
+      l * w * w - c.k_over_m_per_s2 * (l - c.leg_length_m) - c.gravity_m_per_s2 * cos_t;
+  g[kRootFall] = cos_t;
   g[kRootCollapse] = s[kLength] - kCollapseFraction * c.leg_length_m;
   g[kRootLiftoff] = s[kLength] - c.leg_length_m;
+  return 0;
+}
+
+int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
+  const auto* data = static_cast<const UserData*>(user_data);
+  const double* s = N_VGetArrayPointer(y);
+  double* weight = N_VGetArrayPointer(ewt);
+  for (std::size_t i = 0; i < data->size; ++i) {
+    const double scale = data->rtol * std::fabs(s[i]) + data->abstol[i];
+    if (!(scale > 0.0)) return -1;
+    weight[i] = 1.0 / scale;
+  }
   return 0;
 }
 

@@ -81,6 +81,8 @@ namespace stance_callbacks {
 struct UserData {
   StanceConstants constants;
   std::size_t size;
+  double rtol;
+  const double* abstol;  // size entries (SetAbsoluteTolerances)
 };
 
 inline constexpr int kRootCount = 5;
@@ -90,6 +92,9 @@ inline constexpr int kRootDirections[kRootCount] = {+1, +1, -1, -1, +1};
 int Rhs(double t, N_Vector y, N_Vector ydot, void* user_data);
 int Roots(double t, N_Vector y, double* g, void* user_data);
 void SetAbsoluteTolerances(const StanceConstants& c, double rtol, std::size_t size, N_Vector atol);
+// The integrators' error weights, 1 / (rtol |y_i| + abstol_i): what their own SV tolerances
+// compute to the bit, in one loop instead of four vector operations per step.
+int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data);
 double StopTime(const StanceConstants& c);
 // size selects the variations (StateSize): kApexSpeed is seeded from `start`, kTangent with
 // the unit vectors.

@@ -40,10 +40,10 @@ StanceTrace SundialsStanceIntegrator::Integrate(const StanceConstants& constants
     last_rtol_[i] = rtol;
     last_constants_[i] = constants;
   }
-  data_ = {constants, size};
+  data_ = {constants, size, rtol, N_VGetArrayPointer(AbsTol(slot))};
   stance_callbacks::LoadStart(constants, start, size, State(slot));
   const double stop_time = stance_callbacks::StopTime(constants);
-  Reset(slot, rtol, tolerances_changed, &data_, stop_time);
+  Reset(slot, &data_, stop_time);
 
   StanceTrace trace;
   bool mid_reached = false;

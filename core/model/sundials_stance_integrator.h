@@ -29,10 +29,9 @@ class SundialsStanceIntegrator : public StanceIntegrator {
   N_Vector State(Slot slot) { return state_[static_cast<int>(slot)].get(); }
   N_Vector AbsTol(Slot slot) { return abstol_[static_cast<int>(slot)].get(); }
 
-  // Re-initialise the memory of `slot` at t = 0 from State(slot), with the tolerances in
-  // AbsTol(slot), user data and stop time.
-  virtual void Reset(Slot slot, double rtol, bool tolerances_changed,
-                     stance_callbacks::UserData* data, double stop_time) = 0;
+  // Re-initialise the memory of `slot` at t = 0 from State(slot), with user data (which carries
+  // the tolerances: stance_callbacks::ErrorWeights) and stop time.
+  virtual void Reset(Slot slot, stance_callbacks::UserData* data, double stop_time) = 0;
   virtual StepResult Advance(Slot slot, double stop_time, double* t, int* flag) = 0;
   virtual void GetRootsFound(Slot slot, int* roots) = 0;
   virtual void GetStats(Slot slot, long* steps, long* rhs_evals) = 0;
