@@ -19,29 +19,28 @@ for ((r = 0; r < rounds; ++r)); do
   for side in a b; do
     # shellcheck disable=SC2086
     taskset -c "$cpu" "${!side}" --benchmark_filter="$filter" --benchmark_min_time=0.2 \
-      --benchmark_format=csv ${HOPSWEEP_BENCH_FLAGS:-} 2>/dev/null >> "$out/$side.csv"
+      --benchmark_format=json ${HOPSWEEP_BENCH_FLAGS:-} 2>/dev/null > "$out/$side.$r.json"
   done
 done
 
 python3 - "$out" <<'EOF'
-import csv, os, statistics, sys
+import glob, json, os, statistics, sys
 out = sys.argv[1]
 def read(side):
-    data, header = {}, None
-    with open(os.path.join(out, side + '.csv')) as f:
-        for row in csv.reader(f):
-            if row and row[0] == 'name':
-                header = row
-                continue
-            rec = dict(zip(header, row))
-            key = 'per_sample_us' if rec.get('per_sample_us') else 'cpu_time'
-            data.setdefault(rec['name'], []).append((float(rec[key]), key, rec['time_unit']))
+    data = {}
+    for path in sorted(glob.glob(os.path.join(out, side + '.*.json'))):
+        with open(path) as f:
+            for b in json.load(f)['benchmarks']:
+                if 'per_sample_us' in b:
+                    data.setdefault(b['name'], []).append((b['per_sample_us'], 'us/sample'))
+                else:
+                    data.setdefault(b['name'], []).append((b['cpu_time'], b['time_unit'] + ' CPU'))
     return data
 a, b = read('a'), read('b')
-print(f"{'benchmark':44s} {'A':>10s} {'B':>10s} {'A/B':>6s}  (median of {len(next(iter(a.values())))})")
+rounds = len(glob.glob(os.path.join(out, 'a.*.json')))
+print(f"{'benchmark':44s} {'A':>10s} {'B':>10s} {'A/B':>6s}  (median of {rounds})")
 for name in a:
-    ma = statistics.median(v for v, _, _ in a[name])
-    mb = statistics.median(v for v, _, _ in b.get(name, [(float('nan'), '', '')]))
-    unit = 'us/sample' if a[name][0][1] == 'per_sample_us' else a[name][0][2]
-    print(f"{name:44s} {ma:10.2f} {mb:10.2f} {ma / mb:6.2f}  {unit}")
+    ma = statistics.median(v for v, _ in a[name])
+    mb = statistics.median(v for v, _ in b.get(name, [(float('nan'), '')]))
+    print(f"{name:44s} {ma:10.2f} {mb:10.2f} {ma / mb:6.2f}  {a[name][0][1]}")
 EOF
