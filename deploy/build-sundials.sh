@@ -65,5 +65,7 @@ echo "build-sundials: building $version with $c_flags into $prefix (log: $log)"
   cmake --build "$work/build" -j "$(nproc)"
   rm -rf "$prefix"
   cmake --install "$work/build"
-) >"$log" 2>&1 || { echo "build-sundials: failed, see $log" >&2; exit 1; }
+) >"$log" 2>&1 &
+# In the background so that `set -e` holds inside (a subshell tested by `||` or `if` ignores it).
+wait $! || { echo "build-sundials: failed, see $log" >&2; exit 1; }
 echo "$stamp_text" > "$stamp"

@@ -332,12 +332,21 @@ struct Ops {
   }
   static int LinearCombinationVectorArray(int nvec, int nsum, double* c, N_Vector** X,
                                           N_Vector* Z) {
-    if (nvec < 1 || nsum < 1 || nsum > kMaxFused) return -1;
-    N_Vector column[kMaxFused];
+    if (nvec < 1 || nsum < 1) return -1;
     for (int k = 0; k < nvec; ++k) {
-      for (int j = 0; j < nsum; ++j) column[j] = X[j][k];
-      const int flag = LinearCombination(nsum, c, column, Z[k]);
-      if (flag != 0) return flag;
+      if (nsum <= kMaxFused) {
+        N_Vector column[kMaxFused];
+        for (int j = 0; j < nsum; ++j) column[j] = X[j][k];
+        LinearCombination(nsum, c, column, Z[k]);
+        continue;
+      }
+      // More terms than the stack holds: the fallback's passes, Z = c0 X0 then Z += cj Xj.
+      Scale(c[0], X[0][k], Z[k]);
+      double* zd = Data(Z[k]);
+      for (int j = 1; j < nsum; ++j) {
+        const double* xd = Data(X[j][k]);
+        for (sunindextype i = 0; i < Length(Z[k]); ++i) zd[i] = zd[i] + c[j] * xd[i];
+      }
     }
     return 0;
   }

@@ -131,9 +131,10 @@ TEST_P(SmallVectorTest, Reductions) {
   ExpectSame(mask);
 }
 
-// The stage combinations of the ERK and Adams methods: up to 13 vectors, z among them or not.
+// The stage combinations of the ERK and Adams methods (up to 13 vectors), z among them or not,
+// and past the 16 vectors the fused loop gathers on its stack.
 TEST_P(SmallVectorTest, LinearCombinationAsTheFallbackComputesIt) {
-  for (int nvec = 1; nvec <= 13; ++nvec) {
+  for (int nvec = 1; nvec <= 18; ++nvec) {
     for (int alias = -1; alias < nvec; ++alias) {
       std::vector<Pair> xs;
       for (int k = 0; k < nvec; ++k) xs.push_back(Make(k + 1));
