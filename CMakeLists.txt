@@ -40,6 +40,20 @@ set(HOPSWEEP_BUILD_VERSION "${PROJECT_VERSION}+${HOPSWEEP_GIT_VERSION}")
 option(HOPSWEEP_SYSTEM_SUNDIALS "Link Debian's libsundials-dev instead of the project's -O2 build" OFF)
 set(HOPSWEEP_SUNDIALS_PREFIX /opt/hopsweep/sundials-6.4.1 CACHE PATH
     "Prefix of the project's SUNDIALS build (deploy/build-sundials.sh)")
+# A cache from a configure in the other mode, or from before the project's build existed (when
+# Debian's package was the only one), holds the other library's SUNDIALS_DIR: forget it.
+if(HOPSWEEP_SYSTEM_SUNDIALS)
+  set(_sundials_mode system)
+else()
+  set(_sundials_mode project)
+endif()
+if(SUNDIALS_DIR AND ((DEFINED CACHE{HOPSWEEP_SUNDIALS_MODE} AND
+                      NOT HOPSWEEP_SUNDIALS_MODE STREQUAL _sundials_mode) OR
+                     (NOT DEFINED CACHE{HOPSWEEP_SUNDIALS_MODE} AND
+                      _sundials_mode STREQUAL "project" AND SUNDIALS_DIR MATCHES "^/usr/")))
+  unset(SUNDIALS_DIR CACHE)
+endif()
+set(HOPSWEEP_SUNDIALS_MODE ${_sundials_mode} CACHE INTERNAL "SUNDIALS_DIR was found in this mode")
 if(HOPSWEEP_SYSTEM_SUNDIALS)
   find_package(SUNDIALS 6.4 REQUIRED CONFIG PATHS /usr NO_DEFAULT_PATH)
 else()
