@@ -16,6 +16,8 @@
 //   governance.p7s      the domain's rules (signed): no unauthenticated participants,
 //                       discovery, liveliness, RTPS messages and data encrypted
 //   permissions.p7s     what this subject may publish and subscribe (signed)
+//   identity_ca.crl     optional: the identity CA's revocation list (`hopsweep certs revoke`);
+//                       when present, a peer whose certificate it lists is not authenticated
 // Every certificate subject has one layout, in RFC 2253 order:
 //   CN=<name>,OU=<role>,O=hopsweep
 // with <name> of 1-64 characters [A-Za-z0-9._-] (starting with a letter or digit) and <role>
@@ -29,6 +31,7 @@ inline constexpr const char* kIdentityCaFile = "identity_ca.pem";
 inline constexpr const char* kPermissionsCaFile = "permissions_ca.pem";
 inline constexpr const char* kGovernanceFile = "governance.p7s";
 inline constexpr const char* kPermissionsFile = "permissions.p7s";
+inline constexpr const char* kCrlFile = "identity_ca.crl";
 inline constexpr const char* kSubjectOrganisation = "hopsweep";
 
 struct PeerIdentity {

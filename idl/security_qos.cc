@@ -16,6 +16,8 @@ void AddSecurityProperties(const std::string& identity_folder, eprosima::fastdds
   add("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(kIdentityCaFile));
   add("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(kCertFile));
   add("dds.sec.auth.builtin.PKI-DH.private_key", uri(kKeyFile));
+  // Beside the identity rather than a flag: every program that takes --identity takes its CRL.
+  if (std::filesystem::exists(folder / kCrlFile)) add("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(kCrlFile));
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
   add("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(kPermissionsCaFile));
   add("dds.sec.access.builtin.Access-Permissions.governance", uri(kGovernanceFile));

@@ -34,6 +34,7 @@ hopsweep_add_test(idl/wire LIBS hopsweep_dds)
 hopsweep_add_test(idl/identity LIBS hopsweep_dds)
 hopsweep_add_test(idl/writer_identities LIBS hopsweep_dds)
 hopsweep_add_test(client/certs/authority LIBS hopsweep_certs)
+hopsweep_add_test(client/certs/revocation LIBS hopsweep_certs)
 hopsweep_add_test(client/cli/cli LIBS hopsweep_client)
 hopsweep_add_test(worker/job_runner LIBS hopsweep_worker)
 hopsweep_add_test(worker/worker_core LIBS hopsweep_worker)
@@ -61,6 +62,7 @@ hopsweep_add_test(core/spec/sweep_spec LIBS hopsweep_spec)
 hopsweep_add_test(core/spec/point_key LIBS hopsweep_spec)
 hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)
 hopsweep_add_test(core/store/where_filter LIBS hopsweep_store)
+hopsweep_add_test(core/store/db_files LIBS hopsweep_store)
 hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
 
@@ -98,6 +100,7 @@ hopsweep_add_integration_test(disk_full 27)
 hopsweep_add_integration_test(secure_multihost 61)
 hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
+hopsweep_add_integration_test(secure_revoke 67)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons

@@ -23,9 +23,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 // run`) still exits promptly. Results not written are the coordinator's lease to re-issue.
 constexpr int kMatchWaitSteps = 300;
 constexpr int kMatchWaitStepsStopping = 20;
-// A sweep spec is a few kB of TOML; a megabyte is far beyond any real one.
-constexpr std::size_t kMaxSpecBytes = 1 << 20;
-
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -220,9 +217,9 @@ std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const protocol::Assig
   // Parsed once per sweep; limits are the coordinator's business, so none apply here.
   // A spec bigger than any a coordinator accepts is refused before it is parsed, and parsing
   // itself refuses an axis or grid beyond the caps before allocating it.
-  if (a.spec_text.size() > kMaxSpecBytes) {
+  if (a.spec_text.size() > spec::kMaxSpecBytes) {
     throw spec::SpecError(a.sweep_id, 0, "spec", std::to_string(a.spec_text.size()) + " bytes",
-                          "larger than " + std::to_string(kMaxSpecBytes) + " bytes");
+                          "larger than " + std::to_string(spec::kMaxSpecBytes) + " bytes");
   }
   auto spec = std::make_shared<const spec::SweepSpec>(spec::ParseSpec(a.spec_text, a.sweep_id, {}));
   specs_[a.sweep_id] = spec;

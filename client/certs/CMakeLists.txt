@@ -5,6 +5,7 @@ add_library(hopsweep_certs
   authority.cc
   documents.cc
   pki.cc
+  revocation.cc
   throwaway.cc
 )
 target_include_directories(hopsweep_certs PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "client/certs/authority.h"
+#include "client/certs/revocation.h"
 #include "client/commands/sweep_commands.h"
 #include "core/model/validation_error.h"
 
@@ -13,7 +14,8 @@ namespace hopsweep::client {
 
 namespace {
 
-// `hopsweep certs init DIR` and `hopsweep certs issue DIR --role ROLE --name NAME`.
+// `hopsweep certs init DIR`, `hopsweep certs issue DIR --role ROLE --name NAME` and
+// `hopsweep certs revoke DIR --name NAME`.
 struct CertsCommand {
   std::string dir;
   std::string role;
@@ -21,6 +23,7 @@ struct CertsCommand {
   int days = 0;  // 0: the default of each command
   bool replace = false;
   CLI::App* init = nullptr;
+  CLI::App* revoke = nullptr;
 };
 
 int RunCerts(const CertsCommand& c, std::ostream& out) {
@@ -31,6 +34,14 @@ int RunCerts(const CertsCommand& c, std::ostream& out) {
     certs::InitAuthority(c.dir, c.days > 0 ? c.days : certs::kCaDays);
     out << "CA folder " << c.dir << ": identity CA, permissions CA and governance made\n"
         << "next: hopsweep certs issue " << c.dir << " --role coordinator --name NAME\n";
+    return 0;
+  }
+  if (c.revoke->parsed()) {
+    const certs::Revocation r = certs::RevokeIdentity(c.dir, c.name);
+    out << "revoked " << c.name << ": " << r.crl_path << " lists " << r.revoked_serials.size()
+        << " certificate(s); copied into " << r.updated_folders.size() << " identity folder(s) under " << c.dir
+        << "\ncopy " << r.crl_path << " into every identity folder kept elsewhere (as identity_ca.crl) and restart "
+        << "its program: a program refuses the revoked identity once it has the new list\n";
     return 0;
   }
   const std::optional<protocol::Role> role = protocol::ParseRole(c.role);
@@ -57,6 +68,10 @@ Registered AddCerts(CLI::App& certs) {
   issue->add_option("--name", c->name, "the identity's name (its certificate's CN and its folder)")->required();
   issue->add_option("--days", c->days, "validity in days from one day before now (default 365)");
   issue->add_flag("--replace", c->replace, "re-issue an existing identity with a new key (rotation)");
+  c->revoke = certs.add_subcommand(
+      "revoke", "Revoke the identity DIR/NAME: add it to the identity CA's revocation list, DIR/identity_ca.crl");
+  c->revoke->add_option("dir", c->dir, "CA folder made by hopsweep certs init")->required();
+  c->revoke->add_option("--name", c->name, "the identity to revoke")->required();
   return Bind(c, RunCerts);
 }
 

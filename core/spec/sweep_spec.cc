@@ -437,6 +437,10 @@ void ValidateAndCount(SweepSpec& spec, const SpecLimits& limits, FailFn fail, Li
 }  // namespace
 
 SweepSpec ParseSpec(const std::string& text, const std::string& source, const SpecLimits& limits) {
+  if (text.size() > kMaxSpecBytes) {
+    throw SpecError(source, 0, "(spec)", std::to_string(text.size()) + " bytes",
+                    "larger than the " + std::to_string(kMaxSpecBytes) + " bytes any coordinator or worker accepts");
+  }
   Parser parser(source, limits);
   toml::table root;
   try {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -69,6 +70,12 @@ struct Point {
 // The largest grid any limit may allow: the coordinator's bookkeeping is sized for it (16 bytes
 // per ~2048-point job) and the store for it (~100 bytes per point: 10^9 points is ~100 GB).
 inline constexpr std::uint64_t kMaxPointsEver = 1'000'000'000;
+
+// The largest spec text anyone accepts, in bytes: the coordinator at submit, the CLI before it
+// sends, and every worker before it parses an assignment (one constant, so a spec the
+// coordinator takes is never one its workers refuse). A grid of every axis at its cap still
+// fits: a spec is parameters and ranges, not data.
+inline constexpr std::size_t kMaxSpecBytes = std::size_t{1} << 20;
 
 struct SpecLimits {
   // A spec whose grid has more points than this is rejected (plan/run/submit --max-points).

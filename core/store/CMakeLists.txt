@@ -1,6 +1,7 @@
 # hopsweep_store: the SQLite results database (sweeps, samples, exactly-once links, filters).
 find_package(SQLite3 REQUIRED)
 add_library(hopsweep_store
+  db_files.cc
   point_reader.cc
   results_queries.cc
   results_store.cc

@@ -19,6 +19,7 @@
 #include "core/model/sample_fields.h"
 #include "core/model/units.h"
 #include "core/spec/point_key.h"
+#include "core/store/db_files.h"
 #include "core/store/point_reader.h"
 #include "core/store/sample_rows_table.h"
 #include "core/store/schema.h"
@@ -98,27 +99,17 @@ void CheckSchemaVersion(Database& db, const std::string& path, bool reading) {
 ResultsStore::WriterLock::WriterLock(const std::string& db_path, Access access) {
   if (access == Access::kRead) return;
   if (db_path.empty()) throw StoreError("no results database given (an empty --db would be a temporary database)");
-  const std::string path = db_path + ".lock";
-  fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw StoreError("cannot open " + path + ": " + std::strerror(errno));
-  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    char holder[32] = {};
-    const ssize_t n = pread(fd_, holder, sizeof holder - 1, 0);
-    close(fd_);
-    fd_ = -1;
-    throw StoreError(db_path + " is in use by another writer (process " + (n > 0 ? std::string(holder, n) : "?") +
+  lock_ = std::make_unique<ExclusiveFileLock>(db_path + ".lock");
+  if (!lock_->held()) {
+    throw StoreError(db_path + " is in use by another writer (process " + lock_->holder() +
                      "): a second coordinator or `hopsweep run` on a live database would dispatch the same work "
                      "twice; readers (query --db, list --db, serve) may open it");
   }
-  const std::string pid = std::to_string(getpid());
-  if (ftruncate(fd_, 0) != 0 || pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
-    // The lock holds without the pid; only the message of a refused writer is poorer.
-  }
+  // Only the lock's holder creates or narrows the files, so two writers never race on them.
+  PrepareDatabaseFiles(db_path);
 }
 
-ResultsStore::WriterLock::~WriterLock() {
-  if (fd_ >= 0) close(fd_);  // releases the lock
-}
+ResultsStore::WriterLock::~WriterLock() = default;
 
 ResultsStore::ResultsStore(const std::string& path, Access access)
     : path_(path), lock_(path, access), db_(path, access == Access::kRead ? Database::Mode::kReadOnly : Database::Mode::kReadWrite) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <unordered_map>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "core/model/params.h"
 #include "core/model/sample.h"
 #include "core/protocol/messages.h"
+#include "core/store/db_files.h"
 #include "core/store/sqlite.h"
 
 // The results database: one SQLite file (WAL mode) holding sweeps, their cells (the parameters
@@ -142,7 +144,9 @@ class ResultsStore {
  public:
   // kWrite holds an exclusive lock on PATH.lock for the store's life: a second writer (another
   // coordinator, `hopsweep run` on a live file) is refused, since two would dispatch the same work
-  // twice. kRead takes no lock: readers open the file while its writer runs.
+  // twice. kRead takes no lock: readers open the file while its writer runs. A writer creates the
+  // database, its -wal, -shm and lock 0600 and refuses any of them that is a symbolic link, not a
+  // regular file or another user's (db_files.h).
   enum class Access { kWrite, kRead };
   ResultsStore(const std::string& path, Access access);
   ~ResultsStore();  // commits what is still open
@@ -239,7 +243,7 @@ class ResultsStore {
   std::int64_t CellId(const CellRun& run);
   void RecordSearches(const std::string& sweep_id, std::span<const SearchRow> searches);
 
-  // The writer's lock, taken before the database is opened (a file descriptor; -1 for a reader).
+  // The writer's lock and its prepared files, taken before the database is opened (none for a reader).
   class WriterLock {
    public:
     WriterLock(const std::string& db_path, Access access);
@@ -248,7 +252,7 @@ class ResultsStore {
     WriterLock& operator=(const WriterLock&) = delete;
 
    private:
-    int fd_ = -1;
+    std::unique_ptr<ExclusiveFileLock> lock_;  // kWrite only
   };
   std::string path_;
   WriterLock lock_;

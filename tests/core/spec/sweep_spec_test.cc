@@ -727,5 +727,24 @@ TEST(AdaptiveSpec, OtherStringsAndAnOrphanOptimizeTableAreRejected) {
             "t.toml:5: optimize = {...}: given, but robot.theta0 is not \"optimize\"");
 }
 
+// One byte cap for everyone (kMaxSpecBytes): a spec the coordinator takes is never one its
+// workers refuse. A valid spec padded with a comment to one byte over is refused, naming the
+// size and the cap; the same spec at the cap parses.
+TEST(SpecLimitsTest, ASpecOverTheSharedByteCapIsRefusedBeforeParsing) {
+  const std::string head = "name = \"padded\"\n[robot]\nh = 0.57\ntheta0 = 15.0\n#";
+  std::string at_cap = head + std::string(kMaxSpecBytes - head.size() - 1, 'x') + "\n";
+  ASSERT_EQ(at_cap.size(), kMaxSpecBytes);
+  EXPECT_EQ(ParseSpec(at_cap, "at-cap.toml", {}).total_points, 1u);
+  const std::string over = at_cap + "\n";
+  try {
+    ParseSpec(over, "over.toml", {});
+    FAIL() << "a spec over the cap was parsed";
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(std::to_string(kMaxSpecBytes + 1) + " bytes"), std::string::npos) << what;
+    EXPECT_NE(what.find("larger than the " + std::to_string(kMaxSpecBytes)), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace hopsweep::spec
