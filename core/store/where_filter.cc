@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "core/store/sqlite.h"
+
 namespace hopsweep::store {
 namespace {
 
@@ -90,15 +92,19 @@ class Compiler {
                       expected + ", found " + seen);
   }
 
-  std::string Or(SqlFilter& f) {
-    std::string sql = And(f);
-    while (PeekWord("or")) { Next(); sql = "(" + sql + " OR " + And(f) + ")"; }
-    return sql;
-  }
-  std::string And(SqlFilter& f) {
-    std::string sql = Unary(f);
-    while (PeekWord("and")) { Next(); sql = "(" + sql + " AND " + Unary(f) + ")"; }
-    return sql;
+  // A chain of 'or' (or of 'and') is one flat parenthesised list, not one pair of parentheses
+  // per operator: SQLite's parser has a fixed stack (about 100 entries), and a left-nested
+  // chain of ~90 terms overflows it ("parser stack overflow") although the filter is valid.
+  std::string Or(SqlFilter& f) { return Chain(f, "or", " OR ", &Compiler::And); }
+  std::string And(SqlFilter& f) { return Chain(f, "and", " AND ", &Compiler::Unary); }
+  std::string Chain(SqlFilter& f, const char* word, const char* sql_word, std::string (Compiler::*term)(SqlFilter&)) {
+    std::string sql = (this->*term)(f);
+    if (!PeekWord(word)) return sql;
+    while (PeekWord(word)) {
+      Next();
+      sql += sql_word + (this->*term)(f);
+    }
+    return "(" + sql + ")";
   }
   std::string Unary(SqlFilter& f) {
     // Each 'not' and '(' goes one level deeper; a bound keeps a hostile filter from exhausting
@@ -123,6 +129,10 @@ class Compiler {
     return sql;
   }
   std::string Comparison(SqlFilter& f) {
+    if (++comparisons_ > kMaxFilterComparisons) {
+      throw FilterError("bad filter at position " + std::to_string(Peek().position) + ": more than " +
+                        std::to_string(kMaxFilterComparisons) + " comparisons");
+    }
     const Token& name = Next();
     if (name.kind != Token::kName) Fail(name, "a column name");
     if (std::find(columns_.begin(), columns_.end(), name.text) == columns_.end()) {
@@ -142,8 +152,31 @@ class Compiler {
   std::vector<Token> tokens_;
   const std::vector<std::string>& columns_;
   int depth_ = 0;
+  int comparisons_ = 0;
   std::size_t pos_ = 0;
 };
+
+// SQLite's parser has a fixed stack (about 100 entries): a filter within our own caps can still be
+// too deeply nested for it, and that would surface only when the query runs, as a database
+// error. Preparing the filter once against an empty table of the same columns, inside as many
+// parentheses as any query that embeds it adds (core/store/results_queries.cc,
+// client/serve/sample_query.cc), turns that into a filter error at compile time.
+void CheckPrepares(const SqlFilter& filter, const std::vector<std::string>& columns) {
+  if (filter.sql.empty()) return;
+  Database scratch(":memory:", Database::Mode::kReadWrite);
+  std::string table = "CREATE TABLE f(";
+  for (std::size_t i = 0; i < columns.size(); ++i) table += (i > 0 ? ",\"" : "\"") + columns[i] + "\"";
+  scratch.Execute(table + ")");
+  sqlite3_stmt* statement = nullptr;
+  const std::string sql = "SELECT 1 FROM f WHERE 1 = ? AND (((" + filter.sql + ")) AND 1)";
+  const int code = sqlite3_prepare_v2(scratch.get(), sql.c_str(), -1, &statement, nullptr);
+  const std::string why = sqlite3_errmsg(scratch.get());
+  sqlite3_finalize(statement);
+  if (code != SQLITE_OK) {
+    throw FilterError("bad filter: too deeply nested for the database (" + why +
+                      "); write it with fewer nested parentheses and 'not's");
+  }
+}
 
 }  // namespace
 
@@ -156,7 +189,9 @@ SqlFilter CompileFilter(const std::string& expression, const std::vector<std::st
                   [](unsigned char c) { return std::isspace(c) != 0; })) {
     return {};
   }
-  return Compiler(Tokenize(expression), columns).Compile();
+  SqlFilter filter = Compiler(Tokenize(expression), columns).Compile();
+  CheckPrepares(filter, columns);
+  return filter;
 }
 
 }  // namespace hopsweep::store

@@ -24,6 +24,9 @@ class FilterError : public UserError {
 // beyond any filter a person writes, and a bound on what a remote query can cost to compile.
 inline constexpr std::size_t kMaxFilterLength = 4096;
 inline constexpr int kMaxFilterNesting = 64;
+// Each comparison is a bound value and a few parser and VDBE steps: far beyond any real filter,
+// and small enough that every accepted filter prepares and runs.
+inline constexpr int kMaxFilterComparisons = 256;
 
 // columns: the names a filter may use (ResultsStore::QueryColumns()).
 SqlFilter CompileFilter(const std::string& expression, const std::vector<std::string>& columns);

@@ -205,6 +205,33 @@ TEST_F(DashboardTest, BadFilterIs400NamingTheProblem) {
   EXPECT_EQ(Get("/sweeps/xss-000001/query", {{"where", "ehat <"}}).status, 400);
 }
 
+// A filter under the length cap that SQLite's parser could not take used to answer 503 "the
+// results database cannot be read", and the CSV route 200 with an empty body. A long flat chain
+// now runs (the same rows as one comparison); one nested too deeply for SQLite is a 400 with the
+// reason on both routes, before any CSV byte.
+TEST_F(DashboardTest, LongFiltersRunAndTooComplexOnesAre400) {
+  std::string chain = "k = 8000";
+  for (int i = 0; i < 90; ++i) chain += " or ehat < 0";  // no sample has e_hat < 0: the same rows
+  const HttpReply long_json = Get("/api/sweeps/xss-000001/samples", {{"where", chain}, {"limit", "1000"}});
+  ASSERT_EQ(long_json.status, 200) << long_json.body;
+  const HttpReply one = Get("/api/sweeps/xss-000001/samples", {{"where", "k = 8000"}, {"limit", "1000"}});
+  EXPECT_EQ(json::parse(long_json.body)["rows"], json::parse(one.body)["rows"]);
+  const HttpReply long_csv = Get("/api/sweeps/xss-000001/samples.csv", {{"where", chain}});
+  ASSERT_EQ(long_csv.status, 200);
+  ASSERT_TRUE(long_csv.stream);
+  EXPECT_EQ(Streamed(long_csv), Streamed(Get("/api/sweeps/xss-000001/samples.csv", {{"where", "k = 8000"}})));
+
+  std::string nested = "ehat < 1";
+  for (int i = 0; i < 30; ++i) nested = "(k > 1 and (" + nested + ") or m < 2)";
+  for (const char* route : {"/api/sweeps/xss-000001/samples", "/api/sweeps/xss-000001/samples.csv"}) {
+    const HttpReply reply = Get(route, {{"where", nested}});
+    EXPECT_EQ(reply.status, 400) << route;
+    EXPECT_FALSE(reply.stream) << route;
+    EXPECT_NE(json::parse(reply.body)["error"].get<std::string>().find("too deeply nested for the database"),
+              std::string::npos) << route << ": " << reply.body;
+  }
+}
+
 TEST_F(DashboardTest, SamplesPageAndKeysetPagination) {
   const json first = json::parse(Get("/api/sweeps/xss-000001/samples", {{"where", "m = 8"}, {"limit", "5"}}).body);
   EXPECT_EQ(first["rows"].size(), 5u);

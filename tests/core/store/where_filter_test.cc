@@ -89,7 +89,7 @@ TEST(CompileFilter, KeywordsAreCaseInsensitive) {
 TEST(CompileFilter, TheIssueExample) {
   const SqlFilter f =
       Compile("ehat < 6 and (model = 'full' or theta0_deg >= 20) and not status = 'falls'");
-  EXPECT_EQ(f.sql, "((ehat < ? AND (model = ? OR theta0_deg >= ?)) AND (NOT status = ?))");
+  EXPECT_EQ(f.sql, "(ehat < ? AND (model = ? OR theta0_deg >= ?) AND (NOT status = ?))");
   EXPECT_EQ(f.values,
             (std::vector<Value>{6.0, std::string("full"), 20.0, std::string("falls")}));
 }
@@ -256,6 +256,43 @@ TEST(CompileFilter, DeepNestingAndLongFiltersAreRefusedClearly) {
   std::string ok = "ehat < 1";
   for (int i = 0; i < kMaxFilterNesting / 2 - 1; ++i) ok = "not (" + ok + ")";
   EXPECT_NO_THROW(CompileFilter(ok, Columns()));
+}
+
+// A long chain of 'or' is one flat list in SQL: a 90-term filter (under the length cap) used to
+// nest 90 pairs of parentheses and overflow SQLite's parser stack when the query ran.
+TEST(CompileFilter, LongChainsAreFlatAndPrepare) {
+  std::string chain = "ehat < 0";
+  for (int i = 1; i < 90; ++i) chain += " or ehat < " + std::to_string(i);
+  const SqlFilter f = Compile(chain);
+  EXPECT_EQ(std::count(f.sql.begin(), f.sql.end(), '('), 1) << f.sql;
+  EXPECT_EQ(f.values.size(), 90u);
+  EXPECT_EQ(Compile("ehat < 1 or k > 2 or m = 3").sql, "(ehat < ? OR k > ? OR m = ?)");
+  EXPECT_EQ(Compile("ehat < 1 and k > 2 and m = 3 or h = 4").sql, "((ehat < ? AND k > ? AND m = ?) OR h = ?)");
+}
+
+TEST(CompileFilterRejects, TooManyComparisons) {
+  std::string chain = "ehat < 0";
+  for (int i = 1; i < kMaxFilterComparisons; ++i) chain += " or k>" + std::to_string(i);
+  EXPECT_NO_THROW(Compile(chain));
+  try {
+    Compile(chain + " or m>1");
+    FAIL() << "a filter of " << kMaxFilterComparisons + 1 << " comparisons compiled";
+  } catch (const FilterError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 256 comparisons"), std::string::npos) << e.what();
+  }
+}
+
+// Within our own nesting cap but deeper than SQLite's parser takes: refused as a filter error
+// when compiled (a 400 from the dashboard), never a database error when the query runs.
+TEST(CompileFilterRejects, NestingTooDeepForTheDatabase) {
+  std::string nested = "ehat < 1";
+  for (int i = 0; i < 30; ++i) nested = "(k > 1 and (" + nested + ") or m < 2)";
+  try {
+    Compile(nested);
+    FAIL() << "a filter too deep for SQLite compiled";
+  } catch (const FilterError& e) {
+    EXPECT_NE(std::string(e.what()).find("too deeply nested for the database"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
