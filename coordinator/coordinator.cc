@@ -32,6 +32,16 @@ Requester RequesterOf(const ControlEvent& event) {
 
 }  // namespace
 
+std::string Coordinator::RequestKey(const ControlEvent& event) const {
+  const protocol::ControlRequest& c = event.request;
+  // Unsecured (or the counterpart test program): the ids alone, as a sweep's stored request
+  // always was; secured: the sender's subject first, so ids are only ever compared within one
+  // identity's requests.
+  const std::string ids = c.client_id + "/" + c.request_id;
+  if (!options_.replies_per_sender || !event.sender) return ids;
+  return event.sender->subject + "/" + ids;
+}
+
 double MonotonicSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -149,8 +159,10 @@ void Coordinator::Handle(Event& event, double now) {
 void Coordinator::HandleControl(const ControlEvent& event, double now) {
   const protocol::ControlRequest& c = event.request;
   // A repeated request (the client resends until it hears back) gets the same answer again and
-  // is never carried out twice: a resent submit must not create a second sweep.
-  const std::string cache_key = c.client_id + "\n" + c.request_id;
+  // is never carried out twice: a resent submit must not create a second sweep. A request is
+  // known by its authenticated sender as well as its ids, which the sender chooses: another
+  // identity sending the same ids first must not make this one's request look answered.
+  const std::string cache_key = RequestKey(event);
   if (auto it = reply_cache_.find(cache_key); it != reply_cache_.end()) {
     edge_->Reply(it->second);
     return;
@@ -161,7 +173,7 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
     reply.error = "unknown command '" + event.unknown_command + "'";
   } else {
     switch (c.command) {
-      case protocol::ControlCommand::kSubmit: AnswerSubmit(c, RequesterOf(event), now, reply); break;
+      case protocol::ControlCommand::kSubmit: AnswerSubmit(c, RequesterOf(event), cache_key, now, reply); break;
       case protocol::ControlCommand::kCancel:
         reply.ok = scheduler_->Cancel(c.sweep_id, RequesterOf(event), reply.error);
         if (reply.ok) PublishProgress(now);  // workers drop its jobs as soon as they hear
@@ -192,12 +204,12 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
   edge_->Reply(reply);
 }
 
-void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, const Requester& owner, double now,
-                               protocol::ControlReply& reply) {
+void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, const Requester& owner,
+                               const std::string& request_key, double now, protocol::ControlReply& reply) {
   // The request's ids are stored with the sweep: a resend, even across a restart, is answered
   // with the sweep it created.
   const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now, owner,
-                                            c.client_id + "/" + c.request_id);
+                                            request_key);
   reply.ok = r.ok;
   reply.error = r.error;
   reply.body = nlohmann::json{{"sweep_id", r.sweep_id}, {"total", r.total}, {"jobs", r.jobs}}.dump();

@@ -29,6 +29,9 @@ struct CoordinatorOptions {
   // in hopsweep-coordinator, which has no flag for it; off only in the test that shows what the
   // check stops (tests/integration/unchecked_coordinator.cc).
   bool check_sender_roles = true;
+  // Replies cached and submits de-duplicated per (sender's certificate subject, client id,
+  // request id) on a secured domain. false keys them by the ids alone: a test's counterpart only.
+  bool replies_per_sender = true;
 };
 
 struct CoordinatorStatus {
@@ -60,8 +63,10 @@ class Coordinator {
   void ReloadAfterStoreFailure(const std::string& what, double now);
   std::uint32_t reloads_ = 0;
   void HandleControl(const ControlEvent& control, double now);
-  void AnswerSubmit(const protocol::ControlRequest& request, const Requester& owner, double now,
-                    protocol::ControlReply& reply);
+  // The key of a control request's reply in the cache and of a submit's stored request.
+  std::string RequestKey(const ControlEvent& control) const;
+  void AnswerSubmit(const protocol::ControlRequest& request, const Requester& owner, const std::string& request_key,
+                    double now, protocol::ControlReply& reply);
   void AnswerStatus(const protocol::ControlRequest& request, protocol::ControlReply& reply);
   void RunQuery(protocol::ControlRequest request);
   void PublishProgress(double now);

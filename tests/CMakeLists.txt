@@ -76,7 +76,7 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_control.cc integration/inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
 add_executable(hopsweep_unchecked_coordinator integration/unchecked_coordinator.cc)
@@ -101,6 +101,7 @@ hopsweep_add_integration_test(secure_multihost 61)
 hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
 hopsweep_add_integration_test(secure_revoke 67)
+hopsweep_add_integration_test(secure_replies 69)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons

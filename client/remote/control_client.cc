@@ -4,8 +4,8 @@
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <cstdio>
 #include <thread>
-#include <unistd.h>
 
 #include "idl/hopsweepPubSubTypes.h"
 #include "client/cli/command_error.h"
@@ -21,16 +21,21 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kResendPeriod = std::chrono::milliseconds(1000);
 
-std::string NewClientId() {
-  std::mt19937 rng(std::random_device{}());
-  return "client-" + std::to_string(getpid()) + "-" + std::to_string(rng() % 100000);
+// 128 bits from the system's random source, as 32 hex digits: unguessable, and saying nothing of
+// the host or the process.
+std::string Random128() {
+  std::random_device source;
+  char hex[33];
+  for (int i = 0; i < 4; ++i) std::snprintf(hex + 8 * i, 9, "%08x", static_cast<unsigned>(source()));
+  return std::string(hex, 32);
 }
 
 }  // namespace
 
 ControlClient::ControlClient(const dds::DdsConfig& config, std::chrono::milliseconds timeout)
-    : timeout_(timeout), client_id_(NewClientId()) {
-  participant_ = std::make_unique<dds::Participant>(config, "hopsweep " + client_id_);
+    : timeout_(timeout), client_id_("client-" + Random128()) {
+  // A neutral name: participant names travel in plain discovery even on a secured domain.
+  participant_ = std::make_unique<dds::Participant>(config, "hopsweep-client");
   dds::Participant& p = *participant_;
   request_writer_ = p.CreateWriter(p.TopicFor(dds::kControlRequestTopic, new msg::ControlRequestPubSubType()));
   reply_reader_ = p.CreateReader(p.TopicFor(dds::kControlReplyTopic, new msg::ControlReplyPubSubType()),
@@ -61,7 +66,7 @@ void ControlClient::WaitForCoordinator() {
 ControlAnswer ControlClient::Request(protocol::ControlCommand command, const std::string& sweep_id,
                                      const std::string& argument) {
   WaitForCoordinator();
-  const std::string request_id = client_id_ + "-" + std::to_string(next_request_++);
+  const std::string request_id = Random128();
   msg::ControlRequest m;
   wire::Encode(protocol::ControlRequest{client_id_, request_id, command, sweep_id, argument}, m);
   request_writer_->write(&m);
@@ -81,7 +86,8 @@ ControlAnswer ControlClient::Request(protocol::ControlCommand command, const std
     bool got = false;
     while (reply_reader_->take_next_sample(&m_reply, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::ControlReply reply;
-      if (!info.valid_data || wire::Decode(m_reply, reply) != wire::Decoded::kOk || reply.request_id != request_id) {
+      if (!info.valid_data || wire::Decode(m_reply, reply) != wire::Decoded::kOk || reply.request_id != request_id ||
+          !FromBoundCoordinator(info)) {
         continue;
       }
       got = got_any = true;
@@ -107,6 +113,16 @@ ControlAnswer ControlClient::Request(protocol::ControlCommand command, const std
   }
   throw CommandError("the coordinator did not answer '" + std::string(protocol::Name(command)) + "' within " +
                            std::to_string(timeout_.count() / 1000) + " s");
+}
+
+bool ControlClient::FromBoundCoordinator(const fdds::SampleInfo& info) {
+  if (participant_->secured()) {
+    const std::optional<dds::PeerIdentity> sender = participant_->SenderOf(info);
+    if (!sender || sender->role != protocol::Role::kCoordinator) return false;
+  }
+  const eprosima::fastrtps::rtps::GuidPrefix_t prefix = info.sample_identity.writer_guid().guidPrefix;
+  if (!coordinator_) coordinator_ = prefix;
+  return *coordinator_ == prefix;
 }
 
 std::optional<protocol::Progress> ControlClient::LatestProgress(const std::string& sweep_id) {

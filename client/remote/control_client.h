@@ -12,7 +12,11 @@
 
 // The CLI's side of the control topics: sends one request to the coordinator and collects
 // its reply chunks; also follows progress messages for `watch`. Every wait is bounded, and a
-// coordinator that never answers is a clear error, not a hang.
+// coordinator that never answers is a clear error, not a hang. Client and request ids are random
+// 128-bit values (no one can send a request under ours ahead of us), and a reply counts only when
+// it carries the request id we sent and comes from the coordinator this client is bound to: the
+// first participant that answers, and on a secured domain only one whose certificate's role is
+// coordinator.
 
 namespace hopsweep::client {
 
@@ -36,6 +40,7 @@ class ControlClient {
 
  private:
   void WaitForCoordinator();
+  bool FromBoundCoordinator(const eprosima::fastdds::dds::SampleInfo& info);
 
   std::chrono::milliseconds timeout_;
   std::string client_id_;
@@ -43,7 +48,7 @@ class ControlClient {
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* reply_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* progress_reader_ = nullptr;
-  int next_request_ = 0;
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> coordinator_;  // bound at the first reply
 };
 
 }  // namespace hopsweep::client

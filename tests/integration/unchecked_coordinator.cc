@@ -1,23 +1,29 @@
-// A coordinator whose receiver does not check its senders' roles: only for the counterpart in
-// secure_roles_test.sh, which shows that an identity with allow-everything permissions then gets
-// a submit through, the attack the real coordinator's check stops. Never installed.
-//   hopsweep_unchecked_coordinator DB IDENTITY    (domain and profile from the environment, as
-//   hopsweep-coordinator's defaults; runs until SIGTERM)
+// A coordinator built without one of the real coordinator's checks, for the counterparts that
+// show what each check stops. Never installed; hopsweep-coordinator has no switch for either.
+//   hopsweep_unchecked_coordinator DB IDENTITY [roles|replies]    (domain and profile from the
+//   environment, as hopsweep-coordinator's defaults; runs until SIGTERM)
+//     roles (the default): the receiver does not check its senders' roles (secure_roles_test.sh:
+//            an identity with allow-everything permissions gets a submit through)
+//     replies: replies cached and submits de-duplicated by the ids the sender chose alone, not
+//            per sender (secure_replies_test.sh: another identity answers a client's request)
 #include <csignal>
 #include <cstdio>
+#include <string>
 
 #include "coordinator/coordinator.h"
 #include "idl/participant.h"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s DB IDENTITY\n", argv[0]);
+  const std::string check = argc == 4 ? argv[3] : "roles";
+  if ((argc != 3 && argc != 4) || (check != "roles" && check != "replies")) {
+    std::fprintf(stderr, "usage: %s DB IDENTITY [roles|replies]\n", argv[0]);
     return 2;
   }
   hopsweep::coordinator::CoordinatorOptions options;
   options.db_path = argv[1];
   options.dds.identity = argv[2];
-  options.check_sender_roles = false;
+  options.check_sender_roles = check != "roles";
+  options.replies_per_sender = check != "replies";
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGTERM);
