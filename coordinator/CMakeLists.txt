@@ -6,6 +6,7 @@ add_library(hopsweep_coordinator
   coordinator.cc
   dds_edge.cc
   query_pool.cc
+  quotas.cc
   scheduler.cc
   scheduler_results.cc
 )

@@ -4,6 +4,8 @@
 #include <pthread.h>
 #include <nlohmann/json.hpp>
 
+#include "core/spec/spec_error.h"
+#include "core/spec/sweep_spec.h"
 #include "core/store/sweep_json.h"
 #include "core/store/where_filter.h"
 
@@ -208,11 +210,34 @@ void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, const Requeste
                                const std::string& request_key, double now, protocol::ControlReply& reply) {
   // The request's ids are stored with the sweep: a resend, even across a restart, is answered
   // with the sweep it created.
+  if (const std::optional<std::string> refusal = SubmitQuotaRefusal(c, owner, request_key)) {
+    reply.ok = false;
+    reply.error = *refusal;
+    return;
+  }
   const SubmitResult r = scheduler_->Submit(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, now, owner,
                                             request_key);
   reply.ok = r.ok;
   reply.error = r.error;
   reply.body = nlohmann::json{{"sweep_id", r.sweep_id}, {"total", r.total}, {"jobs", r.jobs}}.dump();
+}
+
+std::optional<std::string> Coordinator::SubmitQuotaRefusal(const protocol::ControlRequest& c, const Requester& owner,
+                                                           const std::string& request_key) {
+  const Quotas& q = options_.quotas;
+  if (q.max_running_sweeps == 0 && q.max_queued_points == 0) return std::nullopt;
+  // A resend of a submit already carried out (even before a restart) is answered with its
+  // sweep, whatever the quotas say now: that sweep is already counted.
+  for (const store::SweepRow& row : store_.Sweeps()) {
+    if (row.request == request_key) return std::nullopt;
+  }
+  std::uint64_t points = 0;
+  try {
+    points = spec::ParseSpec(c.argument, c.sweep_id.empty() ? "spec" : c.sweep_id, options_.scheduler.limits).total_points;
+  } catch (const spec::SpecError&) {
+    return std::nullopt;  // the scheduler's own parse refuses it, with the same message as always
+  }
+  return QuotaRefusal(q, owner.subject, points, StatusOnLoop().sweeps);
 }
 
 void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::ControlReply& reply) {

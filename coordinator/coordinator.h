@@ -3,6 +3,7 @@
 #include <atomic>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "coordinator/dds_edge.h"
 #include "coordinator/events.h"
 #include "coordinator/query_pool.h"
+#include "coordinator/quotas.h"
 #include "coordinator/scheduler.h"
 #include "core/store/results_store.h"
 
@@ -32,6 +34,7 @@ struct CoordinatorOptions {
   // Replies cached and submits de-duplicated per (sender's certificate subject, client id,
   // request id) on a secured domain. false keys them by the ids alone: a test's counterpart only.
   bool replies_per_sender = true;
+  Quotas quotas;  // per owner, checked at submit (quotas.h); none by default
 };
 
 struct CoordinatorStatus {
@@ -67,6 +70,9 @@ class Coordinator {
   std::string RequestKey(const ControlEvent& control) const;
   void AnswerSubmit(const protocol::ControlRequest& request, const Requester& owner, const std::string& request_key,
                     double now, protocol::ControlReply& reply);
+  // Why a submit would exceed its owner's quotas; unset when it may go ahead (or is a resend).
+  std::optional<std::string> SubmitQuotaRefusal(const protocol::ControlRequest& request, const Requester& owner,
+                                                const std::string& request_key);
   void AnswerStatus(const protocol::ControlRequest& request, protocol::ControlReply& reply);
   void RunQuery(protocol::ControlRequest request);
   void PublishProgress(double now);

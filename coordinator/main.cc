@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 86'400.0));
   app.add_option("--max-points", options.scheduler.limits.max_points, "largest grid accepted")
       ->check(CLI::Range(std::uint64_t{1}, hopsweep::spec::kMaxPointsEver));
+  app.add_option("--max-running-sweeps", options.quotas.max_running_sweeps,
+                 "running sweeps one owner (certificate subject; unsecured: everyone) may have; 0: no limit")
+      ->check(CLI::Range(0u, 1'000'000u));
+  app.add_option("--max-queued-points", options.quotas.max_queued_points,
+                 "points one owner's running sweeps may still have to compute; 0: no limit")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1'000'000'000'000}));
   app.add_option("--commit-interval", options.commit_interval_s,
                  "seconds of results grouped into one database transaction")
       ->check(CLI::Range(0.0, 10.0));

@@ -65,6 +65,7 @@ hopsweep_add_test(core/store/where_filter LIBS hopsweep_store)
 hopsweep_add_test(core/store/db_files LIBS hopsweep_store)
 hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
+hopsweep_add_test(coordinator/quotas LIBS hopsweep_coordinator)
 
 # Integration and fault tests: real processes, real DDS, a real database, each in a private
 # network namespace (needs root, as on CI) and on a DDS domain of its own.
@@ -102,6 +103,7 @@ hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
 hopsweep_add_integration_test(secure_revoke 67)
 hopsweep_add_integration_test(secure_replies 69)
+hopsweep_add_integration_test(quota 71)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons
