@@ -13,6 +13,7 @@
 add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(certs)
+add_subdirectory(netcdf)
 add_subdirectory(serve)
 
 # The runner, the command table and the output formats every program uses.
@@ -49,7 +50,7 @@ add_library(hopsweep_stored_commands
   commands/stored_sweep.cc
 )
 target_link_libraries(hopsweep_stored_commands
-  PUBLIC hopsweep_cli hopsweep_store PRIVATE hopsweep_warnings)
+  PUBLIC hopsweep_cli hopsweep_store PRIVATE hopsweep_netcdf hopsweep_warnings)
 
 add_library(hopsweep_sweep_commands
   commands/certs_command.cc

@@ -16,6 +16,8 @@ packages=(
   libsqlite3-dev sqlite3 libzstd-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   # plotting
   libplplot-dev plplot-driver-cairo
+  # hopsweep export --format netcdf, and the test that reads its files with xarray and pandas
+  libnetcdf-dev python3-xarray python3-netcdf4 python3-pandas python3-matplotlib
   # hopsweep serve: the dashboard's HTTP server (header-only, SSE via chunked responses)
   libcpp-httplib-dev
   # tests and benchmarks

@@ -14,20 +14,23 @@
 #include "client/cli/command_error.h"
 #include "client/commands/stored_sweep.h"
 #include "client/commands/stored_commands.h"
+#include "client/netcdf/netcdf_export.h"
 #include "core/model/validation_error.h"
 #include "core/store/results_store.h"
 #include "core/store/where_filter.h"
 
-// hopsweep export ID --db DB [--where W] [--format csv|jsonl] [--out FILE]: every stored point
-// of a sweep (or those the filter keeps) for a researcher's own tools. Unlike `query`, it
+// hopsweep export ID --db DB [--where W] [--format csv|jsonl|netcdf] [--out FILE]: every stored
+// point of a sweep (or those the filter keeps) for a researcher's own tools. Unlike `query`, it
 // writes as it reads, so memory stays flat however large the sweep, and every number is
 // printed exactly (the shortest text that reads back to the same double), so a value
-// re-read from the export equals the stored one bit for bit.
+// re-read from the export equals the stored one bit for bit. netcdf writes the whole grid as a
+// CF NetCDF-4 file for xarray (client/netcdf/netcdf_export.h): a file, so --out is required,
+// and the grid is whole, so --where is not taken (select in xarray instead).
 
 namespace hopsweep::client {
 namespace {
 
-enum class ExportFormat { kCsv, kJsonLines };
+enum class ExportFormat { kCsv, kJsonLines, kNetcdf };
 
 struct ExportCommand {
   std::string sweep_id;
@@ -40,7 +43,8 @@ struct ExportCommand {
 ExportFormat ParseExportFormat(const std::string& name) {
   if (name == "csv") return ExportFormat::kCsv;
   if (name == "jsonl") return ExportFormat::kJsonLines;
-  throw model::ValidationError("format", name, "one of csv|jsonl");
+  if (name == "netcdf") return ExportFormat::kNetcdf;
+  throw model::ValidationError("format", name, "one of csv|jsonl|netcdf");
 }
 
 std::string ExactNumber(double v) {
@@ -101,6 +105,15 @@ int RunExport(const ExportCommand& c, std::ostream& out) {
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
   RequireSweep(store, c.db, c.sweep_id);
   store::CompileFilter(c.where, store::ResultsStore::QueryColumns());  // a bad filter writes nothing
+  if (format == ExportFormat::kNetcdf) {
+    if (c.out.empty()) throw model::ValidationError("out", "(none)", "a file to write: --format netcdf writes a file");
+    if (!c.where.empty()) {
+      throw model::ValidationError("where", c.where, "no filter with --format netcdf (the file is the whole grid: select in xarray)");
+    }
+    const netcdf::ExportSummary s = netcdf::ExportNetcdf(store, *store.Sweep(c.sweep_id), c.out);
+    out << c.out << ": " << s.points << " grid points, " << s.stored << " stored (the others are fill values)\n";
+    return 0;
+  }
   if (c.out.empty()) {
     WriteRows(store, c, format, out);
     out.flush();
@@ -136,7 +149,7 @@ Registered AddExport(CLI::App& sub) {
   auto c = std::make_shared<ExportCommand>();
   AddStoredSweepOptions(sub, c->sweep_id, c->db);
   sub.add_option("--where", c->where, "filter, as for query, e.g. \"m = 10 and h = 0.57\"");
-  sub.add_option("--format", c->format, "csv | jsonl (default csv)");
+  sub.add_option("--format", c->format, "csv | jsonl | netcdf (default csv; netcdf: a CF NetCDF-4 file for xarray, needs --out)");
   sub.add_option("--out", c->out, "write to this file (complete or not at all) instead of standard output");
   Registered registered = Bind(c, RunExport);
   registered.streams = true;  // rows go out as they are read, never all in memory
