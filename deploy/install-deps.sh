@@ -45,6 +45,11 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# --count-missing: how many would be installed (deploy/run-paper.sh says so before it starts).
+if [ "${1:-}" = "--count-missing" ]; then
+  echo "${#missing[@]}"
+  exit 0
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

@@ -7,9 +7,34 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash deploy/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOPSWEEP_BUILD_TESTS=OFF >/dev/null
-cmake --build build -j2 --target hopsweep hopsweep-worker hopsweep-coordinator >/dev/null
+# One line per set-up step, with how long it took; everything the tools print goes to one log.
+log=${HOPSWEEP_SETUP_LOG:-$PWD/run-paper-setup.log}
+: >"$log"
+echo "set-up: full output in $log"
+# step NAME COMMAND...: runs COMMAND with its output in the log; prints NAME, its time, and on
+# failure the log's last lines.
+step() {
+  local name=$1; shift
+  local start=$SECONDS
+  printf '   %-28s' "$name"
+  if ! "$@" >>"$log" 2>&1; then
+    printf 'failed after %d s; the end of %s:\n' $((SECONDS - start)) "$log"
+    tail -20 "$log" | sed 's/^/     /'
+    exit 1
+  fi
+  printf '%4d s\n' $((SECONDS - start))
+}
+# build: the compiler's progress on one line as it goes.
+build() {
+  cmake --build build -j2 --target hopsweep hopsweep-worker hopsweep-coordinator 2>&1 |
+    tee -a "$log" | grep --line-buffered -o '^\[ *[0-9]*%\]' |
+    while read -r percent; do printf '\r   %-28s%s' "build (2 jobs)" "$percent" >/dev/tty 2>/dev/null || true; done
+  [ "${PIPESTATUS[0]}" -eq 0 ]
+}
+missing=$(bash deploy/install-deps.sh --count-missing)
+step "packages ($missing to install)" bash deploy/install-deps.sh
+step "configure" cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOPSWEEP_BUILD_TESTS=OFF
+step "build (2 jobs)" build
 hopsweep=build/client/hopsweep
 db=${HOPSWEEP_PAPER_DB:-paper.db}
 report=${HOPSWEEP_PAPER_REPORT:-paper-report}
