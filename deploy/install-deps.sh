@@ -17,6 +17,8 @@ packages=(
   libsqlite3-dev sqlite3 libzstd-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   # plotting
   libplplot-dev plplot-driver-cairo
+  # hopsweep export --format netcdf, and the test that reads its files with xarray and pandas
+  libnetcdf-dev python3-xarray python3-netcdf4 python3-pandas python3-matplotlib
   # hopsweep serve: the dashboard's HTTP server (header-only, SSE via chunked responses)
   libcpp-httplib-dev
   # tests and benchmarks
@@ -44,6 +46,11 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# --count-missing: how many would be installed (deploy/run-paper.sh says so before it starts).
+if [ "${1:-}" = "--count-missing" ]; then
+  echo "${#missing[@]}"
+  exit 0
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

@@ -35,6 +35,7 @@ hopsweep_add_test(idl/wire LIBS hopsweep_dds)
 hopsweep_add_test(idl/identity LIBS hopsweep_dds)
 hopsweep_add_test(idl/writer_identities LIBS hopsweep_dds)
 hopsweep_add_test(client/certs/authority LIBS hopsweep_certs)
+hopsweep_add_test(client/certs/revocation LIBS hopsweep_certs)
 hopsweep_add_test(client/cli/cli LIBS hopsweep_client)
 hopsweep_add_test(worker/job_runner LIBS hopsweep_worker)
 hopsweep_add_test(worker/worker_core LIBS hopsweep_worker)
@@ -62,8 +63,10 @@ hopsweep_add_test(core/spec/sweep_spec LIBS hopsweep_spec)
 hopsweep_add_test(core/spec/point_key LIBS hopsweep_spec)
 hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)
 hopsweep_add_test(core/store/where_filter LIBS hopsweep_store)
+hopsweep_add_test(core/store/db_files LIBS hopsweep_store)
 hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
+hopsweep_add_test(coordinator/quotas LIBS hopsweep_coordinator)
 
 # Integration and fault tests: real processes, real DDS, a real database, each in a private
 # network namespace (needs root, as on CI) and on a DDS domain of its own.
@@ -75,7 +78,7 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_control.cc integration/inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
 add_executable(hopsweep_unchecked_coordinator integration/unchecked_coordinator.cc)
@@ -99,6 +102,10 @@ hopsweep_add_integration_test(disk_full 27)
 hopsweep_add_integration_test(secure_multihost 61)
 hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
+hopsweep_add_integration_test(secure_revoke 67)
+hopsweep_add_integration_test(secure_replies 69)
+hopsweep_add_integration_test(quota 71)
+hopsweep_add_integration_test(netcdf 73)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons
