@@ -104,7 +104,7 @@ hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
 hopsweep_add_integration_test(secure_revoke 67)
 hopsweep_add_integration_test(secure_replies 69)
-hopsweep_add_integration_test(quota 71)
+hopsweep_add_integration_test(quota 75)
 hopsweep_add_integration_test(netcdf 73)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
