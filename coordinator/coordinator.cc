@@ -166,6 +166,17 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
         reply.ok = scheduler_->Cancel(c.sweep_id, RequesterOf(event), reply.error);
         if (reply.ok) PublishProgress(now);  // workers drop its jobs as soon as they hear
         break;
+      case protocol::ControlCommand::kRetry: {
+        const std::uint32_t retried = scheduler_->Retry(c.sweep_id, RequesterOf(event), now, reply.error);
+        reply.ok = retried > 0;
+        if (!reply.ok) break;
+        reply.body = nlohmann::json{{"sweep_id", c.sweep_id}, {"retried_jobs", retried}}.dump();
+        // Running again: announced at once (workers that heard it end take its jobs again), and
+        // its next end is announced as any end is.
+        finished_published_.erase(c.sweep_id);
+        PublishProgress(now);
+        break;
+      }
       case protocol::ControlCommand::kList: {
         nlohmann::ordered_json list = nlohmann::ordered_json::array();
         for (const store::SweepRow& s : store_.Sweeps()) list.push_back(store::SweepToJson(s, store_.Counts(s.id)));
@@ -210,6 +221,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
     if (!c.sweep_id.empty() && p.sweep_id != c.sweep_id) continue;
     sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"owner", p.owner}, {"state", std::string(protocol::Name(p.state))},
                       {"total", p.total}, {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
+                      {"refused_samples", p.refused_samples}, {"recomputed_samples", p.duplicates + p.refused_samples},
                       {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
                       {"eta_s", p.eta_s}, {"message", p.message}});
   }
@@ -233,6 +245,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
                             {"not_holder", status.counters.not_holder},
                             {"wrong_model", status.counters.wrong_model}}},
       {"duplicates", status.counters.duplicates},
+      {"refused_samples", status.counters.refused_samples},
       {"reissued_jobs", status.counters.reissued},
       {"reused_points", status.counters.reused},
       {"resent_assignments", status.counters.resent},

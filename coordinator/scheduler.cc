@@ -76,11 +76,11 @@ void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, doubl
     job.attempt = job.next_attempt = options_.first_attempt;
     const auto size = static_cast<std::uint32_t>(range.end - range.begin);
     job.remaining = size > done[j] ? size - done[j] : 0;
-    if (quarantined[j]) {
+    if (job.remaining == 0) {
+      job.status = JobStatus::kDone;  // a quarantined job's late results filled it
+    } else if (quarantined[j]) {
       job.status = JobStatus::kQuarantined;
       ++sweep->quarantined;
-    } else if (job.remaining == 0) {
-      job.status = JobStatus::kDone;
     } else {
       ++sweep->unfinished;
     }
@@ -89,6 +89,7 @@ void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, doubl
   sweep->done = counts.done;
   sweep->failed = counts.failed;
   sweep->duplicates = row.duplicates;
+  sweep->refused_samples = row.refused_samples;
   sweep->last_now = now;
   round_robin_.push_back(row.id);
   Sweep& ref = *sweep;
@@ -202,6 +203,64 @@ bool Scheduler::Cancel(const std::string& sweep_id, const Requester& requester, 
   // Kept, like a finished sweep, so its end is reported (progress, `hopsweep run`) and workers
   // hear of it and drop its jobs.
   return true;
+}
+
+std::uint32_t Scheduler::Retry(const std::string& sweep_id, const Requester& requester, double now,
+                               std::string& error) {
+  Sweep* sweep = Find(sweep_id);
+  if (!sweep) {
+    // Ended before this coordinator started: read it back (its counts, its quarantined jobs).
+    std::optional<store::SweepRow> row = store_.Sweep(sweep_id);
+    if (!row) {
+      error = "unknown sweep id " + sweep_id;
+      return 0;
+    }
+    if (row->state == protocol::SweepState::kDone || row->state == protocol::SweepState::kIncomplete) {
+      try {
+        AddSweep(*row, spec::ParseSpec(row->spec_text, row->name + " (stored)", options_.limits), now);
+      } catch (const std::exception& e) {
+        error = "sweep " + sweep_id + " cannot be retried: its stored spec no longer validates: " + e.what();
+        return 0;
+      }
+      sweep = Find(sweep_id);
+    }
+  }
+  const protocol::SweepState state = sweep ? sweep->row.state : store_.Sweep(sweep_id)->state;
+  if (!sweep || state == protocol::SweepState::kCancelled || state == protocol::SweepState::kHeld) {
+    error = "sweep " + sweep_id + " is " + std::string(protocol::Name(state)) + ": only a sweep with quarantined " +
+            "jobs can be retried";
+    return 0;
+  }
+  if (!sweep->row.owner.empty() && requester.subject != sweep->row.owner && !requester.admin) {
+    error = "sweep " + sweep_id + " belongs to " + sweep->row.owner + ": only its owner or an admin may retry it";
+    return 0;
+  }
+  if (sweep->quarantined == 0) {
+    error = "sweep " + sweep_id + " has no quarantined job to retry (" + std::string(protocol::Name(state)) + ", " +
+            std::to_string(sweep->done) + " of " + std::to_string(sweep->row.total) + " points stored)";
+    return 0;
+  }
+  // Each runs as a job never tried: pending, no failures, first in line in job order.
+  const std::uint32_t retried = sweep->quarantined;
+  for (std::uint64_t j = 0; j < sweep->job_count; ++j) {
+    Sweep::Job& job = sweep->jobs[j];
+    if (job.status != JobStatus::kQuarantined) continue;
+    job.status = JobStatus::kPending;
+    job.failures = 0;
+    sweep->retry.push_back(j);
+    ++sweep->unfinished;
+  }
+  sweep->quarantined = 0;
+  store_.Unquarantine(sweep_id);
+  sweep->row.state = protocol::SweepState::kRunning;
+  sweep->row.message = "retrying " + std::to_string(retried) + " quarantined job(s)";
+  store_.SetState(sweep_id, sweep->row.state, sweep->row.message);
+  if (std::find(round_robin_.begin(), round_robin_.end(), sweep_id) == round_robin_.end()) {
+    round_robin_.push_back(sweep_id);
+  }
+  // Dispatched at the next tick or request, after the coordinator has said the sweep runs again:
+  // a worker that heard it end refuses its jobs until it hears that.
+  return retried;
 }
 
 void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
@@ -420,8 +479,12 @@ void Scheduler::Dispatch(Worker& worker, double now) {
 void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
   Sweep::Job& job = sweep.jobs[j];
   if (job.status == JobStatus::kDone) return;
-  if (job.status == JobStatus::kQuarantined) --sweep.quarantined;  // its points arrived after all
-  else if (sweep.unfinished > 0) --sweep.unfinished;
+  if (job.status == JobStatus::kQuarantined) {  // its points arrived after all
+    --sweep.quarantined;
+    store_.Unquarantine(sweep.row.id, j);
+  } else if (sweep.unfinished > 0) {
+    --sweep.unfinished;
+  }
   if (auto it = sweep.running.find(j); it != sweep.running.end()) {
     if (auto w = workers_.find(it->second.worker); w != workers_.end()) w->second->holding.erase({sweep.row.id, j});
     sweep.running.erase(it);
@@ -498,17 +561,22 @@ void Scheduler::Tick(double now) {
 }
 
 void Scheduler::MaybeFinish(Sweep& sweep) {
-  // A cancelled (or held) sweep stays so whatever arrives late. A done one is finished again:
-  // late results of a quarantined job change its message.
+  // A cancelled (or held) sweep stays so whatever arrives late. An ended one is finished again:
+  // late results of a quarantined job change its message, and once they fill its last missing
+  // point it is done. A sweep with points missing never reads done.
   if (sweep.row.state == protocol::SweepState::kCancelled || sweep.row.state == protocol::SweepState::kHeld) return;
   if (sweep.unfinished > 0) return;
-  const std::string message = sweep.quarantined == 0
-                                  ? ""
-                                  : std::to_string(sweep.quarantined) + " job(s) quarantined after " +
-                                        std::to_string(options_.max_failures) + " failures; their points are missing";
-  sweep.row.state = protocol::SweepState::kDone;
+  const bool missing = sweep.quarantined > 0;
+  const protocol::SweepState state = missing ? protocol::SweepState::kIncomplete : protocol::SweepState::kDone;
+  const std::string message = missing ? std::to_string(sweep.quarantined) + " job(s) quarantined after " +
+                                            std::to_string(options_.max_failures) +
+                                            " failures; their points are missing (hopsweep retry " + sweep.row.id +
+                                            " runs them again)"
+                                      : "";
+  if (state == sweep.row.state && message == sweep.row.message) return;
+  sweep.row.state = state;
   sweep.row.message = message;
-  store_.SetState(sweep.row.id, protocol::SweepState::kDone, message);
+  store_.SetState(sweep.row.id, state, message);
 }
 
 std::vector<protocol::Progress> Scheduler::Progress() const {
@@ -523,6 +591,7 @@ std::vector<protocol::Progress> Scheduler::Progress() const {
     p.done = sweep->done;
     p.failed = sweep->failed;
     p.duplicates = sweep->duplicates;
+    p.refused_samples = sweep->refused_samples;
     p.quarantined_jobs = sweep->quarantined;
     p.samples_per_s = sweep->rate.Rate(sweep->last_now);
     const double left = static_cast<double>(p.total > p.done ? p.total - p.done : 0);

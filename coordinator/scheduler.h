@@ -45,6 +45,7 @@ struct SchedulerCounters {
   std::uint64_t stale = 0;          // results for unknown sweeps (ignored)
   std::uint64_t duplicates = 0;     // results for points already stored (harmless)
   std::uint64_t not_holder = 0;     // results from a worker not holding that job's attempt (dropped)
+  std::uint64_t refused_samples = 0;  // the samples of those batches: computed again by the holder
   std::uint64_t wrong_model = 0;    // results computed by another model version (dropped)
   std::uint64_t reissued = 0;       // jobs handed out again after a loss or expired lease
   std::uint64_t reused = 0;         // points linked from earlier sweeps instead of computed
@@ -98,6 +99,11 @@ class Scheduler {
                       const Requester& owner = {}, const std::string& request = "");
   // Only its owner (or an admin) may cancel a sweep; anyone may on an unsecured domain.
   bool Cancel(const std::string& sweep_id, const Requester& requester, std::string& error);
+  // Runs the sweep's quarantined jobs again, their failure counts reset, and the sweep is running
+  // again (an incomplete one ended before this coordinator started is read back from the store).
+  // Refused for an unknown sweep, a cancelled or held one, or one with nothing quarantined; as
+  // cancel, only by its owner (or an admin). Returns how many jobs run again (0: see error).
+  std::uint32_t Retry(const std::string& sweep_id, const Requester& requester, double now, std::string& error);
 
   // Renews the leases of the jobs the worker holds, adopts those it holds that are pending here,
   // takes back the ones it released, and hands it as many jobs as its credits allow.
@@ -142,6 +148,7 @@ class Scheduler {
   bool CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, const spec::JobRange& range, Checked& out);
   std::vector<bool>& Coverage(Sweep& sweep, std::uint64_t job, const spec::JobRange& range);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
+  void CountRefused(Sweep& sweep, const protocol::ResultBatch& batch);
   void CompleteJob(Sweep& sweep, std::uint64_t job);
   void Release(Sweep& sweep, std::uint64_t job);
   void MaybeFinish(Sweep& sweep);

@@ -56,6 +56,7 @@ struct Scheduler::Sweep {
   std::uint64_t done = 0;
   std::uint64_t failed = 0;
   std::uint64_t duplicates = 0;
+  std::uint64_t refused_samples = 0;  // of batches from a worker not holding the job
   std::uint32_t quarantined = 0;
   RateMeter rate;
   double last_now = 0;

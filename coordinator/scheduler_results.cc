@@ -107,6 +107,15 @@ bool Scheduler::CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, con
   return !out.rows.empty();
 }
 
+void Scheduler::CountRefused(Sweep& sweep, const protocol::ResultBatch& batch) {
+  // Computed, then thrown away: the cost of a fault, shown per sweep (status, list, dashboard).
+  // The count is the block header's (not validated: a display figure only).
+  const std::uint64_t n = protocol::PackedSampleCount(batch.samples);
+  sweep.refused_samples += n;
+  counters_.refused_samples += n;
+  store_.AddRefusedSamples(sweep.row.id, n);
+}
+
 void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   Sweep* sweep = Find(batch.sweep_id);
   if (!sweep || sweep->jobs.empty()) {
@@ -138,6 +147,7 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   const auto running = sweep->running.find(batch.job);
   if (running == sweep->running.end() || running->second.worker != batch.worker.id || job.attempt != batch.attempt) {
     ++counters_.not_holder;  // not this job's current attempt: its holder's results count
+    CountRefused(*sweep, batch);
     return;
   }
   if (!protocol::UnpackSummary(batch.samples, summary_) || summary_.field_count != model::SampleFields().size()) {

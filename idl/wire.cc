@@ -12,7 +12,7 @@ static_assert(static_cast<int>(model::OptimumStatus::kOk) == 0 &&
               static_cast<int>(model::OptimumStatus::kNoGait) == 1 &&
               static_cast<int>(model::OptimumStatus::kMotorInfeasible) == 2);
 constexpr std::uint8_t kLastOptimumStatus = 2;
-constexpr std::uint8_t kLastSweepState = static_cast<std::uint8_t>(protocol::SweepState::kHeld);
+constexpr std::uint8_t kLastSweepState = static_cast<std::uint8_t>(protocol::SweepState::kIncomplete);
 
 template <typename Enum>
 std::uint8_t Number(Enum e) {
@@ -201,6 +201,7 @@ void Encode(const protocol::Progress& in, msg::Progress& out) {
   out.samples_per_s(in.samples_per_s);
   out.eta_s(in.eta_s);
   out.message(in.message);
+  out.refused_samples(in.refused_samples);
 }
 
 Decoded Decode(msg::Progress& in, protocol::Progress& out) {
@@ -219,6 +220,7 @@ Decoded Decode(msg::Progress& in, protocol::Progress& out) {
   out.samples_per_s = in.samples_per_s();
   out.eta_s = in.eta_s();
   out.message = std::move(in.message());
+  out.refused_samples = in.refused_samples();
   return Decoded::kOk;
 }
 

@@ -74,9 +74,9 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc integration/inject_jobs.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
+target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_spec hopsweep_warnings)
 add_executable(hopsweep_unchecked_coordinator integration/unchecked_coordinator.cc)
 target_link_libraries(hopsweep_unchecked_coordinator PRIVATE hopsweep_coordinator hopsweep_warnings)
 function(hopsweep_add_integration_test name domain)
@@ -118,6 +118,8 @@ add_test(NAME deploy.k8s_render
 hopsweep_add_integration_test(serve 29)
 # 37: the benchmarks' scripts take 31, 33 and 35.
 hopsweep_add_integration_test(stability 37)
+# 71 (and 72 for a fault-free run, if ever): a quarantined job, `incomplete`, `retry`.
+hopsweep_add_integration_test(retry 71)
 
 if(HOPSWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

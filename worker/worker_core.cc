@@ -89,6 +89,11 @@ std::size_t WorkerCore::EndSweep(const std::string& sweep_id, double now) {
 
 bool WorkerCore::HasEnded(const std::string& sweep_id) const { return ended_.count(sweep_id) > 0; }
 
+void WorkerCore::ReopenSweep(const std::string& sweep_id) {
+  if (ended_.erase(sweep_id) == 0) return;
+  std::erase(ended_order_, sweep_id);
+}
+
 void WorkerCore::Stop(double now) {
   stopping_ = true;
   for (const HeldJob& j : queue_) to_release_.push_back(RefOf(j.assignment));

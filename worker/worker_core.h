@@ -58,6 +58,8 @@ class WorkerCore {
   // for it from now on. Repeats are ignored (0).
   std::size_t EndSweep(const std::string& sweep_id, double now);
   bool HasEnded(const std::string& sweep_id) const;
+  // The sweep runs again (`hopsweep retry`): its assignments are taken again.
+  void ReopenSweep(const std::string& sweep_id);
   // Counts the sweeps ended so far: a running job need only look its sweep up when this changes.
   std::uint64_t sweeps_ended() const { return sweeps_ended_; }
 

@@ -87,10 +87,12 @@ class WorkerNode::ProgressListener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Progress p;
       if (!info.valid_data || !node_.FromCoordinator(info)) continue;
-      if (wire::Decode(m, p) != wire::Decoded::kOk || !protocol::HasEnded(p.state)) continue;
+      if (wire::Decode(m, p) != wire::Decoded::kOk) continue;
       // A sweep's end is believed only from the coordinator this worker serves: anyone else's
-      // "cancelled" would make it drop real work.
-      node_.OnSweepEnded(p.sweep_id, dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix));
+      // "cancelled" would make it drop real work. An ended sweep that runs again was retried.
+      const std::string source = dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix);
+      if (protocol::HasEnded(p.state)) node_.OnSweepEnded(p.sweep_id, source);
+      else node_.OnSweepRunning(p.sweep_id, source);
     }
   }
 
@@ -206,6 +208,11 @@ void WorkerNode::OnSweepEnded(const std::string& sweep_id, const std::string& so
     std::fprintf(stderr, "hopsweep-worker %s: dropped %zu queued job(s) of %s: the sweep has ended\n",
                  options_.worker_id.c_str(), dropped, sweep_id.c_str());
   }
+}
+
+void WorkerNode::OnSweepRunning(const std::string& sweep_id, const std::string& source) {
+  std::lock_guard lock(mutex_);
+  if (core_.FromBound(source)) core_.ReopenSweep(sweep_id);
 }
 
 bool WorkerNode::SweepEnded(const std::string& sweep_id) {

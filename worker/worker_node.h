@@ -65,6 +65,7 @@ class WorkerNode {
   bool FromCoordinator(const eprosima::fastdds::dds::SampleInfo& info);
   void OnAssignment(protocol::Assignment assignment, std::string source);
   void OnSweepEnded(const std::string& sweep_id, const std::string& source);
+  void OnSweepRunning(const std::string& sweep_id, const std::string& source);
   void ComputeLoop();
   void Compute(const HeldJob& job, model::Workspace& workspace, msg::ResultBatch& message);
   void SendRequest();

@@ -12,11 +12,12 @@ constexpr std::array kCommands = {
     CommandInfo{"curve", "e_hat along a theta0 line, as in the paper's Fig. 3", Program::kHopsweep},
     CommandInfo{"plan", "Validate a sweep spec; print its size and jobs", Program::kHopsweep},
     CommandInfo{"submit", "Submit a sweep spec to the coordinator", Program::kSweeps},
-    CommandInfo{"watch", "Follow a sweep's progress until it ends", Program::kSweeps},
+    CommandInfo{"watch", "Follow a sweep's progress until it ends (exit 3: ended incomplete)", Program::kSweeps},
     CommandInfo{"status", "Coordinator, workers and sweeps now", Program::kSweeps},
     // list and query with --db read the database in hopsweep-results, else hand on to hopsweep-sweeps.
     CommandInfo{"list", "Every sweep with its counts", Program::kResults},
     CommandInfo{"cancel", "Cancel a running sweep", Program::kSweeps},
+    CommandInfo{"retry", "Run an incomplete sweep's quarantined jobs again", Program::kSweeps},
     CommandInfo{"query", "A sweep's samples, filtered", Program::kResults},
     CommandInfo{"export", "Stream a stored sweep's samples as CSV or JSON lines, numbers exact", Program::kResults},
     CommandInfo{"run", "Run a sweep here: embedded coordinator + local workers, then exit", Program::kSweeps},

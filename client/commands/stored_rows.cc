@@ -36,8 +36,9 @@ nlohmann::ordered_json StoredSweeps(const std::string& db) {
 
 void PrintSweeps(const nlohmann::ordered_json& list, const std::string& format, std::ostream& out) {
   // owner last: the certificate subject of who submitted it, empty on an unsecured domain.
+  // recomputed_samples: computed more than once (duplicates + samples of refused batches).
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
-                                            "duplicates", "message", "owner"};
+                                            "duplicates", "recomputed_samples", "message", "owner"};
   RowPrinter printer(ParseRowFormat(format), columns, out);
   for (const auto& sweep : list) {
     nlohmann::ordered_json row = nlohmann::ordered_json::array();

@@ -59,6 +59,8 @@ Registered AddSubmit(CLI::App& sub) {
 Registered AddWatch(CLI::App& sub) {
   auto c = std::make_shared<SweepCommand>();
   sub.add_option("id", c->sweep_id, "sweep id")->required();
+  sub.footer("Exit code: 0 when the sweep ends (done, cancelled or held), 3 when it ends incomplete (quarantined "
+             "jobs' points are missing: `hopsweep retry ID` runs them again), 2 on an error.");
   AddDdsOptions(sub, c->dds);
   return Bind(c, RunWatch);
 }
@@ -84,6 +86,13 @@ Registered AddCancel(CLI::App& sub) {
   sub.add_option("id", c->sweep_id, "sweep id")->required();
   AddDdsOptions(sub, c->dds);
   return Bind(c, RunCancel);
+}
+
+Registered AddRetry(CLI::App& sub) {
+  auto c = std::make_shared<SweepCommand>();
+  sub.add_option("id", c->sweep_id, "sweep id")->required();
+  AddDdsOptions(sub, c->dds);
+  return Bind(c, RunRetry);
 }
 
 Registered AddQuery(CLI::App& sub) {
@@ -116,8 +125,8 @@ int RunStatus(const SweepCommand& c, std::ostream& out) {
     return 0;
   }
   out << "workers alive: " << body["workers_alive"] << "\n";
-  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
-                                            "duplicates", "quarantined_jobs", "samples_per_s", "owner"};
+  const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed", "duplicates",
+                                            "recomputed_samples", "quarantined_jobs", "samples_per_s", "owner"};
   RowPrinter printer(RowFormat::kTable, columns, out);
   for (const auto& s : body["sweeps"]) {
     ordered_json row = ordered_json::array();
@@ -125,7 +134,11 @@ int RunStatus(const SweepCommand& c, std::ostream& out) {
     printer.Row(row);
   }
   printer.Finish();
+  // The cost of faults: results refused or dropped, by cause (counted since the coordinator
+  // started), and the samples computed more than once.
   out << "ignored messages: " << body["ignored_messages"].dump() << "\n";
+  out << "samples computed more than once: " << body.value("duplicates", 0) << " duplicates, "
+      << body.value("refused_samples", 0) << " in refused batches\n";
   return 0;
 }
 
@@ -145,6 +158,13 @@ int RunCancel(const SweepCommand& c, std::ostream& out) {
   ControlClient client = Connect(c.dds);
   Ask(client, protocol::ControlCommand::kCancel, c.sweep_id);
   out << "cancelled " << c.sweep_id << "\n";
+  return 0;
+}
+
+int RunRetry(const SweepCommand& c, std::ostream& out) {
+  ControlClient client = Connect(c.dds);
+  const auto body = nlohmann::json::parse(Ask(client, protocol::ControlCommand::kRetry, c.sweep_id).bodies.at(0));
+  out << "retrying " << body["retried_jobs"].get<std::uint32_t>() << " quarantined job(s) of " << c.sweep_id << "\n";
   return 0;
 }
 
@@ -183,7 +203,10 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
     // Not in the coordinator's memory: finished before it started, or cancelled.
     const ordered_json list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
     for (const auto& s : list) {
-      if (s["id"] == c.sweep_id) state = ParsedState(s["state"]);
+      if (s["id"] != c.sweep_id) continue;
+      state = ParsedState(s["state"]);
+      line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(), s["failed"].get<std::uint64_t>(),
+              0, -1, status["workers_alive"].get<std::uint32_t>()};
     }
   }
   auto last_update = std::chrono::steady_clock::now();
@@ -202,7 +225,7 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
   bar.Show(line, true);
   out << c.sweep_id << " " << protocol::Name(state) << ": " << line.done << "/" << line.total << " points, "
       << line.failed << " failed\n";
-  return 0;
+  return state == protocol::SweepState::kIncomplete ? kExitIncomplete : 0;
 }
 
 }  // namespace hopsweep::client

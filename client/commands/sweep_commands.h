@@ -15,7 +15,7 @@
 
 namespace hopsweep::client {
 
-struct SweepCommand {          // submit, watch, status, list, cancel, query
+struct SweepCommand {          // submit, watch, status, list, cancel, retry, query
   std::string spec_path;
   std::string sweep_id;
   std::string where;
@@ -31,6 +31,7 @@ Registered AddWatch(CLI::App& subcommand);
 Registered AddStatus(CLI::App& subcommand);
 Registered AddList(CLI::App& subcommand);
 Registered AddCancel(CLI::App& subcommand);
+Registered AddRetry(CLI::App& subcommand);
 Registered AddQuery(CLI::App& subcommand);
 Registered AddCerts(CLI::App& subcommand);   // certs_command.cc
 int RunSubmit(const SweepCommand& command, std::ostream& out);
@@ -38,7 +39,12 @@ int RunWatch(const SweepCommand& command, std::ostream& out);
 int RunStatus(const SweepCommand& command, std::ostream& out);
 int RunList(const SweepCommand& command, std::ostream& out);
 int RunCancel(const SweepCommand& command, std::ostream& out);
+int RunRetry(const SweepCommand& command, std::ostream& out);
 int RunQuery(const SweepCommand& command, std::ostream& out);
+
+// `watch` of a sweep that ended incomplete (quarantined jobs' points missing) exits with this
+// code, as `run` does when points are missing: 0 is every point stored, 2 a command error.
+inline constexpr int kExitIncomplete = 3;
 
 // hopsweep run: an embedded coordinator and N local worker processes for one sweep.
 struct RunCommand {
@@ -55,7 +61,7 @@ struct RunCommand {
 Registered AddRun(CLI::App& subcommand);
 int RunSweep(const RunCommand& command, std::ostream& out);
 
-// submit, watch, status, list, cancel, query and run.
+// submit, watch, status, list, cancel, retry, query and run.
 std::span<const CommandDef> SweepCommands();
 
 }  // namespace hopsweep::client

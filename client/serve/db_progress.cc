@@ -14,6 +14,7 @@ SweepLiveState StoredState(const store::SweepRow& row, const store::SweepCounts&
   s.done = counts.done;
   s.failed = counts.failed;
   s.duplicates = row.duplicates;
+  s.refused_samples = row.refused_samples;
   s.message = row.message;
   s.source = ProgressSource::kDatabase;
   s.received_at_s = UnixNow();

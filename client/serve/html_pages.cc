@@ -52,7 +52,8 @@ HttpReply Page(ServeContext& cx, const PageFrame& frame, const std::string& main
 HttpReply SweepsPage(ServeContext& cx) {
   std::string html = "<h1>Sweeps</h1>\n<p class=\"note\">" + EscapeHtml(cx.store.path()) + "</p>\n";
   html += "<div class=\"scroll\"><table id=\"sweeps\"><thead><tr><th>id</th><th>name</th><th>owner</th><th>state</th><th>progress</th><th>done / total</th>"
-          "<th>failed</th><th>rate</th><th>ETA</th><th>created</th><th>finished</th></tr></thead><tbody>\n";
+          "<th>failed</th><th title=\"samples computed more than once: duplicates + refused batches\">recomputed</th>"
+          "<th>rate</th><th>ETA</th><th>created</th><th>finished</th></tr></thead><tbody>\n";
   StorePool::Lease store = cx.store.Acquire();
   for (const store::SweepRow& row : store->Sweeps()) {
     const ordered_json s = SweepSummaryJson(cx, row);
@@ -62,7 +63,7 @@ HttpReply SweepsPage(ServeContext& cx) {
             EscapeHtml(row.owner) + "</td><td>" +
             Field("state", Text(s["state"])) + "</td><td>" + Progress(s) + "</td><td>" + Field("done", Text(s["done"])) +
             " / " + Field("total", Text(s["total"])) + "</td><td>" + Field("failed", Text(s["failed"])) + "</td><td>" +
-            Field("rate", Rate(s)) + "</td><td>" + Field("eta", Eta(s)) + "</td><td>" +
+            Field("recomputed", Text(s["recomputed_samples"])) + "</td><td>" + Field("rate", Rate(s)) + "</td><td>" + Field("eta", Eta(s)) + "</td><td>" +
             EscapeHtml(FormatTime(row.created_at)) + "</td><td>" + Field("finished", FormatTime(row.finished_at)) +
             "</td></tr>\n";
   }
@@ -81,7 +82,10 @@ std::string LiveSection(const ordered_json& s, bool control) {
                      " / " + Field("total", Text(s["total"])) + " points, " + Field("failed", Text(s["failed"])) +
                      " without a gait; state " + Field("state", Text(s["state"])) + "; " + Field("rate", Rate(s)) +
                      " ETA " + Field("eta", Eta(s)) + " <span class=\"note\">(" +
-                     Field("source", Text(s["progress_source"])) + ")</span></p>";
+                     Field("source", Text(s["progress_source"])) + ")</span></p><p>" +
+                     Field("recomputed", Text(s["recomputed_samples"])) + " samples computed more than once (" +
+                     Field("duplicates", Text(s["duplicates"])) + " duplicates, " +
+                     Field("refused", Text(s["refused_samples"])) + " in batches refused: not from the job's holder)</p>";
   if (control) html += "<p><button id=\"cancel\" type=\"button\">cancel this sweep</button> <span id=\"cancel-result\"></span></p>";
   return html + "</section>\n<section id=\"workers-section\"><h2>Workers</h2><div id=\"workers\"><p class=\"note\">asking…</p></div></section>\n";
 }

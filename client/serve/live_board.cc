@@ -15,6 +15,8 @@ nlohmann::ordered_json ToJson(const SweepLiveState& s) {
           {"done", s.done},
           {"failed", s.failed},
           {"duplicates", s.duplicates},
+          {"refused_samples", s.refused_samples},
+          {"recomputed_samples", s.duplicates + s.refused_samples},
           {"quarantined_jobs", s.quarantined_jobs},
           {"workers_alive", optional(s.workers_alive)},
           {"samples_per_s", optional(s.samples_per_s)},
@@ -35,7 +37,8 @@ void LiveBoard::Publish(SweepLiveState state) {
     // Nothing new: no wake-up (a stream sends on change, and its own heartbeat otherwise).
     if (old.done == state.done && old.failed == state.failed && old.state == state.state &&
         old.source == state.source && old.message == state.message && old.samples_per_s == state.samples_per_s &&
-        old.workers_alive == state.workers_alive) {
+        old.workers_alive == state.workers_alive && old.duplicates == state.duplicates &&
+        old.refused_samples == state.refused_samples) {
       return;
     }
     state.version = old.version + 1;

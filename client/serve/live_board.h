@@ -25,6 +25,7 @@ struct SweepLiveState {
   std::string sweep_id, name;
   protocol::SweepState state = protocol::SweepState::kRunning;
   std::uint64_t total = 0, done = 0, failed = 0, duplicates = 0;
+  std::uint64_t refused_samples = 0;  // of batches refused (sender not the job's holder)
   std::uint32_t quarantined_jobs = 0;
   std::optional<std::uint32_t> workers_alive;  // live only
   std::optional<double> samples_per_s;         // live only, samples/s

@@ -38,6 +38,7 @@ class ProgressListener : public fdds::DataReaderListener {
       s.done = p.done;
       s.failed = p.failed;
       s.duplicates = p.duplicates;
+      s.refused_samples = p.refused_samples;
       s.quarantined_jobs = p.quarantined_jobs;
       s.workers_alive = p.workers_alive;
       s.samples_per_s = p.samples_per_s;
@@ -78,6 +79,9 @@ WorkersView ParseStatus(const client::ControlAnswer& answer) {
   }
   view.available = true;
   view.workers = body["workers"];
+  if (body.contains("ignored_messages") && body["ignored_messages"].is_object()) {
+    view.ignored_messages = body["ignored_messages"];
+  }
   return view;
 }
 

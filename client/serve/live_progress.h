@@ -34,6 +34,9 @@ struct WorkersView {
   std::string reason;           // when not: why ("no coordinator", "coordinator lists no workers")
   nlohmann::json workers = nlohmann::json::array();  // [{id, host, threads, samples_per_s, last_seen_s}]
   std::optional<std::uint32_t> workers_alive;
+  // Results the coordinator refused or dropped, by cause ({wrong_version, malformed, stale,
+  // not_holder, wrong_model}), since it started; null when its reply has none.
+  nlohmann::json ignored_messages;
   double fetched_at_s = 0;      // unix time of the reply
 };
 

@@ -17,7 +17,12 @@ ordered_json SweepSummaryJson(ServeContext& cx, const store::SweepRow& row) {
     json["done"] = nullptr;
     json["failed"] = nullptr;
   }
-  if (live) json["state"] = protocol::Name(known->state);
+  if (live) {  // the coordinator's counts run ahead of the committed ones
+    json["state"] = protocol::Name(known->state);
+    json["duplicates"] = known->duplicates;
+    json["refused_samples"] = known->refused_samples;
+    json["recomputed_samples"] = known->duplicates + known->refused_samples;
+  }
   json["samples_per_s"] = live && known->samples_per_s ? ordered_json(*known->samples_per_s) : ordered_json();
   json["eta_s"] = live && known->eta_s && !protocol::HasEnded(known->state) ? ordered_json(*known->eta_s) : ordered_json();
   json["workers_alive"] = live && known->workers_alive ? ordered_json(*known->workers_alive) : ordered_json();

@@ -136,6 +136,9 @@ struct Progress {
   double samples_per_s = 0;
   double eta_s = 0;                    // < 0: unknown
   std::string message;
+  // Samples of result batches refused because their sender did not hold the job: computed, then
+  // computed again by its holder. With duplicates, the samples computed more than once.
+  std::uint64_t refused_samples = 0;
 
   bool operator==(const Progress&) const = default;
 };

@@ -8,19 +8,21 @@
 namespace hopsweep::protocol {
 namespace {
 
-constexpr std::array<std::pair<SweepState, std::string_view>, 4> kSweepStates = {{
+constexpr std::array<std::pair<SweepState, std::string_view>, 5> kSweepStates = {{
     {SweepState::kRunning, "running"},
     {SweepState::kDone, "done"},
     {SweepState::kCancelled, "cancelled"},
     {SweepState::kHeld, "held"},
+    {SweepState::kIncomplete, "incomplete"},
 }};
 
-constexpr std::array<std::pair<ControlCommand, std::string_view>, 5> kCommands = {{
+constexpr std::array<std::pair<ControlCommand, std::string_view>, 6> kCommands = {{
     {ControlCommand::kSubmit, "submit"},
     {ControlCommand::kCancel, "cancel"},
     {ControlCommand::kList, "list"},
     {ControlCommand::kStatus, "status"},
     {ControlCommand::kQuery, "query"},
+    {ControlCommand::kRetry, "retry"},
 }};
 
 template <typename Enum, std::size_t N>

@@ -13,10 +13,12 @@ namespace hopsweep::protocol {
 
 enum class SweepState : std::uint8_t {
   kRunning = 0,
-  kDone = 1,       // every job finished (quarantined jobs' points are missing, said in its message)
+  kDone = 1,       // every point is stored
   kCancelled = 2,  // stopped by its owner (or an admin); never scheduled again
   kHeld = 3,       // its stored spec no longer validates (an upgrade, a lower --max-points): kept,
                    // not scheduled, its reason in the message
+  kIncomplete = 4, // every job ended, but quarantined jobs' points are missing (said in its
+                   // message); `hopsweep retry` runs them again, late results can still fill them
 };
 
 std::string_view Name(SweepState state);
@@ -41,6 +43,7 @@ enum class ControlCommand : std::uint8_t {
   kList = 2,
   kStatus = 3,  // sweep_id empty: every sweep in memory
   kQuery = 4,   // argument: the --where filter
+  kRetry = 5,   // runs the sweep's quarantined jobs again
 };
 
 std::string_view Name(ControlCommand command);

@@ -62,8 +62,28 @@ void BindValue(Statement& s, int index, const model::ParamValue& v) {
   else s.BindNull(index);
 }
 
-constexpr const char* kSweepColumns =
-    "SELECT id,name,spec,state,total,job_size,created_at,finished_at,duplicates,message,owner,request FROM sweeps";
+std::set<std::string> SweepsColumns(Database& db) {
+  std::set<std::string> have;
+  Statement info = db.Prepare("PRAGMA table_info(sweeps)");
+  while (info.Step()) have.insert(info.Text(1));
+  return have;
+}
+
+// The SELECT of SweepRow's columns; a column the file lacks (added since it was written, see
+// schema::AddedColumns) reads as its default.
+std::string SweepSelect(Database& db) {
+  const std::string refused = SweepsColumns(db).count("refused_samples") ? "refused_samples" : "0";
+  return "SELECT id,name,spec,state,total,job_size,created_at,finished_at,duplicates,message,owner,request," +
+         refused + " FROM sweeps";
+}
+
+// Adds the columns a file written before them lacks.
+void AddMissingColumns(Database& db) {
+  const std::set<std::string> have = SweepsColumns(db);
+  for (const std::string& column : schema::AddedColumns("sweeps")) {
+    if (!have.count(column.substr(0, column.find(' ')))) db.Execute("ALTER TABLE sweeps ADD COLUMN " + column);
+  }
+}
 
 SweepRow ReadSweep(const Statement& st) {
   SweepRow s;
@@ -80,6 +100,7 @@ SweepRow ReadSweep(const Statement& st) {
   s.message = st.Text(9);
   s.owner = st.Text(10);
   s.request = st.Text(11);
+  s.refused_samples = static_cast<std::uint64_t>(st.Int(12));
   return s;
 }
 
@@ -128,6 +149,7 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
     Statement has_meta = db_.Prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
     if (!has_meta.Step()) throw StoreError(path + " is not a hopsweep results database (no meta table)");
     CheckSchemaVersion(db_, path, true);
+    select_sweeps_ = SweepSelect(db_);
     return;
   }
   // 64 KiB pages, SQLite's largest (set before the first table; no-op on an existing file): every
@@ -144,6 +166,8 @@ ResultsStore::ResultsStore(const std::string& path, Access access)
   db_.Execute("INSERT OR IGNORE INTO meta VALUES('schema_version','" + std::to_string(schema::kVersion) + "')");
   CheckSchemaVersion(db_, path, false);
   for (const std::string& sql : schema::CreateTables()) db_.Execute(sql);
+  AddMissingColumns(db_);
+  select_sweeps_ = SweepSelect(db_);
 }
 
 std::optional<std::uint64_t> ResultsStore::FreeBytes() const {
@@ -166,14 +190,14 @@ void ResultsStore::CreateSweep(const SweepRow& s) {
 }
 
 std::vector<SweepRow> ResultsStore::Sweeps() {
-  Statement st = db_.Prepare(std::string(kSweepColumns) + " ORDER BY created_at");
+  Statement st = db_.Prepare(select_sweeps_ + " ORDER BY created_at");
   std::vector<SweepRow> rows;
   while (st.Step()) rows.push_back(ReadSweep(st));
   return rows;
 }
 
 std::optional<SweepRow> ResultsStore::Sweep(const std::string& id) {
-  Statement st = db_.Prepare(std::string(kSweepColumns) + " WHERE id = ?");
+  Statement st = db_.Prepare(select_sweeps_ + " WHERE id = ?");
   st.Bind(1, id);
   if (!st.Step()) return std::nullopt;
   return ReadSweep(st);
@@ -316,6 +340,15 @@ void ResultsStore::RecordBlock(const BlockWrite& b) {
     cells.Run();
   }
   if (!b.searches.empty()) RecordSearches(b.sweep_id, b.searches);  // joins this scope's transaction
+  scope.Done();
+}
+
+void ResultsStore::AddRefusedSamples(const std::string& sweep_id, std::uint64_t n) {
+  if (n == 0) return;
+  WriteScope scope(*this);
+  Statement st = db_.Prepare("UPDATE sweeps SET refused_samples = refused_samples + ? WHERE id = ?");
+  st.Bind(1, static_cast<std::int64_t>(n)).Bind(2, sweep_id);
+  st.Run();
   scope.Done();
 }
 
@@ -503,6 +536,15 @@ void ResultsStore::Quarantine(const std::string& sweep_id, const QuarantinedJob&
   Statement st = db_.Prepare("INSERT OR REPLACE INTO quarantine VALUES(?,?,?,?)");
   st.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(job.job))
       .Bind(3, static_cast<std::int64_t>(job.crashes)).Bind(4, job.error);
+  st.Run();
+  Flush();  // visible to other connections (the CLI, pollers) at once
+}
+
+void ResultsStore::Unquarantine(const std::string& sweep_id, std::optional<std::uint64_t> job) {
+  Statement st = db_.Prepare(job ? "DELETE FROM quarantine WHERE sweep_id = ? AND job = ?"
+                                 : "DELETE FROM quarantine WHERE sweep_id = ?");
+  st.Bind(1, sweep_id);
+  if (job) st.Bind(2, static_cast<std::int64_t>(*job));
   st.Run();
   Flush();  // visible to other connections (the CLI, pollers) at once
 }

@@ -39,7 +39,9 @@ struct SweepRow {
   std::uint64_t job_size = 0;
   double created_at = 0;   // unix time, s
   double finished_at = 0;  // 0 while running
-  std::uint64_t duplicates = 0;
+  std::uint64_t duplicates = 0;       // samples computed again for points already stored
+  std::uint64_t refused_samples = 0;  // samples of result batches refused because their sender
+                                      // did not hold the job (computed again by its holder)
   std::string message;     // e.g. which jobs were quarantined
 };
 
@@ -165,6 +167,7 @@ class ResultsStore {
   // Writes one result batch (and its searches) in the open group transaction.
   void RecordBlock(const BlockWrite& block);
   void AddDuplicates(const std::string& sweep_id, std::uint64_t n);
+  void AddRefusedSamples(const std::string& sweep_id, std::uint64_t n);
 
   struct BatchOutcome {
     std::uint64_t inserted = 0;
@@ -198,6 +201,9 @@ class ResultsStore {
 
   void Quarantine(const std::string& sweep_id, const QuarantinedJob& job);
   std::vector<QuarantinedJob> Quarantined(const std::string& sweep_id);
+  // The job is quarantined no more (its points arrived after all, or it is retried); with no
+  // job, every job of the sweep.
+  void Unquarantine(const std::string& sweep_id, std::optional<std::uint64_t> job = std::nullopt);
 
   // Every stored point of the sweep in grid order, with its cell (the same StoredCell object for
   // consecutive points of one cell), read straight from the blocks: what analysis reads. With
@@ -257,6 +263,7 @@ class ResultsStore {
   bool in_transaction_ = false;
   double transaction_opened_at_ = 0;  // steady clock, s
   std::map<StatementKind, Statement> statements_;
+  std::string select_sweeps_;  // SELECT of SweepRow's columns (defaults for those the file lacks)
   std::map<std::tuple<std::string, std::string, std::string>, std::int64_t> provenance_ids_;
   // cell key -> cells.id of the cells written lately; cleared when large, so it stays small
   // however many cells a sweep has (consecutive batches share their cells).

@@ -24,7 +24,7 @@ std::vector<std::string> CreateTables() {
   return {
       "CREATE TABLE IF NOT EXISTS sweeps(id TEXT PRIMARY KEY, name TEXT, spec TEXT, state TEXT, total INTEGER, "
       "job_size INTEGER, created_at REAL, finished_at REAL, duplicates INTEGER DEFAULT 0, message TEXT, "
-      "owner TEXT DEFAULT '', request TEXT DEFAULT '')",
+      "owner TEXT DEFAULT '', request TEXT DEFAULT '', refused_samples INTEGER DEFAULT 0)",
       CellsTableSql(),
       // A filter on the robot's m and k (a cell, a robot) finds its cells through this covering
       // index instead of scanning every cell of every sweep (the sample_rows table's cell
@@ -49,6 +49,13 @@ std::vector<std::string> CreateTables() {
       "CREATE TABLE IF NOT EXISTS quarantine(sweep_id TEXT, job INTEGER, crashes INTEGER, error TEXT, "
       "PRIMARY KEY(sweep_id, job))",
   };
+}
+
+std::vector<std::string> AddedColumns(const std::string& table) {
+  // Added after schema version 3 was first written: an older file of that version gets them
+  // (ALTER TABLE ... ADD COLUMN), and a reader of such a file reads their defaults.
+  if (table == "sweeps") return {"refused_samples INTEGER DEFAULT 0"};
+  return {};
 }
 
 std::vector<std::string> QueryColumns() {

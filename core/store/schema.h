@@ -6,7 +6,7 @@
 // The results database's tables, as SQL built from the one declaration of the parameters
 // (model::ParamFields) and outputs (model::SampleFields). Used by ResultsStore only.
 //
-//   sweeps(id, name, spec, state, ..., owner, request)   one per submitted sweep
+//   sweeps(id, name, spec, state, ..., owner, request, refused_samples)   one per sweep
 //   cells(id, cell_key UNIQUE, <per-cell parameters>)     the parameters of a theta0 line, once
 //   blocks(id, sweep_id, job, begin, rows, points, failed, provenance, model_version,
 //          created_at, runs, samples)                      one per result batch: its samples
@@ -25,6 +25,10 @@ inline constexpr int kVersion = 3;
 
 // The statements that create every table and index (IF NOT EXISTS), in order.
 std::vector<std::string> CreateTables();
+
+// Columns added to `table` since its version-3 form, as "NAME TYPE DEFAULT ...": files written
+// before them lack them (the writer adds them when it opens such a file).
+std::vector<std::string> AddedColumns(const std::string& table);
 
 // Query column names, in order: idx, parameters, status, message, outputs, provenance.
 std::vector<std::string> QueryColumns();

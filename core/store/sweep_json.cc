@@ -5,7 +5,8 @@ namespace hopsweep::store {
 nlohmann::ordered_json SweepToJson(const SweepRow& s, const SweepCounts& counts) {
   return {{"id", s.id},           {"name", s.name},         {"state", std::string(protocol::Name(s.state))},
           {"total", s.total},     {"done", counts.done},    {"failed", counts.failed},
-          {"duplicates", s.duplicates}, {"created_at", s.created_at},
+          {"duplicates", s.duplicates}, {"refused_samples", s.refused_samples},
+          {"recomputed_samples", s.duplicates + s.refused_samples}, {"created_at", s.created_at},
           {"finished_at", s.finished_at}, {"message", s.message}, {"owner", s.owner}};
 }
 

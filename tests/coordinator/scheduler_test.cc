@@ -769,7 +769,7 @@ TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinis
   EXPECT_EQ(rest.size(), kJobs - 1);
   EXPECT_FALSE(JobsOf(rest).count(*doomed)) << "a quarantined job is never handed out again";
 
-  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(StoredState(id), "incomplete") << "a sweep with points missing never reads done";
   const std::string message = store_->Sweep(id)->message;
   EXPECT_NE(message.find("1 job"), std::string::npos) << message;
   EXPECT_NE(message.find("quarantined"), std::string::npos) << message;
@@ -784,7 +784,7 @@ TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinis
 
   const auto p = ProgressOf(id);
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->state, protocol::SweepState::kDone);
+  EXPECT_EQ(p->state, protocol::SweepState::kIncomplete);
   EXPECT_EQ(p->quarantined_jobs, 1u);
   EXPECT_EQ(p->message, message);
 }
@@ -1214,7 +1214,7 @@ TEST_F(SchedulerTest, LateResultsOfAQuarantinedJobAreDroppedAndItStaysReportedMi
   }
   FakeWorker good("good", transport_);
   RunWorker(good, now);
-  ASSERT_EQ(StoredState(id), "done");
+  ASSERT_EQ(StoredState(id), "incomplete");
   ASSERT_EQ(ProgressOf(id)->quarantined_jobs, 1u);
 
   const std::uint64_t dropped_before = scheduler_->counters().not_holder;
@@ -1364,6 +1364,146 @@ TEST_F(SchedulerTest, OnlyTheOwnerOrAnAdminMayCancelASweep) {
   EXPECT_TRUE(scheduler_->Cancel(mine.sweep_id, {"CN=root,OU=admin", true}, error)) << error;
   const SubmitResult hers = scheduler_->Submit(SpecText("hers"), "hers.toml", 0.0, {"CN=alice,OU=client", false});
   EXPECT_TRUE(scheduler_->Cancel(hers.sweep_id, {"CN=alice,OU=client", false}, error)) << error;
+}
+
+}  // namespace
+}  // namespace hopsweep::coordinator
+
+namespace hopsweep::coordinator {
+namespace {
+
+// 17. Incomplete sweeps and retry. -------------------------------------------------------------
+
+class RetryTest : public SchedulerTest {
+ protected:
+  // Submits a sweep (owned by `owner`) and has one job of it lost by kMaxFailures workers in a
+  // row, then a good worker runs the rest: the sweep ends incomplete. Returns the sweep id.
+  std::string IncompleteSweep(double& now, const Requester& owner = {}) {
+    const SubmitResult r = scheduler_->Submit(SpecText("retry"), "retry.toml", now, owner);
+    EXPECT_TRUE(r.ok) << r.error;
+    for (std::uint32_t attempt = 0; attempt < kMaxFailures; ++attempt) {
+      FakeWorker crasher("crasher-" + std::to_string(attempt), transport_);
+      const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
+      EXPECT_EQ(got.size(), 1u);
+      if (!got.empty()) doomed_ = got[0].job;
+      scheduler_->OnWorkerLost(crasher.id(), now);
+      now += kRoundS;
+    }
+    FakeWorker good("before-retry", transport_);
+    RunWorker(good, now);
+    scheduler_->OnWorkerLost(good.id(), now);  // gone: the jobs retried later go to the test's workers
+    EXPECT_EQ(StoredState(r.sweep_id), "incomplete");
+    return r.sweep_id;
+  }
+  std::uint64_t doomed_ = 0;
+};
+
+TEST_F(RetryTest, RetryRunsTheQuarantinedJobsAgainAndTheSweepEndsDone) {
+  double now = 0.0;
+  const std::string id = IncompleteSweep(now);
+  ASSERT_EQ(store_->Quarantined(id).size(), 1u);
+
+  std::string error;
+  EXPECT_EQ(scheduler_->Retry(id, {}, now, error), 1u) << error;
+  EXPECT_EQ(StoredState(id), "running");
+  EXPECT_TRUE(store_->Quarantined(id).empty()) << "a retried job is quarantined no more";
+  ASSERT_TRUE(ProgressOf(id));
+  EXPECT_EQ(ProgressOf(id)->quarantined_jobs, 0u);
+
+  // Its failure count starts again: kMaxFailures - 1 more losses do not quarantine it.
+  for (std::uint32_t attempt = 0; attempt + 1 < kMaxFailures; ++attempt) {
+    FakeWorker crasher("after-" + std::to_string(attempt), transport_);
+    const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].job, doomed_) << "only the quarantined job runs again";
+    scheduler_->OnWorkerLost(crasher.id(), now);
+    now += kRoundS;
+  }
+  FakeWorker good("good", transport_);
+  const std::vector<Assignment> rest = RunWorker(good, now);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest[0].job, doomed_);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Sweep(id)->message, "");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  std::size_t rows = 0;
+  EXPECT_EQ(Stored(id, &rows).size(), kTotal);
+  EXPECT_EQ(rows, kTotal) << "every point stored once";
+}
+
+TEST_F(RetryTest, AnIncompleteSweepEndedBeforeARestartIsRetriedFromTheStore) {
+  double now = 0.0;
+  const std::string id = IncompleteSweep(now);
+  Restart();
+  scheduler_->Resume(now);
+  EXPECT_FALSE(ProgressOf(id)) << "an ended sweep is not resumed";
+  std::string error;
+  EXPECT_EQ(scheduler_->Retry(id, {}, now, error), 1u) << error;
+  FakeWorker good("good", transport_);
+  const std::vector<Assignment> rest = RunWorker(good, now);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest[0].job, doomed_);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+}
+
+TEST_F(RetryTest, RetryIsRefusedForAnUnknownSweepAndOneWithNothingQuarantined) {
+  std::string error;
+  EXPECT_EQ(scheduler_->Retry("nonexistent-123abc", {}, 0.0, error), 0u);
+  EXPECT_NE(error.find("unknown sweep id nonexistent-123abc"), std::string::npos) << error;
+
+  const std::string done = SubmitOk(SpecText("complete"), 0.0);
+  FakeWorker w("w1", transport_);
+  double now = 0.0;
+  RunWorker(w, now);
+  ASSERT_EQ(StoredState(done), "done");
+  EXPECT_EQ(scheduler_->Retry(done, {}, now, error), 0u);
+  EXPECT_NE(error.find("no quarantined job"), std::string::npos) << error;
+  EXPECT_EQ(StoredState(done), "done");
+
+  // Another robot: none of its points is stored already (they would be linked, and it done).
+  const std::string cancelled = SubmitOk(SpecText("cancelled", 11.0), now);
+  ASSERT_TRUE(scheduler_->Cancel(cancelled, {}, error)) << error;
+  EXPECT_EQ(scheduler_->Retry(cancelled, {}, now, error), 0u);
+  EXPECT_NE(error.find("is cancelled"), std::string::npos) << error;
+  EXPECT_EQ(StoredState(cancelled), "cancelled");
+}
+
+// The cost of a fault, shown: a batch refused because its sender does not hold the job was
+// computed for nothing; its samples are counted per sweep (and stored with it) beside duplicates.
+TEST_F(SchedulerTest, TheSamplesOfARefusedBatchAreCountedPerSweep) {
+  const std::string id = SubmitOk(SpecText("refused"), 0.0);
+  FakeWorker holder("holder", transport_);
+  const std::vector<Assignment> got = holder.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  ResultBatchIn stranger = Answer(got[0]);
+  stranger.worker.id = "stranger";
+  scheduler_->OnResults(stranger, 0.1);
+  EXPECT_EQ(scheduler_->counters().not_holder, 1u);
+  EXPECT_EQ(scheduler_->counters().refused_samples, kJobSize);
+  ASSERT_TRUE(ProgressOf(id));
+  EXPECT_EQ(ProgressOf(id)->refused_samples, kJobSize);
+  store_->Flush();
+  EXPECT_EQ(store_->Sweep(id)->refused_samples, kJobSize);
+  scheduler_->OnResults(Answer(got[0]), 0.2);  // the holder's: stored, and a copy of it is a duplicate
+  scheduler_->OnResults(Answer(got[0]), 0.3);
+  EXPECT_EQ(ProgressOf(id)->duplicates, kJobSize);
+  EXPECT_EQ(ProgressOf(id)->refused_samples, kJobSize) << "a duplicate is not a refusal";
+  Restart();
+  scheduler_->Resume(0.4);
+  EXPECT_EQ(ProgressOf(id)->refused_samples, kJobSize) << "kept across a restart";
+}
+
+TEST_F(RetryTest, OnlyTheOwnerOrAnAdminMayRetryASweep) {
+  double now = 0.0;
+  const std::string id = IncompleteSweep(now, {"CN=alice,OU=client", false});
+  std::string error;
+  EXPECT_EQ(scheduler_->Retry(id, {"CN=mallory,OU=client", false}, now, error), 0u);
+  EXPECT_NE(error.find("only its owner or an admin may retry"), std::string::npos) << error;
+  EXPECT_EQ(StoredState(id), "incomplete");
+  EXPECT_EQ(store_->Quarantined(id).size(), 1u) << "a refused retry changes nothing";
+  EXPECT_EQ(scheduler_->Retry(id, {"CN=root,OU=admin", true}, now, error), 1u) << error;
+  EXPECT_EQ(StoredState(id), "running");
 }
 
 }  // namespace

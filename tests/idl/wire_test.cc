@@ -81,7 +81,7 @@ TEST(Wire, AReusedResultMessageCarriesOnlyTheNewBatch) {
 TEST(Wire, ControlRequestAndReplyRoundTrip) {
   for (protocol::ControlCommand c : {protocol::ControlCommand::kSubmit, protocol::ControlCommand::kCancel,
                                      protocol::ControlCommand::kList, protocol::ControlCommand::kStatus,
-                                     protocol::ControlCommand::kQuery}) {
+                                     protocol::ControlCommand::kQuery, protocol::ControlCommand::kRetry}) {
     const protocol::ControlRequest in{"client-1", "client-1-4", c, "s-1", "ehat < 6"};
     msg::ControlRequest m;
     Encode(in, m);
@@ -99,12 +99,17 @@ TEST(Wire, ControlRequestAndReplyRoundTrip) {
 
 TEST(Wire, ProgressRoundTrips) {
   const protocol::Progress in{"s-1", "paper", "CN=alice,OU=client,O=hopsweep", protocol::SweepState::kCancelled,
-                              3872, 1000, 12, 3, 1, 2, 5200.5, -1, "cancelled with 1000 of 3872 points done"};
+                              3872, 1000, 12, 3, 1, 2, 5200.5, -1, "cancelled with 1000 of 3872 points done", 4040};
   msg::Progress m;
   Encode(in, m);
   protocol::Progress out;
   ASSERT_EQ(Decode(m, out), Decoded::kOk);
   EXPECT_EQ(out, in);
+  protocol::Progress incomplete = in;  // the last state number: still in range
+  incomplete.state = protocol::SweepState::kIncomplete;
+  Encode(incomplete, m);
+  ASSERT_EQ(Decode(m, out), Decoded::kOk);
+  EXPECT_EQ(out, incomplete);
 }
 
 TEST(Wire, AnotherProtocolVersionIsRefusedUnread) {
@@ -130,7 +135,7 @@ TEST(Wire, EnumNumbersOutOfRangeAndUnpackedSamplesAreMalformed) {
   EXPECT_EQ(Decode(m, out), Decoded::kMalformed);
   msg::Progress p;
   Encode(protocol::Progress{"s-1", "x", "", protocol::SweepState::kDone, 1, 1, 0, 0, 0, 0, 0, 0, ""}, p);
-  p.state(4);  // one past kHeld
+  p.state(5);  // one past kIncomplete
   protocol::Progress progress;
   EXPECT_EQ(Decode(p, progress), Decoded::kMalformed);
 }

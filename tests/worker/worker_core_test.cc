@@ -69,6 +69,20 @@ TEST(WorkerCoreTest, AnEndedSweepsQueuedJobsAreDroppedAndLaterOnesRefused) {
   EXPECT_EQ(next->assignment.sweep_id, "b");
 }
 
+// `hopsweep retry`: a sweep that ended incomplete runs again, and its new assignments (and a
+// re-sent copy of one refused while it had ended) are taken.
+TEST(WorkerCoreTest, AReopenedSweepsAssignmentsAreTakenAgain) {
+  WorkerCore core("w1", 1, 0.0);
+  core.EndSweep("a", 1.0);
+  EXPECT_EQ(core.Admit(Job("a", 3, 4), kCoordinator), Admission::kEnded);
+  EXPECT_EQ(core.received(), 0u) << "refused, so the coordinator sends it again";
+  core.ReopenSweep("a");
+  EXPECT_FALSE(core.HasEnded("a"));
+  EXPECT_EQ(core.Admit(Job("a", 3, 4), kCoordinator), Admission::kQueued);
+  core.ReopenSweep("b");  // never ended: nothing changes
+  EXPECT_EQ(core.EndSweep("a", 2.0), 1u) << "it can end again";
+}
+
 TEST(WorkerCoreTest, RequestsNameEveryHeldJobForTheirLeases) {
   WorkerCore core("w1", 2, 0.0);
   core.Admit(Job("s", 0), kCoordinator);

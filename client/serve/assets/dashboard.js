@@ -49,6 +49,9 @@ function showProgress(root, s) {
   set('done', String(s.done));
   set('total', String(s.total));
   set('failed', String(s.failed));
+  set('recomputed', String(s.recomputed_samples));
+  set('duplicates', String(s.duplicates));
+  set('refused', String(s.refused_samples));
   set('rate', s.samples_per_s === null ? '' : `${cellText(s.samples_per_s)}/s`);
   set('eta', s.state === 'running' ? formatEta(s.eta_s) : '');
   set('source', s.source);
@@ -155,6 +158,11 @@ async function showWorkers(id) {
     }
     const rows = w.workers.map(x => [x.id, x.host, x.threads, x.samples_per_s, x.last_seen_s]);
     root.appendChild(renderTable(['worker', 'host', 'threads', 'samples/s', 'last seen (s ago)'], rows));
+    if (w.ignored_messages) {
+      const causes = Object.entries(w.ignored_messages).map(([cause, n]) => `${cause} ${n}`).join(', ');
+      root.appendChild(el('p', `results and messages the coordinator refused or dropped since it started: ${causes}`,
+                          {class: 'note', id: 'ignored-messages'}));
+    }
   } catch (e) {
     root.textContent = '';
     root.appendChild(el('p', `per-worker status not available: ${e.message}`, {class: 'note'}));

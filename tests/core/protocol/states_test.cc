@@ -13,7 +13,9 @@ TEST(SweepStateTest, NamesRoundTripAndAreTheStoredOnes) {
   EXPECT_EQ(Name(SweepState::kDone), "done");
   EXPECT_EQ(Name(SweepState::kCancelled), "cancelled");
   EXPECT_EQ(Name(SweepState::kHeld), "held");
-  for (SweepState s : {SweepState::kRunning, SweepState::kDone, SweepState::kCancelled, SweepState::kHeld}) {
+  EXPECT_EQ(Name(SweepState::kIncomplete), "incomplete");
+  for (SweepState s : {SweepState::kRunning, SweepState::kDone, SweepState::kCancelled, SweepState::kHeld,
+                       SweepState::kIncomplete}) {
     EXPECT_EQ(ParseSweepState(Name(s)), s);
   }
   EXPECT_FALSE(ParseSweepState("paused").has_value());
@@ -21,14 +23,16 @@ TEST(SweepStateTest, NamesRoundTripAndAreTheStoredOnes) {
   EXPECT_TRUE(HasEnded(SweepState::kDone));
   EXPECT_TRUE(HasEnded(SweepState::kCancelled));
   EXPECT_TRUE(HasEnded(SweepState::kHeld)) << "workers drop a held sweep's jobs";
+  EXPECT_TRUE(HasEnded(SweepState::kIncomplete)) << "until retried, nothing of it is scheduled";
 }
 
 TEST(ControlCommandTest, NamesRoundTrip) {
   for (ControlCommand c : {ControlCommand::kSubmit, ControlCommand::kCancel, ControlCommand::kList,
-                           ControlCommand::kStatus, ControlCommand::kQuery}) {
+                           ControlCommand::kStatus, ControlCommand::kQuery, ControlCommand::kRetry}) {
     EXPECT_EQ(ParseControlCommand(Name(c)), c);
   }
   EXPECT_EQ(Name(ControlCommand::kSubmit), "submit");
+  EXPECT_EQ(Name(ControlCommand::kRetry), "retry");
   EXPECT_FALSE(ParseControlCommand("frobnicate").has_value());
 }
 

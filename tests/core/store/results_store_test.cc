@@ -335,6 +335,66 @@ TEST_F(ResultsStoreTest, QuarantineRoundTrip) {
   EXPECT_EQ(jobs[1].crashes, 4u);
   EXPECT_EQ(jobs[1].error, "worker crashed again");
   EXPECT_TRUE(store.Quarantined("t").empty());
+  // A job whose points arrived after all, or that is retried, is quarantined no more.
+  store.Unquarantine("s", 1);
+  jobs = store.Quarantined("s");
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].job, 3u);
+  store.Quarantine("t", {0, 3, "lost"});
+  store.Unquarantine("s");
+  EXPECT_TRUE(store.Quarantined("s").empty());
+  EXPECT_EQ(store.Quarantined("t").size(), 1u) << "only the sweep named";
+}
+
+TEST_F(ResultsStoreTest, RefusedSamplesAreCountedPerSweepBesideDuplicates) {
+  ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+  store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
+  store.CreateSweep(MakeSweep("t", fig3_, 2000.0));
+  store.AddRefusedSamples("s", 2020);
+  store.AddRefusedSamples("s", 5);
+  store.AddDuplicates("s", 7);
+  store.Flush();
+  EXPECT_EQ(store.Sweep("s")->refused_samples, 2025u);
+  EXPECT_EQ(store.Sweep("s")->duplicates, 7u);
+  EXPECT_EQ(store.Sweep("t")->refused_samples, 0u);
+}
+
+// A file written before the sweeps table had refused_samples opens for reading (the count reads
+// as 0) and for writing (the column is added, counts start at 0); nothing else changes.
+TEST_F(ResultsStoreTest, ADatabaseFromBeforeRefusedSamplesOpensForReadingAndWriting) {
+  {
+    ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+    store.CreateSweep(MakeSweep("old", fig3_, 1000.0));
+    store.SetState("old", protocol::SweepState::kDone, "");
+  }
+  {
+    Database db(DbPath(), Database::Mode::kReadWrite);
+    db.Execute("ALTER TABLE sweeps DROP COLUMN refused_samples");  // as that build wrote it
+  }
+  {
+    ResultsStore reader(DbPath(), ResultsStore::Access::kRead);
+    const std::optional<SweepRow> row = reader.Sweep("old");
+    ASSERT_TRUE(row);
+    EXPECT_EQ(row->state, protocol::SweepState::kDone);
+    EXPECT_EQ(row->refused_samples, 0u);
+    EXPECT_EQ(reader.Sweeps().size(), 1u);
+  }
+  ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+  EXPECT_EQ(store.Sweep("old")->name, fig3_.name);
+  store.AddRefusedSamples("old", 3);
+  store.Flush();
+  EXPECT_EQ(store.Sweep("old")->refused_samples, 3u);
+}
+
+TEST_F(ResultsStoreTest, AnIncompleteSweepsStateIsStoredByName) {
+  ResultsStore store(DbPath(), ResultsStore::Access::kWrite);
+  store.CreateSweep(MakeSweep("s", fig3_, 1000.0));
+  store.SetState("s", protocol::SweepState::kIncomplete, "1 job(s) quarantined");
+  EXPECT_EQ(store.Sweep("s")->state, protocol::SweepState::kIncomplete);
+  Database db(DbPath(), Database::Mode::kReadOnly);
+  Statement st = db.Prepare("SELECT state FROM sweeps WHERE id = 's'");
+  ASSERT_TRUE(st.Step());
+  EXPECT_EQ(st.Text(0), "incomplete");
 }
 
 // ---------------------------------------------------------------------------------------------

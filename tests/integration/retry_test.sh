@@ -1,0 +1,68 @@
+# A sweep with a quarantined job never reads done: it ends `incomplete` everywhere a state shows
+# (database, status, list, watch's exit code 3); `hopsweep retry` runs the job again, after a
+# coordinator restart too, and the sweep ends done with every point stored once. The poison job
+# is a worker that dies on the one job it takes (hopsweep_inject take-and-crash): to the
+# coordinator, a job that crashes every worker that runs it.
+source "$(dirname "$0")/lib.sh"
+: "${HOPSWEEP_INJECT:?path of hopsweep_inject}"
+db="$WORK/results.db"
+# 4 theta0 lines of 11 points: 4 jobs of one line each (a small sweep is cut into lines).
+printf 'name = "poisoned"\nmodel = "slip"\n[robot]\nh = [0.55, 0.6, 0.65, 0.7]\ntheta0 = { from = 10.0, to = 20.0, step = 1.0 }\n' \
+  >"$WORK/spec.toml"
+total=44
+start_coordinator "$db"; coordinator=$COORDINATOR_PID
+id=$("$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "submit failed"
+
+# One poisoned worker at a time, each holding only the job it took, until the coordinator
+# quarantines that job (after --max-failures, 3, today; fewer rounds under a rule that needs
+# less evidence). The loss is counted once the worker is gone from the coordinator's list.
+sweep_field() { "$HOPSWEEP" status "$id" --json --timeout 20 | python3 -c "import json,sys; print(json.load(sys.stdin)$1)"; }
+quarantined() { [ "$(sweep_field '["sweeps"][0]["quarantined_jobs"]')" -ge 1 ]; }
+no_worker() { [ "$(sweep_field '["workers_alive"]')" = 0 ]; }
+for round in 1 2 3 4 5 6; do
+  quarantined && break
+  "$HOPSWEEP_INJECT" take-and-crash "poison-$round" >>"$WORK/poison.log" 2>&1 || fail "round $round: $(tail -1 "$WORK/poison.log")"
+  wait_until 30 no_worker
+done
+quarantined || fail "six workers died on the job and it is not quarantined"
+poisoned=$(grep -o "took job [0-9]*" "$WORK/poison.log" | sort -u)
+[ "$(echo "$poisoned" | wc -l)" = 1 ] || fail "the poisoned workers took different jobs: $poisoned"
+pass "a job that killed every worker that took it is quarantined ($(grep -c took "$WORK/poison.log") rounds, $poisoned)"
+
+start_worker w1; worker=$WORKER_PID
+is_incomplete() { [ "$(sweep_state "$db" "$id")" = incomplete ]; }
+wait_until 60 is_incomplete
+[ "$(done_points "$db" "$id")" = $((total - 11)) ] || fail "$(done_points "$db" "$id") points stored, expected $((total - 11))"
+set +e
+"$HOPSWEEP" watch "$id" --timeout 20 >"$WORK/watch.out" 2>"$WORK/watch.log"; code=$?
+set -e
+[ "$code" = 3 ] || fail "watch of an incomplete sweep exited $code: $(cat "$WORK/watch.out" "$WORK/watch.log")"
+grep -q "$id incomplete: $((total - 11))/$total points" "$WORK/watch.out" || fail "watch end: $(cat "$WORK/watch.out")"
+"$HOPSWEEP" status "$id" --timeout 20 | grep -q "^$id  *poisoned  *incomplete " || fail "status: $("$HOPSWEEP" status "$id" --timeout 20)"
+"$HOPSWEEP" list --format csv --timeout 20 | grep -q "^$id,poisoned,incomplete,$total,$((total - 11))," ||
+  fail "list: $("$HOPSWEEP" list --format csv --timeout 20)"
+"$HOPSWEEP" list --db "$db" --format csv | grep -q "^$id,poisoned,incomplete," || fail "list --db: $("$HOPSWEEP" list --db "$db" --format csv)"
+message=$(sql "$db" "SELECT message FROM sweeps WHERE id = '$id'")
+echo "$message" | grep -q "1 job(s) quarantined .*hopsweep retry $id" || fail "message: $message"
+pass "the sweep ends incomplete: database, status, list, and watch exits 3 ($message)"
+
+# A restart in between: the retry reads the ended sweep back from the database.
+kill -TERM "$coordinator"; wait "$coordinator" || true
+start_coordinator "$db"; coordinator=$COORDINATOR_PID
+"$HOPSWEEP" retry "$id" --timeout 20 >"$WORK/retry.out" 2>&1 || fail "retry failed: $(cat "$WORK/retry.out")"
+grep -q "retrying 1 quarantined job(s) of $id" "$WORK/retry.out" || fail "retry: $(cat "$WORK/retry.out")"
+wait_until 60 is_done "$db" "$id"
+"$HOPSWEEP" watch "$id" --timeout 20 >"$WORK/watch2.out" 2>"$WORK/watch2.log" ||
+  fail "watch of the retried sweep exited $?: $(cat "$WORK/watch2.out" "$WORK/watch2.log")"
+grep -q "$id done: $total/$total points" "$WORK/watch2.out" || fail "watch end: $(cat "$WORK/watch2.out")"
+check_exactly_once "$db" "$id" "$total"
+[ "$(sql "$db" "SELECT count(*) FROM quarantine WHERE sweep_id = '$id'")" = 0 ] || fail "the job is still listed as quarantined"
+[ -z "$(sql "$db" "SELECT message FROM sweeps WHERE id = '$id'")" ] || fail "a done sweep keeps a message"
+kill -0 "$worker" || fail "the worker died"
+pass "retry (after a coordinator restart) completes it: done, watch exits 0, every point stored once"
+
+if out=$("$HOPSWEEP" retry "$id" --timeout 20 2>&1); then fail "a second retry succeeded: $out"; fi
+echo "$out" | grep -q "^hopsweep: error: sweep $id has no quarantined job to retry" || fail "second retry: $out"
+if out=$("$HOPSWEEP" retry no-such-id --timeout 20 2>&1); then fail "retry of an unknown sweep succeeded"; fi
+echo "$out" | grep -q "^hopsweep: error: unknown sweep id no-such-id" || fail "unknown retry: $out"
+pass "retry of a sweep with nothing to retry, or of an unknown one, is a clear error"
