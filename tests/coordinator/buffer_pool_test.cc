@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <set>
 #include <thread>
 
 // The pool hands back what it was given, whole, keeps no more than its capacity, and keeps a
@@ -41,21 +45,42 @@ TEST(BufferPoolTest, KeepsAtMostItsCapacityAndDropsEmptyAndOutsizedBuffers) {
 }
 
 TEST(BufferPoolTest, OneThreadGivesBackWhileAnotherTakes) {
-  // The loop gives back, the listener takes: every buffer taken is one that was given, whole.
+  // The loop gives back, the listener takes: every buffer taken is one that was given, whole,
+  // and none is handed out twice. Each given buffer carries its serial number in every byte
+  // group, so a torn or repeated hand-over shows.
   BufferPool pool(8, 1 << 20);
-  constexpr int kBuffers = 2000;
+  constexpr std::size_t kWanted = 200;  // buffers the taker must get while the giver gives
+  constexpr std::size_t kBytes = 128;
+  std::atomic<bool> stop{false};
   std::thread giver([&] {
-    for (int i = 0; i < kBuffers; ++i) pool.GiveBack(std::vector<std::uint8_t>(128, 1));
+    for (std::uint32_t serial = 0; !stop.load(); ++serial) {
+      std::vector<std::uint8_t> b(kBytes);
+      for (std::size_t i = 0; i < kBytes; i += 4) std::memcpy(b.data() + i, &serial, 4);
+      pool.GiveBack(std::move(b));
+    }
   });
-  int taken = 0;
-  for (int i = 0; i < 20 * kBuffers && taken < kBuffers / 100; ++i) {
+  std::set<std::uint32_t> serials;
+  // Far above what 200 hand-overs take even on a loaded machine (microseconds each).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (serials.size() < kWanted && std::chrono::steady_clock::now() < deadline) {
     std::vector<std::uint8_t> b = pool.Take();
-    if (b.empty()) continue;
-    ASSERT_EQ(b.size(), 128u);
-    ASSERT_EQ(b.front(), 1);
-    ++taken;
+    if (b.empty()) {
+      std::this_thread::yield();
+      continue;
+    }
+    ASSERT_GE(b.size(), kBytes);
+    std::uint32_t serial = 0;
+    std::memcpy(&serial, b.data(), 4);
+    for (std::size_t i = 4; i < kBytes; i += 4) {
+      std::uint32_t again = 0;
+      std::memcpy(&again, b.data() + i, 4);
+      ASSERT_EQ(again, serial) << "a buffer came back torn";
+    }
+    ASSERT_TRUE(serials.insert(serial).second) << "buffer " << serial << " was handed out twice";
   }
+  stop = true;
   giver.join();
+  EXPECT_EQ(serials.size(), kWanted) << "the taker got too few of the buffers given meanwhile";
   EXPECT_LE(pool.kept(), 8u);
 }
 

@@ -27,5 +27,9 @@ echo "restart waste: $dups duplicate results, $reissued jobs reissued, $adopted 
 [ "$dups" -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
   fail "restart cost more than one job per worker thread: $dups duplicates, $reissued reissued jobs"
 pass "restart waste within one job per worker thread: $dups duplicate results, $reissued jobs reissued"
+# What keeps the waste that low: each worker still held a job (running, its results waiting for a
+# coordinator, or queued) and the restarted coordinator adopted it instead of handing it out again.
+[ "$adopted" -ge 1 ] || fail "the restarted coordinator adopted none of the jobs the workers held (adopted_jobs $adopted)"
+pass "the restarted coordinator adopted $adopted job(s) the workers held"
 kill -0 "${PIDS[1]}" && kill -0 "${PIDS[2]}" || fail "a worker died with the coordinator"
 pass "workers survived the coordinator restart"

@@ -3,7 +3,27 @@
 source "$(dirname "$0")/lib.sh"
 db="$WORK/results.db"
 start_coordinator "$db"; coordinator=$COORDINATOR_PID
+
+# A stranger's well-formed result for point 0, at its exact grid angle, sent before any worker
+# holds the job: only the holder check stands between it and the store. The stored point 0 must
+# be the worker's, i.e. what `hopsweep sample` computes at its parameters.
+printf 'name = "forged"\nmodel = "slip"\n[robot]\nh = 0.65\ntheta0 = { from = 10.0, to = 20.0, step = 1.0 }\n' >"$WORK/forged.toml"
+forged=$("$HOPSWEEP" submit "$WORK/forged.toml" --timeout 20) || fail "submit failed"
+"$HOPSWEEP_INJECT" forge-point0 "$forged" "$WORK/forged.toml" >"$WORK/forge.out" 2>&1 || fail "forge failed: $(cat "$WORK/forge.out")"
 start_worker w1; worker=$WORKER_PID
+wait_until 60 is_done "$db" "$forged"
+check_exactly_once "$db" "$forged" 11
+IFS='|' read -r m k L b h theta stored < <(rows "$db" "SELECT m, k, L, b, h, theta0_deg, ehat FROM sample_rows
+                                                       WHERE sweep_id = '$forged' AND idx = 0")
+direct=$("$HOPSWEEP" sample --model slip --m "$m" --k "$k" --L "$L" --b "$b" --h "$h" --theta0 "$theta" --json |
+         python3 -c 'import json, sys; print(json.load(sys.stdin)["ehat"])')
+# Both solve the same gait to the gait solver's tolerance (the worker's line starts cold at point
+# 0 as sample does), so they agree far inside 1e-6 relative; the forgery's e_hat is 1.0.
+python3 -c "import sys; sys.exit(not abs($stored - $direct) <= 1e-6 * abs($direct))" ||
+  fail "point 0 stored with e_hat $stored, hopsweep sample computes $direct: the forged result replaced it"
+[ "$(status_counter "$(coordinator_status)" not_holder)" -ge 1 ] || fail "the forged result was not counted as not_holder"
+pass "a stranger's result for point 0 was refused: stored e_hat $stored = hopsweep sample's $direct"
+
 id=$("$HOPSWEEP" submit "$HOPSWEEP_SOURCE_DIR/examples/paper-fig6.toml" --timeout 20) || fail "submit failed"
 "$HOPSWEEP_INJECT" coordinator "$id" >"$WORK/inject.out" 2>&1 || fail "injector failed: $(cat "$WORK/inject.out")"
 grep -q "reply r1 ok=0 error=unknown command 'frobnicate'" "$WORK/inject.out" || fail "no error reply to a bad command"
