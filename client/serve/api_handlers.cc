@@ -213,7 +213,8 @@ HttpReply Workers(ServeContext& cx, const std::string& id) {
   const WorkersView w = cx.live->Workers();
   return Json({{"available", w.available}, {"reason", w.reason}, {"workers", w.workers},
                {"workers_alive", w.workers_alive ? ordered_json(*w.workers_alive) : ordered_json()},
-               {"ignored_messages", w.ignored_messages}, {"fetched_at", w.fetched_at_s}});
+               {"ignored_messages", w.ignored_messages.is_object() ? ordered_json(w.ignored_messages) : ordered_json()},
+               {"fetched_at", w.fetched_at_s}});
 }
 
 LiveLink& RequireLive(ServeContext& cx) {

@@ -56,6 +56,8 @@ class DashboardTest : public ::testing::Test {
       std::vector<store::RecordedSample> samples;
       for (std::uint64_t i = 0; i < spec.total_points; ++i) samples.push_back(Sample(spec, i));
       store.Record(kSweepId, {"w1", "host-a", "test"}, samples);
+      store.AddDuplicates(kSweepId, 3);
+      store.AddRefusedSamples(kSweepId, 11);  // a refused batch of one job
     }
     pool_ = std::make_unique<StorePool>(db_, 4);
     progress_ = std::make_unique<DatabaseProgress>(*pool_, board_, 0.05);
@@ -140,6 +142,11 @@ TEST_F(DashboardTest, SweepsListHasTheIssuesFieldsWithCounts) {
   EXPECT_EQ(list[0]["done"], 44);
   EXPECT_EQ(list[0]["failed"], 0);
   EXPECT_EQ(list[0]["progress_source"], "database");
+  // The cost of faults: samples computed more than once, stored duplicates + refused batches'.
+  EXPECT_EQ(list[0]["duplicates"], 3);
+  EXPECT_EQ(list[0]["refused_samples"], 11);
+  EXPECT_EQ(list[0]["recomputed_samples"], 14);
+  EXPECT_NE(Get("/").body.find("data-f=\"recomputed\">14<"), std::string::npos) << "the list page shows it";
 }
 
 TEST_F(DashboardTest, MarkupInSpecNameAndDescriptionIsShownAsText) {
