@@ -20,13 +20,13 @@ pass "sweep resumed after a coordinator restart; nothing lost or duplicated"
 # Restart waste (issue 11): the restarted coordinator adopts the jobs the workers still hold, so
 # at most one job per worker thread is computed twice (2 threads here): duplicates stored and
 # jobs handed out again both stay within that.
-read -r dups job_size < <(sql "$db" "SELECT duplicates, job_size FROM sweeps WHERE id = '$id'" | tr "|" " ")
+read -r dups refused job_size < <(sql "$db" "SELECT duplicates, refused_samples, job_size FROM sweeps WHERE id = '$id'" | tr "|" " ")
 status=$("$HOPSWEEP" status --json --timeout 20) || fail "status after the restart"
 read -r reissued adopted < <(echo "$status" | /usr/bin/python3 -c 'import json,sys; s=json.load(sys.stdin); print(s["reissued_jobs"], s["adopted_jobs"])')
-echo "restart waste: $dups duplicate results, $reissued jobs reissued, $adopted adopted (job size $job_size, 2 worker threads)"
-[ "$dups" -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
-  fail "restart cost more than one job per worker thread: $dups duplicates, $reissued reissued jobs"
-pass "restart waste within one job per worker thread: $dups duplicate results, $reissued jobs reissued"
+echo "restart waste: $dups duplicate results, $refused samples in refused batches, $reissued jobs reissued, $adopted adopted (job size $job_size, 2 worker threads)"
+[ $((dups + refused)) -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
+  fail "restart cost more than one job per worker thread: $dups duplicates, $refused refused samples, $reissued reissued jobs"
+pass "restart waste within one job per worker thread: $dups duplicate results, $refused refused samples, $reissued jobs reissued"
 # What keeps the waste that low: each worker still held a job (running, its results waiting for a
 # coordinator, or queued) and the restarted coordinator adopted it instead of handing it out again.
 [ "$adopted" -ge 1 ] || fail "the restarted coordinator adopted none of the jobs the workers held (adopted_jobs $adopted)"
