@@ -16,6 +16,11 @@
 //                                          prints how many endpoints matched and samples came
 //   hopsweep_inject control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]
 //                                          one control request under chosen ids (inject_control.h)
+//   hopsweep_inject take-and-crash WORKER_ID
+//                                          a worker that dies on the one job it takes (a poison
+//                                          job, as the coordinator sees it)
+//   hopsweep_inject forge-point0 SWEEP_ID SPEC
+//                                          a stranger's well-formed, wrong result for point 0
 // The identity is $HOPSWEEP_IDENTITY's (none: unsecured). A writer or reader its permissions
 // refuse ends the injector with exit code 3 and a "refused locally" line.
 // Prints one line per control reply it gets back. Exits 0 when every message was delivered
@@ -38,6 +43,7 @@
 #include "core/model/sample_fields.h"
 #include "core/protocol/sample_block.h"
 #include "tests/integration/inject_control.h"
+#include "tests/integration/inject_jobs.h"
 #include "tests/integration/inject_roles.h"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -216,14 +222,14 @@ int InjectSubmit(hdds::Participant& p, const std::string& spec_path) {
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const bool one_argument = mode == "coordinator" || mode == "submit" || mode == "cancel" || mode == "results" ||
-                            mode == "progress" || mode == "listen";
-  const bool usable = (one_argument && argc == 3) || (mode == "worker" && argc == 4) || (mode == "assign" && argc == 5) ||
-                      (mode == "control" && (argc == 5 || argc == 6));
+                            mode == "progress" || mode == "listen" || mode == "take-and-crash";
+  const bool usable = (one_argument && argc == 3) || ((mode == "worker" || mode == "forge-point0") && argc == 4) ||
+                      (mode == "assign" && argc == 5) || (mode == "control" && (argc == 5 || argc == 6));
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
                  "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS | "
-                 "control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
+                 "take-and-crash WORKER_ID | forge-point0 SWEEP_ID SPEC | control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
                  argv[0]);
     return 2;
   }
@@ -239,6 +245,8 @@ int main(int argc, char** argv) {
     if (mode == "control") {
       return hopsweep::inject::InjectControl(participant, argv[2], argv[3], argv[4], argc == 6 ? argv[5] : "");
     }
+    if (mode == "take-and-crash") return hopsweep::inject::TakeAndCrash(participant, argv[2]);
+    if (mode == "forge-point0") return hopsweep::inject::ForgePointZero(participant, argv[2], argv[3]);
     return InjectSubmit(participant, argv[2]);
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());
