@@ -14,6 +14,18 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HOPSWEEP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HOPSWEEP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Working on the science core alone: core/model and its tests, with SUNDIALS, Boost and GTest the
+# only packages looked for (no DDS, SQLite, PLplot, httplib, SuiteSparse, ...).
+option(HOPSWEEP_MODEL_ONLY "Build only core/model and its unit tests" OFF)
+# The optional parts, each with the packages only it needs. Turning one off drops its programs,
+# commands and tests; a part whose needs are off is off too (the dashboard needs DDS and plots).
+include(CMakeDependentOption)
+option(HOPSWEEP_WITH_DDS "idl/, worker/, coordinator/ and the sweep commands (Fast DDS, OpenSSL)" ON)
+option(HOPSWEEP_WITH_PLOTS "Figures and the HTML report: plot, report (PLplot)" ON)
+cmake_dependent_option(HOPSWEEP_WITH_SECURITY "DDS-Security identities: certs, run --secure (OpenSSL)" ON
+  "HOPSWEEP_WITH_DDS" OFF)
+cmake_dependent_option(HOPSWEEP_WITH_DASHBOARD "hopsweep serve, the web dashboard (cpp-httplib)" ON
+  "HOPSWEEP_WITH_DDS;HOPSWEEP_WITH_PLOTS" OFF)
 
 # Warnings apply to our targets only (generated and third-party code is not held to -Werror).
 add_library(hopsweep_warnings INTERFACE)
@@ -34,11 +46,34 @@ set(HOPSWEEP_BUILD_VERSION "${PROJECT_VERSION}+${HOPSWEEP_GIT_VERSION}")
 
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)
+
+if(HOPSWEEP_MODEL_ONLY)
+  add_subdirectory(core/model)
+  if(HOPSWEEP_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
+
+# Every other package, each found once here (the folders below use the targets).
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(fastcdr REQUIRED)
-find_package(fastrtps 2.9 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+if(HOPSWEEP_WITH_DDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+  # idl/'s identities hash with libcrypto; certs/ makes the security documents with it.
+  find_package(OpenSSL REQUIRED)
+endif()
+if(HOPSWEEP_WITH_PLOTS)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+endif()
+if(HOPSWEEP_WITH_DASHBOARD)
+  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+endif()
 
 # SuiteSparse 5.12 on Debian ships neither a CMake config nor pkg-config: this is the one place
 # that finds it, as the imported target SuiteSparse::SPQR.
@@ -53,9 +88,11 @@ target_link_libraries(SuiteSparse::SPQR INTERFACE
   ${SUITESPARSE_colamd_LIBRARY} ${SUITESPARSE_suitesparseconfig_LIBRARY})
 
 add_subdirectory(core)
-add_subdirectory(idl)
-add_subdirectory(worker)
-add_subdirectory(coordinator)
+if(HOPSWEEP_WITH_DDS)
+  add_subdirectory(idl)
+  add_subdirectory(worker)
+  add_subdirectory(coordinator)
+endif()
 add_subdirectory(client)
 
 if(HOPSWEEP_BUILD_TESTS)
@@ -66,7 +103,14 @@ endif()
 # `cmake --install build` puts the three programs in bin/, the programs behind the `hopsweep`
 # front end in libexec/hopsweep/ (where it looks for them: client/cli/programs.cc), and the DDS
 # profiles and systemd units in share/hopsweep/ (deploy/systemd/*.service expect /usr/local/bin).
-install(TARGETS hopsweep hopsweep-coordinator hopsweep-worker RUNTIME DESTINATION bin)
+install(TARGETS hopsweep RUNTIME DESTINATION bin)
 install(TARGETS hopsweep_sqlite LIBRARY DESTINATION lib/hopsweep)
-install(TARGETS hopsweep-sweeps hopsweep-results hopsweep-analysis hopsweep-serve RUNTIME DESTINATION libexec/hopsweep)
-install(DIRECTORY deploy/dds deploy/systemd DESTINATION share/hopsweep)
+install(TARGETS hopsweep-results hopsweep-analysis RUNTIME DESTINATION libexec/hopsweep)
+if(HOPSWEEP_WITH_DDS)
+  install(TARGETS hopsweep-coordinator hopsweep-worker RUNTIME DESTINATION bin)
+  install(TARGETS hopsweep-sweeps RUNTIME DESTINATION libexec/hopsweep)
+  install(DIRECTORY deploy/dds deploy/systemd DESTINATION share/hopsweep)
+endif()
+if(HOPSWEEP_WITH_DASHBOARD)
+  install(TARGETS hopsweep-serve RUNTIME DESTINATION libexec/hopsweep)
+endif()

@@ -11,9 +11,15 @@
 #   hopsweep-analysis  optimum ID, errors, fit, plot, report, predict: + SQLite, SuiteSparse, PLplot
 #   hopsweep-serve     serve: the web dashboard (client/serve/) + cpp-httplib
 add_subdirectory(analysis)
-add_subdirectory(plot)
-add_subdirectory(certs)
-add_subdirectory(serve)
+if(HOPSWEEP_WITH_PLOTS)
+  add_subdirectory(plot)
+endif()
+if(HOPSWEEP_WITH_SECURITY)
+  add_subdirectory(certs)
+endif()
+if(HOPSWEEP_WITH_DASHBOARD)
+  add_subdirectory(serve)
+endif()
 
 # The runner, the command table and the output formats every program uses.
 add_library(hopsweep_cli
@@ -51,43 +57,61 @@ add_library(hopsweep_stored_commands
 target_link_libraries(hopsweep_stored_commands
   PUBLIC hopsweep_cli hopsweep_store PRIVATE hopsweep_warnings)
 
-add_library(hopsweep_sweep_commands
-  commands/certs_command.cc
-  commands/run_command.cc
-  commands/sweep_command_list.cc
-  commands/sweep_commands.cc
-  output/progress_bar.cc
-  remote/control_client.cc
-  remote/local_workers.cc
-)
-target_link_libraries(hopsweep_sweep_commands
-  PUBLIC hopsweep_cli hopsweep_stored_commands hopsweep_spec hopsweep_coordinator hopsweep_dds hopsweep_certs
-  PRIVATE hopsweep_warnings)
+if(HOPSWEEP_WITH_DDS)
+  add_library(hopsweep_sweep_commands
+    commands/run_command.cc
+    commands/sweep_command_list.cc
+    commands/sweep_commands.cc
+    output/progress_bar.cc
+    remote/control_client.cc
+    remote/local_workers.cc
+  )
+  target_link_libraries(hopsweep_sweep_commands
+    PUBLIC hopsweep_cli hopsweep_stored_commands hopsweep_spec hopsweep_coordinator hopsweep_dds
+    PRIVATE hopsweep_warnings)
+  if(HOPSWEEP_WITH_SECURITY)
+    target_sources(hopsweep_sweep_commands PRIVATE commands/certs_command.cc)
+    target_link_libraries(hopsweep_sweep_commands PUBLIC hopsweep_certs)
+  endif()
+  # `certs` and `run --secure` exist only with the security part.
+  target_compile_definitions(hopsweep_sweep_commands PRIVATE
+    HOPSWEEP_WITH_SECURITY=$<BOOL:${HOPSWEEP_WITH_SECURITY}>)
+endif()
 
 add_library(hopsweep_analysis_commands
   commands/analysis_command_list.cc
   commands/error_rows.cc
   commands/errors_command.cc
   commands/fit_command.cc
-  commands/plot_command.cc
   commands/predict_command.cc
-  commands/report_command.cc
   commands/stored_optima_command.cc
-  report/figures.cc
-  report/html.cc
-  report/report_data.cc
-  report/tables.cc
 )
 target_link_libraries(hopsweep_analysis_commands
-  PUBLIC hopsweep_core_commands hopsweep_stored_commands hopsweep_analysis hopsweep_plot
+  PUBLIC hopsweep_core_commands hopsweep_stored_commands hopsweep_analysis
   PRIVATE hopsweep_warnings)
+# `plot` and `report` exist only with the plots part.
+if(HOPSWEEP_WITH_PLOTS)
+  target_sources(hopsweep_analysis_commands PRIVATE
+    commands/plot_command.cc
+    commands/report_command.cc
+    report/figures.cc
+    report/html.cc
+    report/report_data.cc
+    report/tables.cc
+  )
+  target_link_libraries(hopsweep_analysis_commands PUBLIC hopsweep_plot)
+endif()
+target_compile_definitions(hopsweep_analysis_commands PRIVATE
+  HOPSWEEP_WITH_PLOTS=$<BOOL:${HOPSWEEP_WITH_PLOTS}>)
 
 # Every command in one process: RunCli (cli/cli.h), for tests and for programs that embed the
-# whole command line.
-add_library(hopsweep_client programs/all_commands.cc)
-target_link_libraries(hopsweep_client
-  PUBLIC hopsweep_core_commands hopsweep_sweep_commands hopsweep_analysis_commands
-  PRIVATE hopsweep_warnings)
+# whole command line (built with every part).
+if(HOPSWEEP_WITH_DDS)
+  add_library(hopsweep_client programs/all_commands.cc)
+  target_link_libraries(hopsweep_client
+    PUBLIC hopsweep_core_commands hopsweep_sweep_commands hopsweep_analysis_commands
+    PRIVATE hopsweep_warnings)
+endif()
 
 add_executable(hopsweep programs/hopsweep_main.cc)
 target_link_libraries(hopsweep PRIVATE hopsweep_core_commands hopsweep_warnings)
@@ -95,13 +119,20 @@ target_link_libraries(hopsweep PRIVATE hopsweep_core_commands hopsweep_warnings)
 # command's start (docs/benchmarks.md). The front end's libraries load no shared libstdc++
 # (toml++ is compiled into hopsweep_spec, SUNDIALS is static), so there is one runtime.
 target_link_options(hopsweep PRIVATE -static-libstdc++ -static-libgcc)
-add_executable(hopsweep-sweeps programs/sweeps_main.cc)
-target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_warnings)
 add_executable(hopsweep-analysis programs/analysis_main.cc)
 target_link_libraries(hopsweep-analysis PRIVATE hopsweep_analysis_commands hopsweep_warnings)
-# Building the front end builds the programs it hands commands to.
+# Building the front end builds the programs it hands commands to (those of the parts built; a
+# command whose program is not built says so when run).
 add_executable(hopsweep-results programs/results_main.cc)
 target_link_libraries(hopsweep-results PRIVATE hopsweep_stored_commands hopsweep_warnings)
-add_executable(hopsweep-serve programs/serve_main.cc)
-target_link_libraries(hopsweep-serve PRIVATE hopsweep_serve hopsweep_warnings)
-add_dependencies(hopsweep hopsweep-sweeps hopsweep-results hopsweep-analysis hopsweep-serve)
+add_dependencies(hopsweep hopsweep-results hopsweep-analysis)
+if(HOPSWEEP_WITH_DDS)
+  add_executable(hopsweep-sweeps programs/sweeps_main.cc)
+  target_link_libraries(hopsweep-sweeps PRIVATE hopsweep_sweep_commands hopsweep_warnings)
+  add_dependencies(hopsweep hopsweep-sweeps)
+endif()
+if(HOPSWEEP_WITH_DASHBOARD)
+  add_executable(hopsweep-serve programs/serve_main.cc)
+  target_link_libraries(hopsweep-serve PRIVATE hopsweep_serve hopsweep_warnings)
+  add_dependencies(hopsweep hopsweep-serve)
+endif()

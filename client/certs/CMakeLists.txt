@@ -1,6 +1,5 @@
 # hopsweep_certs: the CAs and identity folders of a secured domain (`hopsweep certs`: client/commands/certs_command.cc, and the
 # throw-away identities of `hopsweep run --secure`), made with OpenSSL's library.
-find_package(OpenSSL REQUIRED)
 add_library(hopsweep_certs
   authority.cc
   documents.cc

@@ -5,14 +5,16 @@
 namespace hopsweep::client {
 
 std::span<const CommandDef> AnalysisCommands() {
-  static constexpr std::array<CommandDef, 6> kCommands = {{
-      {"optimum", [](CLI::App& sub) { return AddOptimum(sub, &RunStoredOptima); }},
-      {"errors", &AddErrors},
-      {"fit", &AddFit},
-      {"plot", &AddPlot},
-      {"report", &AddReport},
-      {"predict", &AddPredict},
-  }};
+  static constexpr std::array kCommands = {
+      CommandDef{"optimum", [](CLI::App& sub) { return AddOptimum(sub, &RunStoredOptima); }},
+      CommandDef{"errors", &AddErrors},
+      CommandDef{"fit", &AddFit},
+#if HOPSWEEP_WITH_PLOTS
+      CommandDef{"plot", &AddPlot},
+      CommandDef{"report", &AddReport},
+#endif
+      CommandDef{"predict", &AddPredict},
+  };
   return kCommands;
 }
 

@@ -8,7 +8,9 @@
 #include <thread>
 #include <unistd.h>
 
+#if HOPSWEEP_WITH_SECURITY
 #include "client/certs/throwaway.h"
+#endif
 #include "client/cli/command_error.h"
 #include "client/commands/sweep_commands.h"
 #include "client/output/progress_bar.h"
@@ -77,12 +79,20 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   coordinator::CoordinatorOptions options;
   options.db_path = c.db;
   // Never $HOPSWEEP_IDENTITY: that is the user's identity on a shared domain, not this run's.
+  std::vector<std::string> worker_identities(c.workers, dds::kNoIdentity);
+  std::string coordinator_identity = dds::kNoIdentity;
+#if HOPSWEEP_WITH_SECURITY
   std::optional<certs::ThrowawayIdentities> identities;
-  if (c.secure) identities.emplace(c.workers);
-  std::vector<std::string> worker_identities;
-  for (int i = 0; i < c.workers; ++i) worker_identities.push_back(c.secure ? identities->worker(i) : dds::kNoIdentity);
+  if (c.secure) {
+    identities.emplace(c.workers);
+    for (int i = 0; i < c.workers; ++i) worker_identities[i] = identities->worker(i);
+    coordinator_identity = identities->coordinator();
+  }
+#else
+  if (c.secure) throw CommandError("run --secure: this hopsweep is built without HOPSWEEP_WITH_SECURITY");
+#endif
   options.dds = {c.dds.profile, c.dds.domain >= 0 ? c.dds.domain : PrivateDomain(), "hopsweep_participant",
-                 c.secure ? identities->coordinator() : dds::kNoIdentity};
+                 coordinator_identity};
   options.scheduler.limits.max_points = c.max_points;
   options.scheduler.lease_ms = static_cast<std::uint32_t>(c.lease_s * 1000);
   const auto started = std::chrono::steady_clock::now();

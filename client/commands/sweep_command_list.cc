@@ -5,16 +5,18 @@
 namespace hopsweep::client {
 
 std::span<const CommandDef> SweepCommands() {
-  static constexpr std::array<CommandDef, 8> kCommands = {{
-      {"submit", &AddSubmit},
-      {"watch", &AddWatch},
-      {"status", &AddStatus},
-      {"list", &AddList},
-      {"cancel", &AddCancel},
-      {"query", &AddQuery},
-      {"run", &AddRun},
-      {"certs", &AddCerts},
-  }};
+  static constexpr std::array kCommands = {
+      CommandDef{"submit", &AddSubmit},
+      CommandDef{"watch", &AddWatch},
+      CommandDef{"status", &AddStatus},
+      CommandDef{"list", &AddList},
+      CommandDef{"cancel", &AddCancel},
+      CommandDef{"query", &AddQuery},
+      CommandDef{"run", &AddRun},
+#if HOPSWEEP_WITH_SECURITY
+      CommandDef{"certs", &AddCerts},
+#endif
+  };
   return kCommands;
 }
 

@@ -2,8 +2,6 @@
 # in-process with PLplot (Debian libplplot-dev, cairo driver) to PNG or SVG files; the builders
 # (curves, cell_heatmaps, fit_heatmaps) make those structs from cell optima, samples and fit
 # files. Nothing here parses flags; sweep_data.cc is the one reader of a database.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 add_library(hopsweep_plot
   cell_heatmaps.cc
   curves.cc

@@ -1,9 +1,7 @@
 # hopsweep_serve: `hopsweep serve`, the live web dashboard (docs/dashboard.md) on cpp-httplib
 # (Debian libcpp-httplib-dev). Its JS and CSS live in assets/ and are compiled in at build time
 # (embed_assets.cmake writes serve_assets.cc into the build tree; never committed).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-find_package(tomlplusplus REQUIRED)
+# (cpp-httplib and toml++ are found by the top-level CMakeLists.txt.)
 
 set(HOPSWEEP_SERVE_ASSETS
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css

@@ -25,7 +25,8 @@ env BENCH_REPS="${BENCH_REPS:-3}" BENCH_RTOL="${BENCH_RTOL-1e-10}" BENCH_LARGE="
 set -euo pipefail
 build=$1 src=$2 work=$3
 ip link set lo up
-export HOPSWEEP_DOMAIN=31
+source "$src/tests/dds_domain.sh"
+export HOPSWEEP_DOMAIN=$(dds_domain bench.e2e)
 hopsweep=$build/client/hopsweep coordinator=$build/coordinator/hopsweep-coordinator worker=$build/worker/hopsweep-worker
 started=()
 cleanup() { for p in "${started[@]}"; do kill -9 "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }  # SIGKILL: a worker told to stop (SIGTERM) would wait up to 30 s for the coordinator it lost

@@ -15,8 +15,9 @@
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 src=$(cd "$(dirname "$0")/../.." && pwd)
+source "$src/tests/dds_domain.sh"
 export HOPSWEEP=$build/client/hopsweep HOPSWEEP_COORDINATOR=$build/coordinator/hopsweep-coordinator \
-  HOPSWEEP_WORKER=$build/worker/hopsweep-worker HOPSWEEP_SOURCE_DIR=$src HOPSWEEP_DOMAIN=33
+  HOPSWEEP_WORKER=$build/worker/hopsweep-worker HOPSWEEP_SOURCE_DIR=$src HOPSWEEP_DOMAIN=$(dds_domain bench.secure)
 reps=${BENCH_REPS:-5}
 exec unshare -n bash -s "$reps" <<'INNER'
 set -euo pipefail

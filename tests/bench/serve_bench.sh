@@ -21,7 +21,8 @@ env BENCH_REPS="${BENCH_REPS:-15}" BENCH_PAGE_LOADS="${BENCH_PAGE_LOADS:-7}" \
 set -euo pipefail
 build=$1 src=$2 work=$3 db=$4
 ip link set lo up
-export HOPSWEEP_DOMAIN=33
+source "$src/tests/dds_domain.sh"
+export HOPSWEEP_DOMAIN=$(dds_domain bench.serve)
 hopsweep=$build/client/hopsweep
 started=()
 cleanup() { for p in "${started[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
@@ -31,7 +32,7 @@ median() { sort -g | awk '{v[NR] = $1} END {m = (NR % 2) ? v[(NR + 1) / 2] : (v[
 make_db() {  # make_db SPEC DB: the sweep, run once
   mkdir -p "$(dirname "$2")"
   echo "making $2 from $1 (once)"
-  HOPSWEEP_WORKER_BIN=$build/worker/hopsweep-worker "$hopsweep" run "$1" --workers 2 --db "$2" --domain 35 >"$work/run.log" 2>&1
+  HOPSWEEP_WORKER_BIN=$build/worker/hopsweep-worker "$hopsweep" run "$1" --workers 2 --db "$2" --domain $((HOPSWEEP_DOMAIN + 1)) >"$work/run.log" 2>&1
 }
 [ -f "$db" ] || make_db "$src/tests/bench/serve-bench.toml" "$db"
 small=${db%.db}-1e5.db  # the same 10^4 cells with 10 angles each: 10^5 points

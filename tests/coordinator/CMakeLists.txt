@@ -1,0 +1,2 @@
+hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
+hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)

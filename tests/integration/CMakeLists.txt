@@ -1,0 +1,66 @@
+# Integration and fault tests: real processes, real DDS, a real database, each in a private
+# network namespace (needs root, as on CI) and on a DDS domain of its own, assigned in
+# tests/dds_domains.txt (with the benchmark scripts'); this file reads it and refuses a domain
+# given twice or a neighbour's domain + 1 (each test also uses domain + 1).
+file(STRINGS ${PROJECT_SOURCE_DIR}/tests/dds_domains.txt HOPSWEEP_DOMAIN_LINES REGEX "^[a-z]")
+set(HOPSWEEP_DOMAINS_TAKEN)
+foreach(line IN LISTS HOPSWEEP_DOMAIN_LINES)
+  string(REGEX MATCH "^([a-z0-9_.]+)[ \t]+([0-9]+)" _ "${line}")
+  set(domain ${CMAKE_MATCH_2})
+  math(EXPR next "${domain} + 1")
+  if("${domain}" IN_LIST HOPSWEEP_DOMAINS_TAKEN OR "${next}" IN_LIST HOPSWEEP_DOMAINS_TAKEN)
+    message(FATAL_ERROR "tests/dds_domains.txt: ${CMAKE_MATCH_1}'s domain ${domain} (or ${next}) is taken")
+  endif()
+  list(APPEND HOPSWEEP_DOMAINS_TAKEN ${domain} ${next})
+  set(HOPSWEEP_DOMAIN_${CMAKE_MATCH_1} ${domain})
+endforeach()
+
+set(HOPSWEEP_IT_ENV
+  HOPSWEEP=$<TARGET_FILE:hopsweep>
+  HOPSWEEP_COORDINATOR=$<TARGET_FILE:hopsweep-coordinator>
+  HOPSWEEP_WORKER=$<TARGET_FILE:hopsweep-worker>
+  HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
+  HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
+  HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
+  HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+add_executable(hopsweep_inject inject.cc inject_roles.cc)
+target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
+add_executable(hopsweep_unchecked_coordinator unchecked_coordinator.cc)
+target_link_libraries(hopsweep_unchecked_coordinator PRIVATE hopsweep_coordinator hopsweep_warnings)
+
+# hopsweep_add_integration_test(NAME LABELS ...): NAME_test.sh in a private network namespace.
+function(hopsweep_add_integration_test name)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
+  add_test(NAME integration.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in-netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.sh)
+  set_tests_properties(integration.${name} PROPERTIES
+    ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${HOPSWEEP_DOMAIN_${name}}" TIMEOUT 600
+    LABELS "integration;${ARG_LABELS}")
+endfunction()
+hopsweep_add_integration_test(run)
+hopsweep_add_integration_test(kill_worker LABELS fault)
+hopsweep_add_integration_test(kill_coordinator LABELS fault)
+hopsweep_add_integration_test(pause_worker LABELS fault)
+hopsweep_add_integration_test(bad_spec)
+hopsweep_add_integration_test(malformed LABELS fault)
+hopsweep_add_integration_test(client)
+hopsweep_add_integration_test(multihost)
+hopsweep_add_integration_test(disk_full LABELS fault)
+hopsweep_add_integration_test(secure_multihost LABELS security)
+hopsweep_add_integration_test(secure_roles LABELS security)
+hopsweep_add_integration_test(secure_intruders LABELS security)
+hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
+hopsweep_add_integration_test(serve LABELS browser)
+hopsweep_add_integration_test(stability)
+
+# Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons
+# cannot run inside `unshare -n` (/work/shared/TOOLCHAIN.md), so this one runs in the machine's
+# own network namespace: the daemons bind to 127.0.0.1 only, and every hopsweep process keeps
+# to the loopback-only profile on a DDS domain of this test (and domain + 1 for its fault-free
+# run). Exit code 77 (Slurm cannot run here, with the reason printed) counts as skipped.
+add_test(NAME integration.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(integration.slurm PROPERTIES
+  ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${HOPSWEEP_DOMAIN_slurm}" TIMEOUT 900 SKIP_RETURN_CODE 77
+  LABELS "integration;slurm")

@@ -1,0 +1,2 @@
+hopsweep_add_test(worker/job_runner LIBS hopsweep_worker)
+hopsweep_add_test(worker/worker_core LIBS hopsweep_worker)
