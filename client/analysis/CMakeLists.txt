@@ -5,10 +5,11 @@ add_library(hopsweep_analysis
   cell_optima.cc
   error_table.cc
   fit_file.cc
+  fit_run.cc
   fits.cc
   least_squares.cc
   surface_fit.cc
 )
 target_include_directories(hopsweep_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_analysis
-  PUBLIC hopsweep_store Eigen3::Eigen SuiteSparse::SPQR PRIVATE hopsweep_warnings)
+  PUBLIC hopsweep_store hopsweep_output Eigen3::Eigen SuiteSparse::SPQR PRIVATE hopsweep_warnings)

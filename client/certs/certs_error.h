@@ -1,13 +1,13 @@
 #pragma once
 
-#include "client/cli/command_error.h"
+#include "core/model/user_error.h"
 
 namespace hopsweep::certs {
 
 // A CA folder or identity that cannot be made as asked: printed as one "hopsweep: error:" line.
-class CertsError : public client::CommandError {
+class CertsError : public UserError {
  public:
-  using client::CommandError::CommandError;
+  using UserError::UserError;
 };
 
 }  // namespace hopsweep::certs

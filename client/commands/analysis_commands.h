@@ -8,7 +8,6 @@
 
 #include "client/analysis/cell_optima.h"
 #include "client/analysis/fit_file.h"
-#include "client/analysis/surface_fit.h"
 #include "client/cli/command_list.h"
 #include "client/commands/core_commands.h"
 #include "core/model/params.h"
@@ -48,14 +47,6 @@ int RunFit(const AnalysisCommand& command, std::ostream& out);
 // RunErrors and RunFit on the sweep's optima already loaded (LoadOptima's, not empty).
 int RunErrors(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima, std::ostream& out);
 int RunFit(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima, std::ostream& out);
-
-// `fit --model surface` on optima already loaded: the fit and the file it writes (not written
-// here). Throws CommandError when the cells cannot determine a surface.
-struct SurfaceFitRun {
-  analysis::SurfaceFit fit;
-  analysis::FitFile file;
-};
-SurfaceFitRun FitSurface(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima);
 
 // hopsweep plot ID KIND: one figure of a stored sweep (or of a fit file) to a .png or .svg file;
 // kinds and options in docs/plots.md. Nothing is written when the input is rejected.

@@ -2,7 +2,7 @@
 
 #include "client/analysis/error_table.h"
 #include "client/commands/analysis_commands.h"
-#include "client/commands/error_rows.h"
+#include "client/report/error_rows.h"
 #include "client/commands/stored_sweep.h"
 
 // hopsweep errors: the paper's formulas against every cell's numeric optimum (cf. its Table 1).
@@ -20,13 +20,13 @@ Registered AddErrors(CLI::App& sub) {
 int RunErrors(const AnalysisCommand& c, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);  // a bad --format is named before the database is read
   const std::vector<analysis::CellOptimum> optima = LoadOptima(c.db, c.sweep_id);
-  PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
+  report::PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
   return 0;
 }
 
 int RunErrors(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& optima, std::ostream& out) {
   const RowFormat format = ParseRowFormat(c.format);
-  PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
+  report::PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
   return 0;
 }
 

@@ -2,12 +2,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <set>
 
 #include "client/analysis/cell_optima.h"
 #include "client/analysis/fit_file.h"
-#include "client/analysis/fits.h"
-#include "client/analysis/surface_fit.h"
+#include "client/analysis/fit_run.h"
 #include "client/cli/command_error.h"
 #include "client/commands/analysis_commands.h"
 #include "client/commands/stored_sweep.h"
@@ -26,40 +24,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-using analysis::PrefactorFree;
-
-analysis::LeastSquaresSolver::Kind SolverKind(const std::string& name) {
-  if (name == "spqr") return analysis::LeastSquaresSolver::Kind::kSuiteSparseQR;
-  if (name == "dense") return analysis::LeastSquaresSolver::Kind::kDenseQR;
-  throw model::ValidationError("solver", name, "one of spqr|dense");
-}
-
-}  // namespace
-
-namespace {
-
-std::vector<analysis::CellOptimum> OfPhysics(std::vector<analysis::CellOptimum> optima, const std::string& physics) {
-  if (physics.empty()) return optima;
-  std::erase_if(optima, [&](const analysis::CellOptimum& o) { return analysis::ModelName(o) != physics; });
-  if (optima.empty()) throw model::ValidationError("physics", physics, "a physics model of this sweep (slip|full)");
-  return optima;
-}
-
-// The surface is fitted per physics model: --physics, else 'full' when present, else the only one.
-std::string SurfacePhysics(const std::vector<analysis::CellOptimum>& optima, const std::string& given) {
-  std::set<std::string> models;
-  for (const auto& o : optima) models.insert(analysis::ModelName(o));
-  std::string all;
-  for (const auto& m : models) all += (all.empty() ? "" : "|") + m;
-  if (!given.empty()) {
-    if (!models.count(given)) throw model::ValidationError("physics", given, "one of " + all + " (models in this sweep)");
-    return given;
-  }
-  if (models.count("full")) return "full";
-  if (models.size() == 1) return *models.begin();
-  throw CommandError("this sweep has physics models " + all + ": choose one with --physics");
-}
-
+// --lambda: empty (chosen by GCV) or a number >= 0.
 std::optional<double> ParseLambda(const std::string& text) {
   if (text.empty()) return std::nullopt;
   std::size_t used = 0;
@@ -71,20 +36,6 @@ std::optional<double> ParseLambda(const std::string& text) {
   }
   if (used != text.size() || !(v >= 0) || !std::isfinite(v)) throw model::ValidationError("lambda", text, "a number >= 0");
   return v;
-}
-
-// theta_num_deg: the fitted target's angle in the cell (the optimum unless --target says).
-analysis::FitResidual Residual(const analysis::CellOptimum& o, double theta_num_deg, double theta_fit_rad) {
-  const double num = theta_num_deg * model::kDegToRad;
-  const model::RobotParams& r = o.params.robot;
-  return {analysis::ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
-          theta_fit_rad / model::kDegToRad, (num - theta_fit_rad) / num};
-}
-
-analysis::FitTarget Target(const AnalysisCommand& c) {
-  const std::optional<analysis::FitTarget> target = analysis::ParseFitTarget(c.target);
-  if (!target) throw model::ValidationError("target", c.target, "one of opt|stable_from|opt_stable");
-  return *target;
 }
 
 // What a target's rows say in the printed fit.
@@ -145,50 +96,10 @@ void PrintNodes(const analysis::CorrectionSurface& s, std::ostream& out) {
 
 }  // namespace
 
-SurfaceFitRun FitSurface(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all) {
-  const std::string physics = SurfacePhysics(all, c.physics);
-  std::vector<analysis::SurfacePoint> points;
-  std::vector<const analysis::CellOptimum*> used;
-  for (const auto& o : all) {
-    const auto an = analysis::ModelName(o) == physics ? PrefactorFree(o) : std::nullopt;
-    if (!an) continue;
-    const model::RobotParams& r = o.params.robot;
-    const model::MotorParams& motor = o.params.motor;
-    points.push_back({{r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, motor.torque_constant_Nm_per_A,
-                       motor.transmission_rad_per_m, motor.resistance_ohm},
-                      o.theta0_opt_deg * model::kDegToRad, *an});
-    used.push_back(&o);
-  }
-  analysis::SurfaceFitOptions options;
-  options.lambda = ParseLambda(c.lambda);
-  auto solver = analysis::LeastSquaresSolver::Create(SolverKind(c.solver));
-  SurfaceFitRun run;
-  analysis::SurfaceFit& fit = run.fit;
-  try {
-    fit = analysis::FitCorrectionSurface(points, *solver, options);
-  } catch (const analysis::FitError& e) {
-    throw CommandError(std::string("cannot fit surface: ") + e.what());
-  }
-  analysis::FitFile& file = run.file;
-  file.fit = "surface";
-  file.sweep_id = c.sweep_id;
-  file.database = c.db;
-  file.solver = c.solver;
-  file.cells = fit.observations;
-  file.dropped_terms = fit.dropped;
-  file.surface = analysis::FitFileSurface{fit.surface, physics, fit.lambda, fit.lambda_from_gcv ? "gcv" : "given",
-                                          fit.gcv_score, fit.effective_dof, fit.loo_rms_relative};
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    file.residuals.push_back(Residual(*used[i], used[i]->theta0_opt_deg, (1.0 + fit.residuals[i]) * points[i].theta_num_rad));
-  }
-  file.rms_relative_residual = fit.rms_relative_residual;
-  file.max_abs_relative_residual = fit.max_abs_relative_residual;
-  return run;
-}
-
 namespace {
 
-void PrintSurfaceFit(const AnalysisCommand& c, const SurfaceFitRun& run, std::ostream& out) {
+void PrintSurfaceFit(const AnalysisCommand& c, const analysis::FitOptions& options, const analysis::SurfaceFitRun& run,
+                     std::ostream& out) {
   const analysis::SurfaceFit& fit = run.fit;
   if (c.json) {
     ordered_json json = analysis::ToJson(run.file);
@@ -200,7 +111,7 @@ void PrintSurfaceFit(const AnalysisCommand& c, const SurfaceFitRun& run, std::os
   }
   char line[256];
   out << "fit surface over " << fit.observations << " cells of physics model " << run.file.surface->physics_model
-      << " (" << analysis::Name(SolverKind(c.solver)) << ")\n  axes:";
+      << " (" << analysis::Name(options.solver) << ")\n  axes:";
   for (const auto& a : fit.surface.axes) {
     out << " " << a.name << " (" << a.nodes.size() << " nodes, " << Short(a.nodes.front()) << ".." << Short(a.nodes.back()) << ")";
   }
@@ -223,22 +134,32 @@ void PrintSurfaceFit(const AnalysisCommand& c, const SurfaceFitRun& run, std::os
   PrintNodes(fit.surface, out);
 }
 
-// The fit's options that need no data: the solver it names, or the error for a bad one.
-analysis::LeastSquaresSolver::Kind CheckedFitSolver(const AnalysisCommand& c) {
-  if (c.fit_model != "global" && c.fit_model != "powerlaw" && c.fit_model != "surface") {
-    throw model::ValidationError("model", c.fit_model, "one of global|powerlaw|surface");
-  }
-  const analysis::LeastSquaresSolver::Kind solver_kind = SolverKind(c.solver);
-  if (!c.lambda.empty() && c.fit_model != "surface") throw CommandError("--lambda applies to --model surface only");
-  const analysis::FitTarget target = Target(c);
-  if (target != analysis::FitTarget::kOptimum && c.fit_model == "surface") {
+// The fit's options from the flags, checked before any data is read.
+analysis::FitOptions FitOptionsOf(const AnalysisCommand& c) {
+  analysis::FitOptions options;
+  options.sweep_id = c.sweep_id;
+  options.database = c.db;
+  const std::optional<analysis::FitModel> fit_model = analysis::ParseFitModel(c.fit_model);
+  if (!fit_model) throw model::ValidationError("model", c.fit_model, "one of global|powerlaw|surface");
+  options.model = *fit_model;
+  const std::optional<analysis::LeastSquaresSolver::Kind> solver = analysis::ParseSolverFlag(c.solver);
+  if (!solver) throw model::ValidationError("solver", c.solver, "one of spqr|dense");
+  options.solver = *solver;
+  const bool surface = options.model == analysis::FitModel::kSurface;
+  if (!c.lambda.empty() && !surface) throw CommandError("--lambda applies to --model surface only");
+  const std::optional<analysis::FitTarget> target = analysis::ParseFitTarget(c.target);
+  if (!target) throw model::ValidationError("target", c.target, "one of opt|stable_from|opt_stable");
+  options.target = *target;
+  if (options.target != analysis::FitTarget::kOptimum && surface) {
     throw model::ValidationError("target", c.target, "opt with --model surface (global and powerlaw fit the stable targets)");
   }
   // A fit file is read as a fit of theta0,opt (predict, plot, report): it holds that target only.
-  if (target != analysis::FitTarget::kOptimum && !c.out.empty()) {
+  if (options.target != analysis::FitTarget::kOptimum && !c.out.empty()) {
     throw model::ValidationError("target", c.target, "opt with --out (fit files hold fits of theta0,opt)");
   }
-  return solver_kind;
+  options.lambda = ParseLambda(c.lambda);
+  options.physics = c.physics;
+  return options;
 }
 
 }  // namespace
@@ -258,53 +179,19 @@ Registered AddFit(CLI::App& sub) {
 
 namespace {
 
-int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solver_kind,
+int FitChecked(const AnalysisCommand& c, const analysis::FitOptions& options,
                const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
-  if (c.fit_model == "surface") {
-    const SurfaceFitRun run = FitSurface(c, all);
+  if (options.model == analysis::FitModel::kSurface) {
+    const analysis::SurfaceFitRun run = analysis::FitSurface(options, all);
     WriteFitOut(c, run.file);
-    PrintSurfaceFit(c, run, out);
+    PrintSurfaceFit(c, options, run, out);
     return 0;
   }
-  const auto optima = OfPhysics(all, c.physics);
-  const analysis::FitTarget target = Target(c);
-  const auto points = analysis::FitPointsOf(optima, target);
-  if (points.empty() && target == analysis::FitTarget::kStableFrom) {
-    throw model::ValidationError("target", c.target,
-                                 "opt or opt_stable: no cell of sweep " + c.sweep_id +
-                                     " has a stability boundary in its grid (|lambda| never crosses 1 there, or stability is off)");
-  }
-  if (points.empty() && target == analysis::FitTarget::kOptStable) {
-    throw model::ValidationError("target", c.target,
-                                 "opt: no cell of sweep " + c.sweep_id +
-                                     " has a self-stable gait in its grid the fit can use (stability off, none stable, or h <= L)");
-  }
-  auto solver = analysis::LeastSquaresSolver::Create(solver_kind);
-  analysis::Fit fit;
-  try {
-    if (c.fit_model == "global") fit = analysis::FitGlobalFactor(points, *solver);
-    else fit = analysis::FitPowerLaw(points, *solver);
-  } catch (const analysis::FitError& e) {
-    throw CommandError(std::string("cannot fit ") + c.fit_model + ": " + e.what());
-  }
-  analysis::FitFile file;
-  file.fit = c.fit_model;
-  file.sweep_id = c.sweep_id;
-  file.database = c.db;
-  file.solver = c.solver;
-  file.cells = fit.observations;
-  for (std::size_t j = 0; j < fit.names.size(); ++j) file.coefficients.push_back({fit.names[j], fit.values[j], fit.stderrs[j]});
-  file.dropped_terms = fit.dropped;
-  // points holds, in order, the cells TargetDeg accepts: the fitted ones, motor terms included.
-  std::size_t fitted = 0;
-  for (const auto& o : optima) {
-    if (const auto num = analysis::TargetDeg(o, target)) {
-      file.residuals.push_back(Residual(o, *num, analysis::Predict(fit, points[fitted++])));
-    }
-  }
-  file.rms_relative_residual = fit.rms_relative_residual;
-  file.max_abs_relative_residual = fit.max_abs_relative_residual;
-  WriteFitOut(c, file);
+  const analysis::FactorFitRun run = analysis::FitFactor(options, all);
+  const analysis::Fit& fit = run.fit;
+  const analysis::FitTarget target = options.target;
+  const analysis::LeastSquaresSolver::Kind solver_kind = options.solver;
+  WriteFitOut(c, run.file);
   ordered_json json = {{"model", c.fit_model}, {"target", std::string(analysis::Name(target))},
                        {"solver", std::string(analysis::Name(solver_kind))}, {"cells", fit.observations}};
   for (std::size_t j = 0; j < fit.names.size(); ++j) {
@@ -337,12 +224,12 @@ int FitChecked(const AnalysisCommand& c, analysis::LeastSquaresSolver::Kind solv
 }  // namespace
 
 int RunFit(const AnalysisCommand& c, std::ostream& out) {
-  const analysis::LeastSquaresSolver::Kind solver = CheckedFitSolver(c);  // named before the database is read
-  return FitChecked(c, solver, LoadOptima(c.db, c.sweep_id), out);
+  const analysis::FitOptions options = FitOptionsOf(c);  // named before the database is read
+  return FitChecked(c, options, LoadOptima(c.db, c.sweep_id), out);
 }
 
 int RunFit(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& all, std::ostream& out) {
-  return FitChecked(c, CheckedFitSolver(c), all, out);
+  return FitChecked(c, FitOptionsOf(c), all, out);
 }
 
 }  // namespace hopsweep::client

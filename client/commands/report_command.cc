@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "client/analysis/fit_file.h"
+#include "client/analysis/fit_run.h"
 #include "client/cli/command_error.h"
 #include "client/commands/analysis_commands.h"
 #include "client/commands/stored_rows.h"
@@ -63,12 +64,12 @@ std::string SurfaceSection(const ReportCommand& c, const report::ReportData& dat
       return html + Note("From " + c.fit_path + ".") + Note(e.what());
     }
   }
-  AnalysisCommand fit;
+  analysis::FitOptions fit;
   fit.sweep_id = c.sweep_id;
-  fit.db = c.db;
-  fit.fit_model = "surface";
+  fit.database = c.db;
+  fit.model = analysis::FitModel::kSurface;
   try {
-    const SurfaceFitRun run = FitSurface(fit, data.optima);
+    const analysis::SurfaceFitRun run = analysis::FitSurface(fit, data.optima);
     if (run.file.surface->surface.axes.size() < 2) return html + Note("no surface: the cells vary in fewer than two of m, k, L, h.");
     const fs::path saved = dir / "surface-fit.json";
     analysis::WriteFitFile(saved.string(), run.file);

@@ -12,6 +12,7 @@
 #include "client/certs/throwaway.h"
 #endif
 #include "client/cli/command_error.h"
+#include "client/cli/programs.h"
 #include "client/commands/sweep_commands.h"
 #include "client/output/progress_bar.h"
 #include "client/remote/local_workers.h"
@@ -99,7 +100,7 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   // The workers first: their processes load and create their participants while this one opens
   // the database and creates the coordinator's; a worker that starts before the coordinator
   // simply discovers it a moment later.
-  LocalWorkers workers(c.workers, c.threads_per_worker, options.dds.domain_id, c.dds.profile, worker_identities);
+  LocalWorkers workers(FindProgram("hopsweep-worker"), c.workers, c.threads_per_worker, options.dds.domain_id, c.dds.profile, worker_identities);
   auto coordinator_owner = std::make_unique<coordinator::Coordinator>(options);
   coordinator::Coordinator& coordinator = *coordinator_owner;
   coordinator.Start();

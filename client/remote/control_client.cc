@@ -8,9 +8,9 @@
 #include <unistd.h>
 
 #include "idl/hopsweepPubSubTypes.h"
-#include "client/cli/command_error.h"
 #include "idl/topics.h"
 #include "idl/wire.h"
+#include "core/model/user_error.h"
 
 namespace hopsweep::client {
 namespace {
@@ -49,7 +49,7 @@ void ControlClient::WaitForCoordinator() {
     reply_reader_->get_subscription_matched_status(sub);
     if (pub.current_count > 0 && sub.current_count > 0) return;
     if (Clock::now() > deadline) {
-      throw CommandError(
+      throw UserError(
           "no coordinator reachable on DDS domain " + std::to_string(participant_->domain_id()) +
           " within " + std::to_string(timeout_.count() / 1000.0).substr(0, 4) +
           " s (start hopsweep-coordinator with the same --domain and --dds-profile)");
@@ -105,7 +105,7 @@ ControlAnswer ControlClient::Request(protocol::ControlCommand command, const std
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  throw CommandError("the coordinator did not answer '" + std::string(protocol::Name(command)) + "' within " +
+  throw UserError("the coordinator did not answer '" + std::string(protocol::Name(command)) + "' within " +
                            std::to_string(timeout_.count() / 1000) + " s");
 }
 

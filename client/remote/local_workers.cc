@@ -9,7 +9,6 @@
 #include <thread>
 #include <unistd.h>
 
-#include "client/cli/programs.h"
 
 extern char** environ;
 
@@ -20,9 +19,8 @@ constexpr auto kStopGrace = std::chrono::seconds(10);
 
 }  // namespace
 
-LocalWorkers::LocalWorkers(int count, int threads_each, int domain_id, const std::string& dds_profile,
-                           const std::vector<std::string>& identities) {
-  const std::string program = FindProgram("hopsweep-worker");
+LocalWorkers::LocalWorkers(const std::string& program, int count, int threads_each, int domain_id,
+                           const std::string& dds_profile, const std::vector<std::string>& identities) {
   for (int i = 0; i < count; ++i) {
     std::vector<std::string> args = {program, "--threads", std::to_string(threads_each),
                                      "--domain", std::to_string(domain_id), "--id",

@@ -5,15 +5,16 @@
 #include <vector>
 
 // The worker processes `hopsweep run` starts in the background: spawned from the
-// hopsweep-worker program next to this one, stopped by PID (SIGTERM, then SIGKILL after a
+// hopsweep-worker program (its path found by the caller: client/cli/programs.h), stopped by PID (SIGTERM, then SIGKILL after a
 // grace period), and never left behind.
 
 namespace hopsweep::client {
 
 class LocalWorkers {
  public:
-  // `identities[i]` is worker i's --identity (a folder, or "none" for an unsecured run).
-  LocalWorkers(int count, int threads_each, int domain_id, const std::string& dds_profile,
+  // `program` is hopsweep-worker's path; `identities[i]` is worker i's --identity (a folder, or
+  // "none" for an unsecured run).
+  LocalWorkers(const std::string& program, int count, int threads_each, int domain_id, const std::string& dds_profile,
                const std::vector<std::string>& identities);
   ~LocalWorkers();  // Stop()
   LocalWorkers(const LocalWorkers&) = delete;

@@ -20,7 +20,7 @@ struct ReportData {
   plot::SweepData cells;  // the optima with their samples along theta0
 };
 
-// Throws CommandError for an unknown sweep.
+// Throws UserError for an unknown sweep.
 ReportData LoadReportData(store::ResultsStore& store, const std::string& db, const std::string& sweep_id);
 
 }  // namespace hopsweep::client::report

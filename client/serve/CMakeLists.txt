@@ -29,7 +29,7 @@ add_library(hopsweep_serve
   request_params.cc
   routes.cc
   sample_query.cc
-  serve_command.cc
+  serve.cc
   server_limits.cc
   sse.cc
   static_assets.cc
@@ -41,5 +41,6 @@ add_library(hopsweep_serve
 )
 target_include_directories(hopsweep_serve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_serve
-  PUBLIC hopsweep_cli hopsweep_analysis_commands hopsweep_sweep_commands hopsweep_store hopsweep_dds nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_analysis hopsweep_plot hopsweep_report hopsweep_remote hopsweep_output hopsweep_store hopsweep_spec hopsweep_dds
+         nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CPP_HTTPLIB tomlplusplus::tomlplusplus hopsweep_warnings)

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <thread>
 
-#include "client/cli/command_error.h"
+#include "core/model/user_error.h"
 #include "client/serve/dashboard.h"
 #include "core/model/validation_error.h"
 
@@ -179,7 +179,7 @@ HttpServer::~HttpServer() = default;
 int HttpServer::Bind(const ListenAddress& a) {
   httplib::Server& s = impl_->server;
   const int port = a.port == 0 ? s.bind_to_any_port(a.host) : (s.bind_to_port(a.host, a.port) ? a.port : -1);
-  if (port <= 0) throw client::CommandError("cannot listen on " + a.host + ":" + std::to_string(a.port) + " (in use, or not an address of this machine)");
+  if (port <= 0) throw UserError("cannot listen on " + a.host + ":" + std::to_string(a.port) + " (in use, or not an address of this machine)");
   return port;
 }
 

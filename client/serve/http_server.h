@@ -28,7 +28,7 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Returns the port bound; throws client::CommandError when the address cannot be bound.
+  // Returns the port bound; throws UserError when the address cannot be bound.
   int Bind(const ListenAddress& address);
   void Run();   // serves until Stop()
   void Stop();  // from any thread

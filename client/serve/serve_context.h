@@ -11,7 +11,7 @@
 
 // What every handler of the dashboard works with: the database, the views cache, the live
 // board, the DDS link (null without a domain), the limits and the control settings. Owned by
-// RunServe; handlers only borrow it.
+// Serve (serve.cc); handlers only borrow it.
 
 namespace hopsweep::serve {
 

@@ -12,9 +12,9 @@
 #include "client/analysis/cell_optima.h"
 #include "client/analysis/error_table.h"
 #include "client/analysis/fit_file.h"
+#include "client/analysis/fit_run.h"
 #include "client/analysis/fits.h"
-#include "client/commands/analysis_commands.h"
-#include "client/commands/error_rows.h"
+#include "client/report/error_rows.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figure_request.h"
@@ -72,18 +72,18 @@ nlohmann::json RowCells(const nlohmann::ordered_json& row, const std::vector<std
 void AddErrors(SweepViews& v, const std::vector<CellOptimum>& optima) {
   try {
     const analysis::ErrorTable table = analysis::ComputeErrors(optima, "");
-    v.errors.columns = client::ErrorColumns(table);
+    v.errors.columns = client::report::ErrorColumns(table);
     for (std::size_t i = 0; i < table.cells.size(); ++i) {
-      v.errors.rows.push_back(RowCells(client::ErrorRow(table, optima, i), v.errors.columns));
+      v.errors.rows.push_back(RowCells(client::report::ErrorRow(table, optima, i), v.errors.columns));
     }
     std::set<std::string> heights;
     for (const CellOptimum& o : optima) heights.insert(analysis::CellText(o, "h"));
     for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
       const analysis::ErrorTable grouped = by.empty() ? table : analysis::ComputeErrors(optima, by);
       TitledTable summary{"summary of s (%)" + (by.empty() ? "" : " by " + by), {}};
-      summary.table.columns = client::SummaryColumns(grouped);
+      summary.table.columns = client::report::SummaryColumns(grouped);
       for (const analysis::ErrorGroup& g : grouped.groups) {
-        summary.table.rows.push_back(RowCells(client::SummaryRow(g), summary.table.columns));
+        summary.table.rows.push_back(RowCells(client::report::SummaryRow(g), summary.table.columns));
       }
       if (!summary.table.rows.empty()) v.error_summaries.push_back(std::move(summary));
     }
@@ -143,14 +143,14 @@ void AddSurface(SweepViews& v, const ViewInputs& in, const std::vector<CellOptim
     v.notes.push_back("the correction surface is fitted once the sweep has ended");
     return;
   }
-  client::AnalysisCommand c;
-  c.sweep_id = in.sweep_id;
-  c.db = in.db_path;
-  c.fit_model = "surface";
+  analysis::FitOptions options;
+  options.sweep_id = in.sweep_id;
+  options.database = in.db_path;
+  options.model = analysis::FitModel::kSurface;
   FitView view;
   view.name = "surface";
   try {
-    const analysis::FitFile file = client::FitSurface(c, optima).file;
+    const analysis::FitFile file = analysis::FitSurface(options, optima).file;
     view.coefficients.columns = {"coefficient", "value", "stderr"};
     // The scalars of the fit file; its per-node values and per-cell residuals are the plots.
     const nlohmann::ordered_json json = analysis::ToJson(file);

@@ -16,7 +16,7 @@ hopsweep_add_test(client/commands/optimum_command LIBS hopsweep_client)
 hopsweep_add_test(client/serve/routes LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/request_params LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/plot_panels LIBS hopsweep_serve)
-hopsweep_add_test(client/serve/dashboard LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/dashboard LIBS hopsweep_serve hopsweep_client)  # compares with `query`
 
 # The front end's own commands load only the science core; the others reach their programs.
 if(TARGET hopsweep-sweeps)
@@ -24,3 +24,7 @@ if(TARGET hopsweep-sweeps)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/front_end_test.sh $<TARGET_FILE:hopsweep> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Cli.FrontEndLoadsOnlyWhatItsCommandsNeed PROPERTIES LABELS unit)
 endif()
+
+# The client's folders include only the layers below them (client/CMakeLists.txt).
+add_test(NAME client.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(client.layers PROPERTIES LABELS unit)

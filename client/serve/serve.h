@@ -3,7 +3,6 @@
 #include <iosfwd>
 #include <string>
 
-#include "client/cli/command_list.h"
 #include "client/serve/server_limits.h"
 
 // `hopsweep serve --db FILE [--listen 127.0.0.1:8080]`: the live web dashboard (docs/dashboard.md).
@@ -13,7 +12,7 @@
 
 namespace hopsweep::serve {
 
-struct ServeCommand {
+struct ServeOptions {
   std::string db;
   std::string listen = "127.0.0.1:8080";  // port 0: any free port
   bool allow_control = false;
@@ -26,10 +25,9 @@ struct ServeCommand {
   ServerLimits limits;
 };
 
-// Adds the flags of `serve` to its subcommand (the program hopsweep-serve: programs/serve_main.cc).
-client::Registered AddServe(CLI::App& subcommand);
-
-// Serves until SIGINT or SIGTERM; writes the address (and a new token) to `out` at once.
-int RunServe(const ServeCommand& command, std::ostream& out);
+// Serves until SIGINT or SIGTERM; writes the address (and a new token) to `out` at once. Throws
+// UserError for options that cannot be served (a missing database, a token file without
+// --allow-control, an address that cannot be bound). The flags: client/commands/serve_command.cc.
+int Serve(const ServeOptions& options, std::ostream& out);
 
 }  // namespace hopsweep::serve

@@ -1,6 +1,5 @@
-#include "client/serve/serve_command.h"
+#include "client/serve/serve.h"
 
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -12,11 +11,11 @@
 #include <thread>
 #include <chrono>
 
-#include "client/cli/command_error.h"
 #include "client/serve/db_progress.h"
 #include "client/serve/http_server.h"
 #include "client/serve/live_progress.h"
 #include "client/serve/sweep_views.h"
+#include "core/model/user_error.h"
 
 namespace hopsweep::serve {
 namespace {
@@ -34,10 +33,10 @@ std::string NewToken() {
 std::string ReadToken(const std::string& path) {
   std::ifstream in(path);
   std::string token;
-  if (!in || !std::getline(in, token)) throw client::CommandError("cannot read a token from --token-file " + path);
+  if (!in || !std::getline(in, token)) throw UserError("cannot read a token from --token-file " + path);
   while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
   if (token.size() < 16) {
-    throw client::CommandError("--token-file " + path + ": the token has " + std::to_string(token.size()) +
+    throw UserError("--token-file " + path + ": the token has " + std::to_string(token.size()) +
                                " characters; at least 16 are needed");
   }
   return token;
@@ -48,7 +47,7 @@ class ScratchDir {
  public:
   ScratchDir() {
     std::string pattern = (fs::temp_directory_path() / "hopsweep-serve.XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw client::CommandError("cannot create a scratch folder in " + fs::temp_directory_path().string());
+    if (!mkdtemp(pattern.data())) throw UserError("cannot create a scratch folder in " + fs::temp_directory_path().string());
     path_ = pattern;
   }
   ~ScratchDir() {
@@ -63,46 +62,22 @@ class ScratchDir {
 
 // Set by the SIGINT/SIGTERM handler (an atomic store is async-signal-safe), read by the thread
 // that stops the server. A sigwait thread would not do: libraries start threads before
-// RunServe could block the signals in them.
+// Serve could block the signals in them.
 std::atomic<int> stop_signal{0};
 extern "C" void OnStopSignal(int signal) { stop_signal.store(signal); }
 
-bool WantsLive(const ServeCommand& c) {
+bool WantsLive(const ServeOptions& c) {
   if (c.no_live) return false;
   return c.domain >= 0 || !c.dds_profile.empty() || !c.identity.empty() || std::getenv("HOPSWEEP_DOMAIN") != nullptr;
 }
 
 }  // namespace
 
-client::Registered AddServe(CLI::App& subcommand) {
-  auto command = std::make_shared<ServeCommand>();
-  ServeCommand& c = *command;
-  CLI::App* serve = &subcommand;
-  serve->add_option("--db", c.db, "results database (read only)")->required();
-  serve->add_option("--listen", c.listen, "HOST:PORT to listen on (default 127.0.0.1:8080; port 0: any free)");
-  serve->add_flag("--allow-control", c.allow_control, "let the page submit and cancel sweeps, with a bearer token");
-  serve->add_option("--token-file", c.token_file, "with --allow-control: read the token from this file's first line");
-  serve->add_option("--domain", c.domain, "DDS domain of the coordinator (default $HOPSWEEP_DOMAIN): live progress");
-  serve->add_option("--dds-profile", c.dds_profile, "Fast DDS XML profile file");
-  serve->add_flag("--no-live", c.no_live, "never join DDS: progress from the database only");
-  serve->add_option("--timeout", c.timeout_s, "seconds to wait for the coordinator's answer (default 10)");
-  serve->add_option("--threads", c.limits.threads, "HTTP threads (default 16)");
-  serve->add_option("--max-live-clients", c.limits.max_live_clients, "open live views at once (default 8)");
-  serve->add_option("--cache-sweeps", c.limits.cache_sweeps, "sweeps whose tables and plots are kept (default 4)");
-  serve->add_option("--recompute-interval", c.limits.recompute_interval_s,
-                    "s between recomputations of a running sweep's tables and plots (default 5)");
-  serve->add_option("--identity", c.identity,
-                    "identity folder on a secured domain (default $HOPSWEEP_IDENTITY; none: unsecured)");
-  client::Registered registered = client::Bind(command, RunServe);
-  registered.streams = true;  // prints its address at once, then serves until stopped
-  return registered;
-}
-
-int RunServe(const ServeCommand& c, std::ostream& out) {
+int Serve(const ServeOptions& c, std::ostream& out) {
   Validate(c.limits);
   const ListenAddress address = ParseListen(c.listen);
-  if (!c.token_file.empty() && !c.allow_control) throw client::CommandError("--token-file needs --allow-control");
-  if (!fs::is_regular_file(c.db)) throw client::CommandError("no results database at --db " + c.db);
+  if (!c.token_file.empty() && !c.allow_control) throw UserError("--token-file needs --allow-control");
+  if (!fs::is_regular_file(c.db)) throw UserError("no results database at --db " + c.db);
   struct sigaction on_stop {};
   on_stop.sa_handler = OnStopSignal;
   sigemptyset(&on_stop.sa_mask);

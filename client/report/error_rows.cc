@@ -1,8 +1,8 @@
-#include "client/commands/error_rows.h"
+#include "client/report/error_rows.h"
 
 #include <ostream>
 
-namespace hopsweep::client {
+namespace hopsweep::client::report {
 
 using nlohmann::ordered_json;
 
@@ -71,4 +71,4 @@ void PrintErrors(const analysis::ErrorTable& table, const std::vector<analysis::
   summary.Finish();
 }
 
-}  // namespace hopsweep::client
+}  // namespace hopsweep::client::report

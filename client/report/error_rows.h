@@ -11,7 +11,7 @@
 // An analysis::ErrorTable as rows: what `hopsweep errors` prints (table, CSV, JSON) and the
 // report shows and writes to errors.csv.
 
-namespace hopsweep::client {
+namespace hopsweep::client::report {
 
 // One row per cell: its parameters, optimum, and each formula's theta0 and s.
 std::vector<std::string> ErrorColumns(const analysis::ErrorTable& table);
@@ -26,4 +26,4 @@ nlohmann::ordered_json SummaryRow(const analysis::ErrorGroup& group);
 void PrintErrors(const analysis::ErrorTable& table, const std::vector<analysis::CellOptimum>& optima,
                  RowFormat format, const std::string& by, std::ostream& out);
 
-}  // namespace hopsweep::client
+}  // namespace hopsweep::client::report
