@@ -4,7 +4,7 @@ reference resolves (ConfigMaps, volumes, $(VAR)s, Service selectors and ports, t
 StatefulSet's Service), and every hopsweep container gets the rendered UDP-only DDS profile.
 
   k8s_check.py rendered.yaml            check what `kubectl kustomize DIR` printed
-  k8s_check.py --render DIR             render DIR first with a small built-in subset of
+  k8s_check.py --render DIR [OUT]       render DIR first (and write the documents to OUT) with a small built-in subset of
                                         kustomize (resources, namespace, labels, images,
                                         configMapGenerator envs), where no kubectl exists
 
@@ -185,8 +185,11 @@ def check_service(s, at, workloads):
 
 
 def main(argv):
-    if len(argv) == 3 and argv[1] == "--render":
+    if len(argv) in (3, 4) and argv[1] == "--render":
         docs = render(argv[2])
+        if len(argv) == 4:  # the rendered documents, as kubectl kustomize would print them
+            with open(argv[3], "w") as f:
+                yaml.safe_dump_all(docs, f)
     elif len(argv) == 2:
         with open(argv[1]) as f:
             docs = [d for d in yaml.safe_load_all(f) if d]

@@ -17,35 +17,36 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "PASS: $*"; }
 check="python3 $SRC/tests/deploy/k8s_check.py"
 
+# KUBECTL: the kubectl to render with (deploy/install-deps.sh installs it); a KUBECTL that does
+# not exist takes k8s_check.py's subset instead, which must catch the same breakages.
+KUBECTL=${KUBECTL:-kubectl}
 for dir in deploy/k8s deploy/k8s/batch; do
   out="$WORK/$(echo "$dir" | tr / _).yaml"
-  if command -v kubectl >/dev/null && kubectl kustomize "$SRC/$dir" >"$out" 2>"$WORK/kustomize.err"; then
+  if command -v "$KUBECTL" >/dev/null; then
+    "$KUBECTL" kustomize "$SRC/$dir" >"$out" 2>"$WORK/kustomize.err" || fail "kubectl kustomize $dir: $(cat "$WORK/kustomize.err")"
     $check "$out" || fail "$dir: references do not resolve"
-    pass "$dir rendered by kubectl kustomize ($(kubectl version --client 2>/dev/null | grep -i kustomize)) and checked"
+    pass "$dir rendered by kubectl kustomize ($("$KUBECTL" version --client 2>/dev/null | grep -i kustomize)) and checked"
   else
-    [ -s "$WORK/kustomize.err" ] && fail "kubectl kustomize $dir: $(cat "$WORK/kustomize.err")"
-    $check --render "$SRC/$dir" || fail "$dir: references do not resolve"
+    $check --render "$SRC/$dir" "$out" || fail "$dir: references do not resolve"
     pass "$dir rendered by k8s_check.py's kustomize subset (no kubectl here) and checked"
   fi
+  [ -s "$out" ] || fail "$dir: no rendered file"
 done
 
-# The check must be able to fail: each breakage is reported.
+# The check must be able to fail: each breakage is made in the rendered fleet and reported.
 fleet="$WORK/deploy_k8s.yaml"
-[ -f "$fleet" ] || $check --render "$SRC/deploy/k8s" >/dev/null
 breaks=(
   's/\$(HOPSWEEP_WORKER_THREADS)/$(HOPSWEEP_WORKER_THREAD)/|$(HOPSWEEP_WORKER_THREAD) is not defined'
   '/^  HOPSWEEP_DDS_PROFILE: /d|without HOPSWEEP_DDS_PROFILE'
   's/^\(\s*\)port: 11811$/\1port: 11812/|11812/UDP is no container'"'"'s port'
 )
-if [ -f "$fleet" ]; then
-  for b in "${breaks[@]}"; do
-    sed -e "${b%%|*}" "$fleet" >"$WORK/broken.yaml"
-    ! cmp -s "$fleet" "$WORK/broken.yaml" || fail "breakage '${b%%|*}' changed nothing"
-    if $check "$WORK/broken.yaml" >"$WORK/broken.out"; then fail "k8s_check passed with '${b%%|*}'"; fi
-    grep -qF "${b#*|}" "$WORK/broken.out" || fail "k8s_check missed '${b#*|}': $(cat "$WORK/broken.out")"
-  done
-  pass "k8s_check catches an undefined \$(VAR), a container without the DDS profile, a wrong Service port"
-fi
+for b in "${breaks[@]}"; do
+  sed -e "${b%%|*}" "$fleet" >"$WORK/broken.yaml"
+  ! cmp -s "$fleet" "$WORK/broken.yaml" || fail "breakage '${b%%|*}' changed nothing"
+  if $check "$WORK/broken.yaml" >"$WORK/broken.out"; then fail "k8s_check passed with '${b%%|*}'"; fi
+  grep -qF "${b#*|}" "$WORK/broken.out" || fail "k8s_check missed '${b#*|}': $(cat "$WORK/broken.out")"
+done
+pass "k8s_check catches an undefined \$(VAR), a container without the DDS profile, a wrong Service port"
 
 # 2. The image's file layout, installed from this build as the Containerfile's build stage does.
 prefix="$WORK/opt/hopsweep"

@@ -37,11 +37,19 @@ total=732
 
 bash "$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh" 127.0.0.1 11811 >"$WORK/with-shm.xml"
 start_cluster "$WORK/with-shm.xml" shm
+# The harm must be the transport's, not a cluster that never came up: the coordinator has
+# opened its database, and every process is still running when the submit gives up.
+wait_until 20 test -f "$WORK/shm.db"
 if (own_shm "$HOPSWEEP" submit "$spec" --dds-profile "$WORK/with-shm.xml" --timeout 15 >"$WORK/shm-submit.log" 2>&1); then
   fail "with shared memory offered across separate /dev/shm, the coordinator still answered"
 fi
+grep -q "the coordinator did not answer 'submit' within" "$WORK/shm-submit.log" ||
+  fail "the submit failed for another reason than no answer: $(cat "$WORK/shm-submit.log")"
+for pid in "${PIDS[@]}"; do
+  kill -0 "$pid" 2>/dev/null || fail "process $pid of the cluster had exited before the submit gave up"
+done
 stop_cluster
-pass "with the SHM transport on and no /dev/shm in common, the submit gets no answer (the harm)"
+pass "with the SHM transport on and no /dev/shm in common, the submit gets no answer (the harm), the cluster up"
 
 # A host name, as the pods give the discovery Service's: resolved by the renderer.
 bash "$HOPSWEEP_SOURCE_DIR/deploy/k8s/render-udp-profile.sh" localhost 11811 >"$WORK/pod.xml"

@@ -32,7 +32,7 @@ id=$(sql "$db" "SELECT id FROM sweeps")
 [ "$(sweep_state "$db" "$id")" = done ] || fail "sweep not done"
 check_exactly_once "$db" "$id" 84
 computed=$(rows "$db" "SELECT count(*) FROM sample_rows WHERE sweep_id = '$id' AND stability_computed = 1")
-[ "$computed" -ge 80 ] || fail "only $computed of 84 stored samples carry an eigenvalue"
+[ "$computed" = 84 ] || fail "$computed of 84 stored samples carry an eigenvalue (every one of these gaits has one)"
 pass "84 points stored once, $computed with an apex eigenvalue"
 
 # The workers' lambda against the science core's at the same parameters. Both solve the same
@@ -43,7 +43,7 @@ pass "84 points stored once, $computed with an apex eigenvalue"
 # from the spec's values, hence the rounding to pick them (sample gets the stored value).
 rows "$db" "SELECT k, h, theta0_deg, apex_eigenvalue FROM sample_rows WHERE sweep_id = '$id'
             AND round(theta0_deg, 9) IN (12, 19, 25, 29) AND stability_computed = 1" >"$WORK/stored.txt"
-[ "$(wc -l <"$WORK/stored.txt")" -ge 12 ] || fail "expected the 16 chosen points, got $(wc -l <"$WORK/stored.txt")"
+[ "$(wc -l <"$WORK/stored.txt")" = 16 ] || fail "expected the 16 chosen points, got $(wc -l <"$WORK/stored.txt")"
 while IFS='|' read -r k h theta stored; do
   direct=$("$HOPSWEEP" sample --model slip --m 10 --k "$k" --L 0.5 --b 5 --h "$h" --theta0 "$theta" --json |
            python3 -c 'import json, sys; print(json.load(sys.stdin)["apex_eigenvalue"])')
@@ -59,7 +59,7 @@ pass "stored apex eigenvalues equal hopsweep sample's to 1e-6 at $(wc -l <"$WORK
 "$HOPSWEEP" optimum "$id" --db "$db" --format csv >"$WORK/opt.csv" || fail "optimum ID failed"
 head -1 "$WORK/opt.csv" | grep -q ",points,theta0_stable_from_deg,theta0_opt_stable_deg,ehat_opt_stable,stable_premium_pct$" ||
   fail "optimum CSV header: $(head -1 "$WORK/opt.csv")"
-python3 - "$WORK/opt.csv" "$HOPSWEEP" <<'PY' || fail "stored stability boundaries differ from the science core's"
+python3 - "$WORK/opt.csv" "$HOPSWEEP" <<'PY' || fail "stored stability columns (boundary, e_hat, premium) differ from the science core's"
 import csv, json, subprocess, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 4, f"{len(rows)} cells"
@@ -68,11 +68,29 @@ for r in rows:
                                         "--b", "5", "--h", r["h"], "--json"], capture_output=True, text=True).stdout)
     stored = float(r["theta0_stable_from_deg"])
     assert abs(stored - direct["theta0_stable_from_deg"]) <= 0.1, (r["k"], r["h"], stored, direct["theta0_stable_from_deg"])
-    assert float(r["theta0_opt_stable_deg"]) >= stored and float(r["stable_premium_pct"]) >= 0, r
+    assert float(r["theta0_opt_stable_deg"]) >= stored, r
+    # The cheapest stable grid point's e_hat is the science core's at that angle: both solve the
+    # same gait and integrate its stance to rtol 1e-10, so they agree to that integral's global
+    # error, 100 x rtol relative (seen: ~1e-11).
+    at = json.loads(subprocess.run([sys.argv[2], "sample", "--model", "slip", "--m", "10", "--k", r["k"], "--L", "0.5",
+                                    "--b", "5", "--h", r["h"], "--theta0", r["theta0_opt_stable_deg"], "--json"],
+                                   capture_output=True, text=True).stdout)
+    ehat_stable = float(r["ehat_opt_stable"])
+    assert abs(ehat_stable - at["ehat"]) <= 1e-8 * at["ehat"], (r["k"], r["h"], ehat_stable, at["ehat"])
+    # The stored minimum is the vertex of the parabola through the 1 deg grid's three lowest
+    # points; the science core's is the continuous optimum: the parabola's cubic error on a 1 deg
+    # grid is below 1e-4 relative (seen: 1e-5 to 4e-5).
+    ehat_min = float(r["ehat_min"])
+    assert abs(ehat_min - direct["ehat_min"]) <= 1e-4 * direct["ehat_min"], (r["k"], r["h"], ehat_min, direct["ehat_min"])
+    # So the premium is the science core's e_hat at the stored stable angle over its e_hat_min:
+    # 100 (1 + p) x 1e-4 <= 0.011 percentage points apart (premiums here are below 5 %).
+    premium = float(r["stable_premium_pct"])
+    expected = 100 * (at["ehat"] / direct["ehat_min"] - 1)
+    assert abs(premium - expected) <= 0.011, (r["k"], r["h"], premium, expected)
     print(f"k = {r['k']}, h = {r['h']}: stable from {stored:.3f} deg (science core {direct['theta0_stable_from_deg']:.3f}),"
-          f" premium {float(r['stable_premium_pct']):.2f} % (science core {direct['stable_premium_pct']:.2f} %)")
+          f" premium {premium:.4f} % (science core's e_hat there over its minimum: {expected:.4f} %)")
 PY
-pass "optimum ID has the stable columns and the science core's boundaries within 0.1 deg"
+pass "optimum ID has the stable columns, the science core's boundaries within 0.1 deg, its e_hat and premiums"
 
 # query on the stored flag: the rows it returns are exactly the stored self-stable ones.
 "$HOPSWEEP" query "$id" --db "$db" --format csv --where "self_stable = 1" >"$WORK/stable.csv" || fail "query failed"

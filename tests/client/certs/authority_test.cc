@@ -180,15 +180,30 @@ TEST(Certs, BadNamesAndDaysNameTheField) {
   EXPECT_FALSE(fs::exists(ca / "w1"));
 }
 
+// Why LoadIdentity refuses `folder` (its DdsConfigError's message); empty when it loads.
+std::string LoadError(const fs::path& folder) {
+  try {
+    dds::LoadIdentity(folder.string());
+  } catch (const dds::DdsConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Certs, AKeyOthersCanReadIsNotAnIdentity) {
   testing::ScratchDir scratch;
   const fs::path ca = fs::path(scratch.path()) / "ca";
   InitAuthority(ca);
   const fs::path folder = IssueIdentity(ca, Role::kWorker, "w1");
   fs::permissions(folder / dds::kKeyFile, fs::perms::group_read, fs::perm_options::add);
-  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsConfigError);
+  EXPECT_NE(LoadError(folder).find("may be read by others"), std::string::npos) << LoadError(folder);
+  // Each refusal for its own reason: with the key private again the identity loads, and without
+  // its permissions it is refused for that alone.
+  fs::permissions(folder / dds::kKeyFile, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  EXPECT_EQ(Mode(folder / dds::kKeyFile), 0600u);
+  EXPECT_EQ(dds::LoadIdentity(folder).name, "w1");
   fs::remove(folder / dds::kPermissionsFile);
-  EXPECT_THROW(dds::LoadIdentity(folder), dds::DdsConfigError);
+  EXPECT_NE(LoadError(folder).find(std::string("has no ") + dds::kPermissionsFile), std::string::npos) << LoadError(folder);
 }
 
 TEST(Certs, ThrowawayIdentitiesLiveInAPrivateFolderAndGoWithIt) {

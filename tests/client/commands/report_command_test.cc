@@ -153,6 +153,14 @@ class PlotReportTest : public ::testing::Test {
   std::string db_;
 };
 
+// A PNG file with a drawn page: the PNG signature, and over 5000 bytes (a plot with axes, text
+// and curves compresses to tens of kB, a blank or broken page to a few hundred bytes: plot_test.cc).
+void ExpectDrawnPng(const std::string& path) {
+  const std::string png = ReadFile(path);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+  EXPECT_GT(png.size(), 5000u) << path;
+}
+
 TEST_F(PlotReportTest, EveryDataPlotKindWritesAPng) {
   const std::vector<std::vector<std::string>> plots = {
       {"plot", "t1", "curves", "--db", db_, "--out", dir_.path() + "/curves.png", "--where", "model = 'full'"},
@@ -164,7 +172,7 @@ TEST_F(PlotReportTest, EveryDataPlotKindWritesAPng) {
     ASSERT_EQ(r.code, 0) << args[2] << ": " << r.err;
     EXPECT_NE(r.out.find("wrote"), std::string::npos);
   }
-  EXPECT_EQ(ReadFile(dir_.path() + "/motor.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  for (const char* png : {"/curves.png", "/optimum.png", "/motor.png"}) ExpectDrawnPng(dir_.path() + png);
   EXPECT_NE(ReadFile(dir_.path() + "/errors.svg").find("<svg"), std::string::npos);
 }
 
@@ -191,7 +199,12 @@ TEST_F(PlotReportTest, StoredOptimaAppendTheStableColumns) {
     const double opt_stable = std::stod(row.at("theta0_opt_stable_deg"));
     EXPECT_GE(opt_stable, from);
     EXPECT_LT(opt_stable, from + 0.5);
-    EXPECT_GT(std::stod(row.at("stable_premium_pct")), 0.0);
+    // The planted e_hat is 5 + 0.01 (theta0 - opt)^2, whose refined minimum is 5 exactly: the
+    // premium of the cheapest stable grid point is 100 x 0.01 (opt_stable - opt)^2 / 5 %. Both
+    // angles print 10 significant digits (~1e-8 deg of ~1.5 deg differences): 1e-6 relative.
+    const double opt = PlantedOptimumDeg(row);
+    const double premium = 0.2 * (opt_stable - opt) * (opt_stable - opt);
+    EXPECT_NEAR(std::stod(row.at("stable_premium_pct")), premium, 1e-6 * premium);
   }
   // A sweep without eigenvalues has the columns, empty.
   r = Cli({"optimum", "t1", "--db", db_, "--format", "json"});
@@ -245,8 +258,10 @@ TEST_F(PlotReportTest, PremiumPlotAndReportOfAStabilitySweep) {
   Result r = Cli({"plot", "st", "premium", "--db", db_, "--out", png, "--where", "model = 'full'"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(fs::file_size(png), 5000u);  // a drawn page, not an empty one (see plot_test.cc)
+  ExpectDrawnPng(png);
   r = Cli({"plot", "st", "curves", "--db", db_, "--out", dir_.path() + "/curves.png", "--where", "model = 'full'"});
   ASSERT_EQ(r.code, 0) << r.err;
+  ExpectDrawnPng(dir_.path() + "/curves.png");
   // Without eigenvalues there is no premium to draw.
   r = Cli({"plot", "t1", "premium", "--db", db_, "--out", dir_.path() + "/none.png", "--where", "model = 'full'"});
   EXPECT_EQ(r.code, 2);
