@@ -58,9 +58,9 @@ hopsweep_add_integration_test(stability)
 # cannot run inside `unshare -n` (/work/shared/TOOLCHAIN.md), so this one runs in the machine's
 # own network namespace: the daemons bind to 127.0.0.1 only, and every hopsweep process keeps
 # to the loopback-only profile on a DDS domain of this test (and domain + 1 for its fault-free
-# run). Exit code 77 (Slurm cannot run here, with the reason printed) counts as skipped.
+# run). Where Slurm cannot run it fails, with the reason (never a silent skip).
 add_test(NAME integration.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(integration.slurm PROPERTIES
-  ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${HOPSWEEP_DOMAIN_slurm}" TIMEOUT 900 SKIP_RETURN_CODE 77
+  ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${HOPSWEEP_DOMAIN_slurm}" TIMEOUT 900
   LABELS "integration;slurm")

@@ -129,11 +129,12 @@ try:
             return [document.querySelectorAll('#optima tbody tr').length,
                     imgs.filter(i => i.complete && i.naturalWidth > 0).length,
                     document.getElementById('views-status').textContent];""")
-        return optima >= 18 and loaded >= 3 and ("from %s stored" % total) in status and (optima, loaded)
+        # Exactly the sweep's 18 cells (3 m x 3 k x 2 h): one row each, no duplicates.
+        return optima == 18 and loaded >= 3 and ("from %s stored" % total) in status and (optima, loaded)
     optima, plots = wait("the optimum table and 3 plots of the finished sweep", views_ready, 120)
     print("PASS: the sweep page holds the optimum table (%d rows) and %d plots" % (optima, plots))
     errors = driver.execute_script("return document.querySelectorAll('#errors tbody tr').length")
-    if errors < 18:
+    if errors != 18:
         fail("the error table has %d rows" % errors)
     if driver.execute_script("return window.pwned") is not None:
         fail("the spec name ran as a script")
@@ -195,7 +196,10 @@ second=$(sed -nE 's/.*"sweep_id":"([^"]+)".*/\1/p' "$WORK/submitted.json")
 wait_until 20 at_least "$db" "$second" 1
 status=$(curl -s -o "$WORK/cancelled.json" -w '%{http_code}' -X POST -H "$auth" --data '' "$url/api/sweeps/$second/cancel")
 [ "$status" = 200 ] || fail "cancel with the token: $status $(cat "$WORK/cancelled.json")"
-wait_until 20 test "$(sweep_state "$db" "$second")" = cancelled
+# A function, so that wait_until reads the state again at every poll (a $(...) argument would
+# be read once, before the first).
+is_cancelled() { [ "$(sweep_state "$1" "$2")" = cancelled ]; }
+wait_until 20 is_cancelled "$db" "$second"
 pass "control: 401 without the token; submit ($second) and cancel with it"
 
 # SIGTERM stops the server at once (open event streams end, a views computation is not awaited).

@@ -2,11 +2,11 @@
 # and socket), slurmctld and slurmd, with a slurm.conf written from `slurmd -C`, every state,
 # spool, pid and log file under SLURM_DIR, and ports that are free on 127.0.0.1. Both daemons
 # bind to the address the host name resolves to (CommunicationParameters=No*InAddrAny), which
-# slurm_skip_reason requires to be loopback, so nothing listens beyond this machine.
+# slurm_cannot_run_reason requires to be loopback, so nothing listens beyond this machine.
 # Sourced after lib.sh (uses fail, wait_until, WORK).
 
 # Prints why Slurm cannot run here (nothing when it can).
-slurm_skip_reason() {
+slurm_cannot_run_reason() {
   local tool
   for tool in munged munge slurmctld slurmd sbatch squeue scancel sinfo; do
     command -v "$tool" >/dev/null || { echo "$tool is not installed (deploy/install-deps.sh installs slurm-wlm and munge)"; return; }

@@ -9,7 +9,8 @@
 # The Slurm daemons cannot run inside `unshare -n` here (/work/shared/TOOLCHAIN.md), so this
 # test runs in the machine's own network namespace: the daemons bind to 127.0.0.1 only, and
 # every hopsweep process uses the loopback-only profile (deploy/dds/hopsweep-local.xml) on a
-# DDS domain of this test. Where Slurm cannot run, it says why and exits 77 (ctest: skipped).
+# DDS domain of this test. Where Slurm cannot run, it says why and fails: a test that cannot
+# run here is not a pass (deploy/install-deps.sh installs slurm-wlm and munge).
 # Last line: "slurm: <N> array tasks, <P> points, exactly once: yes|no".
 set -euo pipefail
 BUILD=$(cd "${1:?usage: slurm_test.sh BUILD_DIR}" && pwd)  # absolute: jobs run in their own folder
@@ -23,7 +24,7 @@ source "$here/slurm_cluster.sh"
 
 TASKS=3 TOTAL=160400 IDLE_S=8
 SUMMARY="slurm: $TASKS array tasks, $TOTAL points, exactly once: no"
-skip() { SUMMARY="SKIP: $*"; exit 77; }
+cannot_run() { SUMMARY="slurm: cannot run here: $*"; fail "Slurm cannot run here: $*"; }
 # Workers left running (none, unless the test failed before their tasks ended): their pids are
 # on the first line of each task's output.
 stop_leftover_workers() {
@@ -38,12 +39,12 @@ stop_leftover_workers() {
   return 0
 }
 # Daemons first (they are not our children), then lib.sh's cleanup in a subshell (it ends
-# with `exit`; a skip shows no failure logs), then the summary, which must be the last line.
-trap 'rc=$?; set +e; [ $rc -eq 0 ] || [ $rc -eq 77 ] || slurm_logs; stop_slurm_cluster; stop_leftover_workers
-      ( [ $rc -eq 77 ] && rc=0; (exit $rc); cleanup ); echo "$SUMMARY"; exit $rc' EXIT
+# with `exit`), then the summary, which must be the last line.
+trap 'rc=$?; set +e; [ $rc -eq 0 ] || slurm_logs; stop_slurm_cluster; stop_leftover_workers
+      ( (exit $rc); cleanup ); echo "$SUMMARY"; exit $rc' EXIT
 
-reason=$(slurm_skip_reason)
-[ -z "$reason" ] || skip "$reason"
+reason=$(slurm_cannot_run_reason)
+[ -z "$reason" ] || cannot_run "$reason"
 # Only this test runs in the machine's namespace: a second copy at once (another checkout)
 # would share its DDS domain, so copies take turns.
 exec 9>/tmp/hopsweep-slurm-test.lock
@@ -94,11 +95,18 @@ echo "scancel ${job}_$victim at $at_cancel of $TOTAL points; its worker had stor
 wait_until 60 task_gone "$victim"
 grep -q 'stopped on a signal after finishing its jobs' "$WORK/task-${job}_$victim.log" ||
   fail "task $victim's worker did not drain on SIGTERM: $(tail -n 3 "$WORK/task-${job}_$victim.log")"
-pass "task $victim cancelled mid-sweep; its worker finished its jobs and exited before SIGKILL"
+# Drained means its jobs in hand were finished and stored, not dropped: its points grew after
+# the scancel (it held jobs then: it was computing mid-sweep), and no job had to be re-issued.
+after=$(task_points "$victim")
+[ "$after" -gt "$before" ] ||
+  fail "task $victim's worker stored nothing after the scancel ($before points before, $after after)"
+pass "task $victim cancelled mid-sweep; its worker finished its jobs ($before -> $after points) and exited before SIGKILL"
 
 wait_until 300 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$TOTAL"
-pass "sweep completed $((SECONDS - submitted_at)) s after its submission; every point stored once"
+reissued=$(status_counter "$(coordinator_status)" reissued_jobs)
+[ "$reissued" = 0 ] || fail "$reissued job(s) re-issued: the cancelled worker left work behind"
+pass "sweep completed $((SECONDS - submitted_at)) s after its submission; every point stored once, no job re-issued"
 per_task=""
 for t in $(seq 0 $((TASKS - 1))); do per_task+=" task $t: $(task_points "$t")"; done
 echo "points per array task:$per_task"
