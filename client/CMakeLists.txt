@@ -12,7 +12,7 @@
 #   programs   the thin mains
 #
 # One command for the user, several programs behind it, each linking only what its commands
-# need (cli/command_table.cc says which command runs where; docs/architecture.md, "Programs"):
+# need (commands/command_table.inc says which command runs where; docs/architecture.md, "Programs"):
 #   hopsweep           sample, optimum, curve, plan, --help: the science core and specs
 #   hopsweep-results   query --db, list --db, export: + SQLite (a database read directly)
 #   hopsweep-sweeps    submit, watch, status, list, cancel, query, run, certs: + Fast DDS, SQLite, OpenSSL

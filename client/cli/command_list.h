@@ -11,8 +11,9 @@
 #include "client/cli/command_table.h"
 
 // How a program's commands are registered on the command line. Each command has one function
-// that adds its flags to its subcommand and binds them to its Run (Bind below); a program is
-// the list of the commands it runs in-process (CommandDef), and runner.cc does the rest.
+// that adds its flags to its subcommand and binds them to its Run (Bind below); a program passes
+// the command table with the functions of the commands it runs (CommandDef), and runner.cc does
+// the rest.
 
 namespace hopsweep::client {
 
@@ -27,10 +28,13 @@ struct Registered {
   bool streams = false;
 };
 
-// A command a program runs in-process: `add` registers its flags on the subcommand (created by
-// the runner with the table's name and description) and returns what runs it.
+// A row of the command table (commands/command_table.inc) as one program sees it: `add`
+// registers the command's flags on its subcommand (created by the runner with the name and the
+// --help line) and returns what runs it; null when another program runs it (`program`).
 struct CommandDef {
   std::string_view name;
+  std::string_view description;  // the line --help shows
+  Program program;               // where the command runs (this one, or handed there)
   Registered (*add)(CLI::App& subcommand);
 };
 

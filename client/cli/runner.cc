@@ -13,7 +13,7 @@
 namespace hopsweep::client {
 namespace {
 
-const CommandDef* FindDef(std::span<const CommandDef> commands, std::string_view name) {
+const CommandDef* Find(std::span<const CommandDef> commands, std::string_view name) {
   for (const CommandDef& def : commands) {
     if (def.name == name) return &def;
   }
@@ -57,16 +57,15 @@ int RunCommands(Program self, std::span<const CommandDef> commands, int argc, co
                 std::ostream& out, std::ostream& err) {
   // A command another program runs goes there before anything is parsed (or loaded).
   if (argc >= 2) {
-    const CommandInfo* info = FindCommand(argv[1]);
-    if (info && !FindDef(commands, info->name) && info->program != self) return Hand(info->program, argc, argv, err);
+    const CommandDef* def = Find(commands, argv[1]);
+    if (def && !def->add && def->program != self) return Hand(def->program, argc, argv, err);
   }
   CLI::App app("hopsweep: energy-optimal gaits of one-legged hopping robots", "hopsweep");
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, Registered>> registered;
-  for (const CommandInfo& info : Commands()) {
-    CLI::App* subcommand = app.add_subcommand(std::string(info.name), std::string(info.description));
-    const CommandDef* def = FindDef(commands, info.name);
-    registered.emplace_back(subcommand, def ? def->add(*subcommand) : Elsewhere(*subcommand, info.program));
+  for (const CommandDef& def : commands) {
+    CLI::App* subcommand = app.add_subcommand(std::string(def.name), std::string(def.description));
+    registered.emplace_back(subcommand, def.add ? def.add(*subcommand) : Elsewhere(*subcommand, def.program));
   }
   try {
     app.parse(argc, argv);

@@ -1,10 +1,9 @@
 # hopsweep_commands: one file per command. Each turns its flags into the typed options of a lower
-# layer, makes one call, and prints the result. One library for every program: a program's main
-# names the commands it runs, so only their objects (and, with --as-needed, their shared
-# libraries) are linked in.
+# layer, makes one call, and prints the result; command_table.inc lists them all, one line each.
+# One library for every program: a program's table names only the commands it runs
+# (command_table.h), so only their objects (and, with --as-needed, their shared libraries) are
+# linked in.
 add_library(hopsweep_commands
-  analysis_command_list.cc
-  core_commands.cc
   curve_command.cc
   errors_command.cc
   export_command.cc
@@ -30,7 +29,7 @@ if(HOPSWEEP_WITH_PLOTS)
 endif()
 # The commands over DDS, and `run` with its embedded coordinator.
 if(HOPSWEEP_WITH_DDS)
-  target_sources(hopsweep_commands PRIVATE run_command.cc sweep_command_list.cc sweep_commands.cc)
+  target_sources(hopsweep_commands PRIVATE run_command.cc sweep_commands.cc)
   target_link_libraries(hopsweep_commands PUBLIC hopsweep_remote hopsweep_coordinator hopsweep_dds)
 endif()
 # `certs` and `run --secure` exist only with the security part.
@@ -42,5 +41,7 @@ if(HOPSWEEP_WITH_DASHBOARD)
   target_sources(hopsweep_commands PRIVATE serve_command.cc)
   target_link_libraries(hopsweep_commands PUBLIC hopsweep_serve)
 endif()
-target_compile_definitions(hopsweep_commands PRIVATE
-  HOPSWEEP_WITH_PLOTS=$<BOOL:${HOPSWEEP_WITH_PLOTS}> HOPSWEEP_WITH_SECURITY=$<BOOL:${HOPSWEEP_WITH_SECURITY}>)
+# The parts built, for the command table (command_table.inc) the programs compile.
+target_compile_definitions(hopsweep_commands PUBLIC
+  HOPSWEEP_WITH_DDS=$<BOOL:${HOPSWEEP_WITH_DDS}> HOPSWEEP_WITH_PLOTS=$<BOOL:${HOPSWEEP_WITH_PLOTS}>
+  HOPSWEEP_WITH_SECURITY=$<BOOL:${HOPSWEEP_WITH_SECURITY}> HOPSWEEP_WITH_DASHBOARD=$<BOOL:${HOPSWEEP_WITH_DASHBOARD}>)

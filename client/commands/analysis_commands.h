@@ -40,9 +40,7 @@ std::vector<analysis::CellOptimum> LoadOptima(const std::string& db, const std::
 // `optimum ID --db DB [--by m,k,...]`: the stored sweep's optimum surface.
 int RunStoredOptima(const StoredOptimaCommand& command, std::ostream& out);
 
-Registered AddErrors(CLI::App& subcommand);
 int RunErrors(const AnalysisCommand& command, std::ostream& out);
-Registered AddFit(CLI::App& subcommand);
 int RunFit(const AnalysisCommand& command, std::ostream& out);
 // RunErrors and RunFit on the sweep's optima already loaded (LoadOptima's, not empty).
 int RunErrors(const AnalysisCommand& command, const std::vector<analysis::CellOptimum>& optima, std::ostream& out);
@@ -60,7 +58,6 @@ struct PlotCommand {
   std::string where;             // selects cells: those with a sample matching the filter
 };
 
-Registered AddPlot(CLI::App& subcommand);
 int RunPlot(const PlotCommand& command, std::ostream& out);
 
 // hopsweep report ID --out DIR: DIR/index.html (one self-contained page: summary, tables, fits,
@@ -72,7 +69,6 @@ struct ReportCommand {
   std::string fit_path;
 };
 
-Registered AddReport(CLI::App& subcommand);
 int RunReport(const ReportCommand& command, std::ostream& out);
 
 // theta0,opt predicted by a fit file (`fit --out`) at one robot; defaults as the robot flags'.
@@ -84,10 +80,6 @@ struct PredictCommand {
   bool json = false;
 };
 
-Registered AddPredict(CLI::App& subcommand);
 int RunPredict(const PredictCommand& command, std::ostream& out);
-
-// optimum (with its stored form), errors, fit, plot, report and predict.
-std::span<const CommandDef> AnalysisCommands();
 
 }  // namespace hopsweep::client

@@ -53,20 +53,15 @@ struct PlanCommand {
   bool json = false;
 };
 
-Registered AddSample(CLI::App& subcommand);
 int RunSample(const SampleCommand& command, std::ostream& out);
 
-// `stored` runs the stored-sweep form; nullptr: that form runs in the analysis program.
-Registered AddOptimum(CLI::App& subcommand, StoredOptimaRun stored);
+// optimum's flags; `stored` runs the stored-sweep form (AddStoredOptimum); nullptr: that form
+// runs in the analysis program (AddOptimum).
+Registered AddOptimumWith(CLI::App& subcommand, StoredOptimaRun stored);
 int RunOptimum(const OptimumCommand& command, std::ostream& out);
 
-Registered AddCurve(CLI::App& subcommand);
 int RunCurve(const CurveCommand& command, std::ostream& out);
 
-Registered AddPlan(CLI::App& subcommand);
 int RunPlan(const PlanCommand& command, std::ostream& out);
-
-// sample, optimum (without its stored form), curve and plan.
-std::span<const CommandDef> CoreCommands();
 
 }  // namespace hopsweep::client

@@ -13,7 +13,7 @@
 
 #include "client/cli/command_error.h"
 #include "client/commands/stored_sweep.h"
-#include "client/commands/stored_commands.h"
+#include "client/cli/command_list.h"
 #include "core/model/validation_error.h"
 #include "core/store/results_store.h"
 #include "core/store/where_filter.h"

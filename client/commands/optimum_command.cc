@@ -57,7 +57,7 @@ void AddStability(Report& report, const model::OptimumResult* result) {
 
 }  // namespace
 
-Registered AddOptimum(CLI::App& sub, StoredOptimaRun stored) {
+Registered AddOptimumWith(CLI::App& sub, StoredOptimaRun stored) {
   auto c = std::make_shared<OptimumCommand>();
   AddRobotOptions(sub, c->robot);
   sub.add_flag("--json", c->json, "print one JSON object");
@@ -126,5 +126,7 @@ int RunOptimum(const OptimumCommand& command, std::ostream& out) {
   out << (command.json ? report.ToJson().dump() + "\n" : report.ToTable());
   return ok ? 0 : 3;
 }
+
+Registered AddOptimum(CLI::App& sub) { return AddOptimumWith(sub, nullptr); }
 
 }  // namespace hopsweep::client

@@ -1,6 +1,7 @@
-#include "client/commands/serve_command.h"
-
+#include <CLI/CLI.hpp>
 #include <memory>
+
+#include "client/cli/command_list.h"
 
 #include "client/serve/serve.h"
 

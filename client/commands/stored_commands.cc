@@ -1,4 +1,4 @@
-#include "client/commands/stored_commands.h"
+#include "client/cli/command_list.h"
 
 #include <array>
 #include <memory>
@@ -59,15 +59,6 @@ Registered AddStoredList(CLI::App& sub) {
   sub.add_option("--format", c->format, "table | csv | json");
   AddDdsOptions(sub, c->dds);
   return ElsewhereWithoutDb(Bind(c, RunStoredList), c);
-}
-
-std::span<const CommandDef> StoredCommands() {
-  static constexpr std::array<CommandDef, 3> kCommands = {{
-      {"query", &AddStoredQuery},
-      {"list", &AddStoredList},
-      {"export", &AddExport},
-  }};
-  return kCommands;
 }
 
 }  // namespace hopsweep::client

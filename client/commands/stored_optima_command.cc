@@ -97,4 +97,6 @@ int RunStoredOptima(const StoredOptimaCommand& c, std::ostream& out) {
   return 0;
 }
 
+Registered AddStoredOptimum(CLI::App& sub) { return AddOptimumWith(sub, &RunStoredOptima); }
+
 }  // namespace hopsweep::client

@@ -26,13 +26,6 @@ struct SweepCommand {          // submit, watch, status, list, cancel, query
   DdsOptions dds;
 };
 
-Registered AddSubmit(CLI::App& subcommand);
-Registered AddWatch(CLI::App& subcommand);
-Registered AddStatus(CLI::App& subcommand);
-Registered AddList(CLI::App& subcommand);
-Registered AddCancel(CLI::App& subcommand);
-Registered AddQuery(CLI::App& subcommand);
-Registered AddCerts(CLI::App& subcommand);   // certs_command.cc
 int RunSubmit(const SweepCommand& command, std::ostream& out);
 int RunWatch(const SweepCommand& command, std::ostream& out);
 int RunStatus(const SweepCommand& command, std::ostream& out);
@@ -52,10 +45,6 @@ struct RunCommand {
   DdsOptions dds;
 };
 
-Registered AddRun(CLI::App& subcommand);
 int RunSweep(const RunCommand& command, std::ostream& out);
-
-// submit, watch, status, list, cancel, query and run.
-std::span<const CommandDef> SweepCommands();
 
 }  // namespace hopsweep::client
