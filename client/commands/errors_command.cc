@@ -18,14 +18,14 @@ Registered AddErrors(CLI::App& sub) {
 }
 
 int RunErrors(const AnalysisCommand& c, std::ostream& out) {
-  const RowFormat format = ParseRowFormat(c.format);  // a bad --format is named before the database is read
+  const RowFormat format = FormatFlag(c.format);  // a bad --format is named before the database is read
   const std::vector<analysis::CellOptimum> optima = LoadOptima(c.db, c.sweep_id);
   report::PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
   return 0;
 }
 
 int RunErrors(const AnalysisCommand& c, const std::vector<analysis::CellOptimum>& optima, std::ostream& out) {
-  const RowFormat format = ParseRowFormat(c.format);
+  const RowFormat format = FormatFlag(c.format);
   report::PrintErrors(analysis::ComputeErrors(optima, c.by), optima, format, c.by, out);
   return 0;
 }

@@ -8,6 +8,7 @@
 
 #include "client/cli/dds_options.h"
 #include "client/commands/stored_rows.h"
+#include "client/commands/stored_sweep.h"
 #include "client/output/result_printer.h"
 
 namespace hopsweep::client {
@@ -32,12 +33,12 @@ Registered ElsewhereWithoutDb(Registered registered, std::shared_ptr<StoredComma
 }
 
 int RunStoredQuery(const StoredCommand& c, std::ostream& out) {
-  PrintStoredSamples(c.db, c.sweep_id, c.where, ParseRowFormat(c.format), out);
+  PrintStoredSamples(c.db, c.sweep_id, c.where, FormatFlag(c.format), out);
   return 0;
 }
 
 int RunStoredList(const StoredCommand& c, std::ostream& out) {
-  PrintSweeps(StoredSweeps(c.db), c.format, out);
+  PrintSweeps(StoredSweeps(c.db), FormatFlag(c.format), out);
   return 0;
 }
 

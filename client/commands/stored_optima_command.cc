@@ -48,7 +48,7 @@ std::vector<analysis::CellOptimum> LoadOptima(const std::string& db, const std::
 }
 
 int RunStoredOptima(const StoredOptimaCommand& c, std::ostream& out) {
-  const RowFormat format = ParseRowFormat(c.format);
+  const RowFormat format = FormatFlag(c.format);
   const std::vector<std::string> by = SplitColumns(c.by);
   std::vector<analysis::CellOptimum> optima = LoadOptima(c.db, c.sweep_id);
 

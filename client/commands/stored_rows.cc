@@ -34,11 +34,11 @@ nlohmann::ordered_json StoredSweeps(const std::string& db) {
   return list;
 }
 
-void PrintSweeps(const nlohmann::ordered_json& list, const std::string& format, std::ostream& out) {
+void PrintSweeps(const nlohmann::ordered_json& list, RowFormat format, std::ostream& out) {
   // owner last: the certificate subject of who submitted it, empty on an unsecured domain.
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
                                             "duplicates", "message", "owner"};
-  RowPrinter printer(ParseRowFormat(format), columns, out);
+  RowPrinter printer(format, columns, out);
   for (const auto& sweep : list) {
     nlohmann::ordered_json row = nlohmann::ordered_json::array();
     for (const std::string& c : columns) row.push_back(sweep.value(c, nlohmann::ordered_json()));

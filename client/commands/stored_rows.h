@@ -24,6 +24,6 @@ void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id,
 nlohmann::ordered_json StoredSweeps(const std::string& db);
 
 // `list`'s rows: a list as StoredSweeps or the coordinator's reply holds it.
-void PrintSweeps(const nlohmann::ordered_json& list, const std::string& format, std::ostream& out);
+void PrintSweeps(const nlohmann::ordered_json& list, RowFormat format, std::ostream& out);
 
 }  // namespace hopsweep::client

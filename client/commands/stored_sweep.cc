@@ -1,12 +1,19 @@
 #include "client/commands/stored_sweep.h"
 
 #include "client/cli/command_error.h"
+#include "core/model/validation_error.h"
 
 namespace hopsweep::client {
 
 void AddStoredSweepOptions(CLI::App& sub, std::string& sweep_id, std::string& db) {
   sub.add_option("id", sweep_id, "sweep id")->required();
   sub.add_option("--db", db, "results database")->required();
+}
+
+RowFormat FormatFlag(const std::string& text) {
+  const std::optional<RowFormat> format = ParseRowFormat(text);
+  if (!format) throw model::ValidationError("format", text, "one of table|csv|json");
+  return *format;
 }
 
 void RequireDatabase(const std::string& db, const std::string& what) {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "client/output/result_printer.h"
 #include "core/store/results_store.h"
 
 // The checks every command on a stored sweep makes before it reads: a database is given, and
@@ -15,6 +16,9 @@ void AddStoredSweepOptions(CLI::App& subcommand, std::string& sweep_id, std::str
 
 // Throws CommandError "WHAT reads the results database: give --db PATH" for an empty `db`.
 void RequireDatabase(const std::string& db, const std::string& what);
+
+// --format: table | csv | json; throws ValidationError naming the flag for anything else.
+RowFormat FormatFlag(const std::string& text);
 
 // Throws CommandError "unknown sweep id ID (not in DB)" when the store has no such sweep.
 void RequireSweep(store::ResultsStore& store, const std::string& db, const std::string& sweep_id);

@@ -7,6 +7,7 @@
 
 #include "client/cli/command_error.h"
 #include "client/commands/stored_rows.h"
+#include "client/commands/stored_sweep.h"
 #include "client/commands/sweep_commands.h"
 #include "client/output/progress_bar.h"
 #include "client/output/result_printer.h"
@@ -137,7 +138,7 @@ int RunList(const SweepCommand& c, std::ostream& out) {
     ControlClient client = Connect(c.dds);
     list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
   }
-  PrintSweeps(list, c.format, out);
+  PrintSweeps(list, FormatFlag(c.format), out);
   return 0;
 }
 
@@ -149,7 +150,7 @@ int RunCancel(const SweepCommand& c, std::ostream& out) {
 }
 
 int RunQuery(const SweepCommand& c, std::ostream& out) {
-  const RowFormat format = ParseRowFormat(c.format);
+  const RowFormat format = FormatFlag(c.format);
   if (!c.db.empty()) {
     PrintStoredSamples(c.db, c.sweep_id, c.where, format, out);
     return 0;

@@ -7,11 +7,20 @@
 
 namespace hopsweep::client {
 
-RowFormat ParseRowFormat(const std::string& name) {
-  if (name == "table") return RowFormat::kTable;
-  if (name == "csv") return RowFormat::kCsv;
-  if (name == "json") return RowFormat::kJson;
-  throw model::ValidationError("format", name, "one of table|csv|json");
+std::string_view Name(RowFormat format) {
+  switch (format) {
+    case RowFormat::kTable: return "table";
+    case RowFormat::kCsv: return "csv";
+    case RowFormat::kJson: return "json";
+  }
+  return "?";
+}
+
+std::optional<RowFormat> ParseRowFormat(std::string_view name) {
+  for (RowFormat f : {RowFormat::kTable, RowFormat::kCsv, RowFormat::kJson}) {
+    if (Name(f) == name) return f;
+  }
+  return std::nullopt;
 }
 
 std::string CellText(const nlohmann::ordered_json& cell) {

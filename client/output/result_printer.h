@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 // Prints query rows as a table (aligned columns), CSV (header row, then one line per row) or
@@ -13,7 +15,10 @@ namespace hopsweep::client {
 
 enum class RowFormat { kTable, kCsv, kJson };
 
-RowFormat ParseRowFormat(const std::string& name);  // throws ValidationError
+// table | csv | json, as every other enum's Name/Parse pair: nullopt for anything else (the
+// --format flag's error is the command's: commands/stored_sweep.h, FormatFlag).
+std::string_view Name(RowFormat format);
+std::optional<RowFormat> ParseRowFormat(std::string_view name);
 
 class RowPrinter {
  public:

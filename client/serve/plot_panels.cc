@@ -85,10 +85,11 @@ std::string FixedText(const std::vector<std::pair<std::string, std::string>>& fi
 }
 
 // Adds up to the limit of panels of `kind`, one per group; says how many were left out.
-void AddPanels(PanelPlan& plan, const std::string& kind, const std::string& title,
+void AddPanels(PanelPlan& plan, plot::FigureKind kind, const std::string& title,
                const std::vector<std::string>& by, const std::vector<std::pair<std::vector<std::string>,
                std::vector<std::size_t>>>& groups, const PanelLimits& limits, const std::string& x = "",
                const std::string& y = "") {
+  const std::string kind_name(plot::Name(kind));
   std::size_t drawn = 0, too_many_curves = 0;
   for (const auto& [values, members] : groups) {
     if (x.empty() && members.size() > limits.max_curves) {
@@ -98,7 +99,7 @@ void AddPanels(PanelPlan& plan, const std::string& kind, const std::string& titl
     if (drawn == limits.max_panels_per_kind) break;
     PlotPanel p;
     p.kind = kind;
-    p.name = kind + "-" + std::to_string(++drawn);
+    p.name = kind_name + "-" + std::to_string(++drawn);
     p.x_axis = x;
     p.y_axis = y;
     p.fixed = Fixed(by, values);
@@ -107,7 +108,7 @@ void AddPanels(PanelPlan& plan, const std::string& kind, const std::string& titl
     plan.panels.push_back(std::move(p));
   }
   if (drawn < groups.size()) {
-    std::string note = kind + ": " + std::to_string(drawn) + " of " + std::to_string(groups.size()) + " panels drawn (" +
+    std::string note = kind_name + ": " + std::to_string(drawn) + " of " + std::to_string(groups.size()) + " panels drawn (" +
                        (by.empty() ? std::string("every cell in one") : "one per value of " + Join(by, ", ")) + ")";
     if (too_many_curves) note += "; " + std::to_string(too_many_curves) + " have more than " +
                                  std::to_string(limits.max_curves) + " curves";
@@ -136,7 +137,7 @@ PanelPlan PlanPanels(const std::vector<PanelCell>& cells, const std::vector<std:
                                                                 : std::vector<std::string>{axes.numeric[0]};
   const std::vector<std::string> curve_by = Without(axes.varying, along);
   const auto curve_groups = GroupBy(cells, curve_by);
-  AddPanels(plan, "curves", "e_hat along theta0, optimum marked", curve_by, curve_groups, limits);
+  AddPanels(plan, plot::FigureKind::kCurves, "e_hat along theta0, optimum marked", curve_by, curve_groups, limits);
 
   std::vector<std::pair<std::vector<std::string>, std::vector<std::size_t>>> motor_groups;
   for (const auto& group : curve_groups) {
@@ -145,7 +146,7 @@ PanelPlan PlanPanels(const std::vector<PanelCell>& cells, const std::vector<std:
     if (limited) motor_groups.push_back(group);
   }
   if (!motor_groups.empty()) {
-    AddPanels(plan, "motor", "motor-limited optimum, infeasible region shaded", curve_by, motor_groups, limits);
+    AddPanels(plan, plot::FigureKind::kMotor, "motor-limited optimum, infeasible region shaded", curve_by, motor_groups, limits);
   }
 
   if (axes.numeric.size() < 2) {
@@ -156,9 +157,9 @@ PanelPlan PlanPanels(const std::vector<PanelCell>& cells, const std::vector<std:
   const std::string x = axes.numeric[0], y = axes.numeric[1];
   const std::vector<std::string> heat_by = Without(axes.varying, {x, y});
   const auto heat_groups = GroupBy(cells, heat_by);
-  AddPanels(plan, "optimum", "theta0,opt over " + x + " and " + y + " with Eq. (41) contours", heat_by,
+  AddPanels(plan, plot::FigureKind::kOptimum, "theta0,opt over " + x + " and " + y + " with Eq. (41) contours", heat_by,
             heat_groups, limits, x, y);
-  AddPanels(plan, "errors", "relative error s of Eq. (41) over " + x + " and " + y, heat_by, heat_groups,
+  AddPanels(plan, plot::FigureKind::kErrors, "relative error s of Eq. (41) over " + x + " and " + y, heat_by, heat_groups,
             limits, x, y);
   return plan;
 }

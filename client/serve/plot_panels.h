@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "client/plot/figure_request.h"
+
 // Which figures the dashboard draws for a sweep's cells, as `hopsweep report` draws them but
 // split into panels: a heatmap over the first two numeric cell axes that vary, one panel per
 // value of the other varying columns; e_hat curves along the first varying axis, one panel per
@@ -19,8 +21,8 @@ struct PanelCell {
 };
 
 struct PlotPanel {
-  std::string kind;      // curves | motor | optimum | errors
-  std::string name;      // in URLs: KIND-N, N from 1
+  plot::FigureKind kind = plot::FigureKind::kCurves;      // curves | motor | optimum | errors
+  std::string name;      // in URLs: KIND-N (Name(kind)), N from 1
   std::string x_axis, y_axis;                              // heatmaps
   std::vector<std::pair<std::string, std::string>> fixed;  // columns this panel holds at one value
   std::string caption;

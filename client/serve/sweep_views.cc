@@ -206,7 +206,7 @@ void AddPlots(SweepViews& v, store::ResultsStore& store, const ViewInputs& in, c
   // The samples of the cells some curve panel shows, in one read of the sweep.
   std::set<std::int64_t> curve_cells;
   for (const PlotPanel& p : plan.panels) {
-    if (p.kind != "curves" && p.kind != "motor") continue;
+    if (p.kind != plot::FigureKind::kCurves && p.kind != plot::FigureKind::kMotor) continue;
     for (std::size_t i : p.cells) curve_cells.insert(optima[i].cell_id);
   }
   std::map<std::int64_t, std::vector<plot::SamplePoint>> samples;
@@ -220,16 +220,15 @@ void AddPlots(SweepViews& v, store::ResultsStore& store, const ViewInputs& in, c
       const auto it = samples.find(optima[i].cell_id);
       data.samples[optima[i].cell_id] = it != samples.end() ? it->second : std::vector<plot::SamplePoint>{};
     }
-    const std::optional<plot::FigureKind> kind = plot::ParseFigureKind(p.kind);
-    if (!kind) continue;
-    plot::FigureRequest r = RequestFor(in, *kind);
+    plot::FigureRequest r = RequestFor(in, p.kind);
     r.x_axis = p.x_axis;
     r.y_axis = p.y_axis;
     for (const auto& [column, value] : p.fixed) r.panel_columns.push_back(column);
-    if (*kind == plot::FigureKind::kCurves || *kind == plot::FigureKind::kMotor) {
-      v.plots.push_back(Draw<plot::LinePlot>(in, p.name, p.kind, p.caption, [&] { return plot::CurvePlot(r, data); }));
+    const std::string kind(plot::Name(p.kind));
+    if (p.kind == plot::FigureKind::kCurves || p.kind == plot::FigureKind::kMotor) {
+      v.plots.push_back(Draw<plot::LinePlot>(in, p.name, kind, p.caption, [&] { return plot::CurvePlot(r, data); }));
     } else {
-      v.plots.push_back(Draw<plot::Heatmap>(in, p.name, p.kind, p.caption, [&] { return plot::CellHeatmap(r, data); }));
+      v.plots.push_back(Draw<plot::Heatmap>(in, p.name, kind, p.caption, [&] { return plot::CellHeatmap(r, data); }));
     }
   }
 }

@@ -64,7 +64,7 @@ TEST(PlotPanelsTest, MotorPanelsOnlyWhereAVoltageLimitApplies) {
   cells[0].values["vmax"] = "48";
   const PanelPlan plan = PlanPanels(cells, kColumns, kText, {});
   int motor = 0;
-  for (const auto& p : plan.panels) motor += p.kind == "motor";
+  for (const auto& p : plan.panels) motor += p.kind == plot::FigureKind::kMotor;
   EXPECT_EQ(motor, 1);
 }
 
