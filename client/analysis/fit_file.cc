@@ -72,7 +72,7 @@ FitFileSurface SurfaceFromJson(const json& s, const std::string& where) {
 }  // namespace
 
 ordered_json ToJson(const FitFile& f) {
-  ordered_json j = {{"format", "hopsweep-fit"}, {"version", kFitFileVersion}, {"fit", f.fit},
+  ordered_json j = {{"format", "hopsweep-fit"}, {"version", kFitFileVersion}, {"fit", std::string(Name(f.fit))},
                     {"sweep_id", f.sweep_id}, {"database", f.database}, {"solver", f.solver},
                     {"against", f.against}, {"cells", f.cells}};
   j["coefficients"] = ordered_json::array();
@@ -99,6 +99,22 @@ ordered_json ToJson(const FitFile& f) {
   return j;
 }
 
+std::string_view Name(FitModel model) {
+  switch (model) {
+    case FitModel::kGlobal: return "global";
+    case FitModel::kPowerLaw: return "powerlaw";
+    case FitModel::kSurface: return "surface";
+  }
+  return "?";
+}
+
+std::optional<FitModel> ParseFitModel(std::string_view name) {
+  for (FitModel m : {FitModel::kGlobal, FitModel::kPowerLaw, FitModel::kSurface}) {
+    if (Name(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
 FitFile FitFileFromJson(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "hopsweep-fit") {
     throw FitFileError(where + ": not a hopsweep fit file (\"format\" must be \"hopsweep-fit\")");
@@ -109,10 +125,10 @@ FitFile FitFileFromJson(const json& j, const std::string& where) {
                        std::to_string(kFitFileVersion));
   }
   FitFile f;
-  f.fit = String(j, "fit", where);
-  if (f.fit != "global" && f.fit != "powerlaw" && f.fit != "surface") {
-    throw FitFileError(where + ": unknown fit \"" + f.fit + "\" (global|powerlaw|surface)");
-  }
+  const std::string fit = String(j, "fit", where);
+  const std::optional<FitModel> model = ParseFitModel(fit);
+  if (!model) throw FitFileError(where + ": unknown fit \"" + fit + "\" (global|powerlaw|surface)");
+  f.fit = *model;
   f.against = String(j, "against", where);
   if (f.against != "prefactor_free") throw FitFileError(where + ": fit against \"" + f.against + "\", expected prefactor_free");
   f.sweep_id = String(j, "sweep_id", where);
@@ -124,14 +140,14 @@ FitFile FitFileFromJson(const json& j, const std::string& where) {
                               Number(c, "stderr", where + ": coefficient")});
   }
   for (const json& d : Array(j, "dropped_terms", where)) f.dropped_terms.push_back(d.is_string() ? d.get<std::string>() : d.dump());
-  if (f.fit == "surface") f.surface = SurfaceFromJson(Field(j, "surface", json::value_t::object, where), where + ": surface");
-  if (f.fit != "surface" && f.coefficients.empty()) throw FitFileError(where + ": a " + f.fit + " fit without coefficients");
+  if (f.fit == FitModel::kSurface) f.surface = SurfaceFromJson(Field(j, "surface", json::value_t::object, where), where + ": surface");
+  if (f.fit != FitModel::kSurface && f.coefficients.empty()) throw FitFileError(where + ": a " + fit + " fit without coefficients");
   for (const FitCoefficient& c : f.coefficients) {
-    const bool known = f.fit == "global" ? c.name == "c"
-                       : f.fit == "powerlaw" && (c.name == "log_C" || c.name == "alpha_m" || c.name == "beta_k" ||
+    const bool known = f.fit == FitModel::kGlobal ? c.name == "c"
+                       : f.fit == FitModel::kPowerLaw && (c.name == "log_C" || c.name == "alpha_m" || c.name == "beta_k" ||
                                                  c.name == "gamma_h_d" || c.name == "delta_L" ||
                                                  c.name == "epsilon_km" || c.name == "zeta_ge" || c.name == "eta_r");
-    if (!known) throw FitFileError(where + ": coefficient \"" + c.name + "\" does not belong to a " + f.fit + " fit");
+    if (!known) throw FitFileError(where + ": coefficient \"" + c.name + "\" does not belong to a " + fit + " fit");
   }
   for (const json& r : Array(j, "residuals", where)) {
     const std::string w = where + ": residual";
@@ -175,7 +191,7 @@ Prediction Predict(const FitFile& f, const PredictInput& in) {
   const double theta_an = *prefactor_free;
   const double h_d = in.h_m - in.L_m;
   double theta = 0;
-  if (f.fit == "surface") {
+  if (f.fit == FitModel::kSurface) {
     theta = Evaluate(f.surface->surface, {in.m_kg, in.k_N_per_m, in.L_m, in.h_m, in.km_Nm_per_A,
                                           in.ge_rad_per_m, in.r_ohm}) * theta_an;
   } else {

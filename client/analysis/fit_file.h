@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,12 @@ struct FitFileSurface {
   double gcv_score = 0, effective_dof = 0, loo_rms_relative = 0;
 };
 
+enum class FitModel { kGlobal, kPowerLaw, kSurface };
+std::string_view Name(FitModel model);  // global | powerlaw | surface
+std::optional<FitModel> ParseFitModel(std::string_view name);
+
 struct FitFile {
-  std::string fit;  // global | powerlaw | surface
+  FitModel fit = FitModel::kGlobal;
   std::string sweep_id, database, solver = "spqr", against = "prefactor_free";
   long cells = 0;
   std::vector<FitCoefficient> coefficients;  // global: c; powerlaw: log_C, alpha_m, ...

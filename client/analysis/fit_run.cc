@@ -41,7 +41,7 @@ FitResidual Residual(const CellOptimum& o, double theta_num_deg, double theta_fi
 
 FitFile FileOf(const FitOptions& options, long cells) {
   FitFile file;
-  file.fit = std::string(Name(options.model));
+  file.fit = options.model;
   file.sweep_id = options.sweep_id;
   file.database = options.database;
   file.solver = std::string(FlagName(options.solver));
@@ -50,22 +50,6 @@ FitFile FileOf(const FitOptions& options, long cells) {
 }
 
 }  // namespace
-
-std::string_view Name(FitModel model) {
-  switch (model) {
-    case FitModel::kGlobal: return "global";
-    case FitModel::kPowerLaw: return "powerlaw";
-    case FitModel::kSurface: return "surface";
-  }
-  return "?";
-}
-
-std::optional<FitModel> ParseFitModel(std::string_view name) {
-  for (FitModel m : {FitModel::kGlobal, FitModel::kPowerLaw, FitModel::kSurface}) {
-    if (Name(m) == name) return m;
-  }
-  return std::nullopt;
-}
 
 std::string_view FlagName(LeastSquaresSolver::Kind kind) {
   return kind == LeastSquaresSolver::Kind::kDenseQR ? "dense" : "spqr";

@@ -17,9 +17,7 @@
 
 namespace hopsweep::analysis {
 
-enum class FitModel { kGlobal, kPowerLaw, kSurface };
-std::string_view Name(FitModel model);  // global | powerlaw | surface
-std::optional<FitModel> ParseFitModel(std::string_view name);
+// FitModel (global | powerlaw | surface): fit_file.h.
 
 // The solver as the fit file and the --solver flag name it: spqr | dense.
 std::string_view FlagName(LeastSquaresSolver::Kind kind);

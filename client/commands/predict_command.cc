@@ -38,7 +38,7 @@ int RunPredict(const PredictCommand& c, std::ostream& out) {
   // not depend on them there, but the prediction is an extrapolation in them; say so.
   std::vector<std::string> notes = file.dropped_terms;
   if (c.json) {
-    nlohmann::ordered_json json = {{"fit", file.fit}, {"fit_file", c.fit_path}, {"sweep_id", file.sweep_id},
+    nlohmann::ordered_json json = {{"fit", std::string(analysis::Name(file.fit))}, {"fit_file", c.fit_path}, {"sweep_id", file.sweep_id},
                                    {"m", c.robot.mass_kg}, {"k", c.robot.stiffness_N_per_m}, {"L", c.robot.leg_length_m},
                                    {"h", c.apex_height_m}, {"g", c.robot.gravity_m_per_s2},
                                    {"theta0_deg", p.theta0_deg}, {"theta_an_deg", p.theta_an_deg}, {"factor", p.factor}};
@@ -48,7 +48,7 @@ int RunPredict(const PredictCommand& c, std::ostream& out) {
     return 0;
   }
   char line[160];
-  out << "prediction of the " << file.fit << " fit of sweep " << file.sweep_id
+  out << "prediction of the " << analysis::Name(file.fit) << " fit of sweep " << file.sweep_id
       << (file.surface ? " (" + file.surface->physics_model + " model)" : "") << "\n";
   std::snprintf(line, sizeof line, "  robot                  m %g kg, k %g N/m, L %g m, h %g m, g %g m/s^2\n", c.robot.mass_kg,
                 c.robot.stiffness_N_per_m, c.robot.leg_length_m, c.apex_height_m, c.robot.gravity_m_per_s2);

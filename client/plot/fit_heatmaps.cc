@@ -42,7 +42,7 @@ void CheckFitOfSweep(const FigureRequest& c, const analysis::FitFile& fit) {
 
 Heatmap SurfaceHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {
   if (!fit.surface) {
-    throw PlotError("fit file " + c.fit_path + " holds a '" + fit.fit +
+    throw PlotError("fit file " + c.fit_path + " holds a '" + std::string(analysis::Name(fit.fit)) +
                        "' fit; the surface plot needs one from hopsweep fit --model surface");
   }
   // ReadFitFile has checked one correction factor per node and at least two nodes per axis, so
@@ -106,7 +106,7 @@ Heatmap ResidualHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {
   for (const auto& [key, s] : worst) points.push_back({key.first, key.second, s});
   plot::Heatmap map;
   map.field = HeatmapGrid(c, points);
-  map.title = "Residuals of the " + fit.fit + " fit: (#gh#dnum#u - #gh#dfit#u)/#gh#dnum#u";
+  map.title = "Residuals of the " + std::string(analysis::Name(fit.fit)) + " fit: (#gh#dnum#u - #gh#dfit#u)/#gh#dnum#u";
   map.subtitle = "sweep " + c.sweep_id + (physics.empty() ? "" : ", model " + physics) +
                  FormatNumber(", rms %.3g %%", 100 * fit.rms_relative_residual) +
                  (collapsed ? " · cells differing in other axes: largest |residual| shown" : "");

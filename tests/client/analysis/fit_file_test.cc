@@ -28,7 +28,7 @@ FitFile SurfaceFile() {
   auto solver = LeastSquaresSolver::Create(LeastSquaresSolver::Kind::kSuiteSparseQR);
   const SurfaceFit fit = FitCorrectionSurface(points, *solver);
   FitFile f;
-  f.fit = "surface";
+  f.fit = FitModel::kSurface;
   f.sweep_id = "synthetic";
   f.database = "none.db";
   f.cells = fit.observations;
@@ -58,7 +58,7 @@ TEST(FitFile, SurfaceRoundTripPredictsTheSame) {
 
 TEST(FitFile, GlobalAndPowerLawPredict) {
   FitFile g;
-  g.fit = "global";
+  g.fit = FitModel::kGlobal;
   g.coefficients = {{"c", 1.2, 0.002}};
   const PredictInput in{10.0, 10000.0, 0.5, 0.57, 9.81};
   const Prediction p = Predict(FitFileFromJson(nlohmann::json::parse(ToJson(g).dump()), "mem"), in);
@@ -66,7 +66,7 @@ TEST(FitFile, GlobalAndPowerLawPredict) {
   EXPECT_NEAR(p.theta_an_deg, an, kRoundTrip * an);
   EXPECT_NEAR(p.theta0_deg, 1.2 * an, kRoundTrip * an);
   FitFile w;
-  w.fit = "powerlaw";  // theta = C m^a k^b h_d^c: with the 1/4 exponents and C = 1.2 (g/L^2)^(1/4)
+  w.fit = FitModel::kPowerLaw;  // theta = C m^a k^b h_d^c: with the 1/4 exponents and C = 1.2 (g/L^2)^(1/4)
   w.coefficients = {{"log_C", std::log(1.2 * std::pow(9.81 / 0.25, 0.25)), 0}, {"alpha_m", 0.25, 0},
                     {"beta_k", -0.25, 0}, {"gamma_h_d", 0.25, 0}};
   EXPECT_NEAR(Predict(w, in).factor, 1.2, kRoundTrip);

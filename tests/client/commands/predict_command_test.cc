@@ -25,7 +25,7 @@ using hopsweep::testing::Hopsweep;
 
 std::string WriteSurface(const std::string& dir) {
   analysis::FitFile f;
-  f.fit = "surface";
+  f.fit = analysis::FitModel::kSurface;
   f.sweep_id = "synthetic";
   f.dropped_terms = {"L: constant 0.5 in the data"};
   analysis::CorrectionSurface s;
