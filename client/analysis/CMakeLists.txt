@@ -3,6 +3,7 @@
 add_library(hopsweep_analysis
   cell_columns.cc
   cell_optima.cc
+  error_rows.cc
   error_table.cc
   fit_file.cc
   fit_run.cc

@@ -1,7 +1,6 @@
-# hopsweep_report: the HTML report's sections and tables (`hopsweep report`) and the error
-# table's rows (also `hopsweep errors` and the dashboard), from analysis results and figures.
+# hopsweep_report: the HTML report's sections and tables (`hopsweep report`), from analysis
+# results and figures.
 add_library(hopsweep_report
-  error_rows.cc
   figures.cc
   html.cc
   report_data.cc

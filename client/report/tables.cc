@@ -5,7 +5,7 @@
 
 #include "client/analysis/error_table.h"
 #include "client/analysis/fits.h"
-#include "client/report/error_rows.h"
+#include "client/analysis/error_rows.h"
 #include "client/output/number_text.h"
 #include "client/output/result_printer.h"
 #include "client/report/html.h"

@@ -14,7 +14,7 @@
 #include "client/analysis/fit_file.h"
 #include "client/analysis/fit_run.h"
 #include "client/analysis/fits.h"
-#include "client/report/error_rows.h"
+#include "client/analysis/error_rows.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figure_request.h"
@@ -72,18 +72,18 @@ nlohmann::json RowCells(const nlohmann::ordered_json& row, const std::vector<std
 void AddErrors(SweepViews& v, const std::vector<CellOptimum>& optima) {
   try {
     const analysis::ErrorTable table = analysis::ComputeErrors(optima, "");
-    v.errors.columns = client::report::ErrorColumns(table);
+    v.errors.columns = analysis::ErrorColumns(table);
     for (std::size_t i = 0; i < table.cells.size(); ++i) {
-      v.errors.rows.push_back(RowCells(client::report::ErrorRow(table, optima, i), v.errors.columns));
+      v.errors.rows.push_back(RowCells(analysis::ErrorRow(table, optima, i), v.errors.columns));
     }
     std::set<std::string> heights;
     for (const CellOptimum& o : optima) heights.insert(analysis::CellText(o, "h"));
     for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
       const analysis::ErrorTable grouped = by.empty() ? table : analysis::ComputeErrors(optima, by);
       TitledTable summary{"summary of s (%)" + (by.empty() ? "" : " by " + by), {}};
-      summary.table.columns = client::report::SummaryColumns(grouped);
+      summary.table.columns = analysis::SummaryColumns(grouped);
       for (const analysis::ErrorGroup& g : grouped.groups) {
-        summary.table.rows.push_back(RowCells(client::report::SummaryRow(g), summary.table.columns));
+        summary.table.rows.push_back(RowCells(analysis::SummaryRow(g), summary.table.columns));
       }
       if (!summary.table.rows.empty()) v.error_summaries.push_back(std::move(summary));
     }
