@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/model/validation_error.h"
 
 namespace hopsweep::client {
 

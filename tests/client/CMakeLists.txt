@@ -18,8 +18,9 @@ hopsweep_add_test(client/serve/request_params LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/plot_panels LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/dashboard LIBS hopsweep_serve hopsweep_client)  # compares with `query`
 
-# The front end's own commands load only the science core; the others reach their programs.
-if(TARGET hopsweep-sweeps)
+# The front end's own commands load only the science core; the others reach their programs
+# (every part built: it lists and reaches every command).
+if(HOPSWEEP_WITH_DDS AND HOPSWEEP_WITH_PLOTS AND HOPSWEEP_WITH_SECURITY AND HOPSWEEP_WITH_DASHBOARD)
   add_test(NAME Cli.FrontEndLoadsOnlyWhatItsCommandsNeed
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/front_end_test.sh $<TARGET_FILE:hopsweep> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Cli.FrontEndLoadsOnlyWhatItsCommandsNeed PROPERTIES LABELS unit)

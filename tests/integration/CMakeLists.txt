@@ -51,8 +51,12 @@ hopsweep_add_integration_test(secure_multihost LABELS security)
 hopsweep_add_integration_test(secure_roles LABELS security)
 hopsweep_add_integration_test(secure_intruders LABELS security)
 hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
-hopsweep_add_integration_test(serve LABELS browser)
-hopsweep_add_integration_test(stability)
+if(HOPSWEEP_WITH_DASHBOARD)
+  hopsweep_add_integration_test(serve LABELS browser)
+endif()
+if(HOPSWEEP_WITH_PLOTS)  # it draws the premium figure and the report
+  hopsweep_add_integration_test(stability)
+endif()
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons
 # cannot run inside `unshare -n` (/work/shared/TOOLCHAIN.md), so this one runs in the machine's
