@@ -2,8 +2,6 @@
 # in-process with PLplot (Debian libplplot-dev, cairo driver) to PNG or SVG files; the builders
 # (curves, cell_heatmaps, fit_heatmaps) make those structs from cell optima, samples and fit
 # files. Nothing here parses flags; sweep_data.cc is the one reader of a database.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 add_library(hopsweep_plot
   cell_heatmaps.cc
   curves.cc
@@ -22,4 +20,4 @@ add_library(hopsweep_plot
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_plot
-  PUBLIC hopsweep_analysis hopsweep_store hopsweep_model PkgConfig::PLPLOT PRIVATE hopsweep_warnings)
+  PUBLIC hopsweep_analysis hopsweep_output hopsweep_store hopsweep_model PkgConfig::PLPLOT PRIVATE hopsweep_warnings)

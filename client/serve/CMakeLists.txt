@@ -1,9 +1,7 @@
 # hopsweep_serve: `hopsweep serve`, the live web dashboard (docs/dashboard.md) on cpp-httplib
 # (Debian libcpp-httplib-dev). Its JS and CSS live in assets/ and are compiled in at build time
 # (embed_assets.cmake writes serve_assets.cc into the build tree; never committed).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-find_package(tomlplusplus REQUIRED)
+# (cpp-httplib and toml++ are found by the top-level CMakeLists.txt.)
 
 set(HOPSWEEP_SERVE_ASSETS
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css
@@ -31,7 +29,7 @@ add_library(hopsweep_serve
   request_params.cc
   routes.cc
   sample_query.cc
-  serve_command.cc
+  serve.cc
   server_limits.cc
   sse.cc
   static_assets.cc
@@ -43,5 +41,6 @@ add_library(hopsweep_serve
 )
 target_include_directories(hopsweep_serve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_serve
-  PUBLIC hopsweep_cli hopsweep_analysis_commands hopsweep_sweep_commands hopsweep_store hopsweep_dds nlohmann_json::nlohmann_json
+  PUBLIC hopsweep_analysis hopsweep_plot hopsweep_report hopsweep_remote hopsweep_output hopsweep_store hopsweep_spec hopsweep_dds
+         nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CPP_HTTPLIB tomlplusplus::tomlplusplus hopsweep_warnings)

@@ -8,11 +8,18 @@ start_worker w1
 start_worker w2
 id=$("$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "submit failed"
 wait_until 60 at_least "$db" "$id" $((BIG_TOTAL / 4))
+# A job takes a worker well under a second now, so both workers are paused across the restart
+# to make sure each holds an unfinished job when the coordinator dies (what adoption is for);
+# they resume once the new coordinator is up.
+workers=("${PIDS[1]}" "${PIDS[2]}")
+kill -STOP "${workers[@]}"
 kill -9 "$first"
 at_kill=$(done_points "$db" "$id")
 echo "killed the coordinator at $at_kill of $BIG_TOTAL points"
 sleep 1
 start_coordinator "$db"
+sleep 1
+kill -CONT "${workers[@]}"
 wait_until 180 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
 [ "$at_kill" -lt "$BIG_TOTAL" ] || fail "the sweep had finished before the kill; the test proved nothing"
