@@ -210,7 +210,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
     if (!c.sweep_id.empty() && p.sweep_id != c.sweep_id) continue;
     sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"owner", p.owner}, {"state", std::string(protocol::Name(p.state))},
                       {"total", p.total}, {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
-                      {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
+                      {"recomputed", p.recomputed}, {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
                       {"eta_s", p.eta_s}, {"message", p.message}});
   }
   if (!c.sweep_id.empty() && sweeps.empty() && !store_.Sweep(c.sweep_id)) {
@@ -238,8 +238,14 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
       {"resent_assignments", status.counters.resent},
       {"released_jobs", status.counters.released},
       {"adopted_jobs", status.counters.adopted},
+      // Results taken from a holder of an earlier attempt, holders told to drop a job so
+      // completed, and crashes restarted workers reported (the only evidence against a job
+      // besides a failure a worker reports itself).
+      {"earlier_holder_batches", status.counters.earlier_holder},
+      {"dropped_jobs", status.counters.dropped},
+      {"crash_reports", status.counters.crash_reports},
       {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
-                            {"controls", refused.controls}}},
+                            {"controls", refused.controls}, {"foreign_worker_ids", refused.foreign_worker_ids}}},
       {"unauthenticated_participants", refused.unauthenticated_participants},
       {"workers", workers}}.dump();
 }

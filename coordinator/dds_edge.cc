@@ -5,6 +5,7 @@
 #include "idl/hopsweepPubSubTypes.h"
 #include "idl/topics.h"
 #include "idl/wire.h"
+#include "coordinator/worker_identity.h"
 
 namespace hopsweep::coordinator {
 namespace {
@@ -153,9 +154,24 @@ DdsEdge::~DdsEdge() {
   participant_.reset();
 }
 
-void DdsEdge::Deliver(WorkRequestEvent&& event) { queue_.Push(std::move(event)); }
+void DdsEdge::Deliver(WorkRequestEvent&& event) {
+  if (check_roles_ && participant_->secured() &&
+      !(event.sender && WorkerIdBelongsTo(event.request.worker.id, *event.sender))) {
+    ++refused_worker_ids_;
+    return;
+  }
+  queue_.Push(std::move(event));
+}
 
-void DdsEdge::Deliver(ResultEvent&& event) { queue_.Push(std::move(event)); }
+void DdsEdge::Deliver(ResultEvent&& event) {
+  if (check_roles_ && participant_->secured() &&
+      !(event.sender && WorkerIdBelongsTo(event.batch.worker.id, *event.sender))) {
+    ++refused_worker_ids_;
+    buffers_.GiveBack(std::move(event.batch.samples));
+    return;
+  }
+  queue_.Push(std::move(event));
+}
 
 void DdsEdge::Deliver(ControlEvent&& event) {
   if (check_roles_ && participant_->secured()) {
@@ -188,7 +204,7 @@ bool DdsEdge::FirstRefusal(const ControlEvent& event) {
 }
 
 RoleRefusals DdsEdge::refusals() const {
-  return {refused_work_requests_, refused_results_, refused_controls_,
+  return {refused_work_requests_, refused_results_, refused_controls_, refused_worker_ids_,
           participant_->unauthenticated_participants()};
 }
 

@@ -20,7 +20,8 @@
 // On a secured domain (an identity in the config) they first check the sender's role, read from
 // the writer's permission-checked partition (dds::Participant::SenderOf): work requests and
 // results only from workers, control requests only from clients, admins and viewers (viewers:
-// list, status and query only). A refused message never reaches the loop; it is counted, and a
+// list, status and query only), and a worker's messages only under a worker id of its own
+// identity (worker_identity.h). A refused message never reaches the loop; it is counted, and a
 // refused control request is answered with an error.
 
 namespace hopsweep::coordinator {
@@ -31,6 +32,7 @@ struct RoleRefusals {
   std::uint64_t work_requests = 0;  // not from a worker
   std::uint64_t results = 0;        // not from a worker
   std::uint64_t controls = 0;       // not from a client, admin or viewer; a viewer's non-read-only
+  std::uint64_t foreign_worker_ids = 0;  // requests and results naming a worker id not the sender's
   std::uint64_t unauthenticated_participants = 0;
 };
 
@@ -70,6 +72,7 @@ class DdsEdge final : public JobTransport {
   std::atomic<std::uint64_t> refused_work_requests_{0};
   std::atomic<std::uint64_t> refused_results_{0};
   std::atomic<std::uint64_t> refused_controls_{0};  // once per refused request, not per resend
+  std::atomic<std::uint64_t> refused_worker_ids_{0};
   std::mutex refused_mutex_;
   std::deque<std::string> refused_order_;  // the remembered refusals, oldest first
   std::unordered_set<std::string> refused_seen_;

@@ -18,14 +18,18 @@
 
 namespace hopsweep::coordinator {
 
+// sender: the writer's identity on a secured domain (unset otherwise), whose name the declared
+// worker id must carry (worker_identity.h).
 struct WorkRequestEvent {
   protocol::WorkRequest request;
   std::string participant;  // writer's participant, to name the worker when it is lost
+  std::optional<dds::PeerIdentity> sender;
 };
 
 struct ResultEvent {
   protocol::ResultBatch batch;
   std::string participant;
+  std::optional<dds::PeerIdentity> sender;
 };
 
 struct ParticipantLostEvent {

@@ -76,7 +76,7 @@ void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, doubl
     job.attempt = job.next_attempt = options_.first_attempt;
     const auto size = static_cast<std::uint32_t>(range.end - range.begin);
     job.remaining = size > done[j] ? size - done[j] : 0;
-    if (quarantined[j]) {
+    if (quarantined[j] && job.remaining > 0) {
       job.status = JobStatus::kQuarantined;
       ++sweep->quarantined;
     } else if (job.remaining == 0) {
@@ -115,9 +115,13 @@ void Scheduler::Resume(double now) {
       continue;
     }
     AddSweep(row, std::move(spec), now);
+    Find(row.id)->resumed = true;
     resumed = true;
   }
-  if (resumed) adopt_until_ = now + options_.adopt_window_s;
+  if (resumed) {
+    adopt_until_ = now + options_.adopt_window_s;
+    adopt_from_first_request_ = true;
+  }
 }
 
 SubmitResult Scheduler::Submit(const std::string& spec_text, const std::string& source, double now,
@@ -181,6 +185,8 @@ bool Scheduler::Cancel(const std::string& sweep_id, const Requester& requester, 
     return false;
   }
   sweep->retry.clear();
+  sweep->orphans.clear();
+  sweep->holders.clear();
   for (Sweep::Job& job : sweep->jobs) {
     if (job.status == JobStatus::kPending || job.status == JobStatus::kAssigned) {
       job.status = JobStatus::kQuarantined;  // never dispatched again
@@ -205,6 +211,12 @@ bool Scheduler::Cancel(const std::string& sweep_id, const Requester& requester, 
 }
 
 void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
+  if (adopt_from_first_request_) {
+    // Workers find a restarted coordinator some time after it has resumed (discovery, a loaded
+    // machine): the window runs from when the first of them is heard.
+    adopt_from_first_request_ = false;
+    adopt_until_ = std::max(adopt_until_, now + options_.adopt_window_s);
+  }
   auto& slot = workers_[r.worker.id];
   if (!slot) {
     // A worker new to this coordinator (it restarted, or the worker came back) has received
@@ -214,8 +226,9 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
     slot->received = r.received_jobs;
     // Never more jobs than a worker of the size it first announced asks for: one per thread and
     // one queued (a later request cannot claim more threads).
-    slot->announced_credits = r.worker.threads + 1;
+    slot->announced_credits = std::min(r.worker.threads, options_.max_threads) + 1;
     slot->info = r.worker;
+    slot->info.threads = slot->announced_credits - 1;
   }
   Worker& worker = *slot;
   worker.info.host = r.worker.host;
@@ -224,11 +237,15 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
   worker.received = std::max(worker.received, r.received_jobs);
   RenewOrAdopt(worker, r.held, now);
   TakeBack(worker, r.released);
+  TakeCrashReports(worker, r.crashed);
   // Assignments still in flight count against the credits the worker reported; and however
   // often it asks, it never holds more jobs than a worker of its first announced size would.
   const std::uint64_t in_flight = worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
   const std::uint64_t asked = r.credits > in_flight ? r.credits - in_flight : 0;
-  const std::uint64_t room = worker.announced_credits > worker.holding.size() ? worker.announced_credits - worker.holding.size() : 0;
+  // And never more than it has shown it computes: a few jobs at first, two more per batch stored.
+  const std::uint64_t cap = std::min<std::uint64_t>(worker.announced_credits,
+                                                    options_.unproven_jobs + 2 * worker.stored_batches);
+  const std::uint64_t room = cap > worker.holding.size() ? cap - worker.holding.size() : 0;
   worker.credits = static_cast<std::uint32_t>(std::min(asked, room));
   if (in_flight > 0) ResendUnreceived(worker, in_flight, now);
   Dispatch(worker, now);
@@ -245,10 +262,14 @@ void Scheduler::RenewOrAdopt(Worker& worker, const std::vector<protocol::JobRef>
     Sweep::Job& job = sweep->jobs[ref.job];
     if (job.status == JobStatus::kAssigned) {
       auto it = sweep->running.find(ref.job);
-      if (it != sweep->running.end() && it->second.worker == worker.info.id && job.attempt == ref.attempt) {
-        it->second.deadline = now + options_.lease_ms / 1000.0;
+      // Renewed only while the worker stores points: naming a job is not computing it.
+      const double lease_s = options_.lease_ms / 1000.0;
+      if (it != sweep->running.end() && it->second.worker == worker.info.id && job.attempt == ref.attempt &&
+          now - worker.last_progress <= lease_s) {
+        it->second.deadline = std::max(it->second.deadline, now + lease_s);
       }
-    } else if (job.status == JobStatus::kPending && worker.holding.size() < worker.announced_credits) {
+    } else if (job.status == JobStatus::kPending && worker.holding.size() < worker.announced_credits &&
+               HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) {
       protocol::Assignment a;
       a.worker_id = worker.info.id;
       if (!PrepareJob(*sweep, ref.job, a)) continue;  // every point was stored meanwhile
@@ -367,17 +388,28 @@ bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, protocol::Assignment& 
   return true;
 }
 
-std::optional<std::uint64_t> Scheduler::NextPending(Sweep& sweep) {
+std::optional<std::uint64_t> Scheduler::NextPending(Sweep& sweep, double now) {
+  // Handed back and failed jobs first; then orphans whose grace is over, fresh jobs, and the
+  // orphans still in their grace only when nothing else is left.
   while (!sweep.retry.empty()) {
     const std::uint64_t j = sweep.retry.front();
     sweep.retry.pop_front();
     if (sweep.jobs[j].status == JobStatus::kPending) return j;
   }
+  auto next_orphan = [&](bool any) -> std::optional<std::uint64_t> {
+    while (!sweep.orphans.empty() && (any || sweep.orphans.front().second + options_.orphan_grace_s <= now)) {
+      const std::uint64_t j = sweep.orphans.front().first;
+      sweep.orphans.pop_front();
+      if (sweep.jobs[j].status == JobStatus::kPending) return j;
+    }
+    return std::nullopt;
+  };
+  if (const auto j = next_orphan(false)) return j;
   while (sweep.next_fresh < sweep.job_count) {
     const std::uint64_t j = sweep.next_fresh++;
     if (sweep.jobs[j].status == JobStatus::kPending) return j;
   }
-  return std::nullopt;
+  return next_orphan(true);
 }
 
 void Scheduler::Assign(Sweep& sweep, std::uint64_t j, Worker& worker, std::uint32_t attempt, double now, bool send) {
@@ -387,6 +419,8 @@ void Scheduler::Assign(Sweep& sweep, std::uint64_t j, Worker& worker, std::uint3
   job.next_attempt = std::max(job.next_attempt, attempt + 1);
   const double deadline = now + options_.lease_ms / 1000.0;
   sweep.running[j] = {worker.info.id, deadline};
+  std::vector<std::string>& holders = sweep.holders[j];
+  if (std::find(holders.begin(), holders.end(), worker.info.id) == holders.end()) holders.push_back(worker.info.id);
   deadlines_.push({deadline, sweep.serial, j, attempt});
   if (send) ++worker.assigned_total;
 }
@@ -400,7 +434,7 @@ void Scheduler::Dispatch(Worker& worker, double now) {
       next_sweep_ = (next_sweep_ + 1) % round_robin_.size();
       Sweep* sweep = Find(round_robin_[next_sweep_]);
       while (sweep && !assigned) {
-        const std::optional<std::uint64_t> j = NextPending(*sweep);
+        const std::optional<std::uint64_t> j = NextPending(*sweep, now);
         if (!j) break;
         protocol::Assignment a;
         a.worker_id = worker.info.id;
@@ -417,16 +451,28 @@ void Scheduler::Dispatch(Worker& worker, double now) {
   }
 }
 
-void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j) {
+void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j, const std::string& by, std::uint32_t by_attempt) {
   Sweep::Job& job = sweep.jobs[j];
   if (job.status == JobStatus::kDone) return;
   if (job.status == JobStatus::kQuarantined) --sweep.quarantined;  // its points arrived after all
   else if (sweep.unfinished > 0) --sweep.unfinished;
   if (auto it = sweep.running.find(j); it != sweep.running.end()) {
-    if (auto w = workers_.find(it->second.worker); w != workers_.end()) w->second->holding.erase({sweep.row.id, j});
+    if (auto w = workers_.find(it->second.worker); w != workers_.end()) {
+      const auto held = w->second->holding.find({sweep.row.id, j});
+      // An earlier holder's results completed it: the current holder stops computing it.
+      if (held != w->second->holding.end() && !by.empty() && (it->second.worker != by || job.attempt != by_attempt)) {
+        protocol::Assignment drop = held->second.assignment;
+        drop.drop = true;
+        drop.attempt = job.attempt;
+        transport_.Assign(drop);
+        ++counters_.dropped;
+      }
+      w->second->holding.erase({sweep.row.id, j});
+    }
     sweep.running.erase(it);
   }
   sweep.coverage.erase(j);
+  sweep.holders.erase(j);
   job.status = JobStatus::kDone;
   MaybeFinish(sweep);
 }
@@ -437,24 +483,70 @@ void Scheduler::Release(Sweep& sweep, std::uint64_t j) {
   sweep.retry.push_front(j);
 }
 
-void Scheduler::FailJob(Sweep& sweep, std::uint64_t j, const std::string& why) {
-  Sweep::Job& job = sweep.jobs[j];
+void Scheduler::Requeue(Sweep& sweep, std::uint64_t j, double now) {
+  // Not a failure of the job: its worker was lost, or paused or cut off past the lease. It waits
+  // behind fresh work for a grace period, so a worker that comes back can still answer it.
   if (auto it = sweep.running.find(j); it != sweep.running.end()) {
     if (auto w = workers_.find(it->second.worker); w != workers_.end()) w->second->holding.erase({sweep.row.id, j});
     sweep.running.erase(it);
   }
-  ++job.failures;
-  if (job.failures >= options_.max_failures) {
-    job.status = JobStatus::kQuarantined;
-    ++sweep.quarantined;
-    if (sweep.unfinished > 0) --sweep.unfinished;
-    store_.Quarantine(sweep.row.id, {j, job.failures, why});
-    MaybeFinish(sweep);
-    return;
-  }
-  job.status = JobStatus::kPending;
-  sweep.retry.push_front(j);  // retried first
+  sweep.jobs[j].status = JobStatus::kPending;
+  sweep.orphans.push_back({j, now});
   ++counters_.reissued;
+}
+
+void Scheduler::FailJob(Sweep& sweep, std::uint64_t j, const std::string& why) {
+  // One piece of evidence against the job itself. Below the threshold it stays as it is (a
+  // running job keeps its worker; a pending one waits its turn); at the threshold it is
+  // quarantined and never handed out again (its points are reported missing).
+  Sweep::Job& job = sweep.jobs[j];
+  if (job.status != JobStatus::kPending && job.status != JobStatus::kAssigned) return;
+  ++job.failures;
+  if (job.failures < options_.max_failures) return;
+  if (auto it = sweep.running.find(j); it != sweep.running.end()) {
+    if (auto w = workers_.find(it->second.worker); w != workers_.end()) w->second->holding.erase({sweep.row.id, j});
+    sweep.running.erase(it);
+  }
+  job.status = JobStatus::kQuarantined;
+  ++sweep.quarantined;
+  if (sweep.unfinished > 0) --sweep.unfinished;
+  store_.Quarantine(sweep.row.id, {j, job.failures, why});
+  MaybeFinish(sweep);
+}
+
+void Scheduler::TakeCrashReports(Worker& worker, const std::vector<protocol::JobRef>& crashed) {
+  // A worker restarted after a crash names the job its crashed thread was computing; it repeats
+  // the report for a while, so each (worker, attempt) counts once. Only a worker that held an
+  // attempt of the job may report against it.
+  constexpr std::size_t kRemembered = 4096;
+  for (const protocol::JobRef& ref : crashed) {
+    Sweep* sweep = Find(ref.sweep_id);
+    if (!sweep || ref.job >= sweep->job_count) continue;
+    if (!HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) continue;
+    auto key = std::make_tuple(worker.info.id, ref.sweep_id, ref.job, ref.attempt);
+    if (!crash_seen_.insert(key).second) continue;
+    crash_order_.push_back(std::move(key));
+    if (crash_order_.size() > kRemembered) {
+      crash_seen_.erase(crash_order_.front());
+      crash_order_.pop_front();
+    }
+    ++counters_.crash_reports;
+    FailJob(*sweep, ref.job,
+            "worker " + worker.info.id + " crashed computing it (attempt " + std::to_string(ref.attempt) + ")");
+  }
+}
+
+bool Scheduler::HeldAnAttempt(const Sweep& sweep, std::uint64_t j, const std::string& worker,
+                              std::uint32_t attempt) const {
+  const Sweep::Job& job = sweep.jobs[j];
+  const auto running = sweep.running.find(j);
+  if (running != sweep.running.end() && running->second.worker == worker && job.attempt == attempt) return true;
+  if (const auto h = sweep.holders.find(j); h != sweep.holders.end()) {
+    if (std::find(h->second.begin(), h->second.end(), worker) != h->second.end()) return true;
+  }
+  // A resumed sweep's job may have been this worker's before the restart: believed, unless it
+  // names the attempt this coordinator gave someone else.
+  return sweep.resumed && (running == sweep.running.end() || job.attempt != attempt);
 }
 
 void Scheduler::OnWorkerLost(const std::string& worker_id, double now) {
@@ -466,9 +558,7 @@ void Scheduler::OnWorkerLost(const std::string& worker_id, double now) {
     Sweep* sweep = Find(key.first);
     if (!sweep) continue;
     const auto running = sweep->running.find(key.second);
-    if (running != sweep->running.end() && running->second.worker == worker_id) {
-      FailJob(*sweep, key.second, "worker " + worker_id + " was lost while running it");
-    }
+    if (running != sweep->running.end() && running->second.worker == worker_id) Requeue(*sweep, key.second, now);
   }
   for (auto& [id, worker] : workers_) Dispatch(*worker, now);
 }
@@ -491,7 +581,7 @@ void Scheduler::Tick(double now) {
       deadlines_.push({running->second.deadline, d.sweep, d.job, d.attempt});  // renewed meanwhile
       continue;
     }
-    FailJob(*sweep, d.job, "lease of " + std::to_string(options_.lease_ms) + " ms expired");
+    Requeue(*sweep, d.job, now);  // the lease expired: its worker is slow, paused or cut off
   }
   for (auto& [id, sweep] : sweeps_) sweep->last_now = now;
   for (auto& [id, worker] : workers_) Dispatch(*worker, now);
@@ -528,6 +618,7 @@ std::vector<protocol::Progress> Scheduler::Progress() const {
     const double left = static_cast<double>(p.total > p.done ? p.total - p.done : 0);
     p.eta_s = p.samples_per_s > 0 ? left / p.samples_per_s : -1;
     p.message = sweep->row.message;
+    p.recomputed = sweep->duplicates + sweep->refused_samples;
     p.workers_alive = WorkersAlive();
     out.push_back(p);
   }

@@ -6,7 +6,9 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -19,9 +21,12 @@
 
 // The coordinator's brain, free of DDS and threads: accepts sweeps, cuts them into jobs, hands
 // jobs to workers that ask (pull with credits), re-issues the jobs of lost workers and of
-// expired leases, quarantines jobs that fail too often, and records every result exactly once
-// through the store. It believes no one: a result is stored only from the worker that holds
-// that job's current attempt, computed by this model version, in the shape this sweep asks for.
+// expired leases, quarantines jobs found to fail (docs/architecture.md, "Failures and quarantine":
+// only evidence against the job counts, never a lost worker, an expired lease or a restart), and
+// records every result exactly once through the store. It believes no one it did not give the
+// job to: a result is stored only from a worker that holds or held an attempt of that job (here,
+// or before this coordinator restarted) while points of it are missing, computed by this model
+// version, in the shape this sweep asks for.
 // Time is passed in (seconds, monotonic) so tests drive it. Bookkeeping is a few bytes per job
 // and a deadline heap: nothing per tick grows with the number of jobs.
 
@@ -29,24 +34,45 @@ namespace hopsweep::coordinator {
 
 struct SchedulerOptions {
   std::uint32_t lease_ms = 30000;    // a job not heard of for this long is re-issued
-  std::uint32_t max_failures = 3;    // crashes + expired leases before quarantine
+  // Pieces of evidence against a job before it is quarantined: a restarted worker's report that
+  // it crashed computing it, or a worker's report that computing it failed in a way that is not
+  // physics. Lost workers, expired leases and restarts are never evidence.
+  std::uint32_t max_failures = 3;
   double worker_timeout_s = 10.0;    // a worker silent this long is treated as lost
   spec::SpecLimits limits;
   // Attempt number of a job's first assignment. A scheduler rebuilt inside a running coordinator
   // starts elsewhere, so workers never take its assignments for copies of its predecessor's.
   std::uint32_t first_attempt = 0;
-  // After Resume() found running sweeps, new jobs wait this long for the workers to say which
-  // jobs they already hold (their requests name them), so those are adopted, not computed twice.
+  // After Resume() found running sweeps, new jobs wait this long (from the first work request)
+  // for the workers to say which jobs they already hold (their requests name them), so those are
+  // adopted, not computed twice.
   double adopt_window_s = 1.0;
+  // The jobs of a lost worker (or of an expired lease) wait this long behind fresh jobs before
+  // another worker computes them: a worker that was only paused or cut off comes back and sends
+  // them (or names them as held) meanwhile, so the pause costs nothing. A sweep with no fresh
+  // job left hands them out at once.
+  // 15 s: a SIGSTOP of up to 10 s, plus rediscovery, plus a loaded machine.
+  double orphan_grace_s = 15.0;
+  // A worker announcing more compute threads is taken to have this many: no sane machine has
+  // more, and a worker's credits are one job per thread plus one.
+  std::uint32_t max_threads = 1024;
+  // Jobs a worker may hold before it has stored anything; each batch of points it stores lets it
+  // hold two more, up to its threads + 1. A worker that announces many threads and computes
+  // nothing holds this many, and loses them at their lease's end (leases are renewed only while
+  // the worker stores points).
+  std::uint32_t unproven_jobs = 2;
 };
 
 struct SchedulerCounters {
   std::uint64_t malformed = 0;      // results that fail validation (ignored)
   std::uint64_t stale = 0;          // results for unknown sweeps (ignored)
   std::uint64_t duplicates = 0;     // results for points already stored (harmless)
-  std::uint64_t not_holder = 0;     // results from a worker not holding that job's attempt (dropped)
+  std::uint64_t not_holder = 0;     // results from a worker that never held an attempt of the job (dropped)
+  std::uint64_t earlier_holder = 0; // batches taken from a holder of an earlier attempt (or from before a restart)
+  std::uint64_t dropped = 0;        // holders told to drop a job another holder's results completed
+  std::uint64_t crash_reports = 0;  // crashes restarted workers reported against a job (evidence)
   std::uint64_t wrong_model = 0;    // results computed by another model version (dropped)
-  std::uint64_t reissued = 0;       // jobs handed out again after a loss or expired lease
+  std::uint64_t reissued = 0;       // jobs handed out again after a loss, an expired lease or a failure
   std::uint64_t reused = 0;         // points linked from earlier sweeps instead of computed
   std::uint64_t resent = 0;         // assignments sent again because the worker never got them
   std::uint64_t released = 0;       // queued jobs a stopping worker handed back
@@ -99,7 +125,9 @@ class Scheduler {
   // Only its owner (or an admin) may cancel a sweep; anyone may on an unsecured domain.
   bool Cancel(const std::string& sweep_id, const Requester& requester, std::string& error);
 
-  // Renews the leases of the jobs the worker holds, adopts those it holds that are pending here,
+  // Renews the leases of the jobs the worker holds (while it stores points: a worker that computes
+  // nothing loses its jobs at their lease's end, without a failure counted against them), adopts
+  // those it holds (or held) that are pending here,
   // takes back the ones it released, and hands it as many jobs as its credits allow.
   void OnWorkRequest(const protocol::WorkRequest& request, double now);
   // Checks the batch; what fails is counted and dropped, never thrown.
@@ -132,7 +160,7 @@ class Scheduler {
   Sweep* FindSerial(std::uint32_t serial);
   void AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now);
   void Dispatch(Worker& worker, double now);
-  std::optional<std::uint64_t> NextPending(Sweep& sweep);
+  std::optional<std::uint64_t> NextPending(Sweep& sweep, double now);
   void Assign(Sweep& sweep, std::uint64_t job, Worker& worker, std::uint32_t attempt, double now, bool send);
   void ResendUnreceived(Worker& worker, std::uint64_t missing, double now);
   void RenewOrAdopt(Worker& worker, const std::vector<protocol::JobRef>& held, double now);
@@ -141,8 +169,13 @@ class Scheduler {
   void LinkStoredPoints(Sweep& sweep, const spec::JobRange& range, std::vector<std::uint64_t>& done);
   bool CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, const spec::JobRange& range, Checked& out);
   std::vector<bool>& Coverage(Sweep& sweep, std::uint64_t job, const spec::JobRange& range);
+  bool HeldAnAttempt(const Sweep& sweep, std::uint64_t job, const std::string& worker, std::uint32_t attempt) const;
+  void Requeue(Sweep& sweep, std::uint64_t job, double now);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
-  void CompleteJob(Sweep& sweep, std::uint64_t job);
+  void TakeCrashReports(Worker& worker, const std::vector<protocol::JobRef>& crashed);
+  // by / by_attempt: whose results completed it; a current holder of another attempt is told to
+  // drop it.
+  void CompleteJob(Sweep& sweep, std::uint64_t job, const std::string& by = "", std::uint32_t by_attempt = 0);
   void Release(Sweep& sweep, std::uint64_t job);
   void MaybeFinish(Sweep& sweep);
 
@@ -156,6 +189,10 @@ class Scheduler {
   std::map<std::string, std::unique_ptr<Worker>> workers_;
   std::priority_queue<Deadline, std::vector<Deadline>, std::greater<Deadline>> deadlines_;
   double adopt_until_ = 0;  // no new jobs before this: workers are telling what they hold
+  bool adopt_from_first_request_ = false;
+  // Crash reports already counted (a worker repeats its report for a while), the latest kept.
+  std::set<std::tuple<std::string, std::string, std::uint64_t, std::uint32_t>> crash_seen_;
+  std::deque<std::tuple<std::string, std::string, std::uint64_t, std::uint32_t>> crash_order_;
   protocol::SampleSummary summary_;  // a batch's samples, their summary unpacked (reused)
   SchedulerCounters counters_;
 };

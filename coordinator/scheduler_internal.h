@@ -48,6 +48,15 @@ struct Scheduler::Sweep {
     double deadline = 0;  // renewed by the worker's requests while it holds the job
   };
   std::unordered_map<std::uint64_t, Running> running;
+  // Every worker given an attempt of a job that is not done yet, the current holder included:
+  // their results are taken while points of the job are missing (dropped when it is done).
+  std::unordered_map<std::uint64_t, std::vector<std::string>> holders;
+  // Jobs of lost workers and expired leases, with when: behind fresh jobs for a grace period.
+  std::deque<std::pair<std::uint64_t, double>> orphans;
+  // Resumed after a restart: who held its unfinished jobs before is not known, so a worker's
+  // claim to have held one is believed (docs/architecture.md).
+  bool resumed = false;
+  std::uint64_t refused_samples = 0;  // samples of result batches refused for this sweep
   // Which points of a job are stored, for jobs with results in flight (dropped when done).
   std::unordered_map<std::uint64_t, std::vector<bool>> coverage;
   std::deque<std::uint64_t> retry;  // jobs to hand out again, first in line
@@ -77,6 +86,8 @@ struct Scheduler::Worker {
   };
   std::map<std::pair<std::string, std::uint64_t>, Held> holding;
   RateMeter rate;  // points it stored
+  std::uint64_t stored_batches = 0;  // batches of its that stored points: what it has shown
+  double last_progress = -1e300;     // when it last stored points (never: a job's first lease only)
 };
 
 // What CheckBatch keeps of a batch: the rows to store, by cell, and what they count as.

@@ -7,8 +7,9 @@
 #include "core/model/sample_fields.h"
 #include "core/model/units.h"
 
-// Results, checked before anything is stored: from the worker that holds the job's current
-// attempt, by this model version, each row in the job's range with the role and angle this sweep
+// Results, checked before anything is stored: from a worker that holds or held an attempt of the
+// job (the current one or an earlier one, here or before a restart) while points of it are
+// missing, by this model version, each row in the job's range with the role and angle this sweep
 // asks for and finite outputs, each point new (a re-sent or re-issued batch changes nothing).
 // What passes is written as one block, the worker's bytes as they are unless rows were dropped;
 // what fails is counted and dropped.
@@ -136,8 +137,11 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
     return;
   }
   const auto running = sweep->running.find(batch.job);
-  if (running == sweep->running.end() || running->second.worker != batch.worker.id || job.attempt != batch.attempt) {
-    ++counters_.not_holder;  // not this job's current attempt: its holder's results count
+  const bool current =
+      running != sweep->running.end() && running->second.worker == batch.worker.id && job.attempt == batch.attempt;
+  if (!current && !HeldAnAttempt(*sweep, batch.job, batch.worker.id, batch.attempt)) {
+    ++counters_.not_holder;  // it was never this worker's job: what it says of it is not believed
+    sweep->refused_samples += protocol::PackedSampleCount(batch.samples);
     return;
   }
   if (!protocol::UnpackSummary(batch.samples, summary_) || summary_.field_count != model::SampleFields().size()) {
@@ -176,12 +180,25 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   if (auto it = workers_.find(batch.worker.id); it != workers_.end()) {
     it->second->last_seen = now;
     it->second->rate.Add(now, checked.points);
+    if (checked.points > 0) {
+      ++it->second->stored_batches;
+      it->second->last_progress = now;
+    }
   }
+  // Results of an earlier attempt are as good as the current one's: every point is checked and
+  // stored once whoever computed it; the current holder is told to drop what is then complete.
+  if (!current) ++counters_.earlier_holder;
   if (job.remaining == 0) {
-    CompleteJob(*sweep, batch.job);
-  } else if (batch.last) {
-    // The worker says it is finished but points are missing: hand the rest out again.
-    FailJob(*sweep, batch.job, "worker finished the job with points missing");
+    CompleteJob(*sweep, batch.job, batch.worker.id, batch.attempt);
+  } else if (batch.last && current) {
+    // The worker says it is finished but points are missing (it reports a failure that is not
+    // physics): evidence against the job; the rest is handed out again.
+    FailJob(*sweep, batch.job, "worker " + batch.worker.id + " finished the job with points missing");
+    if (job.status == JobStatus::kAssigned) {
+      if (auto w = workers_.find(batch.worker.id); w != workers_.end()) w->second->holding.erase({sweep->row.id, batch.job});
+      Release(*sweep, batch.job);
+      ++counters_.reissued;
+    }
   }
 }
 

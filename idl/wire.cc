@@ -44,6 +44,7 @@ void Encode(const protocol::WorkRequest& in, msg::WorkRequest& out) {
   };
   refs(in.held, out.held());
   refs(in.released, out.released());
+  refs(in.crashed, out.crashed());
 }
 
 Decoded Decode(msg::WorkRequest& in, protocol::WorkRequest& out) {
@@ -59,6 +60,7 @@ Decoded Decode(msg::WorkRequest& in, protocol::WorkRequest& out) {
   };
   refs(in.held(), out.held);
   refs(in.released(), out.released);
+  refs(in.crashed(), out.crashed);
   return Decoded::kOk;
 }
 
@@ -73,6 +75,7 @@ void Encode(const protocol::Assignment& in, msg::JobAssignment& out) {
   out.offsets(in.offsets);
   out.spec_toml(in.spec_text);
   out.lease_ms(in.lease_ms);
+  out.drop(in.drop);
 }
 
 Decoded Decode(msg::JobAssignment& in, protocol::Assignment& out) {
@@ -87,6 +90,7 @@ Decoded Decode(msg::JobAssignment& in, protocol::Assignment& out) {
   out.offsets = std::move(in.offsets());
   out.spec_text = std::move(in.spec_toml());
   out.lease_ms = in.lease_ms();
+  out.drop = in.drop();
   return Decoded::kOk;
 }
 
@@ -201,6 +205,7 @@ void Encode(const protocol::Progress& in, msg::Progress& out) {
   out.samples_per_s(in.samples_per_s);
   out.eta_s(in.eta_s);
   out.message(in.message);
+  out.recomputed(in.recomputed);
 }
 
 Decoded Decode(msg::Progress& in, protocol::Progress& out) {
@@ -219,6 +224,7 @@ Decoded Decode(msg::Progress& in, protocol::Progress& out) {
   out.samples_per_s = in.samples_per_s();
   out.eta_s = in.eta_s();
   out.message = std::move(in.message());
+  out.recomputed = in.recomputed();
   return Decoded::kOk;
 }
 

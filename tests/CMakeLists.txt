@@ -37,6 +37,7 @@ hopsweep_add_test(client/certs/authority LIBS hopsweep_certs)
 hopsweep_add_test(client/cli/cli LIBS hopsweep_client)
 hopsweep_add_test(worker/job_runner LIBS hopsweep_worker)
 hopsweep_add_test(worker/worker_core LIBS hopsweep_worker)
+hopsweep_add_test(worker/crash_journal LIBS hopsweep_worker)
 hopsweep_add_test(client/analysis/least_squares LIBS hopsweep_analysis)
 hopsweep_add_test(client/analysis/fits LIBS hopsweep_analysis)
 hopsweep_add_test(client/analysis/surface_fit LIBS hopsweep_analysis)
@@ -63,6 +64,7 @@ hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)
 hopsweep_add_test(core/store/where_filter LIBS hopsweep_store)
 hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
+hopsweep_add_test(coordinator/worker_identity LIBS hopsweep_coordinator)
 
 # Integration and fault tests: real processes, real DDS, a real database, each in a private
 # network namespace (needs root, as on CI) and on a DDS domain of its own.
@@ -72,13 +74,16 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_WORKER=$<TARGET_FILE:hopsweep-worker>
   HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
   HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
+  HOPSWEEP_POISON_WORKER=$<TARGET_FILE:hopsweep_poison_worker>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc)
+add_executable(hopsweep_inject integration/inject.cc integration/inject_roles.cc integration/inject_insiders.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_warnings)
+target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_spec hopsweep_warnings)
 add_executable(hopsweep_unchecked_coordinator integration/unchecked_coordinator.cc)
 target_link_libraries(hopsweep_unchecked_coordinator PRIVATE hopsweep_coordinator hopsweep_warnings)
+add_executable(hopsweep_poison_worker integration/poison_worker.cc)
+target_link_libraries(hopsweep_poison_worker PRIVATE hopsweep_worker hopsweep_warnings)
 function(hopsweep_add_integration_test name domain)
   add_test(NAME integration.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/in-netns.sh
@@ -98,6 +103,9 @@ hopsweep_add_integration_test(disk_full 27)
 hopsweep_add_integration_test(secure_multihost 61)
 hopsweep_add_integration_test(secure_roles 63)
 hopsweep_add_integration_test(secure_intruders 65)
+hopsweep_add_integration_test(fault_combo 71)  # 72: its fault-free run
+hopsweep_add_integration_test(poison_job 73)
+hopsweep_add_integration_test(secure_insiders 75)
 hopsweep_add_integration_test(k8s_profile 43)  # its discovery server serves domain 0 in the namespace
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons

@@ -2,6 +2,7 @@
 # science core, and the hopsweep-worker program.
 
 add_library(hopsweep_worker
+  crash_journal.cc
   job_runner.cc
   worker_core.cc
   worker_node.cc

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <optional>
 #include <thread>
 
@@ -34,6 +36,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "%s: error: %s\n", "hopsweep-worker", e.what());  // bad input: exit 2, one line
     return 2;
+  }
+  // A crash's record, read back by the next worker of the same id (crash_journal.h). A worker
+  // without --id gets a new id each start, so nothing would read it.
+  if (!options.worker_id.empty() && options.worker_id.find('/') == std::string::npos) {
+    const char* tmp = std::getenv("TMPDIR");
+    options.crash_journal = std::string(tmp && *tmp ? tmp : "/tmp") + "/hopsweep-worker-" + options.worker_id + ".crash";
   }
   if (idle_exit_s) {
     if (!(*idle_exit_s > 0) || !std::isfinite(*idle_exit_s)) {

@@ -10,6 +10,12 @@ namespace {
 constexpr std::size_t kRemembered = 4096;
 // Sweeps end a few at a time; an ended sweep is heard of again for ~5 s.
 constexpr std::size_t kRememberedEnds = 256;
+// Requests that name a crash once a coordinator assigns work: 5 s at the 0.2 s request period,
+// past a lost message and a coordinator's 1 s adoption window.
+constexpr int kCrashReports = 25;
+// A coordinator publishes progress every 0.5 s while it has a sweep running (which it has while
+// this worker holds a job of it): silent for three periods, it is gone or stopped.
+constexpr double kBoundSilentS = 1.5;
 
 protocol::JobRef RefOf(const protocol::Assignment& a) { return {a.sweep_id, a.job, a.attempt}; }
 
@@ -18,16 +24,26 @@ protocol::JobRef RefOf(const protocol::Assignment& a) { return {a.sweep_id, a.jo
 WorkerCore::WorkerCore(std::string worker_id, int threads, double now)
     : id_(std::move(worker_id)), threads_(std::max(1, threads)), idle_since_(now) {}
 
-Admission WorkerCore::Admit(protocol::Assignment a, std::string source) {
+Admission WorkerCore::Admit(protocol::Assignment a, std::string source, double now) {
   if (a.worker_id != id_) {
     ++ignored_;
     return Admission::kNotForMe;
   }
-  if (!FromBound(source)) {
+  if (!FromBound(source) && !(now >= 0 && now - bound_heard_ > kBoundSilentS)) {
     ++ignored_;
     return Admission::kNotBound;
   }
   bound_ = source;
+  if (now >= 0) bound_heard_ = now;
+  if (a.drop) {
+    // Another holder's results completed it: forgotten if queued, stopped if running.
+    const protocol::JobRef ref = RefOf(a);
+    std::erase_if(queue_, [&](const HeldJob& j) { return RefOf(j.assignment) == ref; });
+    if (std::find(running_.begin(), running_.end(), ref) != running_.end() && dropped_.insert(ref).second) {
+      ++sweeps_ended_;
+    }
+    return Admission::kDropped;
+  }
   if (ended_.count(a.sweep_id) > 0) return Admission::kEnded;
   AssignmentKey key{source, a.sweep_id, a.job, a.attempt};
   if (seen_.count(key) > 0) return Admission::kCopy;
@@ -39,6 +55,10 @@ Admission WorkerCore::Admit(protocol::Assignment a, std::string source) {
   }
   queue_.push_back({std::move(source), std::move(a)});
   return Admission::kQueued;
+}
+
+void WorkerCore::Heard(const std::string& source, double now) {
+  if (source == bound_) bound_heard_ = std::max(bound_heard_, now);
 }
 
 void WorkerCore::Unbind(const std::string& source) {
@@ -65,7 +85,17 @@ std::optional<HeldJob> WorkerCore::StartNext() {
 void WorkerCore::Finish(const HeldJob& job, double now) {
   const auto it = std::find(running_.begin(), running_.end(), RefOf(job.assignment));
   if (it != running_.end()) running_.erase(it);
+  dropped_.erase(RefOf(job.assignment));
   MarkIdleIfSo(now);
+}
+
+bool WorkerCore::Stopped(const protocol::JobRef& job) const {
+  return HasEnded(job.sweep_id) || dropped_.count(job) > 0;
+}
+
+void WorkerCore::ReportCrash(protocol::JobRef job) {
+  crashed_ = std::move(job);
+  crash_reports_left_ = kCrashReports;
 }
 
 void WorkerCore::MarkIdleIfSo(double now) {
@@ -106,6 +136,10 @@ protocol::WorkRequest WorkerCore::NextRequest(const protocol::WorkerInfo& info) 
   for (const HeldJob& j : queue_) r.held.push_back(RefOf(j.assignment));
   r.released = std::move(to_release_);
   to_release_.clear();
+  if (crashed_ && crash_reports_left_ > 0) {
+    r.crashed.push_back(*crashed_);
+    if (!bound_.empty()) --crash_reports_left_;  // heard by a coordinator that assigns work
+  }
   return r;
 }
 

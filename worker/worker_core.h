@@ -32,6 +32,7 @@ enum class Admission {
   kNotForMe,  // addressed to another worker
   kReleased,  // arrived while stopping: handed back with the next request
   kNotBound,  // from another coordinator than the one this worker serves
+  kDropped,   // a drop: the job was forgotten (queued) or is stopping (running)
 };
 
 class WorkerCore {
@@ -43,8 +44,12 @@ class WorkerCore {
   int threads() const { return threads_; }
 
   // The first coordinator that assigns work binds the worker: assignments and progress from any
-  // other participant are ignored until that one is gone (Unbind).
-  Admission Admit(protocol::Assignment assignment, std::string source);
+  // other participant are ignored until that one is gone (Unbind) or has been silent for
+  // kBoundSilentS (`now` given; a killed coordinator is noticed by DDS only at its lease's end,
+  // and its replacement's assignments must not wait for that).
+  Admission Admit(protocol::Assignment assignment, std::string source, double now = -1);
+  // A message from `source` (a coordinator's progress or assignment) at `now`.
+  void Heard(const std::string& source, double now);
   bool FromBound(const std::string& source) const { return bound_.empty() || source == bound_; }
   // `source` left the domain: if it was the bound coordinator, the next one to assign binds.
   void Unbind(const std::string& source);
@@ -53,12 +58,20 @@ class WorkerCore {
   std::optional<HeldJob> StartNext();
   // A job StartNext() gave has ended (finished, stopped or failed).
   void Finish(const HeldJob& job, double now);
+  // A running job should stop at its next point: its sweep has ended, or it was dropped.
+  bool Stopped(const protocol::JobRef& job) const;
+
+  // This worker's previous process crashed computing `job` (crash_journal.h): named in the next
+  // requests, kCrashReports of them once a coordinator has assigned work, so it is heard across
+  // a lost message or a coordinator restart (the coordinator counts it once).
+  void ReportCrash(protocol::JobRef job);
 
   // The sweep has ended: its queued jobs are dropped (returned: how many) and HasEnded() is true
   // for it from now on. Repeats are ignored (0).
   std::size_t EndSweep(const std::string& sweep_id, double now);
   bool HasEnded(const std::string& sweep_id) const;
-  // Counts the sweeps ended so far: a running job need only look its sweep up when this changes.
+  // Counts the sweeps ended and running jobs dropped so far: a running job need only look itself
+  // up (Stopped) when this changes.
   std::uint64_t sweeps_ended() const { return sweeps_ended_; }
 
   // Stopping: every queued job, and any assignment that still arrives, is handed back with the
@@ -93,6 +106,9 @@ class WorkerCore {
   std::deque<HeldJob> queue_;
   std::vector<protocol::JobRef> running_;
   std::vector<protocol::JobRef> to_release_;
+  std::set<protocol::JobRef> dropped_;  // running jobs told to stop
+  std::optional<protocol::JobRef> crashed_;
+  int crash_reports_left_ = 0;
   std::set<AssignmentKey> seen_;  // (source, sweep, job, attempt), the latest kRemembered
   std::deque<AssignmentKey> seen_order_;
   std::set<std::string> ended_;   // the latest kRememberedEnds sweeps that ended
@@ -103,6 +119,7 @@ class WorkerCore {
   bool stopping_ = false;
   double idle_since_ = 0;
   std::string bound_;  // participant key of the coordinator served; empty until the first assignment
+  double bound_heard_ = 0;  // when the bound coordinator was last heard
 };
 
 }  // namespace hopsweep::worker

@@ -10,6 +10,7 @@
 #include "idl/topics.h"
 #include "core/spec/spec_error.h"
 #include "idl/wire.h"
+#include "worker/crash_journal.h"
 #include "worker/job_runner.h"
 
 namespace hopsweep::worker {
@@ -45,8 +46,26 @@ std::string DefaultWorkerId(const std::string& host) {
 
 WorkerOptions Completed(WorkerOptions options) {
   if (options.threads < 1) options.threads = 1;
-  if (options.worker_id.empty()) options.worker_id = DefaultWorkerId(HostName());
+  if (options.worker_id.empty()) {
+    // On a secured domain a worker's id carries its identity's name (the coordinator refuses
+    // any other: coordinator/worker_identity.h).
+    const dds::DdsConfig resolved = dds::ResolveConfig(options.dds);
+    const std::string prefix = resolved.identity.empty() ? "" : dds::LoadIdentity(resolved.identity).name + "/";
+    options.worker_id = prefix + DefaultWorkerId(HostName());
+  }
   return options;
+}
+
+// A crash's record, and the test hook that causes one, are armed only when asked for.
+void ArmCrashJournal(const WorkerOptions& options, WorkerCore& core) {
+  if (options.crash_journal.empty()) return;
+  if (std::optional<protocol::JobRef> crashed = TakeCrashRecord(options.crash_journal)) {
+    std::fprintf(stderr, "hopsweep-worker %s: the previous run crashed computing job %llu of %s (attempt %u): reporting it\n",
+                 options.worker_id.c_str(), static_cast<unsigned long long>(crashed->job), crashed->sweep_id.c_str(),
+                 crashed->attempt);
+    core.ReportCrash(std::move(*crashed));
+  }
+  InstallCrashJournal(options.crash_journal);
 }
 
 }  // namespace
@@ -87,10 +106,13 @@ class WorkerNode::ProgressListener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Progress p;
       if (!info.valid_data || !node_.FromCoordinator(info)) continue;
-      if (wire::Decode(m, p) != wire::Decoded::kOk || !protocol::HasEnded(p.state)) continue;
+      if (wire::Decode(m, p) != wire::Decoded::kOk) continue;
+      const std::string source = dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix);
+      node_.Heard(source);
+      if (!protocol::HasEnded(p.state)) continue;
       // A sweep's end is believed only from the coordinator this worker serves: anyone else's
       // "cancelled" would make it drop real work.
-      node_.OnSweepEnded(p.sweep_id, dds::ParticipantKey(info.sample_identity.writer_guid().guidPrefix));
+      node_.OnSweepEnded(p.sweep_id, source);
     }
   }
 
@@ -141,6 +163,7 @@ WorkerNode::WorkerNode(WorkerOptions options)
   match_listener_ = std::make_unique<MatchListener>(*this);
   progress_listener_ = std::make_unique<ProgressListener>(*this);
   discovery_listener_ = std::make_unique<DiscoveryListener>(*this);
+  ArmCrashJournal(options_, core_);
   participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker " + options_.worker_id,
                                                     discovery_listener_.get());
   dds::Participant& p = *participant_;
@@ -183,7 +206,15 @@ void WorkerNode::OnAssignment(protocol::Assignment assignment, std::string sourc
   {
     std::lock_guard lock(mutex_);
     coordinator_seen_ = true;
-    if (core_.Admit(std::move(assignment), std::move(source)) != Admission::kQueued) return;
+    const Admission admitted = core_.Admit(std::move(assignment), std::move(source), Now());
+    if (admitted == Admission::kDropped) {
+      sweeps_ended_ = core_.sweeps_ended();  // a running copy stops at its next point
+      wake_ = true;                          // the freed capacity asks for other work
+    }
+    if (admitted != Admission::kQueued) {
+      if (admitted == Admission::kDropped) job_done_.notify_all();
+      return;
+    }
   }
   work_ready_.notify_one();
 }
@@ -208,9 +239,14 @@ void WorkerNode::OnSweepEnded(const std::string& sweep_id, const std::string& so
   }
 }
 
-bool WorkerNode::SweepEnded(const std::string& sweep_id) {
+void WorkerNode::Heard(const std::string& source) {
   std::lock_guard lock(mutex_);
-  return core_.HasEnded(sweep_id);
+  core_.Heard(source, Now());
+}
+
+bool WorkerNode::Stopped(const protocol::JobRef& job) {
+  std::lock_guard lock(mutex_);
+  return core_.Stopped(job);
 }
 
 std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const protocol::Assignment& a) {
@@ -253,22 +289,24 @@ void WorkerNode::ComputeLoop() {
 
 void WorkerNode::Compute(const HeldJob& held, model::Workspace& workspace, msg::ResultBatch& message) {
   const protocol::Assignment& a = held.assignment;
-  bool stopped = false;  // the sweep ended while this job ran
+  bool stopped = false;  // the sweep ended, or the job was dropped, while it ran
   std::uint64_t ends_seen = UINT64_MAX;  // looked up at the first point, then on a change
+  const protocol::JobRef ref{a.sweep_id, a.job, a.attempt};
   auto sweep_ended = [&] {
     const std::uint64_t ends = sweeps_ended_.load(std::memory_order_relaxed);
     if (ends == ends_seen) return false;
     ends_seen = ends;
-    return stopped = SweepEnded(a.sweep_id);
+    return stopped = Stopped(ref);
   };
+  const CrashGuard guard(ref);
+  if (options_.test_crash_on_job && a.job == *options_.test_crash_on_job) std::abort();
   try {
     const auto spec = SpecFor(a);
     auto sink = [&](protocol::SampleColumns&& samples, std::vector<protocol::SearchOutcome>&& optima, bool last) {
       protocol::ResultBatch batch{info_,   HOPSWEEP_MODEL_VERSION, a.sweep_id,          a.job, a.attempt,
                                   a.begin, last,                   protocol::Pack(samples), std::move(optima)};
       wire::Encode(std::move(batch), message);
-      WaitForCoordinator();
-      result_writer_->write(&message);
+      Deliver(message);
     };
     RunJob(*spec, a.begin, std::min(a.end, a.begin + spec->total_points), a.offsets, workspace, sink, sweep_ended);
   } catch (const TransientFailure& e) {
@@ -280,8 +318,42 @@ void WorkerNode::Compute(const HeldJob& held, model::Workspace& workspace, msg::
                  a.sweep_id.c_str(), e.what());
   }
   if (stopped) {
-    std::fprintf(stderr, "hopsweep-worker %s: stopped job %llu of %s: the sweep has ended\n",
+    std::fprintf(stderr, "hopsweep-worker %s: stopped job %llu of %s: the sweep has ended or the job is done\n",
                  options_.worker_id.c_str(), static_cast<unsigned long long>(a.job), a.sweep_id.c_str());
+  }
+}
+
+void WorkerNode::Deliver(msg::ResultBatch& message) {
+  // Written again until a coordinator has acknowledged it: one that was killed or paused past
+  // its lease while the batch was on its way never stores it, and a reliable volatile writer
+  // does not give it to the coordinator that replaces it. The first rewrite goes out as soon as
+  // a new coordinator's reader matches (a restart), else after kRewriteAfterS without an
+  // acknowledgement (the coordinator dropped this worker for a while and matched it again). The
+  // scheduler stores each point once, so a rewrite of a batch that did arrive changes nothing.
+  using namespace std::chrono;
+  constexpr double kRewriteAfterS = 3.0;
+  constexpr int kMaxWrites = 10;  // ~30 s, as WaitForCoordinator: then the lease re-issues it
+  for (int writes = 0; writes < kMaxWrites; ++writes) {
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_ && writes > 0) return;  // stopping: one write, so the worker exits promptly
+    }
+    WaitForCoordinator();
+    fdds::PublicationMatchedStatus before;
+    result_writer_->get_publication_matched_status(before);
+    result_writer_->write(&message);
+    const auto written = steady_clock::now();
+    for (;;) {
+      const bool acked =
+          result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200000000)) == ReturnCode_t::RETCODE_OK;
+      fdds::PublicationMatchedStatus now;
+      result_writer_->get_publication_matched_status(now);
+      const int left = (now.total_count - now.current_count) - (before.total_count - before.current_count);
+      if (acked && left == 0 && now.current_count > 0) return;  // every reader it went to has it
+      if (acked && now.total_count == before.total_count && left > 0) break;  // its reader left
+      if (now.total_count > before.total_count) break;  // a new coordinator: write it again
+      if (duration<double>(steady_clock::now() - written).count() > kRewriteAfterS) break;
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +38,12 @@ struct WorkerOptions {
   // > 0: Run() returns once the worker has been idle this long after it first heard from a
   // coordinator (a batch allocation ends when the sweep has no more work for it).
   double exit_when_idle_s = 0;
+  // Where a crash records the job it hit (crash_journal.h), read back at the next start; empty:
+  // none. hopsweep-worker sets it from its id, so a worker restarted under the same id reports.
+  std::string crash_journal;
+  // Tests only: crash (abort) on starting this job of any sweep, as a job that crashes every
+  // worker would. Set by tests/integration/poison_worker.cc; hopsweep-worker has no flag for it.
+  std::optional<std::uint64_t> test_crash_on_job;
 };
 
 class WorkerNode {
@@ -70,8 +77,10 @@ class WorkerNode {
   void SendRequest();
   void Wake();
   bool IdleTooLong(double now) const;
-  bool SweepEnded(const std::string& sweep_id);
+  bool Stopped(const protocol::JobRef& job);
+  void Heard(const std::string& source);
   void WaitForCoordinator();
+  void Deliver(msg::ResultBatch& message);
   std::shared_ptr<const spec::SweepSpec> SpecFor(const protocol::Assignment& assignment);
 
   WorkerOptions options_;

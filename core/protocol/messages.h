@@ -40,18 +40,22 @@ struct JobRef {
 // jobs". received_jobs lets the coordinator discount assignments still in flight. Every request
 // is also a heartbeat for the jobs the worker holds (queued or running): their leases are
 // renewed while it is alive, so a job longer than the lease is not re-issued. A stopping worker
-// hands back the queued jobs it will not run (released), so they are re-issued at once.
+// hands back the queued jobs it will not run (released), so they are re-issued at once. A worker
+// restarted after a crash names the job its crashed thread was computing (crashed): the only
+// evidence against a job besides a failure the worker reports itself (docs/architecture.md).
 struct WorkRequest {
   WorkerInfo worker;
   std::uint32_t credits = 0;
   std::uint64_t received_jobs = 0;
   std::vector<JobRef> held;
   std::vector<JobRef> released;
+  std::vector<JobRef> crashed;
 
   bool operator==(const WorkRequest&) const = default;
 };
 
-// Coordinator -> one worker: compute the points [begin, end) of a sweep (or the listed ones).
+// Coordinator -> one worker: compute the points [begin, end) of a sweep (or the listed ones). With
+// drop set: stop computing that attempt and forget it (another holder's results completed it).
 struct Assignment {
   std::string worker_id;
   std::string sweep_id;
@@ -62,6 +66,7 @@ struct Assignment {
   std::vector<std::uint32_t> offsets;  // points of the range to compute (idx - begin); empty = all
   std::string spec_text;               // the sweep spec: the worker decodes the points itself
   std::uint32_t lease_ms = 0;
+  bool drop = false;
 
   bool operator==(const Assignment&) const = default;
 };
@@ -136,6 +141,9 @@ struct Progress {
   double samples_per_s = 0;
   double eta_s = 0;                    // < 0: unknown
   std::string message;
+  // Samples computed more than once: the duplicates above plus the samples of result batches
+  // refused for this sweep (their sender held no attempt of the job, or it was quarantined).
+  std::uint64_t recomputed = 0;
 
   bool operator==(const Progress&) const = default;
 };

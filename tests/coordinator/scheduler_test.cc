@@ -237,22 +237,35 @@ class FakeWorker {
   // Sends a work request (reporting what it has received so far) and returns the assignments
   // that reached it since it last looked, including those sent before this request.
   std::vector<Assignment> Ask(Scheduler& scheduler, std::uint32_t credits, double now) {
-    scheduler.OnWorkRequest({info_, credits, received_, {}, {}}, now);
+    scheduler.OnWorkRequest({info_, credits, received_, {}, {}, {}}, now);
     return Inbox();
   }
   // Assignments addressed to this worker since the last look; they count as received.
+  // Drops (stop computing a job) are kept apart, in drops(): they are not jobs received.
   std::vector<Assignment> Inbox() {
     std::vector<Assignment> out;
     for (; cursor_ < transport_.log.size(); ++cursor_) {
-      if (transport_.log[cursor_].worker_id == info_.id) out.push_back(transport_.log[cursor_]);
+      const Assignment& a = transport_.log[cursor_];
+      if (a.worker_id != info_.id) continue;
+      (a.drop ? drops_ : out).push_back(a);
     }
     received_ += out.size();
     return out;
+  }
+  const std::vector<Assignment>& drops() {
+    Inbox();
+    return drops_;
+  }
+  // A request naming the jobs it holds and, after a restart of its own, the one it crashed on.
+  void Tell(Scheduler& scheduler, std::vector<protocol::JobRef> held, std::vector<protocol::JobRef> crashed,
+            double now) {
+    scheduler.OnWorkRequest({info_, 0, received_, std::move(held), {}, std::move(crashed)}, now);
   }
 
  private:
   RecordingTransport& transport_;
   WorkerInfo info_;
+  std::vector<Assignment> drops_;
   std::uint64_t received_ = 0;
   std::size_t cursor_ = 0;
 };
@@ -264,6 +277,11 @@ SchedulerOptions DefaultOptions() {
   o.worker_timeout_s = kWorkerTimeoutS;
   // Tests of a restart drive adoption themselves (AJobAWorkerHeldAcrossARestartIsAdopted...).
   o.adopt_window_s = 0;
+  // Orphaned jobs go first at once, as failed ones do; AnOrphanWaitsBehindFreshJobs... tests the
+  // grace itself.
+  o.orphan_grace_s = 0;
+  // Credits are the threads' (tests of the cap on unproven workers set it themselves).
+  o.unproven_jobs = 1000;
   return o;
 }
 
@@ -447,21 +465,21 @@ TEST_F(SchedulerTest, CreditsLimitAssignmentsAndInFlightJobsCountAgainstThem) {
   SubmitOk(SpecText("credits"), 0.0);
   FakeWorker w("w1", transport_);
 
-  scheduler_->OnWorkRequest({w.info(), 2, 0, {}, {}}, 0.0);
+  scheduler_->OnWorkRequest({w.info(), 2, 0, {}, {}, {}}, 0.0);
   ASSERT_EQ(transport_.log.size(), 2u);
   EXPECT_NE(transport_.log[0].job, transport_.log[1].job);
 
   // Same report again: both assignments are still in flight, so the 2 credits are used up.
-  scheduler_->OnWorkRequest({w.info(), 2, 0, {}, {}}, 0.01);
+  scheduler_->OnWorkRequest({w.info(), 2, 0, {}, {}, {}}, 0.01);
   EXPECT_EQ(transport_.log.size(), 2u);
 
   // Both arrived; one slot free.
-  scheduler_->OnWorkRequest({w.info(), 1, 2, {}, {}}, 0.02);
+  scheduler_->OnWorkRequest({w.info(), 1, 2, {}, {}, {}}, 0.02);
   ASSERT_EQ(transport_.log.size(), 3u);
   EXPECT_EQ(JobsOf(transport_.log).size(), 3u) << "three distinct jobs";
 
   // Zero credits: nothing, however many it has received.
-  scheduler_->OnWorkRequest({w.info(), 0, 3, {}, {}}, 0.03);
+  scheduler_->OnWorkRequest({w.info(), 0, 3, {}, {}, {}}, 0.03);
   EXPECT_EQ(transport_.log.size(), 3u);
 }
 
@@ -686,9 +704,10 @@ TEST_F(SchedulerTest, AJobNotAnsweredWithinItsLeaseIsReissuedAfterTheDeadline) {
   EXPECT_TRUE(again[0].offsets.empty()) << "nothing of it was done";
 }
 
-// A worker that keeps saying it holds a job is computing it: the lease is renewed by every
-// request, so a job longer than the lease is never re-issued while its worker is alive.
-TEST_F(SchedulerTest, AHeldJobsLeaseIsRenewedByEveryRequestThatNamesIt) {
+// A worker that keeps saying it holds a job, and stores points meanwhile (of other jobs here),
+// is computing it: the lease is renewed by every request, so a job longer than the lease is
+// never re-issued while its worker is alive and working.
+TEST_F(SchedulerTest, AHeldJobsLeaseIsRenewedByEveryRequestThatNamesItWhileItsWorkerStoresPoints) {
   SubmitOk(SpecText("renew"), 0.0);
   FakeWorker w("w1", transport_);
   const std::vector<Assignment> first = w.Ask(*scheduler_, 1, 0.0);
@@ -697,21 +716,72 @@ TEST_F(SchedulerTest, AHeldJobsLeaseIsRenewedByEveryRequestThatNamesIt) {
   double now = 0.0;
   for (int i = 0; i < 5; ++i) {  // five leases long, asking every half lease
     now += kLeaseS / 2;
-    scheduler_->OnWorkRequest({w.info(), 0, w.received(), {held}, {}}, now);
+    scheduler_->OnWorkRequest({w.info(), 1, w.received(), {held}, {}, {}}, now);
+    for (const Assignment& other : w.Inbox()) scheduler_->OnResults(Answer(other), now);
     scheduler_->Tick(now + kMargin);
   }
   EXPECT_EQ(scheduler_->counters().reissued, 0u) << "renewed, never expired";
   // A request that no longer names it (the worker lost it) lets the lease run out.
-  scheduler_->OnWorkRequest({w.info(), 0, w.received(), {}, {}}, now);
+  scheduler_->OnWorkRequest({w.info(), 0, w.received(), {}, {}, {}}, now);
   scheduler_->Tick(now + kLeaseS + kMargin);
   EXPECT_EQ(scheduler_->counters().reissued, 1u);
   // A stale attempt renews nothing.
   const std::vector<Assignment> again = w.Ask(*scheduler_, 1, now + kLeaseS + 2 * kMargin);
   ASSERT_EQ(again.size(), 1u);
   const double later = now + kLeaseS + 2 * kMargin;
-  scheduler_->OnWorkRequest({w.info(), 0, w.received(), {held}, {}}, later + kLeaseS / 2);
+  scheduler_->OnWorkRequest({w.info(), 0, w.received(), {held}, {}, {}}, later + kLeaseS / 2);
   scheduler_->Tick(later + kLeaseS + kMargin);
   EXPECT_EQ(scheduler_->counters().reissued, 2u) << "the old attempt's name does not renew the new one";
+}
+
+// Naming jobs is not computing them: a worker that holds jobs and stores nothing loses them at
+// their lease's end, with no failure counted against them (no quarantine however often).
+TEST_F(SchedulerTest, AWorkerThatNamesItsJobsButStoresNothingLosesThemAtTheLeasesEndWithoutAFailure) {
+  const std::string id = SubmitOk(SpecText("idler"), 0.0);
+  FakeWorker idler("idler", transport_);
+  double now = 0.0;
+  for (std::uint32_t round = 0; round < 2 * kMaxFailures; ++round) {
+    const std::vector<Assignment> got = idler.Ask(*scheduler_, 2, now);
+    ASSERT_EQ(got.size(), 2u) << "round " << round;
+    std::vector<protocol::JobRef> held;
+    for (const Assignment& a : got) held.push_back({a.sweep_id, a.job, a.attempt});
+    for (double t = now + kLeaseS / 4; t < now + kLeaseS + kMargin; t += kLeaseS / 4) {
+      idler.Tell(*scheduler_, held, {}, t);
+      scheduler_->Tick(t);
+    }
+    now += kLeaseS + 2 * kMargin;
+    scheduler_->Tick(now);
+  }
+  EXPECT_EQ(scheduler_->counters().reissued, 4 * kMaxFailures);
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+  FakeWorker good("good", transport_);
+  RunWorker(good, now);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+}
+
+// A worker announcing 100,000 threads is taken at max_threads, and holds no more than
+// unproven_jobs until it stores points: the honest worker beside it gets the rest at once.
+TEST_F(SchedulerTest, AHoarderAnnouncingHugeThreadCountsHoldsOnlyWhatItHasShownItComputes) {
+  SchedulerOptions options = DefaultOptions();
+  options.unproven_jobs = 2;
+  options.max_threads = 64;
+  NewScheduler(options);
+  SubmitOk(SpecText("hoard"), 0.0);
+  WorkerInfo hoarder{"hoarder", "host", "test", 100000};
+  scheduler_->OnWorkRequest({hoarder, 100001, 0, {}, {}, {}}, 0.0);
+  EXPECT_EQ(transport_.log.size(), 2u) << "two jobs before it has stored anything";
+  scheduler_->OnWorkRequest({hoarder, 100001, 2, {}, {}, {}}, 0.1);
+  EXPECT_EQ(transport_.log.size(), 2u);
+  const std::vector<WorkerStatus> workers = scheduler_->Workers(0.1);
+  ASSERT_EQ(workers.size(), 1u);
+  EXPECT_EQ(workers[0].info.threads, 64u) << "capped at max_threads";
+  FakeWorker honest("honest", transport_);
+  EXPECT_EQ(honest.Ask(*scheduler_, 2, 0.2).size(), 2u);
+  // Each batch it stores lets it hold two more.
+  scheduler_->OnResults(Answer(transport_.log[0]), 0.3);
+  scheduler_->OnWorkRequest({hoarder, 100001, 2, {}, {}, {}}, 0.4);
+  EXPECT_EQ(transport_.log.size(), 4u + 3u) << "one stored batch: 2 + 2 jobs, one of them done";
 }
 
 // A stopping worker hands back its queued jobs: they go to the next worker at once, with a new
@@ -724,18 +794,18 @@ TEST_F(SchedulerTest, JobsAStoppingWorkerReleasesGoToTheNextWorkerAtOnceWithoutA
   std::vector<protocol::JobRef> released;
   for (const Assignment& a : held) released.push_back({a.sweep_id, a.job, a.attempt});
   // Released by another worker, or for another attempt: ignored.
-  scheduler_->OnWorkRequest({staying.info(), 0, 0, {}, released}, 0.01);
-  scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, {{released[0].sweep_id, released[0].job, 7}}}, 0.02);
+  scheduler_->OnWorkRequest({staying.info(), 0, 0, {}, released, {}}, 0.01);
+  scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, {{released[0].sweep_id, released[0].job, 7}}, {}}, 0.02);
   EXPECT_EQ(scheduler_->counters().released, 0u);
   for (int i = 0; i < static_cast<int>(kMaxFailures) + 1; ++i) {
-    scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, released}, 0.03 + i * 0.01);
+    scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, released, {}}, 0.03 + i * 0.01);
     const std::vector<Assignment> again = leaving.Ask(*scheduler_, 2, 0.035 + i * 0.01);
     ASSERT_EQ(again.size(), 2u) << "round " << i;
     EXPECT_EQ(again[0].job, held[0].job) << "first in line";
     released.clear();
     for (const Assignment& a : again) released.push_back({a.sweep_id, a.job, a.attempt});
   }
-  scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, released}, 0.2);
+  scheduler_->OnWorkRequest({leaving.info(), 0, leaving.received(), {}, released, {}}, 0.2);
   const std::vector<Assignment> taken = staying.Ask(*scheduler_, 2, 0.21);
   ASSERT_EQ(taken.size(), 2u);
   EXPECT_EQ(taken[0].job, held[0].job);
@@ -748,7 +818,39 @@ TEST_F(SchedulerTest, JobsAStoppingWorkerReleasesGoToTheNextWorkerAtOnceWithoutA
 
 // 8. ------------------------------------------------------------------------------------------
 
-TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinishes) {
+// Infrastructure faults are never evidence against a job: however often the workers holding it
+// are lost, its lease runs out or the coordinator restarts, it is handed out again, never
+// quarantined.
+TEST_F(SchedulerTest, AJobWhoseWorkersAreLostAnyNumberOfTimesIsNeverQuarantined) {
+  const std::string id = SubmitOk(SpecText("unlucky"), 0.0);
+  double now = 0.0;
+  std::optional<std::uint64_t> unlucky;
+  for (std::uint32_t round = 0; round < 3 * kMaxFailures; ++round) {
+    FakeWorker victim("victim-" + std::to_string(round), transport_);
+    const std::vector<Assignment> got = victim.Ask(*scheduler_, 1, now);
+    ASSERT_EQ(got.size(), 1u);
+    if (!unlucky) unlucky = got[0].job;
+    EXPECT_EQ(got[0].job, *unlucky) << "the orphaned job goes first (no grace in these options)";
+    if (round % 3 == 2) {
+      scheduler_->Tick(now + kLeaseS + kMargin);  // its lease expires (a paused worker)
+      now += kLeaseS + 2 * kMargin;
+    } else {
+      scheduler_->OnWorkerLost(victim.id(), now);
+    }
+    now += kRoundS;
+  }
+  EXPECT_EQ(scheduler_->counters().reissued, 3 * kMaxFailures);
+  FakeWorker good("good", transport_);
+  RunWorker(good, now);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+  EXPECT_EQ(ProgressOf(id)->quarantined_jobs, 0u);
+}
+
+// Evidence against the job: each restarted worker that crashed computing it says so. At
+// max_failures reports (each counted once, however often a worker repeats it) it is quarantined.
+TEST_F(SchedulerTest, AJobReportedCrashedByMaxFailuresWorkersIsQuarantinedAndTheSweepStillFinishes) {
   const std::string id = SubmitOk(SpecText("quarantine"), 0.0);
   double now = 0.0;
   std::optional<std::uint64_t> doomed;
@@ -757,19 +859,28 @@ TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinis
     const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
     ASSERT_EQ(got.size(), 1u);
     if (!doomed) doomed = got[0].job;
-    EXPECT_EQ(got[0].job, *doomed) << "the failed job is retried first";
+    EXPECT_EQ(got[0].job, *doomed) << "the orphaned job is retried first";
     EXPECT_EQ(got[0].attempt, attempt);
-    scheduler_->OnWorkerLost(crasher.id(), now);
+    scheduler_->OnWorkerLost(crasher.id(), now);  // the crash, as the coordinator sees it
+    FakeWorker restarted(crasher.id(), transport_);
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      restarted.Tell(*scheduler_, {}, {{id, *doomed, attempt}}, now + kRoundS / 2);
+    }
+    EXPECT_EQ(scheduler_->counters().crash_reports, attempt + 1) << "a repeated report counts once";
+    scheduler_->OnWorkerLost(restarted.id(), now + kRoundS / 2);
     now += kRoundS;
   }
-  EXPECT_EQ(scheduler_->counters().reissued, kMaxFailures - 1) << "the last failure quarantines";
+  // A report from a worker that never held the job, or of an attempt it never had, is no evidence.
+  FakeWorker liar("liar", transport_);
+  liar.Tell(*scheduler_, {}, {{id, (*doomed + 1) % kJobs, 0}}, now);
+  EXPECT_EQ(scheduler_->counters().crash_reports, kMaxFailures);
 
   FakeWorker good("good", transport_);
   const std::vector<Assignment> rest = RunWorker(good, now);
   EXPECT_EQ(rest.size(), kJobs - 1);
   EXPECT_FALSE(JobsOf(rest).count(*doomed)) << "a quarantined job is never handed out again";
 
-  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(StoredState(id), "done");  // the sweep's state at its end is decided in MaybeFinish
   const std::string message = store_->Sweep(id)->message;
   EXPECT_NE(message.find("1 job"), std::string::npos) << message;
   EXPECT_NE(message.find("quarantined"), std::string::npos) << message;
@@ -780,13 +891,63 @@ TEST_F(SchedulerTest, AJobLostMaxFailuresTimesIsQuarantinedAndTheSweepStillFinis
   ASSERT_EQ(q.size(), 1u);
   EXPECT_EQ(q[0].job, *doomed);
   EXPECT_EQ(q[0].crashes, kMaxFailures);
-  EXPECT_FALSE(q[0].error.empty());
+  EXPECT_NE(q[0].error.find("crashed computing it"), std::string::npos) << q[0].error;
 
   const auto p = ProgressOf(id);
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->state, protocol::SweepState::kDone);
   EXPECT_EQ(p->quarantined_jobs, 1u);
   EXPECT_EQ(p->message, message);
+}
+
+// A lost worker's jobs wait behind fresh ones for the grace period: a worker that was only
+// paused comes back within it and answers them, so nobody computes them twice.
+TEST_F(SchedulerTest, AnOrphanWaitsBehindFreshJobsForItsGraceAndItsEarlierHoldersResultsAreTaken) {
+  SchedulerOptions options = DefaultOptions();
+  options.orphan_grace_s = 10 * kLeaseS;
+  NewScheduler(options);
+  const std::string id = SubmitOk(SpecText("pause"), 0.0);
+  FakeWorker paused("paused", transport_), other("other", transport_);
+  const std::vector<Assignment> held = paused.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(held.size(), 2u);
+  scheduler_->OnWorkerLost(paused.id(), 0.1);  // paused past the DDS lease
+  const std::vector<Assignment> fresh = other.Ask(*scheduler_, 2, 0.2);
+  ASSERT_EQ(fresh.size(), 2u);
+  for (const Assignment& a : fresh) EXPECT_FALSE(JobsOf(held).count(a.job)) << "an orphan in its grace went first";
+  // Back from the pause: its results are taken, not refused.
+  for (const Assignment& a : held) scheduler_->OnResults(Answer(a), 0.3);
+  EXPECT_EQ(store_->Counts(id).done, 2 * kJobSize);
+  EXPECT_EQ(scheduler_->counters().earlier_holder, 2u);
+  EXPECT_EQ(scheduler_->counters().not_holder, 0u);
+  double now = 0.4;
+  for (const Assignment& a : fresh) scheduler_->OnResults(Answer(a), now);
+  const std::vector<Assignment> rest = RunWorker(other, now);
+  for (const Assignment& a : rest) EXPECT_FALSE(JobsOf(held).count(a.job)) << "job " << a.job << " computed twice";
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  EXPECT_EQ(ProgressOf(id)->recomputed, 0u);
+}
+
+// A re-issued job completed by its earlier holder: the new holder is told to drop it, and its
+// own (late) results are duplicates, counted as recomputed.
+TEST_F(SchedulerTest, WhenAnEarlierHoldersResultsCompleteAReissuedJobTheNewHolderIsToldToDropIt) {
+  const std::string id = SubmitOk(SpecText("drop"), 0.0);
+  FakeWorker first("first", transport_), second("second", transport_);
+  const std::vector<Assignment> a = first.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(a.size(), 1u);
+  scheduler_->Tick(kLeaseS + kMargin);  // first went quiet past its lease
+  const std::vector<Assignment> b = second.Ask(*scheduler_, 1, kLeaseS + 2 * kMargin);
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_EQ(b[0].job, a[0].job);
+  scheduler_->OnResults(Answer(a[0]), kLeaseS + 3 * kMargin);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+  ASSERT_EQ(second.drops().size(), 1u);
+  EXPECT_EQ(second.drops()[0].job, b[0].job);
+  EXPECT_EQ(second.drops()[0].attempt, b[0].attempt);
+  EXPECT_EQ(scheduler_->counters().dropped, 1u);
+  EXPECT_TRUE(first.drops().empty());
+  scheduler_->OnResults(Answer(b[0]), kLeaseS + 4 * kMargin);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+  EXPECT_EQ(ProgressOf(id)->recomputed, kJobSize);
 }
 
 // 9. ------------------------------------------------------------------------------------------
@@ -1191,25 +1352,27 @@ TEST_F(SchedulerTest, InFlightAccountingHoldsForAWorkerThatReceivedJobsFromAnEar
   SubmitOk(SpecText("veteran"), 0.0);
   FakeWorker w("veteran", transport_);
   constexpr std::uint64_t kReceivedEarlier = 5;  // jobs it got from the previous coordinator
-  scheduler_->OnWorkRequest({w.info(), 2, kReceivedEarlier, {}, {}}, 0.0);
+  scheduler_->OnWorkRequest({w.info(), 2, kReceivedEarlier, {}, {}, {}}, 0.0);
   ASSERT_EQ(transport_.log.size(), 2u);
   // Asked again before the two assignments arrived: no free slot.
-  scheduler_->OnWorkRequest({w.info(), 2, kReceivedEarlier, {}, {}}, 0.01);
+  scheduler_->OnWorkRequest({w.info(), 2, kReceivedEarlier, {}, {}, {}}, 0.01);
   EXPECT_EQ(transport_.log.size(), 2u) << "in-flight assignments were not counted";
 }
 
-// A job quarantined after its workers were "lost", whose results then arrive after all (the
-// workers were only partitioned away): they come from a worker that no longer holds the job, so
-// they are dropped and counted, and the job stays quarantined with its points reported missing.
-TEST_F(SchedulerTest, LateResultsOfAQuarantinedJobAreDroppedAndItStaysReportedMissing) {
+// A quarantined job whose results then arrive after all: from a worker that never held it they
+// are refused and counted; from one that held an attempt they are taken (its points were
+// missing), and the job is no longer reported missing.
+TEST_F(SchedulerTest, LateResultsOfAQuarantinedJobAreTakenOnlyFromAWorkerThatHeldIt) {
   const std::string id = SubmitOk(SpecText("late"), 0.0);
   double now = 0.0;
   std::vector<Assignment> lost;
   for (std::uint32_t attempt = 0; attempt < kMaxFailures; ++attempt) {
-    FakeWorker crasher("partitioned-" + std::to_string(attempt), transport_);
+    FakeWorker crasher("crasher-" + std::to_string(attempt), transport_);
     const std::vector<Assignment> got = crasher.Ask(*scheduler_, 1, now);
     ASSERT_EQ(got.size(), 1u);
     lost.push_back(got[0]);
+    scheduler_->OnWorkerLost(crasher.id(), now);
+    crasher.Tell(*scheduler_, {}, {{got[0].sweep_id, got[0].job, got[0].attempt}}, now);
     scheduler_->OnWorkerLost(crasher.id(), now);
   }
   FakeWorker good("good", transport_);
@@ -1217,14 +1380,20 @@ TEST_F(SchedulerTest, LateResultsOfAQuarantinedJobAreDroppedAndItStaysReportedMi
   ASSERT_EQ(StoredState(id), "done");
   ASSERT_EQ(ProgressOf(id)->quarantined_jobs, 1u);
 
-  const std::uint64_t dropped_before = scheduler_->counters().not_holder;
-  scheduler_->OnResults(Answer(lost.back()), now);
-  EXPECT_EQ(store_->Counts(id).done, kTotal - kJobSize) << "a non-holder's results were stored";
-  EXPECT_EQ(scheduler_->counters().not_holder, dropped_before + 1);
+  ResultBatchIn forged = Answer(lost.back());
+  forged.worker.id = "stranger";
+  scheduler_->OnResults(forged, now);
+  EXPECT_EQ(store_->Counts(id).done, kTotal - kJobSize) << "a stranger's results were stored";
+  EXPECT_EQ(scheduler_->counters().not_holder, 1u);
+  EXPECT_EQ(ProgressOf(id)->recomputed, kJobSize) << "the refused samples count as computed twice";
+  EXPECT_EQ(ProgressOf(id)->quarantined_jobs, 1u);
+
+  scheduler_->OnResults(Answer(lost.front()), now);
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
   const auto p = ProgressOf(id);
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->quarantined_jobs, 1u);
-  EXPECT_NE(p->message.find("missing"), std::string::npos) << p->message;
+  EXPECT_EQ(p->quarantined_jobs, 0u);
+  EXPECT_EQ(p->message, "");
 }
 
 }  // namespace
@@ -1235,7 +1404,7 @@ namespace {
 
 // 12. The scheduler believes no one. -----------------------------------------------------------
 
-TEST_F(SchedulerTest, OnlyTheHolderOfAJobsCurrentAttemptHasItsResultsStored) {
+TEST_F(SchedulerTest, OnlyAWorkerThatHeldAnAttemptOfTheJobHasItsResultsStored) {
   const std::string id = SubmitOk(SpecText("forged"), 0.0);
   FakeWorker holder("holder", transport_), stranger("stranger", transport_);
   const std::vector<Assignment> got = holder.Ask(*scheduler_, 1, 0.0);
@@ -1245,8 +1414,8 @@ TEST_F(SchedulerTest, OnlyTheHolderOfAJobsCurrentAttemptHasItsResultsStored) {
   forged.worker.id = "stranger";
   for (ResultSample& s : forged.samples) s.values.assign(model::SampleFields().size(), 42.0);
   scheduler_->OnResults(forged, 0.1);
-  // The holder, with an old attempt number.
-  ResultBatchIn stale = Answer(got[0]);
+  // A stranger naming an attempt nobody had.
+  ResultBatchIn stale = forged;
   stale.attempt = got[0].attempt + 7;
   scheduler_->OnResults(stale, 0.1);
   EXPECT_EQ(store_->Counts(id).done, 0u);
@@ -1284,10 +1453,10 @@ TEST_F(SchedulerTest, AGridPointComputedAtAnotherAngleIsMalformed) {
 TEST_F(SchedulerTest, CreditsAreCappedByTheThreadsAWorkerFirstAnnounced) {
   SubmitOk(SpecText("flood"), 0.0);
   WorkerInfo greedy{"greedy", "host", "test", 1};
-  scheduler_->OnWorkRequest({greedy, 4294967295u, 0, {}, {}}, 0.0);  // 2^32 - 1 credits
+  scheduler_->OnWorkRequest({greedy, 4294967295u, 0, {}, {}, {}}, 0.0);  // 2^32 - 1 credits
   EXPECT_EQ(transport_.log.size(), 2u) << "one thread: one job running and one queued";
   greedy.threads = 1000;  // claiming more threads later changes nothing
-  scheduler_->OnWorkRequest({greedy, 4294967295u, 2, {}, {}}, 0.1);
+  scheduler_->OnWorkRequest({greedy, 4294967295u, 2, {}, {}, {}}, 0.1);
   EXPECT_EQ(transport_.log.size(), 2u);
 }
 
@@ -1308,7 +1477,7 @@ TEST_F(SchedulerTest, AJobAWorkerHeldAcrossARestartIsAdoptedNotComputedTwice) {
   EXPECT_TRUE(idle.Ask(*scheduler_, 2, 0.1).empty());
   std::vector<protocol::JobRef> refs;
   for (const Assignment& a : held) refs.push_back({a.sweep_id, a.job, a.attempt});
-  scheduler_->OnWorkRequest({busy.info(), 0, busy.received(), refs, {}}, 0.2);
+  scheduler_->OnWorkRequest({busy.info(), 0, busy.received(), refs, {}, {}}, 0.2);
   EXPECT_EQ(scheduler_->counters().adopted, 2u);
   EXPECT_EQ(transport_.log.size(), sent_before) << "an adopted job is not sent again";
   for (const Assignment& a : held) scheduler_->OnResults(Answer(a), 0.3);

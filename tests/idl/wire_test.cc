@@ -11,7 +11,7 @@ namespace {
 protocol::WorkerInfo Worker() { return {"w1", "host-a", "0.1.0+abc", 4}; }
 
 TEST(Wire, WorkRequestRoundTrips) {
-  const protocol::WorkRequest in{Worker(), 3, 17, {{"s-1", 4, 2}, {"s-2", 0, 0}}, {{"s-1", 5, 1}}};
+  const protocol::WorkRequest in{Worker(), 3, 17, {{"s-1", 4, 2}, {"s-2", 0, 0}}, {{"s-1", 5, 1}}, {{"s-3", 7, 4}}};
   msg::WorkRequest m;
   Encode(in, m);
   protocol::WorkRequest out;
@@ -20,7 +20,7 @@ TEST(Wire, WorkRequestRoundTrips) {
 }
 
 TEST(Wire, AssignmentRoundTrips) {
-  const protocol::Assignment in{"w1", "s-1", 9, 3, 2048, 4096, {0, 5, 2047}, "name = \"x\"\n", 30000};
+  const protocol::Assignment in{"w1", "s-1", 9, 3, 2048, 4096, {0, 5, 2047}, "name = \"x\"\n", 30000, true};
   msg::JobAssignment m;
   Encode(in, m);
   protocol::Assignment out;
@@ -99,7 +99,7 @@ TEST(Wire, ControlRequestAndReplyRoundTrip) {
 
 TEST(Wire, ProgressRoundTrips) {
   const protocol::Progress in{"s-1", "paper", "CN=alice,OU=client,O=hopsweep", protocol::SweepState::kCancelled,
-                              3872, 1000, 12, 3, 1, 2, 5200.5, -1, "cancelled with 1000 of 3872 points done"};
+                              3872, 1000, 12, 3, 1, 2, 5200.5, -1, "cancelled with 1000 of 3872 points done", 77};
   msg::Progress m;
   Encode(in, m);
   protocol::Progress out;
@@ -129,7 +129,7 @@ TEST(Wire, EnumNumbersOutOfRangeAndUnpackedSamplesAreMalformed) {
   m.optima()[0].status(3);
   EXPECT_EQ(Decode(m, out), Decoded::kMalformed);
   msg::Progress p;
-  Encode(protocol::Progress{"s-1", "x", "", protocol::SweepState::kDone, 1, 1, 0, 0, 0, 0, 0, 0, ""}, p);
+  Encode(protocol::Progress{"s-1", "x", "", protocol::SweepState::kDone, 1, 1, 0, 0, 0, 0, 0, 0, "", 0}, p);
   p.state(4);  // one past kHeld
   protocol::Progress progress;
   EXPECT_EQ(Decode(p, progress), Decoded::kMalformed);
@@ -137,16 +137,16 @@ TEST(Wire, EnumNumbersOutOfRangeAndUnpackedSamplesAreMalformed) {
 
 TEST(Wire, ShapesNoSenderWritesAreMalformed) {
   msg::WorkRequest r;
-  Encode(protocol::WorkRequest{Worker(), 1, 0, {}, {}}, r);
+  Encode(protocol::WorkRequest{Worker(), 1, 0, {}, {}, {}}, r);
   r.worker_id("");
   protocol::WorkRequest request;
   EXPECT_EQ(Decode(r, request), Decoded::kMalformed);
-  Encode(protocol::WorkRequest{Worker(), 1, 0, {}, {}}, r);
+  Encode(protocol::WorkRequest{Worker(), 1, 0, {}, {}, {}}, r);
   r.threads(0);
   EXPECT_EQ(Decode(r, request), Decoded::kMalformed);
 
   msg::JobAssignment a;
-  Encode(protocol::Assignment{"w1", "s-1", 0, 0, 5, 5, {}, "", 1000}, a);  // empty range
+  Encode(protocol::Assignment{"w1", "s-1", 0, 0, 5, 5, {}, "", 1000, false}, a);  // empty range
   protocol::Assignment assignment;
   EXPECT_EQ(Decode(a, assignment), Decoded::kMalformed);
 

@@ -14,6 +14,8 @@
 //   hopsweep_inject progress SWEEP_ID      a forged "cancelled" progress message for the sweep
 //   hopsweep_inject listen SECONDS         an intruder: readers on every topic, writers on two;
 //                                          prints how many endpoints matched and samples came
+//   hopsweep_inject forge VICTIM SECONDS   an insider: answers the victim worker's assignments
+//                                          with results claiming to be its, e_hat = 1.0
 // The identity is $HOPSWEEP_IDENTITY's (none: unsecured). A writer or reader its permissions
 // refuse ends the injector with exit code 3 and a "refused locally" line.
 // Prints one line per control reply it gets back. Exits 0 when every message was delivered
@@ -35,6 +37,7 @@
 #include "idl/topics.h"
 #include "core/model/sample_fields.h"
 #include "core/protocol/sample_block.h"
+#include "tests/integration/inject_insiders.h"
 #include "tests/integration/inject_roles.h"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -214,11 +217,13 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const bool one_argument = mode == "coordinator" || mode == "submit" || mode == "cancel" || mode == "results" ||
                             mode == "progress" || mode == "listen";
-  const bool usable = (one_argument && argc == 3) || (mode == "worker" && argc == 4) || (mode == "assign" && argc == 5);
+  const bool usable = (one_argument && argc == 3) || ((mode == "worker" || mode == "forge") && argc == 4) ||
+                      (mode == "assign" && argc == 5);
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
-                 "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS\n",
+                 "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS | "
+                 "forge VICTIM SECONDS\n",
                  argv[0]);
     return 2;
   }
@@ -231,6 +236,7 @@ int main(int argc, char** argv) {
     if (mode == "results") return hopsweep::inject::InjectResults(participant, argv[2]);
     if (mode == "progress") return hopsweep::inject::InjectProgress(participant, argv[2]);
     if (mode == "listen") return hopsweep::inject::Listen(participant, std::atof(argv[2]));
+    if (mode == "forge") return hopsweep::inject::ForgeResults(participant, argv[2], std::atof(argv[3]));
     return InjectSubmit(participant, argv[2]);
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());

@@ -12,7 +12,7 @@ constexpr const char* kCoordinator = "coordinator-a";
 
 protocol::Assignment Job(const std::string& sweep, std::uint64_t job, std::uint32_t attempt = 0,
                          const std::string& worker = "w1") {
-  return {worker, sweep, job, attempt, job * 10, job * 10 + 10, {}, "spec", 30000};
+  return {worker, sweep, job, attempt, job * 10, job * 10 + 10, {}, "spec", 30000, false};
 }
 
 protocol::WorkerInfo Info() { return {"w1", "host", "test", 2}; }
@@ -142,6 +142,54 @@ TEST(WorkerCoreTest, AssignmentsFromAnotherThanTheBoundCoordinatorAreIgnored) {
   EXPECT_EQ(core.bound(), kCoordinator) << "only the bound one's leaving unbinds";
   core.Unbind(kCoordinator);
   EXPECT_EQ(core.Admit(Job("s", 2), "coordinator-b"), Admission::kQueued) << "a restarted coordinator binds it";
+}
+
+// Another holder's results completed a job: a queued copy is forgotten, a running one is told
+// to stop (Stopped) and its slot is free once it ends; neither counts as a job received.
+TEST(WorkerCoreTest, ADropForgetsAQueuedJobAndStopsARunningOne) {
+  WorkerCore core("w1", 1, 0.0);
+  core.Admit(Job("s", 0), kCoordinator);
+  core.Admit(Job("s", 1), kCoordinator);
+  const std::optional<HeldJob> running = core.StartNext();
+  ASSERT_TRUE(running);
+  const std::uint64_t ends = core.sweeps_ended();
+  protocol::Assignment drop_queued = Job("s", 1);
+  drop_queued.drop = true;
+  EXPECT_EQ(core.Admit(drop_queued, kCoordinator), Admission::kDropped);
+  EXPECT_EQ(core.queued(), 0u);
+  EXPECT_EQ(core.sweeps_ended(), ends) << "nothing running to stop";
+  protocol::Assignment drop_other_attempt = Job("s", 0, 5);
+  drop_other_attempt.drop = true;
+  core.Admit(drop_other_attempt, kCoordinator);
+  EXPECT_FALSE(core.Stopped({"s", 0, 0})) << "a drop names one attempt";
+  protocol::Assignment drop_running = Job("s", 0);
+  drop_running.drop = true;
+  EXPECT_EQ(core.Admit(drop_running, "coordinator-restarted"), Admission::kNotBound);
+  EXPECT_EQ(core.Admit(drop_running, kCoordinator), Admission::kDropped);
+  EXPECT_TRUE(core.Stopped({"s", 0, 0}));
+  EXPECT_GT(core.sweeps_ended(), ends) << "the running job looks itself up again";
+  core.Finish(*running, 1.0);
+  EXPECT_FALSE(core.busy());
+  EXPECT_EQ(core.received(), 2u);
+  EXPECT_EQ(core.NextRequest(Info()).credits, 2u);
+}
+
+// A crash recorded by the previous process is named in the requests: from the first one, and
+// for kCrashReports requests once a coordinator has assigned work (it is heard by then).
+TEST(WorkerCoreTest, ACrashIsReportedInTheRequestsForAWhileOnceACoordinatorAssigns) {
+  WorkerCore core("w1", 1, 0.0);
+  EXPECT_TRUE(core.NextRequest(Info()).crashed.empty());
+  core.ReportCrash({"s", 3, 2});
+  for (int i = 0; i < 100; ++i) {
+    const protocol::WorkRequest r = core.NextRequest(Info());
+    ASSERT_EQ(r.crashed.size(), 1u) << "no coordinator has assigned yet: request " << i;
+    EXPECT_EQ(r.crashed[0], (protocol::JobRef{"s", 3, 2}));
+  }
+  core.Admit(Job("s", 0), kCoordinator);
+  int reports = 0;
+  for (int i = 0; i < 100; ++i) reports += static_cast<int>(core.NextRequest(Info()).crashed.size());
+  EXPECT_GT(reports, 1) << "repeated past a lost message";
+  EXPECT_LT(reports, 100) << "not for ever";
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ void SimulatedFleet::Serve(Shard& shard) {
   msg::ResultBatch message;
   auto ask = [&](const std::string& id, Shard::Logical w) {
     protocol::WorkRequest r{{id, "sim-host", "ingest-bench", 1},
-                            w.held < options_.credits ? options_.credits - w.held : 0, w.received, {}, {}};
+                            w.held < options_.credits ? options_.credits - w.held : 0, w.received, {}, {}, {}};
     msg::WorkRequest m;
     wire::Encode(r, m);
     shard.requests->write(&m);

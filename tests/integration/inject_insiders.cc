@@ -1,0 +1,72 @@
+#include "tests/integration/inject_insiders.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <thread>
+
+#include "core/model/sample_fields.h"
+#include "core/protocol/sample_block.h"
+#include "core/spec/point_cursor.h"
+#include "core/spec/sweep_spec.h"
+#include "idl/hopsweepPubSubTypes.h"
+#include "idl/topics.h"
+#include "idl/wire.h"
+#include "tests/integration/inject_roles.h"
+
+namespace hopsweep::inject {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+int ForgeResults(dds::Participant& p, const std::string& victim, double seconds) {
+  // Every assignment (a worker identity may read the whole topic), answered before the victim
+  // has computed it.
+  auto* assignments = p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()));
+  auto* results = p.CreateWriter(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()));
+  if (!WaitMatched(results)) {
+    std::printf("forge: no coordinator matched\n");
+    return 1;
+  }
+  const std::vector<double> values(model::SampleFields().size(), 1.0);
+  int forged = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    msg::JobAssignment m;
+    fdds::SampleInfo info;
+    while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      protocol::Assignment a;
+      if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != victim || a.drop) continue;
+      const spec::SweepSpec spec = spec::ParseSpec(a.spec_text, a.sweep_id, {});
+      spec::PointCursor points(spec);
+      protocol::SampleColumns columns;
+      columns.Clear(model::SampleFields().size());
+      for (std::uint64_t idx = a.begin; idx < a.end; ++idx) {
+        const double theta0 = points.At(idx).gait.touchdown_angle_rad;
+        columns.Append(static_cast<std::uint32_t>(idx - a.begin), theta0, model::SampleStatus::kOk,
+                       protocol::SampleRole::kGridPoint, 1.0f, values, "");
+      }
+      protocol::ResultBatch batch;
+      batch.worker.id = victim;
+      batch.worker.host = "forger";
+      batch.worker.build_version = "forged";
+      batch.model_version = HOPSWEEP_MODEL_VERSION;
+      batch.sweep_id = a.sweep_id;
+      batch.job = a.job;
+      batch.attempt = a.attempt;
+      batch.begin = a.begin;
+      batch.last = true;
+      batch.samples = protocol::Pack(columns);
+      msg::ResultBatch out;
+      wire::Encode(std::move(batch), out);
+      results->write(&out);
+      ++forged;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  results->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  std::printf("forge: %d batches forged as %s\n", forged, victim.c_str());
+  return 0;
+}
+
+}  // namespace hopsweep::inject

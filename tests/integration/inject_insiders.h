@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+#include "idl/participant.h"
+
+// hopsweep_inject's insider modes: a legitimate worker identity misusing what it may send
+// (tests/integration/secure_insiders_test.sh).
+
+namespace hopsweep::inject {
+
+// For SECONDS, answers every assignment addressed to `victim` at once with results claiming to
+// be `victim`'s: each point at its grid angle (so it passes the coordinator's shape checks),
+// status ok, every output 1.0 (e_hat = 1.0). Prints how many batches it forged.
+int ForgeResults(dds::Participant& p, const std::string& victim, double seconds);
+
+}  // namespace hopsweep::inject
