@@ -129,6 +129,17 @@ void Coordinator::ReloadAfterStoreFailure(const std::string& what, double now) {
 
 void Coordinator::Handle(Event& event, double now) {
   if (auto* e = std::get_if<WorkRequestEvent>(&event)) {
+    // A worker id belongs to the participant that last used it. Another participant under a
+    // known id is the worker started again (a participant lives as long as its process): the
+    // predecessor's jobs died with it, and its participant's drop must not take the new one.
+    auto [owner, added] = participant_of_worker_.try_emplace(e->request.worker.id, e->participant);
+    if (!added && owner->second != e->participant) {
+      if (auto old = workers_by_participant_.find(owner->second); old != workers_by_participant_.end()) {
+        old->second.erase(e->request.worker.id);
+      }
+      owner->second = e->participant;
+      scheduler_->OnWorkerLost(e->request.worker.id, now);
+    }
     workers_by_participant_[e->participant].insert(e->request.worker.id);
     scheduler_->OnWorkRequest(e->request, now);
   } else if (auto* r = std::get_if<ResultEvent>(&event)) {
@@ -137,7 +148,10 @@ void Coordinator::Handle(Event& event, double now) {
   } else if (auto* lost = std::get_if<ParticipantLostEvent>(&event)) {
     auto it = workers_by_participant_.find(lost->participant);
     if (it == workers_by_participant_.end()) return;
-    for (const std::string& worker : it->second) scheduler_->OnWorkerLost(worker, now);
+    for (const std::string& worker : it->second) {
+      scheduler_->OnWorkerLost(worker, now);
+      participant_of_worker_.erase(worker);
+    }
     workers_by_participant_.erase(it);
   } else if (auto* c = std::get_if<ControlEvent>(&event)) {
     HandleControl(*c, now);

@@ -73,6 +73,7 @@ class Coordinator {
   std::unique_ptr<DdsEdge> edge_;
   std::unique_ptr<Scheduler> scheduler_;
   std::map<std::string, std::set<std::string>> workers_by_participant_;
+  std::map<std::string, std::string> participant_of_worker_;
   std::map<std::string, double> finished_published_;
   std::map<std::string, protocol::ControlReply> reply_cache_;
   std::deque<std::string> reply_order_;

@@ -5,7 +5,6 @@
 #include "idl/hopsweepPubSubTypes.h"
 #include "idl/topics.h"
 #include "idl/wire.h"
-#include "coordinator/worker_identity.h"
 
 namespace hopsweep::coordinator {
 namespace {
@@ -156,7 +155,7 @@ DdsEdge::~DdsEdge() {
 
 void DdsEdge::Deliver(WorkRequestEvent&& event) {
   if (check_roles_ && participant_->secured() &&
-      !(event.sender && WorkerIdBelongsTo(event.request.worker.id, *event.sender))) {
+      !(event.sender && dds::WorkerIdBelongsTo(event.request.worker.id, *event.sender))) {
     ++refused_worker_ids_;
     return;
   }
@@ -165,7 +164,7 @@ void DdsEdge::Deliver(WorkRequestEvent&& event) {
 
 void DdsEdge::Deliver(ResultEvent&& event) {
   if (check_roles_ && participant_->secured() &&
-      !(event.sender && WorkerIdBelongsTo(event.batch.worker.id, *event.sender))) {
+      !(event.sender && dds::WorkerIdBelongsTo(event.batch.worker.id, *event.sender))) {
     ++refused_worker_ids_;
     buffers_.GiveBack(std::move(event.batch.samples));
     return;

@@ -21,7 +21,7 @@
 // the writer's permission-checked partition (dds::Participant::SenderOf): work requests and
 // results only from workers, control requests only from clients, admins and viewers (viewers:
 // list, status and query only), and a worker's messages only under a worker id of its own
-// identity (worker_identity.h). A refused message never reaches the loop; it is counted, and a
+// identity (idl/identity.h). A refused message never reaches the loop; it is counted, and a
 // refused control request is answered with an error.
 
 namespace hopsweep::coordinator {

@@ -19,7 +19,7 @@
 namespace hopsweep::coordinator {
 
 // sender: the writer's identity on a secured domain (unset otherwise), whose name the declared
-// worker id must carry (worker_identity.h).
+// worker id must carry (idl/identity.h).
 struct WorkRequestEvent {
   protocol::WorkRequest request;
   std::string participant;  // writer's participant, to name the worker when it is lost

@@ -217,6 +217,11 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
     adopt_from_first_request_ = false;
     adopt_until_ = std::max(adopt_until_, now + options_.adopt_window_s);
   }
+  if (auto known = workers_.find(r.worker.id); known != workers_.end() && r.received_jobs < known->second->received) {
+    // Fewer jobs received than this worker already said: a new process under the same id (the
+    // worker was killed and started again). The old one's jobs died with it.
+    OnWorkerLost(r.worker.id, now);
+  }
   auto& slot = workers_[r.worker.id];
   if (!slot) {
     // A worker new to this coordinator (it restarted, or the worker came back) has received

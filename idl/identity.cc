@@ -90,4 +90,14 @@ PeerIdentity LoadIdentity(const std::string& folder) {
   return *identity;
 }
 
+bool WorkerIdBelongsTo(std::string_view worker_id, const PeerIdentity& identity) {
+  const std::string_view name = identity.name;
+  if (name.empty() || !worker_id.starts_with(name)) return false;
+  return worker_id.size() == name.size() || worker_id[name.size()] == '/';
+}
+
+std::string WorkerIdFor(const std::string& worker_id, const PeerIdentity& identity) {
+  return WorkerIdBelongsTo(worker_id, identity) ? worker_id : identity.name + "/" + worker_id;
+}
+
 }  // namespace hopsweep::dds

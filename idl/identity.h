@@ -44,6 +44,14 @@ std::string SubjectFor(std::string_view name, protocol::Role role);
 // Unset when the subject is not of hopsweep's layout.
 std::optional<PeerIdentity> ParseSubject(std::string_view subject);
 
+// On a secured domain a worker is who its certificate says: the worker id it declares in its
+// messages must be its identity's name, or begin with that name and a '/' (several processes of
+// one identity, e.g. a Slurm array: "worker-b/node17-4242-1a2b"). The coordinator refuses any
+// other (docs/security.md, "Workers are their certificates"); hopsweep-worker picks such an id.
+bool WorkerIdBelongsTo(std::string_view worker_id, const PeerIdentity& identity);
+// `worker_id` made one of `identity`'s: unchanged if it is, else prefixed with the name and '/'.
+std::string WorkerIdFor(const std::string& worker_id, const PeerIdentity& identity);
+
 // The identity a folder holds, from its certificate's subject. Throws DdsConfigError naming the
 // folder and what is wrong: a missing file, a private key others may read, a certificate that
 // does not parse or whose subject is not of hopsweep's layout.

@@ -64,7 +64,6 @@ hopsweep_add_test(core/store/results_store LIBS hopsweep_store hopsweep_spec)
 hopsweep_add_test(core/store/where_filter LIBS hopsweep_store)
 hopsweep_add_test(coordinator/buffer_pool LIBS hopsweep_coordinator)
 hopsweep_add_test(coordinator/scheduler LIBS hopsweep_coordinator)
-hopsweep_add_test(coordinator/worker_identity LIBS hopsweep_coordinator)
 
 # Integration and fault tests: real processes, real DDS, a real database, each in a private
 # network namespace (needs root, as on CI) and on a DDS domain of its own.

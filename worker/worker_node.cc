@@ -46,12 +46,12 @@ std::string DefaultWorkerId(const std::string& host) {
 
 WorkerOptions Completed(WorkerOptions options) {
   if (options.threads < 1) options.threads = 1;
-  if (options.worker_id.empty()) {
-    // On a secured domain a worker's id carries its identity's name (the coordinator refuses
-    // any other: coordinator/worker_identity.h).
-    const dds::DdsConfig resolved = dds::ResolveConfig(options.dds);
-    const std::string prefix = resolved.identity.empty() ? "" : dds::LoadIdentity(resolved.identity).name + "/";
-    options.worker_id = prefix + DefaultWorkerId(HostName());
+  if (options.worker_id.empty()) options.worker_id = DefaultWorkerId(HostName());
+  // On a secured domain a worker's id carries its identity's name: the coordinator refuses any
+  // other (dds::WorkerIdBelongsTo).
+  const dds::DdsConfig resolved = dds::ResolveConfig(options.dds);
+  if (!resolved.identity.empty()) {
+    options.worker_id = dds::WorkerIdFor(options.worker_id, dds::LoadIdentity(resolved.identity));
   }
   return options;
 }

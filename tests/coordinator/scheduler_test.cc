@@ -927,6 +927,27 @@ TEST_F(SchedulerTest, AnOrphanWaitsBehindFreshJobsForItsGraceAndItsEarlierHolder
   EXPECT_EQ(ProgressOf(id)->recomputed, 0u);
 }
 
+// A worker killed and started again under its id says it has received fewer jobs than before: the
+// old process's jobs are re-queued at once (it cannot compute them), not re-sent to the new one
+// under their old attempts (a crash would then be reported twice for one attempt).
+TEST_F(SchedulerTest, AWorkerStartedAgainUnderItsIdGetsNoneOfItsPredecessorsJobsResent) {
+  SubmitOk(SpecText("again"), 0.0);
+  FakeWorker old_process("w1", transport_);
+  const std::vector<Assignment> held = old_process.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(held.size(), 2u);
+  old_process.Ask(*scheduler_, 0, 0.1);  // both arrived
+  FakeWorker new_process("w1", transport_);
+  const std::vector<Assignment> got = new_process.Ask(*scheduler_, 2, 2 * Scheduler::kResendAfterS);
+  EXPECT_EQ(scheduler_->counters().resent, 0u);
+  EXPECT_EQ(scheduler_->counters().reissued, 2u);
+  std::vector<Assignment> fresh;
+  for (const Assignment& a : got) {
+    if (a.attempt != held[0].attempt || !JobsOf(held).count(a.job)) fresh.push_back(a);
+  }
+  EXPECT_EQ(fresh.size(), 2u) << "new attempts only";
+  EXPECT_EQ(JobsOf(fresh), JobsOf(held)) << "the predecessor's jobs, first in line";
+}
+
 // A re-issued job completed by its earlier holder: the new holder is told to drop it, and its
 // own (late) results are duplicates, counted as recomputed.
 TEST_F(SchedulerTest, WhenAnEarlierHoldersResultsCompleteAReissuedJobTheNewHolderIsToldToDropIt) {

@@ -56,5 +56,28 @@ TEST(Identity, TheFlagThenTheEnvironmentThenNone) {
   unsetenv("HOPSWEEP_IDENTITY");
 }
 
+const PeerIdentity kWorkerB{"CN=worker-b,OU=worker,O=hopsweep", "worker-b", protocol::Role::kWorker};
+
+TEST(Identity, AWorkerIdIsItsIdentitysNameOrThatNameAndASlash) {
+  EXPECT_TRUE(WorkerIdBelongsTo("worker-b", kWorkerB));
+  EXPECT_TRUE(WorkerIdBelongsTo("worker-b/node17-4242-1a2b", kWorkerB));
+}
+
+TEST(Identity, AnotherWorkersIdOrAnIdThatOnlyStartsLikeTheNameIsNotAWorkersOwn) {
+  EXPECT_FALSE(WorkerIdBelongsTo("worker-a", kWorkerB));
+  EXPECT_FALSE(WorkerIdBelongsTo("worker-bb", kWorkerB)) << "a name that merely begins like it";
+  EXPECT_FALSE(WorkerIdBelongsTo("worker-", kWorkerB));
+  EXPECT_FALSE(WorkerIdBelongsTo("", kWorkerB));
+  EXPECT_FALSE(WorkerIdBelongsTo("x/worker-b", kWorkerB));
+  EXPECT_FALSE(WorkerIdBelongsTo("worker-b", PeerIdentity{})) << "an identity without a name";
+}
+
+TEST(Identity, WorkerIdForPrefixesOnlyAnIdThatIsNotTheIdentitys) {
+  EXPECT_EQ(WorkerIdFor("worker-b", kWorkerB), "worker-b");
+  EXPECT_EQ(WorkerIdFor("worker-b/n1", kWorkerB), "worker-b/n1");
+  EXPECT_EQ(WorkerIdFor("local-42-0", kWorkerB), "worker-b/local-42-0");
+  EXPECT_TRUE(WorkerIdBelongsTo(WorkerIdFor("worker-bb", kWorkerB), kWorkerB));
+}
+
 }  // namespace
 }  // namespace hopsweep::dds

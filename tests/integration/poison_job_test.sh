@@ -27,7 +27,7 @@ job_size=$(sql "$db" "SELECT job_size FROM sweeps WHERE id = '$id'")
 crashes=0 kills=0
 deadline=$((SECONDS + 150))
 until is_done "$db" "$id"; do
-  [ "$SECONDS" -lt "$deadline" ] || fail "the sweep did not finish in 150 s"
+  [ "$SECONDS" -lt "$deadline" ] || fail "the sweep did not finish in 150 s: $(coordinator_status)"
   for w in p1 p2; do
     if ! kill -0 "${pid_of[$w]}" 2>/dev/null; then
       wait "${pid_of[$w]}" 2>/dev/null && rc=0 || rc=$?
