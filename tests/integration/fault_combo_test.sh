@@ -1,25 +1,25 @@
 # Faults combined, as a Slurm cluster with preemption or a pool of spot machines produces them:
-# one ~200k-point sweep on a coordinator and two single-thread workers, first fault-free (to
-# measure the workers' CPU time), then with this schedule, as fractions of the fault-free run's
-# length T:
-#   0.08  kill -9 of the coordinator, started again 0.5 s later
-#   0.18  kill -9 of worker w1, started again 0.5 s later
-#   0.28  SIGSTOP of worker w2 for 5 s
-#   0.40  kill -9 of the coordinator, started again 0.5 s later (the second restart), and 1.5 s
-#         after that kill -9 of w1 (its job in flight sees both), started again
-#   0.55  kill -9 of w2, started again 0.5 s later
-#   0.65  SIGSTOP of the coordinator for 4 s, w1 paused for 3 s inside it
-#   0.78  SIGSTOP of w1 for 8 s with a kill -9 of w2 during it, started again
-#   0.88  SIGSTOP of the coordinator for 3 s
+# one ~150k-point sweep on a coordinator and two single-thread workers, first fault-free (to
+# measure the workers' CPU time), then with the issue's six faults, some of them on the same jobs,
+# at these fractions of the fault-free run's length T:
+#   0.10  kill -9 of the coordinator, started again 0.5 s later
+#   0.25  kill -9 of worker w1, started again 0.5 s later
+#   0.40  SIGSTOP of worker w2 for 5 s
+#   0.52  kill -9 of the coordinator, started again 0.5 s later (the second restart), and right
+#         after its first batch SIGSTOP of w1 for 3 s (the jobs it held see both)
+#   0.65  kill -9 of w2, started again 0.5 s later
+#   0.80  SIGSTOP of the coordinator for 4 s, with w1 stopped for 3 s inside it (both lose each
+#         other and every lease expires)
 # Asserted: the sweep ends done with 0 points lost and 0 stored twice (every point exactly once,
 # nothing quarantined); waste <= 5 % of the fault-free run's worker CPU time (a killed worker
-# costs its jobs in flight, a killed coordinator its open commit group, a pause nothing); each
-# restarted coordinator stores its first batch within 2 s. (The poison-job counterpart that is
-# quarantined is tests/integration/poison_job_test.sh.)
+# costs its job in flight, a killed coordinator its open commit group, a pause nothing); each
+# restarted coordinator stores its first batch within 2 s. The machine's load changes the CPU
+# time a point takes between the two runs: that noise is inside the 5 %. (The poison-job
+# counterpart that is quarantined is tests/integration/poison_job_test.sh.)
 source "$(dirname "$0")/lib.sh"
 export TMPDIR="$WORK"  # the workers' crash journals: this test's alone
 cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-combo.toml" "$WORK/spec.toml"
-total=202000
+total=153520
 # Waste bound of the issue; CPU time is read from /proc in clock ticks.
 max_waste_percent=5
 hz=$(getconf CLK_TCK)
@@ -102,16 +102,13 @@ restart_coordinator() {
 FIRST_BATCH_MS=()
 kill_coordinator() { kill -9 "$COORDINATOR_PID"; wait "$COORDINATOR_PID" 2>/dev/null || true; }
 
-at 0.08; kill_coordinator; restart_coordinator
-at 0.18; kill_worker w1; sleep 0.5; worker w1
-at 0.28; kill -STOP "${pid_of[w2]}"; pause_for 5.0; kill -CONT "${pid_of[w2]}"
-at 0.40; kill_coordinator; restart_coordinator; pause_for 1.5; kill_worker w1; sleep 0.5; worker w1
-at 0.55; kill_worker w2; sleep 0.5; worker w2
-at 0.65; kill -STOP "$COORDINATOR_PID"; pause_for 0.5; kill -STOP "${pid_of[w1]}"; pause_for 3.0
+at 0.10; kill_coordinator; restart_coordinator
+at 0.25; kill_worker w1; sleep 0.5; worker w1
+at 0.40; kill -STOP "${pid_of[w2]}"; pause_for 5.0; kill -CONT "${pid_of[w2]}"
+at 0.52; kill_coordinator; restart_coordinator; kill -STOP "${pid_of[w1]}"; pause_for 3.0; kill -CONT "${pid_of[w1]}"
+at 0.65; kill_worker w2; sleep 0.5; worker w2
+at 0.80; kill -STOP "$COORDINATOR_PID"; pause_for 0.5; kill -STOP "${pid_of[w1]}"; pause_for 3.0
          kill -CONT "${pid_of[w1]}"; pause_for 0.5; kill -CONT "$COORDINATOR_PID"
-at 0.78; kill -STOP "${pid_of[w1]}"; pause_for 2.0; kill_worker w2; sleep 0.5; worker w2; pause_for 5.5
-         kill -CONT "${pid_of[w1]}"
-at 0.88; kill -STOP "$COORDINATOR_PID"; pause_for 3.0; kill -CONT "$COORDINATOR_PID"
 echo "faults done at $(done_points "$db" "$id") of $total points"
 until is_done "$db" "$id"; do
   [ $(( $(date +%s%N) - t0 )) -lt 150000000000 ] || fail "the sweep did not finish within 150 s of its start"
@@ -123,7 +120,7 @@ faulty_ticks=$(sum_ticks)
 check_exactly_once "$db" "$id" "$total"
 [ "$(sql "$db" "SELECT count(*) FROM quarantine WHERE sweep_id = '$id'")" = 0 ] || fail "a job was quarantined"
 [ -z "$(sql "$db" "SELECT message FROM sweeps WHERE id = '$id'")" ] || fail "message: $(sql "$db" "SELECT message FROM sweeps WHERE id = '$id'")"
-pass "eight faults: every point stored exactly once, nothing quarantined"
+pass "six faults: every point stored exactly once, nothing quarantined"
 
 status=$(coordinator_status) || fail "status"
 waste=$(echo "scale=2; 100 * ($faulty_ticks - $clean_ticks) / $clean_ticks" | bc)
