@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     spec::PointCursor cursor(spec);
     while (!scheduler.IsFinished(submitted.sweep_id)) {
       now += 0.001;
-      scheduler.OnWorkRequest({worker, 2, received, {}, {}}, now);
+      scheduler.OnWorkRequest({worker, 2, received, {}, {}, {}}, now);
       scheduler.Tick(now);
       results.CommitIfDue();
       std::vector<protocol::Assignment> jobs;
