@@ -899,6 +899,28 @@ TEST_F(SchedulerTest, AJobReportedCrashedByMaxFailuresWorkersIsQuarantinedAndThe
   EXPECT_EQ(p->message, message);
 }
 
+// Made-up worker ids that name every job of a sweep as held and then leave, round after round:
+// none of it is adopted (they never held an attempt), and their leaving counts against nothing.
+TEST_F(SchedulerTest, MadeUpWorkersClaimingEveryJobAndLeavingAdoptNothingAndQuarantineNothing) {
+  const std::string id = SubmitOk(SpecText("claims"), 0.0);
+  std::vector<protocol::JobRef> every_job;
+  for (std::uint64_t j = 0; j < kJobs; ++j) every_job.push_back({id, j, 0});
+  double now = 0.0;
+  for (std::uint32_t round = 0; round < 3 * kMaxFailures; ++round) {
+    FakeWorker fake("made-up-" + std::to_string(round), transport_);
+    fake.Tell(*scheduler_, every_job, every_job, now);  // "held", and "crashed" on each
+    scheduler_->OnWorkerLost(fake.id(), now);
+    now += kRoundS;
+  }
+  EXPECT_EQ(scheduler_->counters().adopted, 0u);
+  EXPECT_EQ(scheduler_->counters().crash_reports, 0u);
+  FakeWorker good("good", transport_);
+  RunWorker(good, now);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Counts(id).done, kTotal);
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+}
+
 // A lost worker's jobs wait behind fresh ones for the grace period: a worker that was only
 // paused comes back within it and answers them, so nobody computes them twice.
 TEST_F(SchedulerTest, AnOrphanWaitsBehindFreshJobsForItsGraceAndItsEarlierHoldersResultsAreTaken) {

@@ -16,6 +16,8 @@
 //                                          prints how many endpoints matched and samples came
 //   hopsweep_inject forge VICTIM SECONDS   an insider: answers the victim worker's assignments
 //                                          with results claiming to be its, e_hat = 1.0
+//   hopsweep_inject hoard ID SECONDS       an insider: 100,000 threads, every job it can get
+//                                          named as held, nothing computed
 // The identity is $HOPSWEEP_IDENTITY's (none: unsecured). A writer or reader its permissions
 // refuse ends the injector with exit code 3 and a "refused locally" line.
 // Prints one line per control reply it gets back. Exits 0 when every message was delivered
@@ -217,13 +219,13 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const bool one_argument = mode == "coordinator" || mode == "submit" || mode == "cancel" || mode == "results" ||
                             mode == "progress" || mode == "listen";
-  const bool usable = (one_argument && argc == 3) || ((mode == "worker" || mode == "forge") && argc == 4) ||
+  const bool usable = (one_argument && argc == 3) || ((mode == "worker" || mode == "forge" || mode == "hoard") && argc == 4) ||
                       (mode == "assign" && argc == 5);
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
                  "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS | "
-                 "forge VICTIM SECONDS\n",
+                 "forge VICTIM SECONDS | hoard ID SECONDS\n",
                  argv[0]);
     return 2;
   }
@@ -237,6 +239,7 @@ int main(int argc, char** argv) {
     if (mode == "progress") return hopsweep::inject::InjectProgress(participant, argv[2]);
     if (mode == "listen") return hopsweep::inject::Listen(participant, std::atof(argv[2]));
     if (mode == "forge") return hopsweep::inject::ForgeResults(participant, argv[2], std::atof(argv[3]));
+    if (mode == "hoard") return hopsweep::inject::Hoard(participant, argv[2], std::atof(argv[3]));
     return InjectSubmit(participant, argv[2]);
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "tests/integration/inject_insiders.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -66,6 +67,37 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
   }
   results->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
   std::printf("forge: %d batches forged as %s\n", forged, victim.c_str());
+  return 0;
+}
+
+int Hoard(dds::Participant& p, const std::string& id, double seconds) {
+  auto* assignments = p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()));
+  auto* requests = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
+  if (!WaitMatched(requests)) {
+    std::printf("hoard: no coordinator matched\n");
+    return 1;
+  }
+  protocol::WorkRequest request;
+  request.worker = {id, "hoarder", "hoarder", 100000};
+  request.credits = 100001;
+  std::size_t most = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    msg::JobAssignment m;
+    fdds::SampleInfo info;
+    while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      protocol::Assignment a;
+      if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != id || a.drop) continue;
+      ++request.received_jobs;
+      request.held.push_back({a.sweep_id, a.job, a.attempt});
+    }
+    most = std::max(most, request.held.size());
+    msg::WorkRequest out;
+    wire::Encode(request, out);
+    requests->write(&out);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  std::printf("hoard: held %zu jobs at most as %s\n", most, id.c_str());
   return 0;
 }
 

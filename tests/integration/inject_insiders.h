@@ -14,4 +14,8 @@ namespace hopsweep::inject {
 // status ok, every output 1.0 (e_hat = 1.0). Prints how many batches it forged.
 int ForgeResults(dds::Participant& p, const std::string& victim, double seconds);
 
+// For SECONDS, a worker `id` that announces 100,000 threads, asks for every job it can get,
+// names them all as held (to keep their leases) and computes nothing. Prints how many it held.
+int Hoard(dds::Participant& p, const std::string& id, double seconds);
+
 }  // namespace hopsweep::inject

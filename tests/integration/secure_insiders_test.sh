@@ -4,9 +4,12 @@
 # check passes). The real coordinator refuses them (the worker id is not worker-m's) and counts
 # them; every stored point is worker-b's real one. The counterpart: the same attack against a
 # coordinator built without the check (tests/integration/unchecked_coordinator.cc, a test program)
-# stores the forged points as worker-b's. Made-up worker ids that claim jobs and leave, and a
-# hoarder announcing 100,000 threads, are refused by the scheduler itself (no failure is counted
-# from a worker leaving; credits by what a worker has stored): tests/coordinator/scheduler_test.cc.
+# stores the forged points as worker-b's. Then a hoarder: worker-m announces 100,000 threads,
+# names every job it gets as held and computes nothing. The real coordinator gives it two jobs
+# (nothing stored yet), renews no lease of it (no progress) and the honest worker completes the
+# sweep; the coordinator without the caps gives it every job, and the honest worker stores
+# nothing. Made-up worker ids that claim jobs and leave are refused as not the sender's here, and
+# quarantine nothing anyway (no failure is counted from a worker leaving: scheduler_test.cc).
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/secure_lib.sh"
 ca="$WORK/ca"
@@ -17,6 +20,8 @@ issue "$ca" worker worker-m
 issue "$ca" client alice
 as() { local who=$1; shift; HOPSWEEP_IDENTITY="$ca/$who" "$@"; }
 cp "$HOPSWEEP_SOURCE_DIR/tests/integration/poison-sweep.toml" "$WORK/spec.toml"
+# The hoarder's sweep: other stiffnesses, so none of its points is linked from the first sweep.
+sed 's/^k = .*/k = [9500.0, 10500.0]/; s/^name = .*/name = "hoard-test"/' "$WORK/spec.toml" >"$WORK/hoard.toml"
 total=4040
 
 # attack DB: a sweep submitted with no worker yet, the forger listening, then the honest worker.
@@ -34,7 +39,8 @@ attack() {
 }
 
 db="$WORK/results.db"
-start_coordinator "$db" --identity "$ca/coord"
+# 5 s leases: the hoarder's two jobs come back within the test (the default is 30 s).
+start_coordinator "$db" --identity "$ca/coord" --lease-ms 5000
 attack "$db"
 grep -q "forge: [1-9][0-9]* batches forged as worker-b" "$WORK/forge.log" || fail "nothing was forged: $(cat "$WORK/forge.log")"
 status=$(as alice "$HOPSWEEP" status --json --timeout 20) || fail "status"
@@ -45,6 +51,27 @@ echo "the real coordinator: $(tail -1 "$WORK/forge.log"); $refused refused as an
 check_exactly_once "$db" "$id" "$total"
 [ "$(sql "$db" "SELECT count(*) FROM provenance WHERE worker_id != 'worker-b'")" = 0 ] || fail "results of another worker id were stored"
 pass "forged results under worker-b's id refused ($refused counted); every point is worker-b's own, once"
+
+# hoard DB: a sweep with no worker yet, the hoarder asking first, then the honest worker.
+hoard() {
+  local db=$1
+  id=$(as alice "$HOPSWEEP" submit "$WORK/hoard.toml" --timeout 30) || fail "alice's submit failed"
+  : >"$WORK/hoard.log"
+  as worker-m "$HOPSWEEP_INJECT" hoard worker-m 15 >>"$WORK/hoard.log" 2>&1 & hoarder=$!
+  PIDS+=("$hoarder")
+  sleep 4
+  start_worker worker-b --identity "$ca/worker-b"; honest=$WORKER_PID
+}
+hoard "$db"
+wait_until 60 is_done "$db" "$id"
+wait "$hoarder" || fail "the hoarder failed: $(cat "$WORK/hoard.log")"
+kill -TERM "$honest"; wait "$honest" 2>/dev/null || true
+held=$(grep -o "held [0-9]* jobs" "$WORK/hoard.log" | cut -d' ' -f2)
+echo "the real coordinator: the hoarder held $held jobs at most; worker-b stored every point"
+[ "$held" -le 2 ] || fail "the hoarder held $held jobs"
+check_exactly_once "$db" "$id" "$total"
+[ "$(sql "$db" "SELECT count(*) FROM quarantine")" = 0 ] || fail "the hoarder's expired leases quarantined a job"
+pass "a 100,000-thread hoarder held $held jobs and lost them at their lease's end; the sweep completed, no job quarantined"
 kill -TERM "$COORDINATOR_PID"; wait "$COORDINATOR_PID" 2>/dev/null || true
 
 # The counterpart: no check of the declared worker id against the sender's certificate.
@@ -57,3 +84,18 @@ attack "$unchecked_db"
 echo "without the check: $(tail -1 "$WORK/forge.log"); $forged forged points stored"
 [ "$forged" -gt 0 ] || fail "without the check no forged point was stored: the attack proved nothing"
 pass "without the check the forged results are stored as worker-b's ($forged points with e_hat = 1.0): the check is what refused them"
+
+# The hoarder against the coordinator without the caps: every job is its, worker-b stores nothing.
+kill -TERM "$unchecked"; wait "$unchecked" 2>/dev/null || true
+unchecked_db="$WORK/unchecked-hoard.db"
+"$HOPSWEEP_UNCHECKED_COORDINATOR" "$unchecked_db" "$ca/coord" >>"$WORK/unchecked.log" 2>&1 & unchecked=$!
+PIDS+=("$unchecked")
+wait_until 20 eval '[ "$(grep -c "unchecked coordinator: ready" "$WORK/unchecked.log")" = 2 ]'
+hoard "$unchecked_db"
+sleep 8
+stored=$(points_from "$unchecked_db" "$id" worker-b)
+wait "$hoarder" || true
+held=$(grep -o "held [0-9]* jobs" "$WORK/hoard.log" | cut -d' ' -f2)
+echo "without the caps: the hoarder held $held jobs; worker-b stored $stored points in 8 s"
+[ "$stored" = 0 ] && [ "$held" -gt 2 ] || fail "without the caps the hoarder did no harm: it held $held jobs, worker-b stored $stored points"
+pass "without the caps the hoarder holds every job ($held) and the honest worker stores nothing: the caps are what stopped it"

@@ -1,9 +1,12 @@
-// A coordinator whose receiver does not check its senders' roles: only for the counterpart in
-// secure_roles_test.sh, which shows that an identity with allow-everything permissions then gets
-// a submit through, the attack the real coordinator's check stops. Never installed.
+// A coordinator whose receiver does not check its senders' roles (nor that a worker's id is its
+// certificate's), and whose scheduler believes a worker's announced threads and gives it its full
+// credits before it has stored anything: only for the counterparts in secure_roles_test.sh and
+// secure_insiders_test.sh, which show the attacks the real coordinator's checks stop. Never
+// installed.
 //   hopsweep_unchecked_coordinator DB IDENTITY    (domain and profile from the environment, as
 //   hopsweep-coordinator's defaults; runs until SIGTERM)
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 
 #include "coordinator/coordinator.h"
@@ -18,6 +21,8 @@ int main(int argc, char** argv) {
   options.db_path = argv[1];
   options.dds.identity = argv[2];
   options.check_sender_roles = false;
+  options.scheduler.max_threads = UINT32_MAX - 1;
+  options.scheduler.unproven_jobs = UINT32_MAX;
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGTERM);
