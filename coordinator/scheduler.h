@@ -46,7 +46,8 @@ struct SchedulerOptions {
   // After Resume() found running sweeps, new jobs wait this long (from the first work request)
   // for the workers to say which jobs they already hold (their requests name them), so those are
   // adopted, not computed twice.
-  double adopt_window_s = 1.0;
+  // 0.5 s: two and a half of a worker's 0.2 s request periods, each naming every job it holds.
+  double adopt_window_s = 0.5;
   // The jobs of a lost worker (or of an expired lease) wait this long behind fresh jobs before
   // another worker computes them: a worker that was only paused or cut off comes back and sends
   // them (or names them as held) meanwhile, so the pause costs nothing. A sweep with no fresh

@@ -11,7 +11,7 @@ constexpr std::size_t kRemembered = 4096;
 // Sweeps end a few at a time; an ended sweep is heard of again for ~5 s.
 constexpr std::size_t kRememberedEnds = 256;
 // Requests that name a crash once a coordinator assigns work: 5 s at the 0.2 s request period,
-// past a lost message and a coordinator's 1 s adoption window.
+// past a lost message and a coordinator's 0.5 s adoption window.
 constexpr int kCrashReports = 25;
 // A coordinator publishes progress every 0.5 s while it has a sweep running (which it has while
 // this worker holds a job of it): silent for three periods, it is gone or stopped.

@@ -155,12 +155,28 @@ class WorkerNode::MatchListener : public fdds::DataWriterListener {
   WorkerNode& node_;
 };
 
+// A new coordinator's results reader (a restart, or one that had lost this worker): the batches
+// of the last few seconds are written again, for it may never have stored them.
+class WorkerNode::ResultMatchListener : public fdds::DataWriterListener {
+ public:
+  explicit ResultMatchListener(WorkerNode& node) : node_(node) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
+    if (status.current_count_change <= 0) return;
+    node_.rematched_ = true;
+    node_.Wake();
+  }
+
+ private:
+  WorkerNode& node_;
+};
+
 WorkerNode::WorkerNode(WorkerOptions options)
     : options_(Completed(std::move(options))),
       info_{options_.worker_id, HostName(), HOPSWEEP_BUILD_VERSION, static_cast<std::uint32_t>(options_.threads)},
       core_(options_.worker_id, options_.threads, Now()) {
   assignment_listener_ = std::make_unique<AssignmentListener>(*this);
   match_listener_ = std::make_unique<MatchListener>(*this);
+  result_match_listener_ = std::make_unique<ResultMatchListener>(*this);
   progress_listener_ = std::make_unique<ProgressListener>(*this);
   discovery_listener_ = std::make_unique<DiscoveryListener>(*this);
   ArmCrashJournal(options_, core_);
@@ -169,7 +185,8 @@ WorkerNode::WorkerNode(WorkerOptions options)
   dds::Participant& p = *participant_;
   request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()),
                                    match_listener_.get());
-  result_writer_ = p.CreateWriter(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()));
+  result_writer_ = p.CreateWriter(p.TopicFor(dds::kResultTopic, new msg::ResultBatchPubSubType()),
+                                  result_match_listener_.get());
   // Only this worker's assignments reach it (the filter runs on the writer side when it can).
   p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()),
                  assignment_listener_.get(), "worker_id = %0", {"'" + options_.worker_id + "'"});
@@ -349,12 +366,38 @@ void WorkerNode::Deliver(msg::ResultBatch& message) {
       fdds::PublicationMatchedStatus now;
       result_writer_->get_publication_matched_status(now);
       const int left = (now.total_count - now.current_count) - (before.total_count - before.current_count);
-      if (acked && left == 0 && now.current_count > 0) return;  // every reader it went to has it
+      if (acked && left == 0 && now.current_count > 0) {  // every reader it went to has it
+        KeepRecent(message);
+        return;
+      }
       if (acked && now.total_count == before.total_count && left > 0) break;  // its reader left
       if (now.total_count > before.total_count) break;  // a new coordinator: write it again
       if (duration<double>(steady_clock::now() - written).count() > kRewriteAfterS) break;
     }
   }
+}
+
+void WorkerNode::KeepRecent(const msg::ResultBatch& message) {
+  // Acknowledged is not stored: a coordinator killed within its commit interval (0.25 s) loses
+  // the batches it had not committed. Those of the last kKeepRecentS are kept, and written again
+  // to the coordinator that matches next (RewriteRecent); the scheduler stores each point once.
+  const double now = Now();
+  std::lock_guard lock(recent_mutex_);
+  while (!recent_.empty() && (recent_.front().first < now - kKeepRecentS || recent_.size() >= kKeepRecentMax)) {
+    recent_.pop_front();
+  }
+  recent_.emplace_back(now, message);
+}
+
+void WorkerNode::RewriteRecent() {
+  std::deque<std::pair<double, msg::ResultBatch>> recent;
+  {
+    std::lock_guard lock(recent_mutex_);
+    const double now = Now();
+    while (!recent_.empty() && recent_.front().first < now - kKeepRecentS) recent_.pop_front();
+    recent = recent_;
+  }
+  for (auto& [at, message] : recent) result_writer_->write(&message);
 }
 
 void WorkerNode::WaitForCoordinator() {
@@ -413,6 +456,7 @@ void WorkerNode::Run() {
     wake_ = false;
     lock.unlock();
     SendRequest();
+    if (rematched_.exchange(false)) RewriteRecent();
     lock.lock();
     // Ask again as soon as a job finishes or a coordinator appears, or after the period.
     job_done_.wait_for(lock, period, [&] { return stop_ || wake_; });

@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -67,6 +68,7 @@ class WorkerNode {
   class AssignmentListener;
   class DiscoveryListener;
   class MatchListener;
+  class ResultMatchListener;
   class ProgressListener;
 
   bool FromCoordinator(const eprosima::fastdds::dds::SampleInfo& info);
@@ -81,6 +83,12 @@ class WorkerNode {
   void Heard(const std::string& source);
   void WaitForCoordinator();
   void Deliver(msg::ResultBatch& message);
+  void KeepRecent(const msg::ResultBatch& message);
+  void RewriteRecent();
+  // A coordinator's commit interval (0.25 s) plus its restart (0.5-3 s), with room.
+  static constexpr double kKeepRecentS = 5.0;
+  // At most this many (~650 kB each): all of a small worker's last 5 s, a large one's latest.
+  static constexpr std::size_t kKeepRecentMax = 32;
   std::shared_ptr<const spec::SweepSpec> SpecFor(const protocol::Assignment& assignment);
 
   WorkerOptions options_;
@@ -98,6 +106,10 @@ class WorkerNode {
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
   std::unique_ptr<AssignmentListener> assignment_listener_;
   std::unique_ptr<MatchListener> match_listener_;
+  std::unique_ptr<ResultMatchListener> result_match_listener_;
+  std::atomic<bool> rematched_{false};  // a results reader matched: write the recent batches again
+  std::mutex recent_mutex_;
+  std::deque<std::pair<double, msg::ResultBatch>> recent_;  // acknowledged batches, with when
   std::unique_ptr<ProgressListener> progress_listener_;
   std::unique_ptr<DiscoveryListener> discovery_listener_;
   std::unique_ptr<dds::Participant> participant_;
