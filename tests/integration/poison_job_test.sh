@@ -26,7 +26,9 @@ job_size=$(sql "$db" "SELECT job_size FROM sweeps WHERE id = '$id'")
 # Supervise: start a dead worker again; kill -9 each once mid-sweep, while it runs another job.
 crashes=0 kills=0
 deadline=$((SECONDS + 150))
-until is_done "$db" "$id"; do
+# Part B of issue 20 ends such a sweep `incomplete`, not `done`: wait for any end.
+ended() { [ "$(sweep_state "$db" "$id")" != running ]; }
+until ended; do
   [ "$SECONDS" -lt "$deadline" ] || fail "the sweep did not finish in 150 s: $(coordinator_status)"
   for w in p1 p2; do
     if ! kill -0 "${pid_of[$w]}" 2>/dev/null; then
@@ -56,7 +58,9 @@ read -r qjob qcrashes qerror < <(sql "$db" "SELECT job, crashes, error FROM quar
 [ "$(sql "$db" "SELECT count(*) FROM quarantine WHERE sweep_id = '$id'")" = 1 ] || fail "more than one job quarantined"
 [ "$qjob" = "$poison" ] && [ "$qcrashes" = 3 ] || fail "quarantined job $qjob after $qcrashes, expected job $poison after 3"
 echo "$qerror" | grep -q "crashed" || fail "quarantine reason: $qerror"
-# The sweep's end: B makes it `incomplete`; until then `done` with the missing points said.
+# The sweep's end: `incomplete` (or, before that state existed, `done`) with the missing points said.
+state=$(sweep_state "$db" "$id")
+[ "$state" = incomplete ] || [ "$state" = done ] || fail "the sweep ended $state"
 message=$(sql "$db" "SELECT message FROM sweeps WHERE id = '$id'")
 echo "$message" | grep -q "1 job(s) quarantined" || fail "message: $message"
 lo=$((poison * job_size)); hi=$(((poison + 1) * job_size))
