@@ -54,6 +54,8 @@ class WorkerCore {
   // `source` left the domain: if it was the bound coordinator, the next one to assign binds.
   void Unbind(const std::string& source);
   const std::string& bound() const { return bound_; }
+  // When the coordinator served (or last served) was last heard; 0 if never.
+  double bound_heard() const { return bound_heard_; }
   // The oldest queued job, now counted as running; none when the queue is empty.
   std::optional<HeldJob> StartNext();
   // A job StartNext() gave has ended (finished, stopped or failed).

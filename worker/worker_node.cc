@@ -390,12 +390,19 @@ void WorkerNode::KeepRecent(const msg::ResultBatch& message) {
 }
 
 void WorkerNode::RewriteRecent() {
+  // Only those acknowledged since shortly before the last coordinator was last heard (its
+  // progress comes every 0.5 s): older ones were committed before it went.
+  double since = 0;
+  {
+    std::lock_guard lock(mutex_);
+    since = core_.bound_heard() - 2 * kProgressPeriodS;
+  }
   std::deque<std::pair<double, msg::ResultBatch>> recent;
   {
     std::lock_guard lock(recent_mutex_);
-    const double now = Now();
-    while (!recent_.empty() && recent_.front().first < now - kKeepRecentS) recent_.pop_front();
-    recent = recent_;
+    for (const auto& entry : recent_) {
+      if (entry.first >= since) recent.push_back(entry);
+    }
   }
   for (auto& [at, message] : recent) result_writer_->write(&message);
 }

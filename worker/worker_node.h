@@ -89,6 +89,8 @@ class WorkerNode {
   static constexpr double kKeepRecentS = 5.0;
   // At most this many (~650 kB each): all of a small worker's last 5 s, a large one's latest.
   static constexpr std::size_t kKeepRecentMax = 32;
+  // How often a coordinator publishes progress while it has a sweep running.
+  static constexpr double kProgressPeriodS = 0.5;
   std::shared_ptr<const spec::SweepSpec> SpecFor(const protocol::Assignment& assignment);
 
   WorkerOptions options_;
