@@ -141,6 +141,17 @@ void Coordinator::ReloadAfterStoreFailure(const std::string& what, double now) {
 
 void Coordinator::Handle(Event& event, double now) {
   if (auto* e = std::get_if<WorkRequestEvent>(&event)) {
+    // A worker id belongs to the participant that last used it. Another participant under a
+    // known id is the worker started again (a participant lives as long as its process): the
+    // predecessor's jobs died with it, and its participant's drop must not take the new one.
+    auto [owner, added] = participant_of_worker_.try_emplace(e->request.worker.id, e->participant);
+    if (!added && owner->second != e->participant) {
+      if (auto old = workers_by_participant_.find(owner->second); old != workers_by_participant_.end()) {
+        old->second.erase(e->request.worker.id);
+      }
+      owner->second = e->participant;
+      scheduler_->OnWorkerLost(e->request.worker.id, now);
+    }
     workers_by_participant_[e->participant].insert(e->request.worker.id);
     scheduler_->OnWorkRequest(e->request, now);
   } else if (auto* r = std::get_if<ResultEvent>(&event)) {
@@ -149,7 +160,10 @@ void Coordinator::Handle(Event& event, double now) {
   } else if (auto* lost = std::get_if<ParticipantLostEvent>(&event)) {
     auto it = workers_by_participant_.find(lost->participant);
     if (it == workers_by_participant_.end()) return;
-    for (const std::string& worker : it->second) scheduler_->OnWorkerLost(worker, now);
+    for (const std::string& worker : it->second) {
+      scheduler_->OnWorkerLost(worker, now);
+      participant_of_worker_.erase(worker);
+    }
     workers_by_participant_.erase(it);
   } else if (auto* c = std::get_if<ControlEvent>(&event)) {
     HandleControl(*c, now);
@@ -259,7 +273,7 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
     sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"owner", p.owner}, {"state", std::string(protocol::Name(p.state))},
                       {"total", p.total}, {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
                       {"refused_samples", p.refused_samples}, {"recomputed_samples", p.duplicates + p.refused_samples},
-                      {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
+                      {"recomputed", p.recomputed}, {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
                       {"eta_s", p.eta_s}, {"message", p.message}});
   }
   if (!c.sweep_id.empty() && sweeps.empty() && !store_.Sweep(c.sweep_id)) {
@@ -288,8 +302,14 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
       {"resent_assignments", status.counters.resent},
       {"released_jobs", status.counters.released},
       {"adopted_jobs", status.counters.adopted},
+      // Results taken from a holder of an earlier attempt, holders told to drop a job so
+      // completed, and crashes restarted workers reported (the only evidence against a job
+      // besides a failure a worker reports itself).
+      {"earlier_holder_batches", status.counters.earlier_holder},
+      {"dropped_jobs", status.counters.dropped},
+      {"crash_reports", status.counters.crash_reports},
       {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
-                            {"controls", refused.controls}}},
+                            {"controls", refused.controls}, {"foreign_worker_ids", refused.foreign_worker_ids}}},
       {"unauthenticated_participants", refused.unauthenticated_participants},
       {"workers", workers}}.dump();
 }

@@ -4,7 +4,9 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +39,12 @@ struct WorkerOptions {
   // > 0: Run() returns once the worker has been idle this long after it first heard from a
   // coordinator (a batch allocation ends when the sweep has no more work for it).
   double exit_when_idle_s = 0;
+  // Where a crash records the job it hit (crash_journal.h), read back at the next start; empty:
+  // none. hopsweep-worker sets it from its id, so a worker restarted under the same id reports.
+  std::string crash_journal;
+  // Tests only: crash (abort) on starting this job of any sweep, as a job that crashes every
+  // worker would. Set by tests/integration/poison_worker.cc; hopsweep-worker has no flag for it.
+  std::optional<std::uint64_t> test_crash_on_job;
 };
 
 class WorkerNode {
@@ -60,6 +68,7 @@ class WorkerNode {
   class AssignmentListener;
   class DiscoveryListener;
   class MatchListener;
+  class ResultMatchListener;
   class ProgressListener;
 
   bool FromCoordinator(const eprosima::fastdds::dds::SampleInfo& info);
@@ -71,8 +80,18 @@ class WorkerNode {
   void SendRequest();
   void Wake();
   bool IdleTooLong(double now) const;
-  bool SweepEnded(const std::string& sweep_id);
+  bool Stopped(const protocol::JobRef& job);
+  void Heard(const std::string& source);
   void WaitForCoordinator();
+  void Deliver(msg::ResultBatch& message);
+  void KeepRecent(const msg::ResultBatch& message);
+  void RewriteRecent();
+  // A coordinator's commit interval (0.25 s) plus its restart (0.5-3 s), with room.
+  static constexpr double kKeepRecentS = 5.0;
+  // At most this many (~650 kB each): all of a small worker's last 5 s, a large one's latest.
+  static constexpr std::size_t kKeepRecentMax = 32;
+  // How often a coordinator publishes progress while it has a sweep running.
+  static constexpr double kProgressPeriodS = 0.5;
   std::shared_ptr<const spec::SweepSpec> SpecFor(const protocol::Assignment& assignment);
 
   WorkerOptions options_;
@@ -90,6 +109,10 @@ class WorkerNode {
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
   std::unique_ptr<AssignmentListener> assignment_listener_;
   std::unique_ptr<MatchListener> match_listener_;
+  std::unique_ptr<ResultMatchListener> result_match_listener_;
+  std::atomic<bool> rematched_{false};  // a results reader matched: write the recent batches again
+  std::mutex recent_mutex_;
+  std::deque<std::pair<double, msg::ResultBatch>> recent_;  // acknowledged batches, with when
   std::unique_ptr<ProgressListener> progress_listener_;
   std::unique_ptr<DiscoveryListener> discovery_listener_;
   std::unique_ptr<dds::Participant> participant_;

@@ -22,10 +22,13 @@ set(HOPSWEEP_IT_ENV
   HOPSWEEP_INJECT=$<TARGET_FILE:hopsweep_inject>
   HOPSWEEP_UNCHECKED_COORDINATOR=$<TARGET_FILE:hopsweep_unchecked_coordinator>
   HOPSWEEP_SQLITE_EXTENSION=$<TARGET_FILE:hopsweep_sqlite>
+  HOPSWEEP_POISON_WORKER=$<TARGET_FILE:hopsweep_poison_worker>
   HOPSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-add_executable(hopsweep_inject inject.cc inject_control.cc inject_jobs.cc inject_roles.cc)
+add_executable(hopsweep_inject inject.cc inject_control.cc inject_insiders.cc inject_jobs.cc inject_roles.cc)
 target_include_directories(hopsweep_inject PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_inject PRIVATE hopsweep_dds hopsweep_protocol hopsweep_model hopsweep_spec hopsweep_warnings)
+add_executable(hopsweep_poison_worker poison_worker.cc)
+target_link_libraries(hopsweep_poison_worker PRIVATE hopsweep_worker hopsweep_warnings)
 add_executable(hopsweep_unchecked_coordinator unchecked_coordinator.cc)
 target_link_libraries(hopsweep_unchecked_coordinator PRIVATE hopsweep_coordinator hopsweep_warnings)
 
@@ -55,6 +58,9 @@ hopsweep_add_integration_test(secure_replies LABELS security)
 hopsweep_add_integration_test(quota LABELS security)
 hopsweep_add_integration_test(netcdf)
 hopsweep_add_integration_test(retry LABELS fault)  # a quarantined job, `incomplete`, `retry`
+hopsweep_add_integration_test(fault_combo LABELS fault)  # the issue's six faults; domain + 1: its fault-free run
+hopsweep_add_integration_test(poison_job LABELS fault)
+hopsweep_add_integration_test(secure_insiders LABELS security)
 hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
 if(HOPSWEEP_WITH_DASHBOARD)
   hopsweep_add_integration_test(serve LABELS browser)

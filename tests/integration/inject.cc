@@ -21,6 +21,10 @@
 //                                          job, as the coordinator sees it)
 //   hopsweep_inject forge-point0 SWEEP_ID SPEC
 //                                          a stranger's well-formed, wrong result for point 0
+//   hopsweep_inject forge VICTIM SECONDS   an insider: answers the victim worker's assignments
+//                                          with results claiming to be its, e_hat = 1.0
+//   hopsweep_inject hoard ID SECONDS       an insider: 100,000 threads, every job it can get
+//                                          named as held, nothing computed
 // The identity is $HOPSWEEP_IDENTITY's (none: unsecured). A writer or reader its permissions
 // refuse ends the injector with exit code 3 and a "refused locally" line.
 // Prints one line per control reply it gets back. Exits 0 when every message was delivered
@@ -44,6 +48,7 @@
 #include "core/protocol/sample_block.h"
 #include "tests/integration/inject_control.h"
 #include "tests/integration/inject_jobs.h"
+#include "tests/integration/inject_insiders.h"
 #include "tests/integration/inject_roles.h"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -223,13 +228,15 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const bool one_argument = mode == "coordinator" || mode == "submit" || mode == "cancel" || mode == "results" ||
                             mode == "progress" || mode == "listen" || mode == "take-and-crash";
-  const bool usable = (one_argument && argc == 3) || ((mode == "worker" || mode == "forge-point0") && argc == 4) ||
+  const bool usable = (one_argument && argc == 3) ||
+                      ((mode == "worker" || mode == "forge-point0" || mode == "forge" || mode == "hoard") && argc == 4) ||
                       (mode == "assign" && argc == 5) || (mode == "control" && (argc == 5 || argc == 6));
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
                  "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS | "
-                 "take-and-crash WORKER_ID | forge-point0 SWEEP_ID SPEC | control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
+                 "take-and-crash WORKER_ID | forge-point0 SWEEP_ID SPEC | forge VICTIM SECONDS | hoard ID SECONDS | "
+                 "control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
                  argv[0]);
     return 2;
   }
@@ -247,6 +254,8 @@ int main(int argc, char** argv) {
     }
     if (mode == "take-and-crash") return hopsweep::inject::TakeAndCrash(participant, argv[2]);
     if (mode == "forge-point0") return hopsweep::inject::ForgePointZero(participant, argv[2], argv[3]);
+    if (mode == "forge") return hopsweep::inject::ForgeResults(participant, argv[2], std::atof(argv[3]));
+    if (mode == "hoard") return hopsweep::inject::Hoard(participant, argv[2], std::atof(argv[3]));
     return InjectSubmit(participant, argv[2]);
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());
