@@ -177,7 +177,9 @@ WorkerNode::WorkerNode(WorkerOptions options)
   progress_listener_ = std::make_unique<ProgressListener>(*this);
   discovery_listener_ = std::make_unique<DiscoveryListener>(*this);
   ArmCrashJournal(options_, core_);
-  participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker " + options_.worker_id,
+  // A neutral name: participant names travel in plain discovery even on a secured domain, and
+  // the worker id holds the host name (docs/security.md, what an observer sees).
+  participant_ = std::make_unique<dds::Participant>(options_.dds, "hopsweep-worker",
                                                     discovery_listener_.get());
   dds::Participant& p = *participant_;
   request_writer_ = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()),
