@@ -1589,8 +1589,9 @@ namespace {
 
 class RetryTest : public SchedulerTest {
  protected:
-  // Submits a sweep (owned by `owner`) and has one job of it lost by kMaxFailures workers in a
-  // row, then a good worker runs the rest: the sweep ends incomplete. Returns the sweep id.
+  // Submits a sweep (owned by `owner`) and has one job of it crash kMaxFailures workers in a
+  // row, each crash reported by the worker restarted under its id (the evidence that counts),
+  // then a good worker runs the rest: the sweep ends incomplete. Returns the sweep id.
   std::string IncompleteSweep(double& now, const Requester& owner = {}) {
     const SubmitResult r = scheduler_->Submit(SpecText("retry"), "retry.toml", now, owner);
     EXPECT_TRUE(r.ok) << r.error;
@@ -1600,6 +1601,9 @@ class RetryTest : public SchedulerTest {
       EXPECT_EQ(got.size(), 1u);
       if (!got.empty()) doomed_ = got[0].job;
       scheduler_->OnWorkerLost(crasher.id(), now);
+      FakeWorker restarted(crasher.id(), transport_);
+      restarted.Tell(*scheduler_, {}, {{r.sweep_id, doomed_, got.empty() ? 0 : got[0].attempt}}, now + kRoundS / 2);
+      scheduler_->OnWorkerLost(restarted.id(), now + kRoundS / 2);
       now += kRoundS;
     }
     FakeWorker good("before-retry", transport_);

@@ -1,8 +1,7 @@
 # A sweep with a quarantined job never reads done: it ends `incomplete` everywhere a state shows
 # (database, status, list, watch's exit code 3); `hopsweep retry` runs the job again, after a
 # coordinator restart too, and the sweep ends done with every point stored once. The poison job
-# is a worker that dies on the one job it takes (hopsweep_inject take-and-crash): to the
-# coordinator, a job that crashes every worker that runs it.
+# crashes every worker that starts it (hopsweep_poison_worker).
 source "$(dirname "$0")/lib.sh"
 : "${HOPSWEEP_INJECT:?path of hopsweep_inject}"
 db="$WORK/results.db"
@@ -13,21 +12,36 @@ total=44
 start_coordinator "$db"; coordinator=$COORDINATOR_PID
 id=$("$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "submit failed"
 
-# One poisoned worker at a time, each holding only the job it took, until the coordinator
-# quarantines that job (after --max-failures, 3, today; fewer rounds under a rule that needs
-# less evidence). The loss is counted once the worker is gone from the coordinator's list.
+# The poison: a worker that aborts whenever it starts job 1 (tests/integration/poison_worker.cc,
+# a test program), started again under its id each time it dies, so that each crash is reported
+# by the restarted worker from its crash journal: the evidence the coordinator counts (a worker
+# merely lost is none). It computes the other jobs.
+: "${HOPSWEEP_POISON_WORKER:?path of hopsweep_poison_worker}"
+export TMPDIR="$WORK"  # the crash journals: this test's alone
+poison=1
+declare -A pid_of
+start_poison() { "$HOPSWEEP_POISON_WORKER" "$1" "$poison" >>"$WORK/$1.log" 2>&1 & pid_of[$1]=$!; PIDS+=("$!"); }
 sweep_field() { "$HOPSWEEP" status "$id" --json --timeout 20 | python3 -c "import json,sys; print(json.load(sys.stdin)$1)"; }
 quarantined() { [ "$(sweep_field '["sweeps"][0]["quarantined_jobs"]')" -ge 1 ]; }
-no_worker() { [ "$(sweep_field '["workers_alive"]')" = 0 ]; }
-for round in 1 2 3 4 5 6; do
-  quarantined && break
-  "$HOPSWEEP_INJECT" take-and-crash "poison-$round" >>"$WORK/poison.log" 2>&1 || fail "round $round: $(tail -1 "$WORK/poison.log")"
-  wait_until 30 no_worker
+# Two of them: a job that crashed a worker is given to another one next.
+start_poison p1
+start_poison p2
+crashes=0
+deadline=$((SECONDS + 120))
+until quarantined; do
+  [ "$SECONDS" -lt "$deadline" ] || fail "the poison job is not quarantined after $crashes crashes in 120 s"
+  for w in p1 p2; do
+    if ! kill -0 "${pid_of[$w]}" 2>/dev/null; then
+      crashes=$((crashes + 1))
+      start_poison "$w"
+    fi
+  done
+  sleep 0.3
 done
-quarantined || fail "six workers died on the job and it is not quarantined"
-poisoned=$(grep -o "took job [0-9]*" "$WORK/poison.log" | sort -u)
-[ "$(echo "$poisoned" | wc -l)" = 1 ] || fail "the poisoned workers took different jobs: $poisoned"
-pass "a job that killed every worker that took it is quarantined ($(grep -c took "$WORK/poison.log") rounds, $poisoned)"
+kill -TERM "${pid_of[p1]}" "${pid_of[p2]}"; wait "${pid_of[p1]}" "${pid_of[p2]}" 2>/dev/null || true
+grep -q "crashed computing job $poison" "$WORK"/p*.log || fail "no restarted worker reported its crash: $(tail -5 "$WORK/p1.log")"
+[ "$(sql "$db" "SELECT job FROM quarantine WHERE sweep_id = '$id'")" = "$poison" ] || fail "another job was quarantined"
+pass "a job that crashes every worker that starts it is quarantined ($crashes crashes, each reported by the restarted worker)"
 
 start_worker w1; worker=$WORKER_PID
 is_incomplete() { [ "$(sweep_state "$db" "$id")" = incomplete ]; }

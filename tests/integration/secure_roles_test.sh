@@ -30,10 +30,10 @@ refused() { status_counter "$(as val "$HOPSWEEP" status --json --timeout 20)" "$
 
 db="$WORK/results.db"
 start_coordinator "$db" --identity "$ca/coord"
-# 40,400 SLIP points: several seconds of one worker's time, so the worker-side forgeries below
-# land while it runs.
-write_big_spec "$WORK/spec.toml"
-total=$BIG_TOTAL
+# 200,400 SLIP points (the big spec at a finer theta0 step): several seconds of one worker's
+# time, so the worker-side forgeries below land while it runs.
+sed -e 's/step = 0.25/step = 0.05/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+total=200400
 # No worker yet: the sweep stays running with nothing stored while the attacks run.
 id=$(as alice "$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "alice's submit failed"
 pass "alice (client) submitted $id"
