@@ -1,5 +1,5 @@
 # Faults combined, as a Slurm cluster with preemption or a pool of spot machines produces them:
-# one ~150k-point sweep on a coordinator and two single-thread workers, first fault-free (to
+# one ~610k-point sweep on a coordinator and two single-thread workers, first fault-free (to
 # measure the workers' CPU time), then with the issue's six faults, some of them on the same jobs,
 # at these fractions of the fault-free run's length T:
 #   0.10  kill -9 of the coordinator, started again 0.5 s later
@@ -19,7 +19,7 @@
 source "$(dirname "$0")/lib.sh"
 export TMPDIR="$WORK"  # the workers' crash journals: this test's alone
 cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-combo.toml" "$WORK/spec.toml"
-total=153520
+total=609520
 # Waste bound of the issue; CPU time is read from /proc in clock ticks.
 max_waste_percent=5
 hz=$(getconf CLK_TCK)

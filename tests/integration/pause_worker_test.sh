@@ -1,5 +1,5 @@
-# A worker paused (SIGSTOP) past its lease: its jobs are re-issued; when it resumes, its late
-# results are recognised as duplicates and change nothing.
+# A worker paused (SIGSTOP) past its lease: when it resumes, its results are taken (it held the
+# jobs), nothing is stored twice, and the pause costs at most the jobs it held.
 source "$(dirname "$0")/lib.sh"
 write_big_spec "$WORK/spec.toml"
 db="$WORK/results.db"
@@ -15,23 +15,18 @@ kill -CONT "$paused"
 wait_until 180 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
 # The other worker may finish the whole sweep while this one is paused; the paused worker's late
-# results then arrive after "done" (it rediscovers the coordinator first): wait for them.
-# Its late results are stored duplicates (the re-issued copy was stored first) or refused batches
-# (the re-issued copy was still running): either way computed twice, and counted per sweep.
-recomputed() { sql "$db" "SELECT duplicates + refused_samples FROM sweeps WHERE id = '$id'"; }
-has_recomputed() { [ "$(recomputed)" -gt 0 ]; }
-wait_until 30 has_recomputed
+# results then arrive after "done" (it rediscovers the coordinator first).
+sleep 3  # its last batches, if any are still on their way
 check_exactly_once "$db" "$id" "$BIG_TOTAL"
+# What a pause costs: nothing recomputed, by design (its jobs wait behind fresh ones for a grace
+# longer than the pause, and its results are taken from it as an earlier holder); at most the 2
+# jobs a one-thread worker holds (one running, one queued) if the grace ran out. Duplicates are
+# printed, not bounded: a worker writes its recently acknowledged batches again to a coordinator
+# it matches anew, and those copies are counted as duplicates without being computed again.
 read -r duplicates refused job_size < <(sql "$db" "SELECT duplicates, refused_samples, job_size FROM sweeps WHERE id = '$id'" | tr "|" " ")
-pass "paused worker's jobs re-issued; its late results counted: $duplicates duplicates, $refused samples in refused batches"
-# What a pause costs: the jobs the paused worker held, no more. A one-thread worker holds at most
-# two (one running, one queued: its credits), so at most 2 jobs' samples are computed twice and
-# 2 jobs handed out again. (Issue 20 asks for a pause to cost nothing; this is today's bound.)
-sleep 2  # its last batches, if any are still on their way
-read -r duplicates refused < <(sql "$db" "SELECT duplicates, refused_samples FROM sweeps WHERE id = '$id'" | tr "|" " ")
 reissued=$(status_counter "$(coordinator_status)" reissued_jobs)
-echo "pause cost: $((duplicates + refused)) samples computed twice (job size $job_size), $reissued jobs reissued"
-[ $((duplicates + refused)) -le $((2 * job_size)) ] ||
-  fail "the pause cost $((duplicates + refused)) samples computed twice, more than the 2 jobs ($((2 * job_size))) it held"
+echo "pause cost: $refused samples in refused batches, $reissued jobs reissued, $duplicates re-sent duplicates (job size $job_size)"
+[ "$refused" -le $((2 * job_size)) ] ||
+  fail "the pause cost $refused refused samples, more than the 2 jobs ($((2 * job_size))) it held"
 [ "$reissued" -le 2 ] || fail "the pause had $reissued jobs handed out again, more than the 2 it held"
-pass "the pause cost at most the 2 jobs the worker held"
+pass "the pause cost at most the 2 jobs the worker held ($refused refused samples, $reissued jobs reissued)"
