@@ -63,7 +63,7 @@ hoard() {
   start_worker worker-b --identity "$ca/worker-b"; honest=$WORKER_PID
 }
 hoard "$db"
-wait_until 60 is_done "$db" "$id"
+wait_until 150 is_done "$db" "$id"  # the hoarder's two jobs: its 15 s, their 5 s leases, then the orphans' grace
 wait "$hoarder" || fail "the hoarder failed: $(cat "$WORK/hoard.log")"
 kill -TERM "$honest"; wait "$honest" 2>/dev/null || true
 held=$(grep -o "held [0-9]* jobs" "$WORK/hoard.log" | cut -d' ' -f2)
