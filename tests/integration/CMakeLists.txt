@@ -59,6 +59,9 @@ hopsweep_add_integration_test(quota LABELS security)
 hopsweep_add_integration_test(netcdf)
 hopsweep_add_integration_test(retry LABELS fault)  # a quarantined job, `incomplete`, `retry`
 hopsweep_add_integration_test(fault_combo LABELS fault)  # the issue's six faults; domain + 1: its fault-free run
+# Alone: its waste is measured in CPU time against a fault-free run, which a test on the other
+# core would make noisier than the 5 % bound.
+set_tests_properties(integration.fault_combo PROPERTIES RUN_SERIAL TRUE)
 hopsweep_add_integration_test(poison_job LABELS fault)
 hopsweep_add_integration_test(secure_insiders LABELS security)
 hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
