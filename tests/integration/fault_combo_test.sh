@@ -133,5 +133,8 @@ pass "waste $waste % of the fault-free run's worker CPU (<= $max_waste_percent %
 for ms in "${FIRST_BATCH_MS[@]}"; do
   [ "$ms" -le 5000 ] || fail "a restarted coordinator took $ms ms to store its first batch (> 5 s)"
 done
-within=$(for ms in "${FIRST_BATCH_MS[@]}"; do [ "$ms" -le 2000 ] && echo y; done | wc -l)
+within=0
+for ms in "${FIRST_BATCH_MS[@]}"; do
+  if [ "$ms" -le 2000 ]; then within=$((within + 1)); fi
+done
 pass "each restarted coordinator stored its first batch within 5 s (${FIRST_BATCH_MS[*]} ms; $within of ${#FIRST_BATCH_MS[@]} within the 2 s target)"
