@@ -21,6 +21,13 @@ std::string NewSweepId(const std::string& name) {
   return clean + "-" + suffix;
 }
 
+// Whether a worker's request names the job of this assignment (the same attempt) as held.
+bool Names(const std::vector<protocol::JobRef>& named, const protocol::Assignment& a) {
+  return std::any_of(named.begin(), named.end(), [&](const protocol::JobRef& ref) {
+    return ref.job == a.job && ref.attempt == a.attempt && ref.sweep_id == a.sweep_id;
+  });
+}
+
 }  // namespace
 
 void RateMeter::Add(double now, std::uint64_t n) {
@@ -304,14 +311,23 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
   TakeCrashReports(worker, r.crashed);
   // Assignments still in flight count against the credits the worker reported; and however
   // often it asks, it never holds more jobs than a worker of its first announced size would.
-  const std::uint64_t in_flight = worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
+  // In flight: fewer received than sent, and only jobs it still holds here and does not name. An
+  // assignment that never arrived and whose job then ended here (completed by an earlier holder,
+  // re-issued) stays in the counts' difference forever: counted there alone, two such losses
+  // would starve a one-thread worker for good.
+  const auto unnamed = static_cast<std::uint64_t>(std::count_if(worker.holding.begin(), worker.holding.end(), [&](const auto& h) {
+    return !h.second.adopted && !Names(r.held, h.second.assignment);
+  }));
+  const std::uint64_t sent_not_received =
+      worker.assigned_total > worker.received ? worker.assigned_total - worker.received : 0;
+  const std::uint64_t in_flight = std::min(sent_not_received, unnamed);
   const std::uint64_t asked = r.credits > in_flight ? r.credits - in_flight : 0;
   // And never more than it has shown it computes: a few jobs at first, two more per batch stored.
   const std::uint64_t cap = std::min<std::uint64_t>(worker.announced_credits,
                                                     options_.unproven_jobs + 2 * worker.stored_batches);
   const std::uint64_t room = cap > worker.holding.size() ? cap - worker.holding.size() : 0;
   worker.credits = static_cast<std::uint32_t>(std::min(asked, room));
-  if (in_flight > 0) ResendUnreceived(worker, in_flight, now);
+  if (in_flight > 0) ResendUnreceived(worker, r.held, in_flight, now);
   Dispatch(worker, now);
 }
 
@@ -363,7 +379,8 @@ void Scheduler::TakeBack(Worker& worker, const std::vector<protocol::JobRef>& re
   }
 }
 
-void Scheduler::ResendUnreceived(Worker& worker, std::uint64_t missing, double now) {
+void Scheduler::ResendUnreceived(Worker& worker, const std::vector<protocol::JobRef>& named, std::uint64_t missing,
+                                 double now) {
   // The worker says it has received fewer jobs than were sent to it. Assignments are reliable
   // but volatile: one written before the coordinator's writer had matched the worker's reader
   // (a worker that just joined) is never delivered, and its job would wait out a whole lease.
@@ -371,7 +388,7 @@ void Scheduler::ResendUnreceived(Worker& worker, std::uint64_t missing, double n
   // sent before the writer had matched); the worker ignores an assignment it already has.
   std::vector<Worker::Held*> overdue;
   for (auto& [key, held] : worker.holding) {
-    if (!held.adopted && now - held.sent_at >= kResendAfterS) overdue.push_back(&held);
+    if (!held.adopted && !Names(named, held.assignment) && now - held.sent_at >= kResendAfterS) overdue.push_back(&held);
   }
   std::sort(overdue.begin(), overdue.end(), [](auto* a, auto* b) { return a->first_sent_at < b->first_sent_at; });
   if (overdue.size() > missing) overdue.resize(missing);

@@ -169,7 +169,8 @@ class Scheduler {
   void Dispatch(Worker& worker, double now);
   std::optional<std::uint64_t> NextPending(Sweep& sweep, double now);
   void Assign(Sweep& sweep, std::uint64_t job, Worker& worker, std::uint32_t attempt, double now, bool send);
-  void ResendUnreceived(Worker& worker, std::uint64_t missing, double now);
+  // Re-sends up to `missing` of the jobs it holds here that its request does not name.
+  void ResendUnreceived(Worker& worker, const std::vector<protocol::JobRef>& named, std::uint64_t missing, double now);
   void RenewOrAdopt(Worker& worker, const std::vector<protocol::JobRef>& held, double now);
   void TakeBack(Worker& worker, const std::vector<protocol::JobRef>& released);
   bool PrepareJob(Sweep& sweep, std::uint64_t job, protocol::Assignment& assignment);

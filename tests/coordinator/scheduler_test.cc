@@ -1392,6 +1392,32 @@ TEST_F(SchedulerTest, AJobFinishedWithPointsMissingIsReissuedForTheMissingPoints
 // A worker counts received_jobs over its whole life (worker_node.cc), so after a coordinator
 // restart (or after the scheduler dropped and re-admitted it) its first report is already
 // large. Assignments still in flight must count against its credits all the same.
+// Two assignments that never reached a one-thread worker, whose jobs then ended here anyway
+// (an earlier holder's late results completed them): nothing of them is in flight any more, so
+// the worker's next request gets its full credits, not none for ever.
+TEST_F(SchedulerTest, AssignmentsThatNeverArrivedForJobsCompletedElsewhereDoNotStarveTheWorker) {
+  SubmitOk(SpecText("starve"), 0.0);
+  FakeWorker first("first", transport_), second("second", transport_);
+  const std::vector<Assignment> a = first.Ask(*scheduler_, 2, 0.0);
+  ASSERT_EQ(a.size(), 2u);
+  scheduler_->Tick(kLeaseS + kMargin);  // first went quiet past its leases: both jobs orphaned
+  const std::size_t before = transport_.log.size();
+  scheduler_->OnWorkRequest({second.info(), 2, 0, {}, {}, {}}, kLeaseS + 2 * kMargin);
+  ASSERT_EQ(transport_.log.size(), before + 2);  // ...sent, and lost on the way
+  EXPECT_EQ(JobsOf({transport_.log.begin() + before, transport_.log.end()}), JobsOf(a));
+  for (const Assignment& late : a) scheduler_->OnResults(Answer(late), kLeaseS + 3 * kMargin);
+  EXPECT_EQ(scheduler_->counters().dropped, 2u);
+  // Still none received, none held: both credits are free.
+  const std::size_t sent = transport_.log.size();
+  scheduler_->OnWorkRequest({second.info(), 2, 0, {}, {}, {}}, kLeaseS + 4 * kMargin);
+  std::vector<Assignment> fresh(transport_.log.begin() + sent, transport_.log.end());
+  ASSERT_EQ(fresh.size(), 2u) << "the lost assignments of completed jobs still counted as in flight";
+  for (const Assignment& f : fresh) {
+    EXPECT_FALSE(f.drop);
+    EXPECT_EQ(JobsOf(a).count(f.job), 0u) << "a completed job handed out again";
+  }
+}
+
 TEST_F(SchedulerTest, InFlightAccountingHoldsForAWorkerThatReceivedJobsFromAnEarlierCoordinator) {
   SubmitOk(SpecText("veteran"), 0.0);
   FakeWorker w("veteran", transport_);
