@@ -1,17 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- hopsweep's default DDS profile: everything stays on this machine (shared memory and UDP on 127.0.0.1, unicast discovery, no multicast).
+<!-- hopsweep's default DDS profile: everything stays on this machine (UDP on 127.0.0.1, unicast discovery, no multicast).
+     No shared memory: in Fast DDS 2.9.1 a process killed (kill -9, abort) and started again under
+     the same participant slot cleans up its predecessor's segment while the others keep writing
+     into the deleted one, so a restarted worker never receives another assignment
+     (tests/integration/poison_job_test.sh; eProsima/Fast-DDS#4728). Over loopback UDP the
+     coordinator ingests as fast (docs/benchmarks.md, "Shared memory off").
      QoS per topic is the data_writer / data_reader
      profile named after the topic. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>hopsweep_shm</transport_id>
-        <type>SHM</type>
-        <!-- 4 MiB (default 512 KiB): a result batch is up to ~650 kB, and a full segment drops
-             fragments that the reliable writer must then send again. -->
-        <segment_size>4194304</segment_size>
-      </transport_descriptor>
       <transport_descriptor>
         <!-- UDP on the loopback interface only: nothing leaves this machine. -->
         <transport_id>hopsweep_udp_loopback</transport_id>
@@ -24,7 +22,6 @@
     <participant profile_name="hopsweep_participant" is_default_profile="true">
       <rtps>
         <userTransports>
-          <transport_id>hopsweep_shm</transport_id>
           <transport_id>hopsweep_udp_loopback</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
