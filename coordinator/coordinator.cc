@@ -296,6 +296,9 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
                             {"not_holder", status.counters.not_holder},
                             {"wrong_model", status.counters.wrong_model}}},
       {"duplicates", status.counters.duplicates},
+      // Samples of batches a worker wrote again and that were stored already: sent twice,
+      // computed once (not counted in duplicates).
+      {"rewritten_samples", status.counters.rewritten},
       {"refused_samples", status.counters.refused_samples},
       {"reissued_jobs", status.counters.reissued},
       {"reused_points", status.counters.reused},

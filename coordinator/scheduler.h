@@ -67,7 +67,8 @@ struct SchedulerOptions {
 struct SchedulerCounters {
   std::uint64_t malformed = 0;      // results that fail validation (ignored)
   std::uint64_t stale = 0;          // results for unknown sweeps (ignored)
-  std::uint64_t duplicates = 0;     // results for points already stored (harmless)
+  std::uint64_t duplicates = 0;     // results for points already stored: computed again
+  std::uint64_t rewritten = 0;      // samples of batches written again and stored already (sent twice, computed once)
   std::uint64_t not_holder = 0;     // results from a worker that never held an attempt of the job (dropped)
   std::uint64_t refused_samples = 0;  // the samples of those batches: computed again by the holder
   std::uint64_t earlier_holder = 0; // batches taken from a holder of an earlier attempt (or from before a restart)
@@ -181,6 +182,8 @@ class Scheduler {
   void Requeue(Sweep& sweep, std::uint64_t job, double now);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
   void CountRefused(Sweep& sweep, const protocol::ResultBatch& batch);
+  // n of the batch's samples were stored already: computed again, or only written again.
+  void CountDuplicates(Sweep& sweep, const protocol::ResultBatch& batch, std::uint64_t n);
   void TakeCrashReports(Worker& worker, const std::vector<protocol::JobRef>& crashed);
   // by / by_attempt: whose results completed it; a current holder of another attempt is told to
   // drop it.

@@ -117,6 +117,19 @@ void Scheduler::CountRefused(Sweep& sweep, const protocol::ResultBatch& batch) {
   store_.AddRefusedSamples(sweep.row.id, n);
 }
 
+void Scheduler::CountDuplicates(Sweep& sweep, const protocol::ResultBatch& batch, std::uint64_t n) {
+  if (n == 0) return;
+  // A batch its worker wrote again, stored already as it is: sent twice, computed once. Anything
+  // else already stored was computed again (a re-issued job, an earlier holder's copy).
+  if (batch.rewritten && store_.HasBlock(sweep.row.id, batch.job, batch.begin, batch.worker.id, batch.samples)) {
+    counters_.rewritten += n;
+    return;
+  }
+  counters_.duplicates += n;
+  sweep.duplicates += n;
+  store_.AddDuplicates(sweep.row.id, n);
+}
+
 void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   Sweep* sweep = Find(batch.sweep_id);
   if (!sweep || sweep->jobs.empty()) {
@@ -139,10 +152,7 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   Sweep::Job& job = sweep->jobs[batch.job];
   if (job.status == JobStatus::kDone) {
     // Every point of it is stored: a re-sent or re-issued copy changes nothing.
-    const std::uint64_t n = protocol::PackedSampleCount(batch.samples);
-    counters_.duplicates += n;
-    sweep->duplicates += n;
-    store_.AddDuplicates(sweep->row.id, n);
+    CountDuplicates(*sweep, batch, protocol::PackedSampleCount(batch.samples));
     return;
   }
   const auto running = sweep->running.find(batch.job);
@@ -160,9 +170,7 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
   Checked checked;
   const bool any = CheckBatch(*sweep, batch, range, checked);
   counters_.malformed += checked.malformed;
-  counters_.duplicates += checked.duplicates;
-  sweep->duplicates += checked.duplicates;
-  store_.AddDuplicates(sweep->row.id, checked.duplicates);
+  CountDuplicates(*sweep, batch, checked.duplicates);
   // Nothing usable: not even taken as "finished with points missing", so a bad batch fails no job.
   if (!any) return;
   {

@@ -120,6 +120,7 @@ void Encode(protocol::ResultBatch&& in, msg::ResultBatch& out) {
     r.on_scan_edge(o.on_scan_edge);
     r.samples(o.samples);
   }
+  out.rewritten(in.rewritten);
 }
 
 Decoded Decode(msg::ResultBatch& in, protocol::ResultBatch& out) {
@@ -143,6 +144,7 @@ Decoded Decode(msg::ResultBatch& in, protocol::ResultBatch& out) {
                           o.theta0_unconstrained_rad(), std::isnan(crit) ? std::nullopt : std::optional(crit),
                           o.motor_constraint_active(), o.on_scan_edge(), o.samples()});
   }
+  out.rewritten = in.rewritten();
   return Decoded::kOk;
 }
 

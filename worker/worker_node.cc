@@ -362,6 +362,7 @@ void WorkerNode::Deliver(msg::ResultBatch& message) {
     WaitForCoordinator();
     fdds::PublicationMatchedStatus before;
     result_writer_->get_publication_matched_status(before);
+    message.rewritten(writes > 0);
     result_writer_->write(&message);
     const auto written = steady_clock::now();
     for (;;) {
@@ -408,7 +409,10 @@ void WorkerNode::RewriteRecent() {
       if (entry.first >= since) recent.push_back(entry);
     }
   }
-  for (auto& [at, message] : recent) result_writer_->write(&message);
+  for (auto& [at, message] : recent) {
+    message.rewritten(true);
+    result_writer_->write(&message);
+  }
 }
 
 void WorkerNode::WaitForCoordinator() {

@@ -98,6 +98,9 @@ struct ResultBatch {
   bool last = false;
   std::vector<std::uint8_t> samples;   // Pack()ed SampleColumns
   std::vector<SearchOutcome> optima;   // adaptive jobs only
+  // Written again by its worker (unacknowledged, or to a coordinator that restarted): its points
+  // were computed once, so a copy of what is stored is not work done twice.
+  bool rewritten = false;
 
   bool operator==(const ResultBatch&) const = default;
 };

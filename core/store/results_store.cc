@@ -474,6 +474,16 @@ bool ResultsStore::HasCell(std::uint64_t cell_key) {
   return stored;
 }
 
+bool ResultsStore::HasBlock(const std::string& sweep_id, std::uint64_t job, std::uint64_t begin,
+                            const std::string& worker_id, std::span<const std::uint8_t> samples) {
+  Statement st = db_.Prepare(
+      "SELECT 1 FROM blocks b JOIN provenance p ON b.provenance = p.id WHERE b.sweep_id = ? AND b.job = ? "
+      "AND b.begin = ? AND p.worker_id = ? AND b.samples = ? LIMIT 1");
+  st.Bind(1, sweep_id).Bind(2, static_cast<std::int64_t>(job)).Bind(3, static_cast<std::int64_t>(begin))
+      .Bind(4, worker_id).BindBlobStatic(5, samples);
+  return st.Step();
+}
+
 SweepCounts ResultsStore::Counts(const std::string& sweep_id) {
   Statement blocks = db_.Prepare("SELECT coalesce(sum(points),0), coalesce(sum(failed),0) FROM blocks WHERE sweep_id = ?");
   blocks.Bind(1, sweep_id);

@@ -190,6 +190,10 @@ class ResultsStore {
 
   // Whether any sample of this cell (spec::CellHash) is stored: when not, none of its points is.
   bool HasCell(std::uint64_t cell_key);
+  // Whether exactly these packed samples are stored as one block of the job from this worker:
+  // a batch its worker wrote again after it was stored.
+  bool HasBlock(const std::string& sweep_id, std::uint64_t job, std::uint64_t begin, const std::string& worker_id,
+                std::span<const std::uint8_t> samples);
 
   SweepCounts Counts(const std::string& sweep_id);
   // Done points per job, for resuming after a restart.

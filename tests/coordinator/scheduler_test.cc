@@ -639,6 +639,35 @@ TEST_F(SchedulerTest, TheSameBatchTwiceIsRecordedOnceAndCountedAsDuplicates) {
   EXPECT_EQ(scheduler_->counters().malformed, 0u);
 }
 
+// A worker writes a batch again when it is not acknowledged in time or a coordinator matches it
+// anew: found stored as it is, from that worker, the copy was computed once and is counted apart
+// from duplicates. The same points from another worker (a re-issued job) were computed twice.
+TEST_F(SchedulerTest, ABatchWrittenAgainIsCountedAsRewrittenAndAnotherWorkersCopyAsDuplicates) {
+  const std::string id = SubmitOk(SpecText("rewrite"), 0.0);
+  FakeWorker w("w1", transport_), other("w2", transport_);
+  const std::vector<Assignment> got = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  protocol::ResultBatch batch = Answer(got[0]);
+  scheduler_->OnResults(batch, 0.1);
+  ASSERT_EQ(store_->Counts(id).done, kJobSize);
+
+  batch.rewritten = true;
+  scheduler_->OnResults(batch, 0.2);
+  EXPECT_EQ(scheduler_->counters().rewritten, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  EXPECT_EQ(ProgressOf(id)->duplicates, 0u);
+
+  // The same job's points computed by another worker (it held an earlier attempt elsewhere:
+  // here, simply the same values under its name), written again: not this worker's stored block.
+  protocol::ResultBatch copy = batch;
+  copy.worker.id = other.id();
+  scheduler_->OnResults(copy, 0.3);
+  EXPECT_EQ(scheduler_->counters().rewritten, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, kJobSize);
+  EXPECT_EQ(ProgressOf(id)->duplicates, kJobSize);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+}
+
 // 6. ------------------------------------------------------------------------------------------
 
 TEST_F(SchedulerTest, JobsOfALostWorkerAreReissuedAndItsLateResultsAreDuplicates) {

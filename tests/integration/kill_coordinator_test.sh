@@ -25,15 +25,15 @@ check_exactly_once "$db" "$id" "$BIG_TOTAL"
 [ "$at_kill" -lt "$BIG_TOTAL" ] || fail "the sweep had finished before the kill; the test proved nothing"
 pass "sweep resumed after a coordinator restart; nothing lost or duplicated"
 # Restart waste (issue 11): the restarted coordinator adopts the jobs the workers still hold, so
-# at most one job per worker thread is computed twice (2 threads here): refused samples and jobs
-# handed out again both stay within that. Duplicates are printed, not bounded: a worker writes
-# its recently acknowledged batches again to a coordinator it matches anew (the dead one may not
-# have committed them), and those copies are counted as duplicates without being computed again.
+# at most one job per worker thread is computed twice (2 threads here): refused samples, stored
+# duplicates and jobs handed out again all stay within that. A worker also writes its recently
+# acknowledged batches again to a coordinator it matches anew (the dead one may not have
+# committed them): those copies, found stored as they are, count as rewritten, not duplicates.
 read -r dups refused job_size < <(sql "$db" "SELECT duplicates, refused_samples, job_size FROM sweeps WHERE id = '$id'" | tr "|" " ")
 status=$("$HOPSWEEP" status --json --timeout 20) || fail "status after the restart"
-read -r reissued adopted < <(echo "$status" | /usr/bin/python3 -c 'import json,sys; s=json.load(sys.stdin); print(s["reissued_jobs"], s["adopted_jobs"])')
-echo "restart waste: $dups duplicate results, $refused samples in refused batches, $reissued jobs reissued, $adopted adopted (job size $job_size, 2 worker threads)"
-[ "$refused" -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
+read -r reissued adopted rewritten < <(echo "$status" | /usr/bin/python3 -c 'import json,sys; s=json.load(sys.stdin); print(s["reissued_jobs"], s["adopted_jobs"], s["rewritten_samples"])')
+echo "restart waste: $dups duplicate results, $refused samples in refused batches, $reissued jobs reissued, $adopted adopted, $rewritten samples only written again (job size $job_size, 2 worker threads)"
+[ "$refused" -le $((2 * job_size)) ] && [ "$dups" -le $((2 * job_size)) ] && [ "$reissued" -le 2 ] ||
   fail "restart cost more than one job per worker thread: $dups duplicates, $refused refused samples, $reissued reissued jobs"
 pass "restart waste within one job per worker thread: $dups duplicate results, $refused refused samples, $reissued jobs reissued"
 # What keeps the waste that low: each worker still held a job (running, its results waiting for a
