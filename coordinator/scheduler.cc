@@ -500,8 +500,10 @@ void Scheduler::Assign(Sweep& sweep, std::uint64_t j, Worker& worker, std::uint3
   job.next_attempt = std::max(job.next_attempt, attempt + 1);
   const double deadline = now + options_.lease_ms / 1000.0;
   sweep.running[j] = {worker.info.id, deadline};
-  std::vector<std::string>& holders = sweep.holders[j];
-  if (std::find(holders.begin(), holders.end(), worker.info.id) == holders.end()) holders.push_back(worker.info.id);
+  std::vector<std::pair<std::string, std::uint32_t>>& holders = sweep.holders[j];
+  if (std::find(holders.begin(), holders.end(), std::pair(worker.info.id, attempt)) == holders.end()) {
+    holders.emplace_back(worker.info.id, attempt);
+  }
   deadlines_.push({deadline, sweep.serial, j, attempt});
   if (send) ++worker.assigned_total;
 }
@@ -602,13 +604,18 @@ void Scheduler::FailJob(Sweep& sweep, std::uint64_t j, const std::string& why) {
 void Scheduler::TakeCrashReports(Worker& worker, const std::vector<protocol::JobRef>& crashed) {
   // A worker restarted after a crash names the job its crashed thread was computing; it repeats
   // the report for a while, so each (worker, attempt) counts once. Only a worker that held an
-  // attempt of the job may report against it.
+  // attempt of the job may report against it, and only an attempt this coordinator gave it counts
+  // as itself: a claim it cannot check (an attempt from before its restart, or one it gave
+  // someone else or no one) counts once per worker and job whatever attempt it names, so one
+  // identity cannot quarantine a job alone by naming many attempts.
   constexpr std::size_t kRemembered = 4096;
+  constexpr std::uint32_t kUncheckedAttempt = UINT32_MAX;
   for (const protocol::JobRef& ref : crashed) {
     Sweep* sweep = Find(ref.sweep_id);
     if (!sweep || ref.job >= sweep->job_count) continue;
-    if (!HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) continue;
-    auto key = std::make_tuple(worker.info.id, ref.sweep_id, ref.job, ref.attempt);
+    const bool given = GaveAttempt(*sweep, ref.job, worker.info.id, ref.attempt);
+    if (!given && !HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) continue;
+    auto key = std::make_tuple(worker.info.id, ref.sweep_id, ref.job, given ? ref.attempt : kUncheckedAttempt);
     if (!crash_seen_.insert(key).second) continue;
     crash_order_.push_back(std::move(key));
     if (crash_order_.size() > kRemembered) {
@@ -627,11 +634,20 @@ bool Scheduler::HeldAnAttempt(const Sweep& sweep, std::uint64_t j, const std::st
   const auto running = sweep.running.find(j);
   if (running != sweep.running.end() && running->second.worker == worker && job.attempt == attempt) return true;
   if (const auto h = sweep.holders.find(j); h != sweep.holders.end()) {
-    if (std::find(h->second.begin(), h->second.end(), worker) != h->second.end()) return true;
+    for (const auto& [holder, given] : h->second) {
+      if (holder == worker) return true;
+    }
   }
   // A resumed sweep's job may have been this worker's before the restart: believed, unless it
   // names the attempt this coordinator gave someone else.
   return sweep.resumed && (running == sweep.running.end() || job.attempt != attempt);
+}
+
+bool Scheduler::GaveAttempt(const Sweep& sweep, std::uint64_t j, const std::string& worker,
+                            std::uint32_t attempt) const {
+  const auto h = sweep.holders.find(j);
+  return h != sweep.holders.end() &&
+         std::find(h->second.begin(), h->second.end(), std::pair(worker, attempt)) != h->second.end();
 }
 
 void Scheduler::OnWorkerLost(const std::string& worker_id, double now) {

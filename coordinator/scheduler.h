@@ -179,6 +179,8 @@ class Scheduler {
   bool CheckBatch(Sweep& sweep, const protocol::ResultBatch& batch, const spec::JobRange& range, Checked& out);
   std::vector<bool>& Coverage(Sweep& sweep, std::uint64_t job, const spec::JobRange& range);
   bool HeldAnAttempt(const Sweep& sweep, std::uint64_t job, const std::string& worker, std::uint32_t attempt) const;
+  // Whether this coordinator gave the worker exactly this attempt of the job (adopted ones included).
+  bool GaveAttempt(const Sweep& sweep, std::uint64_t job, const std::string& worker, std::uint32_t attempt) const;
   void Requeue(Sweep& sweep, std::uint64_t job, double now);
   void FailJob(Sweep& sweep, std::uint64_t job, const std::string& why);
   void CountRefused(Sweep& sweep, const protocol::ResultBatch& batch);

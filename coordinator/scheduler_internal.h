@@ -50,7 +50,8 @@ struct Scheduler::Sweep {
   std::unordered_map<std::uint64_t, Running> running;
   // Every worker given an attempt of a job that is not done yet, the current holder included:
   // their results are taken while points of the job are missing (dropped when it is done).
-  std::unordered_map<std::uint64_t, std::vector<std::string>> holders;
+  // With the attempt each was given (a worker given several appears once per attempt).
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::string, std::uint32_t>>> holders;
   // Jobs of lost workers and expired leases, with when: behind fresh jobs for a grace period.
   std::deque<std::pair<std::uint64_t, double>> orphans;
   // Resumed after a restart: who held its unfinished jobs before is not known, so a worker's

@@ -929,6 +929,32 @@ TEST_F(SchedulerTest, AJobReportedCrashedByMaxFailuresWorkersIsQuarantinedAndThe
   EXPECT_EQ(p->message, message);
 }
 
+// One identity naming many attempts of a job it crashed on: only an attempt this coordinator gave
+// it counts as its own; any other claim (here an attempt never given, and after a restart any
+// attempt at all) counts once per worker and job. Alone it cannot reach the quarantine.
+TEST_F(SchedulerTest, OneWorkerNamingManyAttemptsOfACrashCountsOnlyTheAttemptsItWasGivenPlusOneClaim) {
+  const std::string id = SubmitOk(SpecText("one-liar"), 0.0);
+  FakeWorker insider("insider", transport_);
+  const std::vector<Assignment> got = insider.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  const std::uint64_t job = got[0].job;
+  scheduler_->OnWorkerLost(insider.id(), 0.1);
+  FakeWorker restarted(insider.id(), transport_);
+  std::vector<protocol::JobRef> claims;
+  for (std::uint32_t attempt = got[0].attempt; attempt < got[0].attempt + 10; ++attempt) claims.push_back({id, job, attempt});
+  restarted.Tell(*scheduler_, {}, claims, 0.2);
+  EXPECT_EQ(scheduler_->counters().crash_reports, 2u) << "the attempt it was given, and one unchecked claim";
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+
+  // After a restart nothing of the job's history is known: every claim is unchecked.
+  Restart();
+  scheduler_->Resume(10.0);
+  FakeWorker after(insider.id(), transport_);
+  after.Tell(*scheduler_, {}, claims, 10.1);
+  EXPECT_EQ(scheduler_->counters().crash_reports, 1u) << "ten attempts named after a restart count once";
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+}
+
 // Made-up worker ids that name every job of a sweep as held and then leave, round after round:
 // none of it is adopted (they never held an attempt), and their leaving counts against nothing.
 TEST_F(SchedulerTest, MadeUpWorkersClaimingEveryJobAndLeavingAdoptNothingAndQuarantineNothing) {
