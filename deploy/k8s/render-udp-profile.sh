@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The DDS profile of hopsweep's pods: the discovery-server client profile
-# (deploy/dds/hopsweep-discovery-client.xml.in) with UDPv4 as its only transport.
+# (deploy/dds/hopsweep-discovery-client.xml.in, UDPv4 its only transport) for a server named by
+# host name.
 #   render-udp-profile.sh SERVER_HOST SERVER_PORT > profile.xml
-# Shared memory is left out on purpose: Fast DDS offers it to every participant on the same
-# host, and pods on one node share the host but not /dev/shm (no IPC namespace in common), so
-# data sent that way never arrives. SERVER_HOST may be a DNS name (the discovery Service); it is
+# UDPv4 only matters here in particular: Fast DDS offers shared memory to every participant on
+# the same host, and pods on one node share the host but not /dev/shm (no IPC namespace in
+# common), so data sent that way never arrives. SERVER_HOST may be a DNS name (the discovery Service); it is
 # resolved here, once, to an IPv4 address, and the script fails while it cannot be (an init
 # container then retries until the discovery pod is up).
 set -euo pipefail
@@ -12,14 +13,4 @@ set -euo pipefail
 dds=${HOPSWEEP_DDS_DIR:-$(cd "$(dirname "$0")/../dds" && pwd)}
 address=$(getent ahosts "$1" | awk '$1 ~ /^[0-9]+[.][0-9]+[.][0-9]+[.][0-9]+$/ {print $1; exit}')
 [ -n "$address" ] || { echo "render-udp-profile.sh: cannot resolve $1 to an IPv4 address" >&2; exit 1; }
-bash "$dds/render-discovery-profile.sh" "$address" "$2" | sed \
-  -e '/<profiles>/a\
-    <transport_descriptors>\
-      <transport_descriptor>\
-        <transport_id>hopsweep_udp</transport_id>\
-        <type>UDPv4</type>\
-      </transport_descriptor>\
-    </transport_descriptors>' \
-  -e '/<rtps>/a\
-        <userTransports><transport_id>hopsweep_udp</transport_id></userTransports>\
-        <useBuiltinTransports>false</useBuiltinTransports>'
+bash "$dds/render-discovery-profile.sh" "$address" "$2"

@@ -3,8 +3,8 @@
 # shared memory to every participant on the same host: data sent that way never arrives. Here
 # each process (discovery server, coordinator, two workers, the client) gets a /dev/shm of its
 # own (a mount namespace with a fresh tmpfs), as in such pods. With the discovery-client
-# profile of deploy/dds (builtin transports, SHM among them) the coordinator never answers;
-# with the pods' profile (UDPv4 only) the sweep completes, every point once.
+# profile's transports put back to Fast DDS's builtin ones (SHM among them) the coordinator
+# never answers; with the pods' profile (UDPv4 only) the sweep completes, every point once.
 source "$(dirname "$0")/lib.sh"
 
 # own_shm CMD...: becomes CMD (exec all the way down, so `own_shm ... &` gives CMD's pid in $!),
@@ -35,7 +35,10 @@ export HOPSWEEP_DOMAIN=0
 spec="$HOPSWEEP_SOURCE_DIR/examples/paper-table1.toml"
 total=732
 
-bash "$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh" 127.0.0.1 11811 >"$WORK/with-shm.xml"
+# The same profile with Fast DDS's builtin transports (shared memory and UDPv4) instead of UDPv4 only.
+bash "$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh" 127.0.0.1 11811 |
+  sed -e '/<userTransports>/d' -e 's|<useBuiltinTransports>false<|<useBuiltinTransports>true<|' >"$WORK/with-shm.xml"
+grep -q '<useBuiltinTransports>true<' "$WORK/with-shm.xml" || fail "the builtin-transports profile was not made"
 start_cluster "$WORK/with-shm.xml" shm
 # The harm must be the transport's, not a cluster that never came up: the coordinator has
 # opened its database, and every process is still running when the submit gives up.
