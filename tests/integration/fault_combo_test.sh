@@ -1,7 +1,9 @@
 # Faults combined, as a Slurm cluster with preemption or a pool of spot machines produces them:
 # one ~610k-point sweep on a coordinator and two single-thread workers, first fault-free (to
 # measure the workers' CPU time), then with the issue's six faults, some of them on the same jobs,
-# at these fractions of the fault-free run's length T:
+# when these fractions T of the sweep's points are stored (by progress, not by the clock: the
+# load of the machine changes between the two runs, and a fault placed by time can find the
+# sweep already over):
 #   0.10  kill -9 of the coordinator, started again 0.5 s later
 #   0.25  kill -9 of worker w1, started again 0.5 s later
 #   0.40  SIGSTOP of worker w2 for 5 s
@@ -78,14 +80,16 @@ worker w1
 worker w2
 id=$("$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "submit failed"
 t0=$(date +%s%N)
-# at FRACTION: waits (reading CPU) until FRACTION of the fault-free run's length has passed.
+# at FRACTION: waits (reading CPU) until FRACTION of the sweep's points are stored.
 at() {
-  local due=$(( t0 + $(echo "$1 * $clean_s * 1000000000" | bc | cut -d. -f1) ))
-  while [ "$(date +%s%N)" -lt "$due" ]; do
+  local due; due=$(echo "$1 * $total / 1" | bc)
+  while [ "$(done_points "$db" "$id")" -lt "$due" ]; do
     read_cpu
-    is_done "$db" "$id" && fail "the sweep ended before the fault at $1 T: the schedule proves nothing"
+    [ $(( $(date +%s%N) - t0 )) -lt 150000000000 ] || fail "the sweep had not reached $1 T within 150 s of its start"
     sleep 0.2
   done
+  is_done "$db" "$id" && fail "the sweep ended before the fault at $1 T: the schedule proves nothing"
+  return 0
 }
 # Restarts the coordinator and measures how long it takes to store its first batch.
 restart_coordinator() {
