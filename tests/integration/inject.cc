@@ -230,13 +230,14 @@ int main(int argc, char** argv) {
                             mode == "progress" || mode == "listen" || mode == "take-and-crash";
   const bool usable = (one_argument && argc == 3) ||
                       ((mode == "worker" || mode == "forge-point0" || mode == "forge" || mode == "hoard") && argc == 4) ||
-                      (mode == "assign" && argc == 5) || (mode == "control" && (argc == 5 || argc == 6));
+                      ((mode == "assign" || mode == "claim-crashes") && argc == 5) ||
+                      (mode == "control" && (argc == 5 || argc == 6));
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s coordinator SWEEP_ID | worker WORKER_ID SPEC | assign WORKER_ID SPEC SWEEP_ID | "
                  "submit SPEC | cancel SWEEP_ID | results SWEEP_ID | progress SWEEP_ID | listen SECONDS | "
                  "take-and-crash WORKER_ID | forge-point0 SWEEP_ID SPEC | forge VICTIM SECONDS | hoard ID SECONDS | "
-                 "control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
+                 "claim-crashes SWEEP_ID JOBS ID1,ID2,... | control COMMAND CLIENT_ID REQUEST_ID [ARGUMENT]\n",
                  argv[0]);
     return 2;
   }
@@ -256,6 +257,9 @@ int main(int argc, char** argv) {
     if (mode == "forge-point0") return hopsweep::inject::ForgePointZero(participant, argv[2], argv[3]);
     if (mode == "forge") return hopsweep::inject::ForgeResults(participant, argv[2], std::atof(argv[3]));
     if (mode == "hoard") return hopsweep::inject::Hoard(participant, argv[2], std::atof(argv[3]));
+    if (mode == "claim-crashes") {
+      return hopsweep::inject::ClaimCrashes(participant, argv[2], std::strtoull(argv[3], nullptr, 10), argv[4]);
+    }
     return InjectSubmit(participant, argv[2]);
   } catch (const hdds::DdsError& e) {
     std::printf("refused locally: %s\n", e.what());

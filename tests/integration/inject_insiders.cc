@@ -101,4 +101,34 @@ int Hoard(dds::Participant& p, const std::string& id, double seconds) {
   return 0;
 }
 
+int ClaimCrashes(dds::Participant& p, const std::string& sweep_id, std::uint64_t jobs, const std::string& ids) {
+  auto* requests = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
+  if (!WaitMatched(requests)) {
+    std::printf("claim: no coordinator matched\n");
+    return 1;
+  }
+  std::vector<std::string> names;
+  for (std::size_t at = 0; at <= ids.size();) {
+    const std::size_t comma = std::min(ids.find(',', at), ids.size());
+    names.push_back(ids.substr(at, comma - at));
+    at = comma + 1;
+  }
+  // Repeated as a restarted worker repeats its report (each counts once): 15 rounds, 3 s.
+  constexpr int kRounds = 15;
+  for (int round = 0; round < kRounds; ++round) {
+    for (const std::string& name : names) {
+      protocol::WorkRequest request;
+      request.worker = {name, "claimer", "claimer", 1};
+      for (std::uint64_t job = 0; job < jobs; ++job) request.crashed.push_back({sweep_id, job, 0});
+      msg::WorkRequest out;
+      wire::Encode(request, out);
+      requests->write(&out);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  requests->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  std::printf("claim: %zu made-up ids claimed crashes of %llu jobs\n", names.size(), static_cast<unsigned long long>(jobs));
+  return 0;
+}
+
 }  // namespace hopsweep::inject

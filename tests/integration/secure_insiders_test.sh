@@ -12,17 +12,9 @@
 # quarantine nothing anyway (no failure is counted from a worker leaving: scheduler_test.cc).
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/secure_lib.sh"
-ca="$WORK/ca"
-"$HOPSWEEP" certs init "$ca" >/dev/null
-issue "$ca" coordinator coord
-issue "$ca" worker worker-b
-issue "$ca" worker worker-m
-issue "$ca" client alice
-as() { local who=$1; shift; HOPSWEEP_IDENTITY="$ca/$who" "$@"; }
-cp "$HOPSWEEP_SOURCE_DIR/tests/integration/poison-sweep.toml" "$WORK/spec.toml"
+insiders_domain
 # The hoarder's sweep: other stiffnesses, so none of its points is linked from the first sweep.
 sed 's/^k = .*/k = [9500.0, 10500.0]/; s/^name = .*/name = "hoard-test"/' "$WORK/spec.toml" >"$WORK/hoard.toml"
-total=4040
 
 # attack DB: a sweep submitted with no worker yet, the forger listening, then the honest worker.
 attack() {

@@ -5,6 +5,22 @@
 # issue CA_DIR ROLE NAME: a real identity, CA_DIR/NAME.
 issue() { "$HOPSWEEP" certs issue "$1" --role "$2" --name "$3" >/dev/null; }
 
+# insiders_domain: the insider tests' domain, a CA in $WORK/ca (sets ca) with a coordinator
+# (coord), an honest worker (worker-b), the insider (worker-m) and a client (alice); their sweep
+# is poison-sweep.toml's 4040 points in $WORK/spec.toml (sets total). `as NAME CMD...` runs CMD
+# with NAME's identity.
+insiders_domain() {
+  ca="$WORK/ca"
+  "$HOPSWEEP" certs init "$ca" >/dev/null
+  issue "$ca" coordinator coord
+  issue "$ca" worker worker-b
+  issue "$ca" worker worker-m
+  issue "$ca" client alice
+  cp "$HOPSWEEP_SOURCE_DIR/tests/integration/poison-sweep.toml" "$WORK/spec.toml"
+  total=4040
+}
+as() { local who=$1; shift; HOPSWEEP_IDENTITY="$ca/$who" "$@"; }
+
 # allow_all_xml SUBJECT: permissions that let SUBJECT publish and read every topic in every
 # partition: the DDS layer's role checks switched off.
 allow_all_xml() {
