@@ -28,6 +28,10 @@ packages=(
   # workers started by Slurm (deploy/slurm/) and the one-node Slurm cluster of
   # tests/integration/slurm_test.sh; munge authenticates its daemons
   slurm-wlm munge
+  # the image built and the fleet run in containers (tests/integration/container_test.sh):
+  # podman with the runc runtime (crun fails on a hybrid cgroup hierarchy), catatonit for pods,
+  # mmdebstrap for a base image made from Debian's packages where no registry is reachable
+  podman runc catatonit mmdebstrap
   # render-check of deploy/k8s/ (tests/deploy/k8s_check.py parses every manifest)
   python3-yaml
   # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'

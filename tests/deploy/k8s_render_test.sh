@@ -3,11 +3,11 @@
 #  1. Both kustomizations render (`kubectl kustomize` where kubectl exists, else the subset of
 #     kustomize in k8s_check.py) and k8s_check.py finds every reference resolved; three
 #     deliberate breakages are each caught, so the check can fail.
-#  2. The image's layout: `cmake --install` of this build plus the Containerfile's extra file,
+#  2. The image's layout: `cmake --install` of this build completed by stage-tree.sh,
 #     from which the installed render-udp-profile.sh renders a profile that parses, with UDPv4
 #     as its only transport and discovery through the server.
 #  3. The runtime stage's packages: runtime-packages.sh lists the Debian packages of the
-#     programs' shared libraries, and apt knows each of them and the Containerfile's extras.
+#     programs' shared libraries, stage-tree.sh adds the extras, and apt knows each of them.
 set -euo pipefail
 BUILD=$(cd "${1:?usage: k8s_render_test.sh BUILD_DIR}" && pwd)
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
@@ -51,7 +51,7 @@ pass "k8s_check catches an undefined \$(VAR), a container without the DDS profil
 # 2. The image's file layout, installed from this build as the Containerfile's build stage does.
 prefix="$WORK/opt/hopsweep"
 cmake --install "$BUILD" --prefix "$prefix" >/dev/null || fail "cmake --install failed"
-install -D -m 755 "$SRC/deploy/k8s/render-udp-profile.sh" "$prefix/share/hopsweep/k8s/render-udp-profile.sh"
+bash "$SRC/deploy/container/stage-tree.sh" "$prefix" || fail "stage-tree.sh failed"
 for f in bin/hopsweep bin/hopsweep-coordinator bin/hopsweep-worker libexec/hopsweep/hopsweep-sweeps \
          libexec/hopsweep/hopsweep-analysis libexec/hopsweep/hopsweep-serve lib/hopsweep/libhopsweep_sqlite.so \
          share/hopsweep/dds/hopsweep-local.xml \
@@ -76,22 +76,20 @@ EOF
 pass "installed layout complete; the pod profile renders (UDPv4 only, builtin SHM off, discovery-server client)"
 
 # 3. The runtime stage's packages.
-bash "$SRC/deploy/container/runtime-packages.sh" "$prefix"/bin/* "$prefix"/libexec/hopsweep/* "$prefix"/lib/hopsweep/* \
-  >"$WORK/packages.txt" ||
-  fail "runtime-packages.sh failed"
-extras=$(sed -n 's/^ *fastdds-tools plplot-driver-cairo sqlite3 *\\$/fastdds-tools plplot-driver-cairo sqlite3/p' \
-           "$SRC/deploy/container/Containerfile")
-[ -n "$extras" ] || fail "the Containerfile's extra packages line changed: update this test"
+# stage-tree.sh wrote the list: the libraries' packages (runtime-packages.sh) and the extras.
+cp "$prefix/share/hopsweep/container/runtime-packages.txt" "$WORK/packages.txt"
+extras="fastdds-tools plplot-driver-cairo sqlite3"
+for p in $extras; do grep -qx "$p" "$WORK/packages.txt" || fail "the runtime packages lack $p"; done
 # One apt-cache call (~1 s each); name the unknown package only when there is one.
-if ! apt-cache show --no-all-versions $(cat "$WORK/packages.txt") $extras >/dev/null 2>&1; then
-  for p in $(cat "$WORK/packages.txt") $extras; do
+if ! apt-cache show --no-all-versions $(cat "$WORK/packages.txt") >/dev/null 2>&1; then
+  for p in $(cat "$WORK/packages.txt"); do
     apt-cache show --no-all-versions "$p" >/dev/null 2>&1 || fail "apt does not know package $p"
   done
 fi
 grep -qx libfastrtps2.9 "$WORK/packages.txt" || fail "runtime packages lack Fast DDS: $(tr '\n' ' ' <"$WORK/packages.txt")"
 # The front end's programs in libexec load what bin/ does not (PLplot for plots and reports).
 grep -q '^libplplot' "$WORK/packages.txt" || fail "runtime packages lack PLplot: $(tr '\n' ' ' <"$WORK/packages.txt")"
-pass "runtime stage: $(wc -l <"$WORK/packages.txt") library packages from ldd + $extras, all known to apt"
+pass "runtime stage: $(wc -l <"$WORK/packages.txt") packages (libraries from ldd, and $extras), all known to apt"
 for src in $(awk '$1 == "COPY" && $2 !~ /^--from/ {print $2}' "$SRC/deploy/container/Containerfile"); do
   [ -e "$SRC/$src" ] || fail "the Containerfile copies $src, which does not exist"
 done
