@@ -77,6 +77,17 @@ endif()
 # own network namespace: the daemons bind to 127.0.0.1 only, and every hopsweep process keeps
 # to the loopback-only profile on a DDS domain of this test (and domain + 1 for its fault-free
 # run). Where Slurm cannot run it fails, with the reason (never a silent skip).
+# The fleet in containers (podman), each in a network namespace the test makes; the DDS
+# traffic never leaves them (domain 0 of the discovery-server phase exists only there). It runs
+# in the machine's own namespace so that, on a cold cache, mmdebstrap can fetch the base image's
+# Debian packages (/var/cache/hopsweep/container afterwards); podman gets no network of its own.
+# Exit 77: podman absent. 600 s: about 2 min when the base is cached, plus a cold mmdebstrap.
+add_test(NAME integration.container
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(integration.container PROPERTIES
+  ENVIRONMENT "${HOPSWEEP_IT_ENV};HOPSWEEP_DOMAIN=${HOPSWEEP_DOMAIN_container}" TIMEOUT 600
+  SKIP_RETURN_CODE 77 LABELS "integration;containers")
+
 add_test(NAME integration.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(integration.slurm PROPERTIES
