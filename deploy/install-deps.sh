@@ -32,6 +32,8 @@ packages=(
   # podman with the runc runtime (crun fails on a hybrid cgroup hierarchy), catatonit for pods,
   # mmdebstrap for a base image made from Debian's packages where no registry is reachable
   podman runc catatonit mmdebstrap
+  # deploy/compose.yaml rendered by tests/deploy/compose_render_test.sh (`docker-compose config`)
+  docker-compose
   # render-check of deploy/k8s/ (tests/deploy/k8s_check.py parses every manifest)
   python3-yaml
   # DDS-Security: OpenSSL's library for `hopsweep certs`, its command line for the tests'

@@ -8,7 +8,8 @@
 # network). The coordinator keeps its database on a podman volume. Three workers start; one is
 # killed mid-sweep and two more join; the coordinator is killed and started again on the same
 # volume; every point must be stored exactly once, and every worker that ran must have stored
-# some (the two that joined, together). Every container, volume and image it made is removed by name at the end.
+# some (the two that joined, together). Every container, volume, image and namespace it made is
+# removed by name at the end, also on failure.
 # Exit 77 (skipped) only when podman is absent.
 set -euo pipefail
 BUILD=$(cd "${1:?usage: container_test.sh BUILD_DIR}" && pwd)
@@ -32,6 +33,7 @@ run_opts=(--ulimit nofile=16384:16384 --ulimit nproc=16384:16384)
 save_and_remove() {
   local c
   for c in "$@"; do
+    pm container exists "$c" || continue  # the client removed itself; its output went to ours
     pm logs "$c" >"$WORK/$c.log" 2>&1 || true
     pm rm -f -t 0 "$c" >/dev/null 2>&1 || true
   done
