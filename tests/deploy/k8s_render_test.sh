@@ -1,5 +1,6 @@
 # k8s_render_test.sh BUILD_DIR: what can be checked of deploy/k8s and deploy/container without a
-# cluster or a container engine (neither runs on this machine).
+# cluster or a container engine (no cluster runs here; the image itself is built and run by
+# tests/integration/container_test.sh).
 #  1. Both kustomizations render (`kubectl kustomize` where kubectl exists, else the subset of
 #     kustomize in k8s_check.py) and k8s_check.py finds every reference resolved; three
 #     deliberate breakages are each caught, so the check can fail.
