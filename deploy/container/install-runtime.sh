@@ -15,6 +15,7 @@ if [ -n "$missing" ]; then
   apt-get update -qq
   # shellcheck disable=SC2086  # one package per word
   apt-get install -y -qq --no-install-recommends $missing
+  apt-get clean  # the downloaded .deb files: not needed once installed
   rm -rf /var/lib/apt/lists/*
 fi
 useradd --uid 10001 --no-create-home --home-dir /nonexistent --shell /usr/sbin/nologin hopsweep
