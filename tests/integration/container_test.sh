@@ -74,10 +74,11 @@ base=$(bash "$HOPSWEEP_SOURCE_DIR/deploy/container/build-local.sh" "$BUILD" "$im
 size=$(pm image inspect --format '{{.Size}}' "$image")
 pass "image $image built on $base in $((SECONDS - started)) s, $((size / 1000000)) MB"
 
-# A 60,600-point SLIP sweep: several seconds of work on two cores, so that the faults below land
-# mid-sweep (each is checked to have done so).
-sed 's/^m = .*/m = { linspace = [8.0, 12.0, 15] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
-total=60600
+# A 101,000-point SLIP sweep: about ten seconds of work on two cores, so that the faults below
+# land mid-sweep (each is checked to have done so; with 60,600 points the newcomers once came
+# within 2,020 points of the end before they were held).
+sed 's/^m = .*/m = { linspace = [8.0, 12.0, 25] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+total=101000
 chmod 644 "$WORK/spec.toml"
 chmod 755 "$WORK"  # the containers' uid 10001 reads the profiles and the spec mounted from here
 
@@ -88,7 +89,11 @@ db=/var/lib/hopsweep/hopsweep.db
 export HOPSWEEP_SQLITE_EXTENSION=/usr/local/lib/hopsweep/libhopsweep_sqlite.so
 sqlite3() { pm exec "$COORDINATOR" sqlite3 "$@"; }
 stored_by() { [ "$(points_from "$db" "$1" "$2")" -gt 0 ]; }
-newcomers_stored() { [ $(($(points_from "$db" "$1" "w4-$2") + $(points_from "$db" "$1" "w5-$2"))) -gt 0 ]; }
+# One query (each is a `podman exec`, ~0.3 s): the newcomers are stopped as soon as they stored.
+newcomers_stored() {
+  [ "$(sql "$db" "SELECT count(*) FROM blocks b JOIN provenance w ON w.id = b.provenance
+                   WHERE b.sweep_id = '$1' AND w.worker_id IN ('w4-$2', 'w5-$2')" 2>/dev/null || echo 0)" -gt 0 ]
+}
 
 # opts_for MODE NAME HOST: into the array OPTS, podman's options for container NAME on host HOST:
 # MODE's profile for that host, MODE's domain, and (secured) its identity $WORK/MODE/ca/NAME,
