@@ -75,8 +75,8 @@ size=$(pm image inspect --format '{{.Size}}' "$image")
 pass "image $image built on $base in $((SECONDS - started)) s, $((size / 1000000)) MB"
 
 # A 101,000-point SLIP sweep: about ten seconds of work on two cores, so that the faults below
-# land mid-sweep (each is checked to have done so; with 60,600 points the newcomers once came
-# within 2,020 points of the end before they were held).
+# land mid-sweep (each is checked to have done so), with room for the newcomers' first results
+# (one poll, ~0.3 s, is ~10k points of two workers) before they are held.
 sed 's/^m = .*/m = { linspace = [8.0, 12.0, 25] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
 total=101000
 chmod 644 "$WORK/spec.toml"
