@@ -639,6 +639,35 @@ TEST_F(SchedulerTest, TheSameBatchTwiceIsRecordedOnceAndCountedAsDuplicates) {
   EXPECT_EQ(scheduler_->counters().malformed, 0u);
 }
 
+// A worker writes a batch again when it is not acknowledged in time or a coordinator matches it
+// anew: found stored as it is, from that worker, the copy was computed once and is counted apart
+// from duplicates. The same points from another worker (a re-issued job) were computed twice.
+TEST_F(SchedulerTest, ABatchWrittenAgainIsCountedAsRewrittenAndAnotherWorkersCopyAsDuplicates) {
+  const std::string id = SubmitOk(SpecText("rewrite"), 0.0);
+  FakeWorker w("w1", transport_), other("w2", transport_);
+  const std::vector<Assignment> got = w.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  protocol::ResultBatch batch = Answer(got[0]);
+  scheduler_->OnResults(batch, 0.1);
+  ASSERT_EQ(store_->Counts(id).done, kJobSize);
+
+  batch.rewritten = true;
+  scheduler_->OnResults(batch, 0.2);
+  EXPECT_EQ(scheduler_->counters().rewritten, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, 0u);
+  EXPECT_EQ(ProgressOf(id)->duplicates, 0u);
+
+  // The same job's points computed by another worker (it held an earlier attempt elsewhere:
+  // here, simply the same values under its name), written again: not this worker's stored block.
+  protocol::ResultBatch copy = batch;
+  copy.worker.id = other.id();
+  scheduler_->OnResults(copy, 0.3);
+  EXPECT_EQ(scheduler_->counters().rewritten, kJobSize);
+  EXPECT_EQ(scheduler_->counters().duplicates, kJobSize);
+  EXPECT_EQ(ProgressOf(id)->duplicates, kJobSize);
+  EXPECT_EQ(store_->Counts(id).done, kJobSize);
+}
+
 // 6. ------------------------------------------------------------------------------------------
 
 TEST_F(SchedulerTest, JobsOfALostWorkerAreReissuedAndItsLateResultsAreDuplicates) {
@@ -898,6 +927,32 @@ TEST_F(SchedulerTest, AJobReportedCrashedByMaxFailuresWorkersIsQuarantinedAndThe
   EXPECT_EQ(p->state, protocol::SweepState::kIncomplete);
   EXPECT_EQ(p->quarantined_jobs, 1u);
   EXPECT_EQ(p->message, message);
+}
+
+// One identity naming many attempts of a job it crashed on: only an attempt this coordinator gave
+// it counts as its own; any other claim (here an attempt never given, and after a restart any
+// attempt at all) counts once per worker and job. Alone it cannot reach the quarantine.
+TEST_F(SchedulerTest, OneWorkerNamingManyAttemptsOfACrashCountsOnlyTheAttemptsItWasGivenPlusOneClaim) {
+  const std::string id = SubmitOk(SpecText("one-liar"), 0.0);
+  FakeWorker insider("insider", transport_);
+  const std::vector<Assignment> got = insider.Ask(*scheduler_, 1, 0.0);
+  ASSERT_EQ(got.size(), 1u);
+  const std::uint64_t job = got[0].job;
+  scheduler_->OnWorkerLost(insider.id(), 0.1);
+  FakeWorker restarted(insider.id(), transport_);
+  std::vector<protocol::JobRef> claims;
+  for (std::uint32_t attempt = got[0].attempt; attempt < got[0].attempt + 10; ++attempt) claims.push_back({id, job, attempt});
+  restarted.Tell(*scheduler_, {}, claims, 0.2);
+  EXPECT_EQ(scheduler_->counters().crash_reports, 2u) << "the attempt it was given, and one unchecked claim";
+  EXPECT_TRUE(store_->Quarantined(id).empty());
+
+  // After a restart nothing of the job's history is known: every claim is unchecked.
+  Restart();
+  scheduler_->Resume(10.0);
+  FakeWorker after(insider.id(), transport_);
+  after.Tell(*scheduler_, {}, claims, 10.1);
+  EXPECT_EQ(scheduler_->counters().crash_reports, 1u) << "ten attempts named after a restart count once";
+  EXPECT_TRUE(store_->Quarantined(id).empty());
 }
 
 // Made-up worker ids that name every job of a sweep as held and then leave, round after round:
