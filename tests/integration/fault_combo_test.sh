@@ -15,10 +15,10 @@
 # Asserted: the sweep ends done with 0 points lost and 0 stored twice (every point exactly once,
 # nothing quarantined); waste <= 5 % of the fault-free run's worker CPU time (a killed worker
 # costs its job in flight, a killed coordinator its open commit group, a pause nothing); each
-# restarted coordinator stores its first batch within 5 s: the issue's 2 s is a target, printed
-# here and measured on a quiet machine, not a timing assertion that another test on the other core
-# can fail (it took 2.9 s once beside a parallel test). The machine's load changes the CPU
-# time a point takes between the two runs: that noise is inside the 5 %. (The poison-job
+# restarted coordinator stores its first batch within 2 s with the workers running (the issue's
+# bound; 0.37-1.11 s in ten runs at load 4-10, docs/benchmarks.md, and the test runs alone in
+# ctest). The machine's load changes the CPU time a point takes between the two runs: that noise
+# is inside the 5 %. (The poison-job
 # counterpart that is quarantined is tests/integration/poison_job_test.sh.)
 source "$(dirname "$0")/lib.sh"
 export TMPDIR="$WORK"  # the workers' crash journals: this test's alone
@@ -135,10 +135,6 @@ echo "since the last restart: $(echo "$status" | python3 -c 'import json,sys; s=
 [ "$(echo "$waste <= $max_waste_percent" | bc)" = 1 ] || fail "waste $waste % of the fault-free worker CPU, above $max_waste_percent %"
 pass "waste $waste % of the fault-free run's worker CPU (<= $max_waste_percent %)"
 for ms in "${FIRST_BATCH_MS[@]}"; do
-  [ "$ms" -le 5000 ] || fail "a restarted coordinator took $ms ms to store its first batch (> 5 s)"
+  [ "$ms" -le 2000 ] || fail "a restarted coordinator took $ms ms to store its first batch (> 2 s)"
 done
-within=0
-for ms in "${FIRST_BATCH_MS[@]}"; do
-  if [ "$ms" -le 2000 ]; then within=$((within + 1)); fi
-done
-pass "each restarted coordinator stored its first batch within 5 s (${FIRST_BATCH_MS[*]} ms; $within of ${#FIRST_BATCH_MS[@]} within the 2 s target)"
+pass "each restarted coordinator stored its first batch within 2 s (${FIRST_BATCH_MS[*]} ms)"
