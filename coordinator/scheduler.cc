@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string_view>
 
 #include "coordinator/scheduler_internal.h"
 #include "core/spec/spec_error.h"
@@ -20,6 +21,11 @@ std::string NewSweepId(const std::string& name) {
   for (char c : name) clean += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '-';
   return clean + "-" + suffix;
 }
+
+// Who stands behind a worker id: the part before its first '/'. On a secured domain that is the
+// certificate's name (several processes of one identity run as NAME/SUFFIX, docs/security.md);
+// elsewhere ids are whatever their writers chose, and this only groups more of them.
+std::string_view IdentityOf(std::string_view worker_id) { return worker_id.substr(0, worker_id.find('/')); }
 
 // Whether a worker's request names the job of this assignment (the same attempt) as held.
 bool Names(const std::vector<protocol::JobRef>& named, const protocol::Assignment& a) {
@@ -606,8 +612,8 @@ void Scheduler::TakeCrashReports(Worker& worker, const std::vector<protocol::Job
   // the report for a while, so each (worker, attempt) counts once. Only a worker that held an
   // attempt of the job may report against it, and only an attempt this coordinator gave it counts
   // as itself: a claim it cannot check (an attempt from before its restart, or one it gave
-  // someone else or no one) counts once per worker and job whatever attempt it names, so one
-  // identity cannot quarantine a job alone by naming many attempts.
+  // someone else or no one) counts once per identity and job, whatever attempt and whichever of
+  // the identity's worker ids it names, so one identity cannot quarantine a job alone.
   constexpr std::size_t kRemembered = 4096;
   constexpr std::uint32_t kUncheckedAttempt = UINT32_MAX;
   for (const protocol::JobRef& ref : crashed) {
@@ -615,7 +621,8 @@ void Scheduler::TakeCrashReports(Worker& worker, const std::vector<protocol::Job
     if (!sweep || ref.job >= sweep->job_count) continue;
     const bool given = GaveAttempt(*sweep, ref.job, worker.info.id, ref.attempt);
     if (!given && !HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) continue;
-    auto key = std::make_tuple(worker.info.id, ref.sweep_id, ref.job, given ? ref.attempt : kUncheckedAttempt);
+    auto key = std::make_tuple(given ? worker.info.id : std::string(IdentityOf(worker.info.id)), ref.sweep_id, ref.job,
+                               given ? ref.attempt : kUncheckedAttempt);
     if (!crash_seen_.insert(key).second) continue;
     crash_order_.push_back(std::move(key));
     if (crash_order_.size() > kRemembered) {

@@ -931,7 +931,8 @@ TEST_F(SchedulerTest, AJobReportedCrashedByMaxFailuresWorkersIsQuarantinedAndThe
 
 // One identity naming many attempts of a job it crashed on: only an attempt this coordinator gave
 // it counts as its own; any other claim (here an attempt never given, and after a restart any
-// attempt at all) counts once per worker and job. Alone it cannot reach the quarantine.
+// attempt at all, under any of its worker ids) counts once per identity and job. Alone it cannot
+// reach the quarantine.
 TEST_F(SchedulerTest, OneWorkerNamingManyAttemptsOfACrashCountsOnlyTheAttemptsItWasGivenPlusOneClaim) {
   const std::string id = SubmitOk(SpecText("one-liar"), 0.0);
   FakeWorker insider("insider", transport_);
@@ -952,6 +953,12 @@ TEST_F(SchedulerTest, OneWorkerNamingManyAttemptsOfACrashCountsOnlyTheAttemptsIt
   FakeWorker after(insider.id(), transport_);
   after.Tell(*scheduler_, {}, claims, 10.1);
   EXPECT_EQ(scheduler_->counters().crash_reports, 1u) << "ten attempts named after a restart count once";
+  // The same identity's other worker ids (NAME/SUFFIX: several processes of one certificate).
+  for (const std::string suffix : {"/a", "/b", "/c"}) {
+    FakeWorker alias(insider.id() + suffix, transport_);
+    alias.Tell(*scheduler_, {}, claims, 10.2);
+  }
+  EXPECT_EQ(scheduler_->counters().crash_reports, 1u) << "one identity's several worker ids count once";
   EXPECT_TRUE(store_->Quarantined(id).empty());
 }
 

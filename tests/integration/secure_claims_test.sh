@@ -2,12 +2,14 @@
 # legitimate worker identity (worker-m) sends work requests under made-up ids fake-1..3, each
 # reporting that it crashed computing every job of a sweep, right after the coordinator restarted
 # (a resumed sweep's earlier holders are unknown, so a claim to have held a job is believed, and
-# each worker's unchecked claim counts once per job: docs/architecture.md, "Failures and
+# an unchecked claim counts once per identity and job: docs/architecture.md, "Failures and
 # quarantine"). Three made-up ids are three pieces of evidence against every job. The real
-# coordinator refuses every request whose worker id is not its sender's certificate name and
-# counts them: nothing is quarantined, and the honest worker completes the sweep. The
-# counterpart: a coordinator built without that check (tests/integration/unchecked_coordinator.cc)
-# quarantines every job, and the sweep ends incomplete with no point computed.
+# coordinator refuses every request whose worker id is not its sender's certificate name (or
+# NAME/SUFFIX) and counts them; the same claims under worker-m/a..c, ids worker-m may use, count
+# once per job, as one identity's. Nothing is quarantined, and the honest worker completes the
+# sweep. The counterpart: a coordinator built without the id check
+# (tests/integration/unchecked_coordinator.cc) quarantines every job, and the sweep ends
+# incomplete with no point computed.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/secure_lib.sh"
 insiders_domain
@@ -30,7 +32,8 @@ claims() {
   jobs=$(sql "$db" "SELECT (total + job_size - 1) / job_size FROM sweeps WHERE id = '$id'")
   kill -9 "$COORD"; wait "$COORD" 2>/dev/null || true
   coordinator "$kind" "$db"
-  as worker-m "$HOPSWEEP_INJECT" claim-crashes "$id" "$jobs" fake-1,fake-2,fake-3 >>"$WORK/claim.log" 2>&1 ||
+  as worker-m "$HOPSWEEP_INJECT" claim-crashes "$id" "$jobs" fake-1,fake-2,fake-3,worker-m/a,worker-m/b,worker-m/c \
+    >>"$WORK/claim.log" 2>&1 ||
     fail "the claimer failed: $(cat "$WORK/claim.log")"
   sleep 1  # the last reports through the coordinator's loop
   quarantined=$(sql "$db" "SELECT count(*) FROM quarantine WHERE sweep_id = '$id'")
@@ -38,17 +41,18 @@ claims() {
 
 db="$WORK/results.db"
 claims real "$db"
-grep -q "claim: 3 made-up ids claimed crashes of $jobs jobs" "$WORK/claim.log" || fail "no claim was sent: $(cat "$WORK/claim.log")"
+grep -q "claim: 6 made-up ids claimed crashes of $jobs jobs" "$WORK/claim.log" || fail "no claim was sent: $(cat "$WORK/claim.log")"
 status=$(as alice "$HOPSWEEP" status --json --timeout 20) || fail "status"
 foreign=$(echo "$status" | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["refused_messages"]["foreign_worker_ids"])')
 reports=$(status_counter "$status" crash_reports)
 echo "real coordinator: $foreign requests under made-up ids refused, $reports crash reports counted, $quarantined of $jobs jobs quarantined"
 [ "$foreign" -gt 0 ] || fail "no request under a made-up id was refused"
-[ "$reports" = 0 ] && [ "$quarantined" = 0 ] || fail "claims under made-up ids counted: $reports reports, $quarantined jobs quarantined"
+[ "$reports" = "$jobs" ] && [ "$quarantined" = 0 ] ||
+  fail "expected one report per job (worker-m's, under its three ids) and none quarantined: $reports reports, $quarantined jobs quarantined"
 start_worker worker-b --identity "$ca/worker-b"
 wait_until 90 is_done "$db" "$id"
 check_exactly_once "$db" "$id" "$total"
-pass "crash claims under made-up ids refused ($foreign requests); nothing quarantined; the honest worker completed the sweep"
+pass "crash claims under made-up ids refused ($foreign requests), worker-m's three ids counted once per job; nothing quarantined; the honest worker completed the sweep"
 kill -TERM "$WORKER_PID" "$COORD"; wait "$WORKER_PID" "$COORD" 2>/dev/null || true
 
 # The counterpart: no check of the declared worker id against the sender's certificate.
