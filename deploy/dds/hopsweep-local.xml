@@ -85,6 +85,11 @@
         <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration><announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period></liveliness>
       </qos>
+      <!-- A worker's compute thread waits for the coordinator's acknowledgement of each batch (it
+           writes again what is not acknowledged), and a reader acknowledges on the writer's
+           heartbeat: at the default 3 s period every small job cost 3 s (docs/benchmarks.md,
+           "Result heartbeats"). Heartbeats go out only while a batch is unacknowledged. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="hopsweep_results">
