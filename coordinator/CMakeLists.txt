@@ -9,6 +9,7 @@ add_library(hopsweep_coordinator
   quotas.cc
   scheduler.cc
   scheduler_results.cc
+  scheduler_verify.cc
 )
 target_include_directories(hopsweep_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_coordinator

@@ -308,6 +308,11 @@ void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::Cont
       {"earlier_holder_batches", status.counters.earlier_holder},
       {"dropped_jobs", status.counters.dropped},
       {"crash_reports", status.counters.crash_reports},
+      // [verify]: jobs whose second copy matched, jobs whose copies differed (discarded and
+      // computed by a third worker: the verifications table names both), samples of second copies.
+      {"verified_jobs", status.counters.verified},
+      {"verify_mismatches", status.counters.verify_mismatches},
+      {"verify_samples", status.counters.verify_samples},
       {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
                             {"controls", refused.controls}, {"foreign_worker_ids", refused.foreign_worker_ids}}},
       {"unauthenticated_participants", refused.unauthenticated_participants},

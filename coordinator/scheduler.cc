@@ -101,6 +101,7 @@ void Scheduler::AddSweep(const store::SweepRow& row, spec::SweepSpec spec, doubl
   round_robin_.push_back(row.id);
   Sweep& ref = *sweep;
   sweeps_[row.id] = std::move(sweep);
+  ResumeChecks(ref);
   MaybeFinish(ref);
 }
 
@@ -202,6 +203,7 @@ bool Scheduler::Cancel(const std::string& sweep_id, const Requester& requester, 
   }
   sweep->running.clear();
   sweep->coverage.clear();
+  sweep->checks.clear();
   sweep->unfinished = 0;
   for (auto& [id, worker] : workers_) {
     for (auto it = worker->holding.begin(); it != worker->holding.end();) {
@@ -469,19 +471,28 @@ bool Scheduler::PrepareJob(Sweep& sweep, std::uint64_t j, protocol::Assignment& 
   return true;
 }
 
-std::optional<std::uint64_t> Scheduler::NextPending(Sweep& sweep, double now) {
+std::optional<std::uint64_t> Scheduler::NextPending(Sweep& sweep, const std::string& worker, double now) {
   // Handed back and failed jobs first; then orphans whose grace is over, fresh jobs, and the
-  // orphans still in their grace only when nothing else is left.
-  while (!sweep.retry.empty()) {
-    const std::uint64_t j = sweep.retry.front();
-    sweep.retry.pop_front();
-    if (sweep.jobs[j].status == JobStatus::kPending) return j;
+  // orphans still in their grace only when nothing else is left. A job whose verified copies
+  // disagreed goes to neither of their workers (it waits in the retry line for another).
+  for (auto it = sweep.retry.begin(); it != sweep.retry.end();) {
+    const std::uint64_t j = *it;
+    if (sweep.jobs[j].status != JobStatus::kPending) {
+      it = sweep.retry.erase(it);
+    } else if (Excluded(sweep, j, worker)) {
+      ++it;
+    } else {
+      sweep.retry.erase(it);
+      return j;
+    }
   }
   auto next_orphan = [&](bool any) -> std::optional<std::uint64_t> {
     while (!sweep.orphans.empty() && (any || sweep.orphans.front().second + options_.orphan_grace_s <= now)) {
       const std::uint64_t j = sweep.orphans.front().first;
       sweep.orphans.pop_front();
-      if (sweep.jobs[j].status == JobStatus::kPending) return j;
+      if (sweep.jobs[j].status != JobStatus::kPending) continue;
+      if (!Excluded(sweep, j, worker)) return j;
+      sweep.retry.push_back(j);
     }
     return std::nullopt;
   };
@@ -509,13 +520,14 @@ void Scheduler::Assign(Sweep& sweep, std::uint64_t j, Worker& worker, std::uint3
 void Scheduler::Dispatch(Worker& worker, double now) {
   if (now < adopt_until_) return;  // workers are still saying which jobs they hold
   while (worker.credits > 0 && !round_robin_.empty()) {
+    if (DispatchCheck(worker, now)) continue;  // [verify] second copies first: the sweep waits for them
     // Fair share: one job from each running sweep in turn.
     bool assigned = false;
     for (std::size_t tries = 0; tries < round_robin_.size() && !assigned; ++tries) {
       next_sweep_ = (next_sweep_ + 1) % round_robin_.size();
       Sweep* sweep = Find(round_robin_[next_sweep_]);
       while (sweep && !assigned) {
-        const std::optional<std::uint64_t> j = NextPending(*sweep, now);
+        const std::optional<std::uint64_t> j = NextPending(*sweep, worker.info.id, now);
         if (!j) break;
         protocol::Assignment a;
         a.worker_id = worker.info.id;
@@ -559,6 +571,7 @@ void Scheduler::CompleteJob(Sweep& sweep, std::uint64_t j, const std::string& by
   sweep.coverage.erase(j);
   sweep.holders.erase(j);
   job.status = JobStatus::kDone;
+  if (!by.empty()) MaybeStartCheck(sweep, j);  // computed here, not all linked
   MaybeFinish(sweep);
 }
 
@@ -668,6 +681,7 @@ void Scheduler::Tick(double now) {
     }
     Requeue(*sweep, d.job, now);  // the lease expired: its worker is slow, paused or cut off
   }
+  ReviewChecks(now);
   for (auto& [id, sweep] : sweeps_) sweep->last_now = now;
   for (auto& [id, worker] : workers_) Dispatch(*worker, now);
 }
@@ -677,7 +691,7 @@ void Scheduler::MaybeFinish(Sweep& sweep) {
   // late results of a quarantined job change its message, and once they fill its last missing
   // point it is done. A sweep with points missing never reads done.
   if (sweep.row.state == protocol::SweepState::kCancelled || sweep.row.state == protocol::SweepState::kHeld) return;
-  if (sweep.unfinished > 0) return;
+  if (sweep.unfinished > 0 || !sweep.checks.empty()) return;
   const bool missing = sweep.quarantined > 0;
   const protocol::SweepState state = missing ? protocol::SweepState::kIncomplete : protocol::SweepState::kDone;
   const std::string message = missing ? std::to_string(sweep.quarantined) + " job(s) quarantined after " +

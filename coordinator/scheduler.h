@@ -79,6 +79,9 @@ struct SchedulerCounters {
   std::uint64_t resent = 0;         // assignments sent again because the worker never got them
   std::uint64_t released = 0;       // queued jobs a stopping worker handed back
   std::uint64_t adopted = 0;        // jobs a worker already held after a coordinator restart
+  std::uint64_t verified = 0;       // [verify]: jobs whose second copy matched the stored one bit for bit
+  std::uint64_t verify_mismatches = 0;  // ... whose copies differed: both discarded, computed by a third worker
+  std::uint64_t verify_samples = 0;     // samples of second copies (the cost of verification)
 };
 
 // What the coordinator knows of one worker, for `status` and the dashboard.
@@ -167,7 +170,7 @@ class Scheduler {
   Sweep* FindSerial(std::uint32_t serial);
   void AddSweep(const store::SweepRow& row, spec::SweepSpec spec, double now);
   void Dispatch(Worker& worker, double now);
-  std::optional<std::uint64_t> NextPending(Sweep& sweep, double now);
+  std::optional<std::uint64_t> NextPending(Sweep& sweep, const std::string& worker, double now);
   void Assign(Sweep& sweep, std::uint64_t job, Worker& worker, std::uint32_t attempt, double now, bool send);
   // Re-sends up to `missing` of the jobs it holds here that its request does not name.
   void ResendUnreceived(Worker& worker, const std::vector<protocol::JobRef>& named, std::uint64_t missing, double now);
@@ -187,6 +190,15 @@ class Scheduler {
   void CompleteJob(Sweep& sweep, std::uint64_t job, const std::string& by = "", std::uint32_t by_attempt = 0);
   void Release(Sweep& sweep, std::uint64_t job);
   void MaybeFinish(Sweep& sweep);
+  // [verify] (scheduler_verify.cc).
+  void ResumeChecks(Sweep& sweep);
+  void MaybeStartCheck(Sweep& sweep, std::uint64_t job);
+  bool DispatchCheck(Worker& worker, double now);
+  // Whether the batch is a check copy (taken, or dropped as a stale copy of one).
+  bool TakeCheckResults(Sweep& sweep, const protocol::ResultBatch& batch, double now);
+  void FinishCheck(Sweep& sweep, std::uint64_t job, double now);
+  void ReviewChecks(double now);
+  bool Excluded(const Sweep& sweep, std::uint64_t job, const std::string& worker) const;
 
   store::ResultsStore& store_;
   JobTransport& transport_;

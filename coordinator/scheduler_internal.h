@@ -68,6 +68,22 @@ struct Scheduler::Sweep {
   std::uint32_t quarantined = 0;
   RateMeter rate;
   double last_now = 0;
+  // [verify] (scheduler_verify.cc): the chosen jobs' second copies, from completion until they
+  // are compared; the sweep is not finished while any is open.
+  struct Check {
+    std::vector<std::string> stored_by;  // whose copy is stored: the check goes to someone else
+    std::string worker;                  // computing the check copy; empty: waiting for one
+    std::uint32_t attempt = 0;
+    double deadline = 0;
+    protocol::SampleColumns copy;        // the check copy's point rows, as they arrive
+    std::vector<bool> got;               // by offset
+  };
+  std::map<std::uint64_t, Check> checks;
+  // Jobs whose copies disagreed: computed again by none of these workers, and stored unchecked
+  // (the third copy decides, as BOINC's quorum does).
+  std::unordered_map<std::uint64_t, std::vector<std::string>> excluded;
+  std::uint64_t verified = 0;    // jobs whose copies matched
+  std::uint64_t mismatches = 0;  // jobs whose copies differed
 };
 
 struct Scheduler::Worker {

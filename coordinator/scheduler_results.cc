@@ -136,6 +136,7 @@ void Scheduler::OnResults(const protocol::ResultBatch& batch, double now) {
     ++counters_.malformed;
     return;
   }
+  if (TakeCheckResults(*sweep, batch, now)) return;  // [verify]: scheduler_verify.cc
   Sweep::Job& job = sweep->jobs[batch.job];
   if (job.status == JobStatus::kDone) {
     // Every point of it is stored: a re-sent or re-issued copy changes nothing.

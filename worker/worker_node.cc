@@ -1,5 +1,6 @@
 #include "worker/worker_node.h"
 
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -308,6 +309,20 @@ void WorkerNode::ComputeLoop() {
   }
 }
 
+namespace {
+
+// The first finite non-zero output of the batch, changed by a relative 1e-9 (options.test_lie).
+void Lie(protocol::SampleColumns& samples) {
+  for (double& v : samples.values) {
+    if (std::isfinite(v) && v != 0.0) {
+      v *= 1.0 + 1e-9;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
 void WorkerNode::Compute(const HeldJob& held, model::Workspace& workspace, msg::ResultBatch& message) {
   const protocol::Assignment& a = held.assignment;
   bool stopped = false;  // the sweep ended, or the job was dropped, while it ran
@@ -324,6 +339,7 @@ void WorkerNode::Compute(const HeldJob& held, model::Workspace& workspace, msg::
   try {
     const auto spec = SpecFor(a);
     auto sink = [&](protocol::SampleColumns&& samples, std::vector<protocol::SearchOutcome>&& optima, bool last) {
+      if (options_.test_lie) Lie(samples);
       protocol::ResultBatch batch{info_,   HOPSWEEP_MODEL_VERSION, a.sweep_id,          a.job, a.attempt,
                                   a.begin, last,                   protocol::Pack(samples), std::move(optima)};
       wire::Encode(std::move(batch), message);

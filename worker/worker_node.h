@@ -45,6 +45,10 @@ struct WorkerOptions {
   // Tests only: crash (abort) on starting this job of any sweep, as a job that crashes every
   // worker would. Set by tests/integration/poison_worker.cc; hopsweep-worker has no flag for it.
   std::optional<std::uint64_t> test_crash_on_job;
+  // Tests only: lie, changing one output of each result batch by a relative 1e-9 (a plausible
+  // number no range check catches), as a worker that lies would. Set by
+  // tests/integration/poison_worker.cc --lie for verify_test.sh; hopsweep-worker has no flag for it.
+  bool test_lie = false;
 };
 
 class WorkerNode {

@@ -7,6 +7,7 @@ add_library(hopsweep_commands
   curve_command.cc
   errors_command.cc
   export_command.cc
+  invalidate_command.cc
   fit_command.cc
   optimum_command.cc
   plan_command.cc

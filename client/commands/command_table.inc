@@ -27,6 +27,7 @@ HOPSWEEP_COMMAND(list, "Every sweep with its counts", kResults, AddStoredList)
 HOPSWEEP_COMMAND(query, "A sweep's samples, filtered", kResults, AddStoredQuery)
 #endif
 HOPSWEEP_COMMAND(export, "Stream a stored sweep's samples as CSV or JSON lines, numbers exact", kResults, AddExport)
+HOPSWEEP_COMMAND(invalidate, "Exclude a worker's stored results from reuse by later sweeps", kResults, AddInvalidate)
 #if HOPSWEEP_WITH_DDS
 HOPSWEEP_COMMAND(run, "Run a sweep here: embedded coordinator + local workers, then exit", kSweeps, AddRun)
 #endif

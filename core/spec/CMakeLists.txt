@@ -7,6 +7,7 @@ add_library(hopsweep_spec
   point_cursor.cc
   point_key.cc
   sweep_spec.cc
+  verify_pick.cc
 )
 target_include_directories(hopsweep_spec PUBLIC ${PROJECT_SOURCE_DIR})
 # toml++ compiled in (header-only) rather than linked: a program that reads specs then loads no

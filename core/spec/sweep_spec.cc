@@ -225,6 +225,15 @@ void ParseSolver(const Parser& parser, const toml::table& table, model::SolverOp
   }
 }
 
+double ParseVerify(const Parser& parser, const toml::table& table) {
+  parser.RejectUnknownKeys(table, "verify.", {"fraction"});
+  const toml::node* n = table.get("fraction");
+  if (n == nullptr) return 0.0;
+  const double fraction = parser.Number(*n, "verify.fraction");
+  if (!(fraction >= 0.0 && fraction <= 1.0)) parser.Fail(*n, "verify.fraction", "out of range: 0 to 1");
+  return fraction;
+}
+
 void ParseOptimize(const Parser& parser, const toml::table& table, AdaptiveTheta0& o) {
   parser.RejectUnknownKeys(table, "optimize.", {"from", "to", "tol", "scan_step", "stable"});
   auto number = [&](const char* key, double& value) {
@@ -450,7 +459,7 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
                     std::string(e.description()));
   }
   parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
-                                      "motor", "rows", "solver", "optimize"});
+                                      "motor", "rows", "solver", "optimize", "verify"});
   SweepSpec spec;
   spec.source = source;
   spec.text = text;
@@ -482,6 +491,11 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
     const toml::table* t = n->as_table();
     if (t == nullptr) parser.Fail(*n, "solver", "expected a [solver] table");
     ParseSolver(parser, *t, spec.base.solver);
+  }
+  if (auto n = root.get("verify")) {
+    const toml::table* t = n->as_table();
+    if (t == nullptr) parser.Fail(*n, "verify", "expected a [verify] table");
+    spec.verify_fraction = ParseVerify(parser, *t);
   }
   if (spec.optimize && spec.optimize->stable && !spec.base.solver.stability) {
     parser.Fail(*root["optimize"]["stable"].node(), "optimize.stable",

@@ -58,6 +58,9 @@ struct SweepSpec {
   model::GaitParams base_gait;   // idem (theta0 in radians)
   std::vector<Axis> axes;        // only the axes with more than one value... or any given
   std::optional<AdaptiveTheta0> optimize;  // set: no theta0 axis, one point per cell
+  // [verify] fraction: the share of jobs computed a second time by another worker and compared
+  // bit for bit (0 to 1; 0, the default, verifies none). Which jobs: spec::IsVerifiedJob.
+  double verify_fraction = 0.0;
   std::uint64_t total_points = 0;
 };
 

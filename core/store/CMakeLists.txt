@@ -9,6 +9,7 @@ add_library(hopsweep_store
   schema.cc
   sqlite.cc
   sweep_json.cc
+  verification.cc
   where_filter.cc
 )
 target_include_directories(hopsweep_store PUBLIC ${PROJECT_SOURCE_DIR})

@@ -424,7 +424,11 @@ std::uint64_t ResultsStore::LinkExisting(const std::string& sweep_id, std::span<
   BlockCache cache(db_);
   std::unordered_map<std::uint64_t, std::unordered_map<std::uint64_t, std::pair<std::int64_t, std::uint32_t>>> stored;
   std::unordered_map<std::uint64_t, std::int64_t> cell_of_key;
-  Statement blocks_of = db_.Prepare("SELECT block, first, rows FROM block_cells WHERE cell = ?");
+  // A distrusted worker's blocks (hopsweep invalidate) are never reused.
+  Statement blocks_of = db_.Prepare(
+      "SELECT bc.block, bc.first, bc.rows FROM block_cells bc JOIN blocks b ON b.id = bc.block "
+      "LEFT JOIN provenance p ON p.id = b.provenance WHERE bc.cell = ? "
+      "AND coalesce(p.worker_id, '') NOT IN (SELECT worker_id FROM distrusted)");
   auto load = [&](std::uint64_t cell_key) -> std::unordered_map<std::uint64_t, std::pair<std::int64_t, std::uint32_t>>& {
     auto [it, fresh] = stored.try_emplace(cell_key);
     if (!fresh) return it->second;

@@ -130,6 +130,23 @@ struct StoredSample {
   protocol::SampleRole role = protocol::SampleRole::kGridPoint;
 };
 
+struct JobBlock {
+  std::int64_t id = 0;
+  std::string worker_id;
+  protocol::SampleColumns samples;
+};
+
+enum class VerifyOutcome : std::uint8_t { kMatch, kMismatch };
+
+struct VerificationRow {
+  std::string sweep_id;
+  std::uint64_t job = 0;
+  VerifyOutcome outcome = VerifyOutcome::kMatch;
+  std::string stored_by;   // the workers whose stored copy was compared, comma-separated
+  std::string checked_by;  // the worker that computed the check copy
+  std::uint64_t differing = 0;  // points whose values differ
+};
+
 struct QuarantinedJob {
   std::uint64_t job = 0;
   std::uint32_t crashes = 0;
@@ -208,6 +225,22 @@ class ResultsStore {
   // The job is quarantined no more (its points arrived after all, or it is retried); with no
   // job, every job of the sweep.
   void Unquarantine(const std::string& sweep_id, std::optional<std::uint64_t> job = std::nullopt);
+
+  // Verification ([verify], verification.cc). The blocks of one job, each with the worker that
+  // computed it, unpacked.
+  std::vector<JobBlock> JobBlocks(const std::string& sweep_id, std::uint64_t job);
+  // Removes the job's blocks (and its searches, and any link to those blocks): its points are
+  // missing again. Returns the points removed.
+  std::uint64_t DiscardJob(const std::string& sweep_id, std::uint64_t job, std::uint64_t begin, std::uint64_t end);
+  void RecordVerification(const VerificationRow& row);
+  std::vector<VerificationRow> Verifications(const std::string& sweep_id);
+  // The worker's results are reused by no later sweep; returns how many stored points it
+  // computed (in every sweep) and whether it was distrusted already.
+  struct DistrustOutcome {
+    std::uint64_t points = 0;
+    bool already = false;
+  };
+  DistrustOutcome DistrustWorker(const std::string& worker_id, const std::string& reason);
 
   // Every stored point of the sweep in grid order, with its cell (the same StoredCell object for
   // consecutive points of one cell), read straight from the blocks: what analysis reads. With

@@ -48,6 +48,15 @@ std::vector<std::string> CreateTables() {
       "PRIMARY KEY(sweep_id, idx)) WITHOUT ROWID",
       "CREATE TABLE IF NOT EXISTS quarantine(sweep_id TEXT, job INTEGER, crashes INTEGER, error TEXT, "
       "PRIMARY KEY(sweep_id, job))",
+      // [verify]: each verified job's outcome ('match' or 'mismatch'), who computed the stored
+      // copy (workers, comma-separated) and who the check copy; a job recomputed after a mismatch
+      // has its row kept.
+      "CREATE TABLE IF NOT EXISTS verifications(sweep_id TEXT NOT NULL, job INTEGER NOT NULL, outcome TEXT NOT NULL, "
+      "stored_by TEXT NOT NULL, checked_by TEXT NOT NULL, differing INTEGER NOT NULL, created_at REAL, "
+      "PRIMARY KEY(sweep_id, job)) WITHOUT ROWID",
+      // Workers whose results no later sweep reuses (hopsweep invalidate): their blocks stay with
+      // the sweeps that stored them but are never linked again.
+      "CREATE TABLE IF NOT EXISTS distrusted(worker_id TEXT PRIMARY KEY, reason TEXT, created_at REAL)",
   };
 }
 

@@ -36,7 +36,9 @@ spec:
         - name: worker
           image: hopsweep
           command: ["hopsweep-worker"]
-          args: ["--threads", "$(HOPSWEEP_WORKER_THREADS)"]
+          # --id: the pod's name (its hostname), kept while the pod lives, so a worker restarted in
+          # the same pod reports the job it crashed on (docs/architecture.md); no node name in it.
+          args: ["--threads", "$(HOPSWEEP_WORKER_THREADS)", "--id", "$(HOSTNAME)"]
           env:
             - name: HOPSWEEP_WORKER_THREADS  # the CPU limit, rounded up to whole cores
               valueFrom:

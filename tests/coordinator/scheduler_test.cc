@@ -25,6 +25,7 @@
 #include "core/spec/job_plan.h"
 #include "core/spec/spec_error.h"
 #include "core/spec/sweep_spec.h"
+#include "core/spec/verify_pick.h"
 #include "core/store/results_store.h"
 #include "core/model/sample_fields.h"
 
@@ -1747,6 +1748,152 @@ TEST_F(RetryTest, OnlyTheOwnerOrAnAdminMayRetryASweep) {
   EXPECT_EQ(store_->Quarantined(id).size(), 1u) << "a refused retry changes nothing";
   EXPECT_EQ(scheduler_->Retry(id, {"CN=root,OU=admin", true}, now, error), 1u) << error;
   EXPECT_EQ(StoredState(id), "running");
+}
+
+// [verify] ----------------------------------------------------------------------------------
+// A fraction of jobs computed a second time by another worker and compared bit for bit
+// (coordinator/scheduler_verify.cc).
+
+// The liar's change: half a unit on the tag, so a stored lie shows in Stored() (honest tags are
+// whole numbers, the point's idx).
+constexpr double kLie = 0.5;
+
+class VerifyTest : public SchedulerTest {
+ protected:
+  static std::string VerifiedSpec(const std::string& name, double fraction) {
+    return SpecText(name) + "[verify]\nfraction = " + std::to_string(fraction) + "\n";
+  }
+  // Asks once with room for every job and answers all it got; a liar changes one value of each
+  // batch. Returns what it got.
+  std::vector<Assignment> Round(FakeWorker& worker, double now, bool lie = false) {
+    const std::vector<Assignment> got = worker.Ask(*scheduler_, kFakeThreads + 1, now);
+    for (const Assignment& a : got) {
+      ResultBatchIn b = Answer(a);
+      if (lie) b.samples[0].values[model::SampleFieldIndex(kTagField)] += kLie;
+      scheduler_->OnResults(b, now);
+    }
+    return got;
+  }
+  // One verifications row per job, each with this outcome, these workers and this many points
+  // differing.
+  void ExpectEveryJobRecorded(const std::string& id, store::VerifyOutcome outcome, const std::string& stored_by,
+                              const std::string& checked_by, std::uint64_t differing = 0) {
+    const std::vector<store::VerificationRow> rows = store_->Verifications(id);
+    EXPECT_EQ(rows.size(), kJobs);
+    for (const store::VerificationRow& row : rows) {
+      EXPECT_EQ(row.outcome, outcome) << "job " << row.job;
+      EXPECT_EQ(row.stored_by, stored_by) << "job " << row.job;
+      EXPECT_EQ(row.checked_by, checked_by) << "job " << row.job;
+      EXPECT_EQ(row.differing, differing) << "job " << row.job;
+    }
+  }
+  // Whether every stored tag is its point's idx (no lie stored), and all kTotal are stored.
+  bool AllHonest(const std::string& id) {
+    const std::map<std::uint64_t, double> stored = Stored(id);
+    if (stored.size() != kTotal) return false;
+    return std::all_of(stored.begin(), stored.end(), [](const auto& kv) { return kv.second == static_cast<double>(kv.first); });
+  }
+};
+
+TEST(VerifyPick, TheChoiceIsFixedByTheSweepAndTheJobAndKeepsTheFraction) {
+  EXPECT_FALSE(spec::IsVerifiedJob("s-1", 3, 0.0));
+  EXPECT_TRUE(spec::IsVerifiedJob("s-1", 3, 1.0));
+  // 10^5 jobs at 1 %: the count is binomial, sigma = sqrt(n p (1-p)) ~ 31; 5 sigma either side.
+  constexpr std::uint64_t kJobsPicked = 100000;
+  std::uint64_t picked = 0, same = 0, other_sweep = 0;
+  for (std::uint64_t j = 0; j < kJobsPicked; ++j) {
+    const bool here = spec::IsVerifiedJob("paper-abc123", j, 0.01);
+    picked += here;
+    same += here == spec::IsVerifiedJob("paper-abc123", j, 0.01);
+    other_sweep += here && spec::IsVerifiedJob("paper-abc124", j, 0.01);
+  }
+  EXPECT_NEAR(static_cast<double>(picked), 1000.0, 5 * 31.5);
+  EXPECT_EQ(same, kJobsPicked) << "the same sweep and job are always chosen alike (a restart chooses the same)";
+  EXPECT_LT(other_sweep, 40u) << "another sweep's choice is independent (~10 in common expected)";
+}
+
+TEST_F(VerifyTest, ASecondCopyByAnotherWorkerIsComparedAndTheSweepWaitsForIt) {
+  const std::string id = SubmitOk(VerifiedSpec("checked", 1.0), 0.0);
+  FakeWorker w1("w1", transport_), w2("w2", transport_);
+  EXPECT_EQ(Round(w1, 0.1).size(), kJobs);
+  EXPECT_EQ(StoredState(id), "running") << "stored, not yet checked";
+  EXPECT_TRUE(Round(w1, 0.2).empty()) << "a worker never checks its own results";
+  const std::vector<Assignment> checks = Round(w2, 0.3);
+  ASSERT_EQ(checks.size(), kJobs);
+  for (const Assignment& a : checks) EXPECT_TRUE(a.offsets.empty()) << "a check computes the whole job";
+  EXPECT_EQ(scheduler_->counters().verified, kJobs);
+  EXPECT_EQ(scheduler_->counters().verify_mismatches, 0u);
+  EXPECT_EQ(scheduler_->counters().verify_samples, kTotal);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_TRUE(AllHonest(id));
+  ExpectEveryJobRecorded(id, store::VerifyOutcome::kMatch, "w1", "w2");
+}
+
+TEST_F(VerifyTest, ALieIsCaughtBothCopiesAreDiscardedAndAThirdWorkerComputesTheJob) {
+  const std::string id = SubmitOk(VerifiedSpec("lied", 1.0), 0.0);
+  FakeWorker liar("liar", transport_), w2("w2", transport_), w3("w3", transport_);
+  EXPECT_EQ(Round(liar, 0.1, /*lie=*/true).size(), kJobs);
+  EXPECT_FALSE(AllHonest(id)) << "the lie is stored until it is checked";
+  EXPECT_EQ(Round(w2, 0.2).size(), kJobs);  // the checks
+  EXPECT_EQ(scheduler_->counters().verify_mismatches, kJobs);
+  EXPECT_EQ(store_->Counts(id).done, 0u) << "the lying copies are discarded";
+  EXPECT_TRUE(Round(liar, 0.3).empty()) << "neither worker of a mismatch computes the job again";
+  EXPECT_TRUE(Round(w2, 0.4).empty());
+  EXPECT_EQ(Round(w3, 0.5).size(), kJobs);
+  EXPECT_EQ(StoredState(id), "done") << "the third copy is stored unchecked";
+  EXPECT_TRUE(AllHonest(id));
+  ExpectEveryJobRecorded(id, store::VerifyOutcome::kMismatch, "liar", "w2", /*differing=*/1);
+  // The liar's batches written again (as a worker does for 5 s) are refused, not stored.
+  const std::uint64_t refused = scheduler_->counters().not_holder;
+  ResultBatchIn again = Answer(transport_.log[0]);  // the liar's first assignment
+  again.samples[0].values[model::SampleFieldIndex(kTagField)] += kLie;
+  scheduler_->OnResults(again, 0.6);
+  EXPECT_EQ(scheduler_->counters().not_holder, refused + 1);
+  EXPECT_TRUE(AllHonest(id));
+}
+
+TEST_F(VerifyTest, WithoutVerificationTheLieIsStored) {
+  // The harm the checks above prevent: the same liar, no [verify].
+  const std::string id = SubmitOk(VerifiedSpec("unchecked", 0.0), 0.0);
+  FakeWorker liar("liar", transport_);
+  EXPECT_EQ(Round(liar, 0.1, /*lie=*/true).size(), kJobs);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_FALSE(AllHonest(id));
+  EXPECT_EQ(Stored(id).at(0), kLie);
+  EXPECT_EQ(scheduler_->counters().verify_samples, 0u);
+}
+
+TEST_F(VerifyTest, AnOpenCheckIsOpenAgainAfterARestart) {
+  const std::string id = SubmitOk(VerifiedSpec("restarted", 1.0), 0.0);
+  FakeWorker w1("w1", transport_), w2("w2", transport_);
+  EXPECT_EQ(Round(w1, 0.1).size(), kJobs);
+  Restart();
+  scheduler_->Resume(0.2);
+  EXPECT_EQ(StoredState(id), "running");
+  EXPECT_TRUE(Round(w1, 0.3).empty()) << "who stored each job is read back from the store";
+  EXPECT_EQ(Round(w2, 0.4).size(), kJobs);
+  EXPECT_EQ(StoredState(id), "done");
+  EXPECT_EQ(store_->Verifications(id).size(), kJobs);
+}
+
+TEST_F(VerifyTest, ADistrustedWorkersResultsAreNotReused) {
+  FakeWorker liar("liar", transport_), w2("w2", transport_);
+  const std::string first = SubmitOk(SpecText("first"), 0.0);
+  EXPECT_EQ(Round(liar, 0.1, /*lie=*/true).size(), kJobs);
+  const std::string linked = SubmitOk(SpecText("linked"), 0.2);
+  EXPECT_TRUE(Round(w2, 0.3).empty()) << "before: every point is reused from the liar's sweep";
+  EXPECT_EQ(scheduler_->counters().reused, kTotal);
+  const store::ResultsStore::DistrustOutcome out = store_->DistrustWorker("liar", "test");
+  EXPECT_EQ(out.points, kTotal);
+  EXPECT_FALSE(out.already);
+  EXPECT_TRUE(store_->DistrustWorker("liar", "again").already);
+  scheduler_->OnWorkerLost("liar", 0.35);  // gone: it would otherwise take the fresh sweep's jobs first
+  const std::string fresh = SubmitOk(SpecText("fresh"), 0.4);
+  EXPECT_EQ(Round(w2, 0.5).size(), kJobs) << "after: computed again";
+  EXPECT_EQ(scheduler_->counters().reused, kTotal);
+  EXPECT_TRUE(AllHonest(fresh));
+  EXPECT_FALSE(AllHonest(first)) << "a distrusted worker's points stay with the sweep that stored them";
+  (void)linked;
 }
 
 }  // namespace

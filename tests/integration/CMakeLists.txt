@@ -64,6 +64,7 @@ hopsweep_add_integration_test(fault_combo LABELS fault)  # the issue's six fault
 set_tests_properties(integration.fault_combo PROPERTIES RUN_SERIAL TRUE)
 hopsweep_add_integration_test(poison_job LABELS fault)
 hopsweep_add_integration_test(secure_insiders LABELS security)
+hopsweep_add_integration_test(verify LABELS security)  # [verify] against a lying worker; invalidate
 hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
 if(HOPSWEEP_WITH_DASHBOARD)
   hopsweep_add_integration_test(serve LABELS browser)

@@ -249,7 +249,20 @@ theta0 = { linspace = [5.0, 30.0, 100] }
 TEST(SpecRejects, UnknownTopLevelKey) {
   EXPECT_EQ(ErrorOf("name = \"t\"\ncolour = \"red\"\n[robot]\nh = 0.57\ntheta0 = 10.0\n"),
             "t.toml:2: colour = \"red\": unknown key (allowed: name, description, model, "
-            "touchdown, robot, motor, rows, solver, optimize)");
+            "touchdown, robot, motor, rows, solver, optimize, verify)");
+}
+
+TEST(SpecVerify, FractionIsReadAndDefaultsToNone) {
+  const std::string base = "name = \"t\"\n[robot]\nh = 0.57\ntheta0 = 10.0\n";
+  EXPECT_EQ(ParseSpec(base, "t.toml", {}).verify_fraction, 0.0);
+  EXPECT_EQ(ParseSpec(base + "[verify]\nfraction = 0.01\n", "t.toml", {}).verify_fraction, 0.01);
+}
+
+TEST(SpecRejects, VerifyFractionOutsideZeroToOne) {
+  const std::string base = "name = \"t\"\n[robot]\nh = 0.57\ntheta0 = 10.0\n[verify]\n";
+  EXPECT_EQ(ErrorOf(base + "fraction = 1.5\n"), "t.toml:6: verify.fraction = 1.5: out of range: 0 to 1");
+  EXPECT_EQ(ErrorOf(base + "fraction = -0.1\n"), "t.toml:6: verify.fraction = -0.1: out of range: 0 to 1");
+  EXPECT_EQ(ErrorKeyOf(base + "share = 0.1\n"), "verify.share");
 }
 
 TEST(SpecRejects, UnknownRobotKey) {
