@@ -1,5 +1,6 @@
 #include "idl/participant.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,18 @@ std::vector<std::string> PartitionNames(const eprosima::fastrtps::rtps::WriterPr
 // Fast DDS before 2.10 has no DDS-Security in its discovery server, and a secured discovery
 // client aborts on an assertion (SecurityManager::encode_rtps_message, checked here with
 // 2.9.1): refused with the way out instead (docs/deploy.md).
+// Fast DDS 2.9.1 (built with statistics, as Debian's is) fills the properties
+// fastdds.physical_data.{host,user,process} when they are present and empty, as they are in a
+// default DomainParticipantQos, and announces them in SPDP, which DDS-Security never encrypts:
+// the host name, user name and process id in clear on every secured link
+// (secure_multihost_test.sh). Removed, nothing is filled or sent; hopsweep reads no statistics.
+void DropPhysicalData(fdds::DomainParticipantQos& qos) {
+  auto& properties = qos.properties().properties();
+  properties.erase(std::remove_if(properties.begin(), properties.end(),
+                                  [](const auto& p) { return p.name().rfind("fastdds.physical_data.", 0) == 0; }),
+                   properties.end());
+}
+
 void RefuseInsecureDiscovery(const fdds::DomainParticipantQos& qos, const DdsConfig& config) {
 #if FASTRTPS_VERSION_MAJOR == 2 && FASTRTPS_VERSION_MINOR < 10
   using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
@@ -151,6 +164,7 @@ Participant::Participant(const DdsConfig& requested, const std::string& name,
                    config.profile_file);
   }
   qos.name(name);
+  DropPhysicalData(qos);
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   if (!config.identity.empty()) {

@@ -4,8 +4,10 @@
 # server has no DDS-Security: docs/deploy.md). The sweep completes, every point exactly once,
 # with results from both remote workers. Meanwhile tcpdump records the UDP traffic of host B's
 # link: the sweep's name, a random string sent in every assignment and progress message, is in
-# none of its packets. The same sweep without identities is captured too, and there the string
-# is found: the check can fail.
+# none of its packets; nor is host B's host name (a random one, in a UTS namespace of its own:
+# every work request carries it) or any client id (`client-` and 128 random bits, which the
+# client's filtered reply reader announces in discovery). The same sweep without identities is
+# captured too, and there all three are found: the check can fail.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/secure_lib.sh"
@@ -25,6 +27,8 @@ sed -e "s/^name = .*/name = \"$canary\"/" -e 's/^m = .*/m = { linspace = [8.0, 1
   "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
 total=8080
 grep -q "^name = \"$canary\"" "$WORK/spec.toml" || fail "the spec has no canary name"
+host_canary="host-$(od -An -N6 -tx1 /dev/urandom | tr -d ' \n')"
+client_ids='client-[0-9a-f]{32}'  # control_client.cc: "client-" and 32 hex digits
 
 # identity_of NAME MODE: the --identity argument of NAME in MODE (secured | plain).
 identity_of() { [ "$2" = secured ] && echo "--identity $ca/$1" || true; }
@@ -40,7 +44,8 @@ sweep() {
   ip netns exec "$A" "$HOPSWEEP_COORDINATOR" --db "$db" --dds-profile "$WORK/host1.xml" \
     $(identity_of coordinator-a "$mode") >"$WORK/coordinator-$mode.log" 2>&1 &
   procs+=($!)
-  ip netns exec "$B" "$HOPSWEEP_WORKER" --threads 1 --id worker-b --dds-profile "$WORK/host2.xml" \
+  # shellcheck disable=SC2016  # $0 and $@ are the inner shell's
+  ip netns exec "$B" unshare -u sh -c 'hostname "$0" && exec "$@"' "$host_canary" "$HOPSWEEP_WORKER" --threads 1 --id worker-b --dds-profile "$WORK/host2.xml" \
     $(identity_of worker-b "$mode") >"$WORK/worker-b-$mode.log" 2>&1 &
   procs+=($!)
   ip netns exec "$C" "$HOPSWEEP_WORKER" --threads 1 --id worker-c --dds-profile "$WORK/host3.xml" \
@@ -79,9 +84,17 @@ packets=$(tcpdump -r "$WORK/secured.pcap" -n 2>/dev/null | wc -l)
 [ "$packets" -ge 100 ] || fail "only $packets packets captured on host B's link during the secured sweep"
 found=$(grep -a -c "$canary" "$WORK/secured.pcap" || true)
 [ "$found" = 0 ] || fail "the secured capture shows the spec's name in clear ($found packets)"
-pass "$packets UDP packets on host B's link, none with the spec's name in clear"
+found=$(grep -a -c "$host_canary" "$WORK/secured.pcap" || true)
+[ "$found" = 0 ] || fail "the secured capture shows host B's host name in clear ($found packets)"
+found=$(grep -a -c -E "$client_ids" "$WORK/secured.pcap" || true)
+[ "$found" = 0 ] || fail "the secured capture shows a client id in clear ($found packets)"
+pass "$packets UDP packets on host B's link, none with the spec's name, host B's host name or a client id in clear"
 
 sweep plain
 found=$(grep -a -c "$canary" "$WORK/plain.pcap" || true)
 [ "$found" -gt 0 ] || fail "the unsecured capture does not show the spec's name: the check above proves nothing"
-pass "the same sweep unsecured ($SWEEP_ID): the spec's name is in $found packets of host B's link"
+hosts=$(grep -a -c "$host_canary" "$WORK/plain.pcap" || true)
+[ "$hosts" -gt 0 ] || fail "the unsecured capture does not show host B's host name: the check above proves nothing"
+clients=$(grep -a -c -E "$client_ids" "$WORK/plain.pcap" || true)
+[ "$clients" -gt 0 ] || fail "the unsecured capture shows no client id: the check above proves nothing"
+pass "the same sweep unsecured ($SWEEP_ID): the spec's name is in $found packets of host B's link, its host name in $hosts, a client id in $clients"
