@@ -70,6 +70,11 @@ int RunSweep(const RunCommand& c, std::ostream& out) {
   if (c.workers < 1 || c.workers > 256) {
     throw model::ValidationError("workers", c.workers, "a whole number in [1, 256]");
   }
+  // A verified job's second copy needs another worker, and a job whose copies differed a third:
+  // with fewer the sweep would never end.
+  if (sweep.verify_fraction > 0 && c.workers < 3) {
+    throw model::ValidationError("workers", c.workers, "at least 3 for a spec with [verify] (a second copy by another worker, a third after a mismatch)");
+  }
   if (c.threads_per_worker < 1 || c.threads_per_worker > 256) {
     throw model::ValidationError("threads", c.threads_per_worker, "a whole number in [1, 256]");
   }

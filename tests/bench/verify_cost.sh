@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The cost of [verify] at 1 % (issue 22 item 6): the same 202,000-point SLIP sweep (100 jobs of
-# 2,020 points) by `hopsweep run --workers 2`, without [verify] (a) and with fraction = 0.01 (b),
+# 2,020 points) by `hopsweep run --workers 3` (a verified sweep needs three: run refuses fewer), without [verify] (a) and with fraction = 0.01 (b),
 # alternating, each run starting every process afresh, in a private network namespace. Each line:
 # repetition, variant, wall s, jobs verified (the verifications rows: each a second copy of 2,020
 # samples), the load. Which jobs are verified depends on the (random) sweep id: over runs the
@@ -35,7 +35,7 @@ for ((rep = 1; rep <= reps; rep++)); do
   for v in a b; do
     rm -f "$work/$v.db"*
     start=$(date +%s.%N)
-    "$hopsweep" run "$work/$v.toml" --workers 2 --db "$work/$v.db" --domain "$domain" >/dev/null 2>"$work/$v.log"
+    "$hopsweep" run "$work/$v.toml" --workers 3 --db "$work/$v.db" --domain "$domain" >/dev/null 2>"$work/$v.log"
     end=$(date +%s.%N)
     checked=$(sqlite3 "$work/$v.db" "SELECT count(*) FROM verifications")
     echo "$rep $v $(echo "$end - $start" | bc) $checked $(cut -d' ' -f1 /proc/loadavg)"
