@@ -140,6 +140,12 @@ int RunStatus(const SweepCommand& c, std::ostream& out) {
   out << "ignored messages: " << body["ignored_messages"].dump() << "\n";
   out << "samples computed more than once: " << body.value("duplicates", 0) << " duplicates, "
       << body.value("refused_samples", 0) << " in refused batches\n";
+  // [verify]: shown once any job was checked (docs/sweep-spec.md).
+  if (body.value("verify_samples", 0) > 0) {
+    out << "verification: " << body.value("verified_jobs", 0) << " job(s) matched, " << body.value("verify_mismatches", 0)
+        << " differed (discarded, computed by a third worker), " << body.value("verify_samples", 0)
+        << " samples of second copies\n";
+  }
   return 0;
 }
 
