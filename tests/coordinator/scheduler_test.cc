@@ -1876,6 +1876,19 @@ TEST_F(VerifyTest, AnOpenCheckIsOpenAgainAfterARestart) {
   EXPECT_EQ(store_->Verifications(id).size(), kJobs);
 }
 
+TEST_F(VerifyTest, ACheckWhoseWorkerIsLostGoesToAnotherWorker) {
+  const std::string id = SubmitOk(VerifiedSpec("lost-check", 1.0), 0.0);
+  FakeWorker w1("w1", transport_), w2("w2", transport_), w3("w3", transport_);
+  EXPECT_EQ(Round(w1, 0.1).size(), kJobs);
+  EXPECT_EQ(w2.Ask(*scheduler_, kFakeThreads + 1, 0.2).size(), kJobs);  // the checks, never answered
+  EXPECT_TRUE(Round(w3, 0.3).empty()) << "every check is held";
+  scheduler_->OnWorkerLost("w2", 0.4);
+  scheduler_->Tick(0.4);
+  EXPECT_EQ(Round(w3, 0.5).size(), kJobs) << "the lost worker's checks go to another";
+  EXPECT_EQ(StoredState(id), "done");
+  ExpectEveryJobRecorded(id, store::VerifyOutcome::kMatch, "w1", "w3");
+}
+
 TEST_F(VerifyTest, ADistrustedWorkersResultsAreNotReused) {
   FakeWorker liar("liar", transport_), w2("w2", transport_);
   const std::string first = SubmitOk(SpecText("first"), 0.0);
