@@ -12,6 +12,7 @@
 #include "client/output/progress_bar.h"
 #include "client/output/result_printer.h"
 #include "client/remote/control_client.h"
+#include "core/protocol/control_bodies.h"
 #include "core/spec/sweep_spec.h"
 
 // The commands that talk to a coordinator over DDS, or read a results database directly.
@@ -20,6 +21,7 @@ namespace hopsweep::client {
 namespace {
 
 using nlohmann::ordered_json;
+using protocol::ParseBody;
 
 dds::DdsConfig ToConfig(const DdsOptions& o) { return {o.profile, o.domain, "hopsweep_participant", o.identity}; }
 
@@ -111,35 +113,36 @@ int RunSubmit(const SweepCommand& c, std::ostream& out) {
   spec::LoadSpecFile(c.spec_path, {c.max_points});
   ControlClient client = Connect(c.dds);
   const ControlAnswer answer = Ask(client, protocol::ControlCommand::kSubmit, c.spec_path, ReadFile(c.spec_path));
-  const auto body = nlohmann::json::parse(answer.bodies.at(0));
-  if (c.json) out << body.dump() << "\n";
-  else out << body["sweep_id"].get<std::string>() << "\n";
+  const auto reply = ParseBody<protocol::SubmitReply>(answer.bodies.at(0));
+  if (c.json) out << protocol::Json(reply).dump() << "\n";
+  else out << reply.sweep_id << "\n";
   return 0;
 }
 
 int RunStatus(const SweepCommand& c, std::ostream& out) {
   ControlClient client = Connect(c.dds);
   const ControlAnswer answer = Ask(client, protocol::ControlCommand::kStatus, c.sweep_id);
-  const auto body = ordered_json::parse(answer.bodies.at(0));
+  const auto status = ParseBody<protocol::StatusReply>(answer.bodies.at(0));
   if (c.json) {
-    out << body.dump() << "\n";
+    out << protocol::Json(status).dump() << "\n";
     return 0;
   }
-  out << "workers alive: " << body["workers_alive"] << "\n";
+  out << "workers alive: " << status.workers_alive << "\n";
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed", "duplicates",
                                             "recomputed_samples", "quarantined_jobs", "samples_per_s", "owner"};
   RowPrinter printer(RowFormat::kTable, columns, out);
-  for (const auto& s : body["sweeps"]) {
+  for (const protocol::Progress& p : status.sweeps) {
+    const ordered_json s = p;
     ordered_json row = ordered_json::array();
-    for (const std::string& col : columns) row.push_back(s.value(col, ordered_json()));
+    for (const std::string& col : columns) row.push_back(s.at(col));
     printer.Row(row);
   }
   printer.Finish();
   // The cost of faults: results refused or dropped, by cause (counted since the coordinator
   // started), and the samples computed more than once.
-  out << "ignored messages: " << body["ignored_messages"].dump() << "\n";
-  out << "samples computed more than once: " << body.value("duplicates", 0) << " duplicates, "
-      << body.value("refused_samples", 0) << " in refused batches\n";
+  out << "ignored messages: " << protocol::Json(status.ignored_messages).dump() << "\n";
+  out << "samples computed more than once: " << status.duplicates << " duplicates, " << status.refused_samples
+      << " in refused batches\n";
   return 0;
 }
 
@@ -164,8 +167,8 @@ int RunCancel(const SweepCommand& c, std::ostream& out) {
 
 int RunRetry(const SweepCommand& c, std::ostream& out) {
   ControlClient client = Connect(c.dds);
-  const auto body = nlohmann::json::parse(Ask(client, protocol::ControlCommand::kRetry, c.sweep_id).bodies.at(0));
-  out << "retrying " << body["retried_jobs"].get<std::uint32_t>() << " quarantined job(s) of " << c.sweep_id << "\n";
+  const auto reply = ParseBody<protocol::RetryReply>(Ask(client, protocol::ControlCommand::kRetry, c.sweep_id).bodies.at(0));
+  out << "retrying " << reply.retried_jobs << " quarantined job(s) of " << c.sweep_id << "\n";
   return 0;
 }
 
@@ -177,8 +180,7 @@ int RunQuery(const SweepCommand& c, std::ostream& out) {
   }
   ControlClient client = Connect(c.dds);
   const ControlAnswer answer = Ask(client, protocol::ControlCommand::kQuery, c.sweep_id, c.where);
-  const auto header = ordered_json::parse(answer.bodies.at(0));
-  RowPrinter printer(format, header["columns"].get<std::vector<std::string>>(), out);
+  RowPrinter printer(format, ParseBody<protocol::QueryHeader>(answer.bodies.at(0)).columns, out);
   for (std::size_t i = 1; i < answer.bodies.size(); ++i) {
     const ordered_json chunk = ordered_json::parse(answer.bodies[i]);  // outlives the loop
     for (const auto& row : chunk["rows"]) printer.Row(row);
@@ -190,24 +192,23 @@ int RunQuery(const SweepCommand& c, std::ostream& out) {
 int RunWatch(const SweepCommand& c, std::ostream& out) {
   ControlClient client = Connect(c.dds);
   // Fails with "unknown sweep id" before any waiting.
-  const auto status = ordered_json::parse(Ask(client, protocol::ControlCommand::kStatus, c.sweep_id).bodies.at(0));
+  const auto status =
+      ParseBody<protocol::StatusReply>(Ask(client, protocol::ControlCommand::kStatus, c.sweep_id).bodies.at(0));
   ProgressBar bar;
   protocol::SweepState state = protocol::SweepState::kRunning;
   ProgressLine line;
-  for (const auto& s : status["sweeps"]) {
-    state = ParsedState(s["state"]);
-    line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(),
-            s["failed"].get<std::uint64_t>(), s["samples_per_s"].get<double>(),
-            s["eta_s"].get<double>(), status["workers_alive"].get<std::uint32_t>()};
+  for (const protocol::Progress& p : status.sweeps) {
+    state = p.state;
+    line = {p.done, p.total, p.failed, p.samples_per_s, p.eta_s, status.workers_alive};
   }
-  if (status["sweeps"].empty()) {
+  if (status.sweeps.empty()) {
     // Not in the coordinator's memory: finished before it started, or cancelled.
     const ordered_json list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
     for (const auto& s : list) {
       if (s["id"] != c.sweep_id) continue;
       state = ParsedState(s["state"]);
       line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(), s["failed"].get<std::uint64_t>(),
-              0, -1, status["workers_alive"].get<std::uint32_t>()};
+              0, -1, status.workers_alive};
     }
   }
   auto last_update = std::chrono::steady_clock::now();

@@ -213,7 +213,7 @@ HttpReply Workers(ServeContext& cx, const std::string& id) {
   const WorkersView w = cx.live->Workers();
   return Json({{"available", w.available}, {"reason", w.reason}, {"workers", w.workers},
                {"workers_alive", w.workers_alive ? ordered_json(*w.workers_alive) : ordered_json()},
-               {"ignored_messages", w.ignored_messages.is_object() ? ordered_json(w.ignored_messages) : ordered_json()},
+               {"ignored_messages", w.ignored_messages ? ordered_json(*w.ignored_messages) : ordered_json()},
                {"fetched_at", w.fetched_at_s}});
 }
 
@@ -227,7 +227,7 @@ HttpReply Submit(ServeContext& cx, const HttpRequest& request) {
   spec::ParseSpec(request.body, "submitted spec", {});  // SpecError -> 400, never sent
   const ControlOutcome out = RequireLive(cx).Submit("submitted spec", request.body);
   if (!out.ok) throw ApiError(400, "the coordinator refused the spec: " + out.error);
-  return Json(out.body, 201);
+  return Json(out.submitted, 201);
 }
 
 HttpReply Cancel(ServeContext& cx, const std::string& id) {

@@ -65,22 +65,14 @@ WorkersView ParseStatus(const client::ControlAnswer& answer) {
     view.reason = answer.ok ? "empty status reply" : answer.error;
     return view;
   }
-  const nlohmann::json body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
-  if (body.is_discarded()) {
-    view.reason = "status reply is not JSON";
-    return view;
-  }
-  if (body.contains("workers_alive") && body["workers_alive"].is_number_unsigned()) {
-    view.workers_alive = body["workers_alive"].get<std::uint32_t>();
-  }
-  if (!body.contains("workers") || !body["workers"].is_array()) {
-    view.reason = "this coordinator's status reply has no per-worker rows";
-    return view;
-  }
-  view.available = true;
-  view.workers = body["workers"];
-  if (body.contains("ignored_messages") && body["ignored_messages"].is_object()) {
-    view.ignored_messages = body["ignored_messages"];
+  try {
+    const auto status = protocol::ParseBody<protocol::StatusReply>(answer.bodies[0]);
+    view.available = true;
+    view.workers_alive = status.workers_alive;
+    view.workers = status.workers;
+    view.ignored_messages = status.ignored_messages;
+  } catch (const nlohmann::json::exception& e) {
+    view.reason = std::string("this coordinator's status reply is not one this build reads: ") + e.what();
   }
   return view;
 }
@@ -149,7 +141,7 @@ struct LiveLink::Impl {
   bool stopping = false;
   bool kick = false;  // someone asked after a quiet spell: refresh now
   double status_asked_at = 0;
-  WorkersView status{false, "asking the coordinator", nlohmann::json::array(), std::nullopt, 0};
+  WorkersView status{false, "asking the coordinator", {}, std::nullopt, std::nullopt, 0};
   std::thread status_thread;
 };
 
@@ -160,14 +152,19 @@ int LiveLink::domain_id() const { return impl_->participant->domain_id(); }
 
 ControlOutcome LiveLink::Submit(const std::string& origin, const std::string& spec_text) {
   const client::ControlAnswer answer = impl_->Ask(protocol::ControlCommand::kSubmit, origin, spec_text);
-  ControlOutcome out{answer.ok, answer.error, nullptr};
-  if (answer.ok && !answer.bodies.empty()) out.body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
+  ControlOutcome out{answer.ok, answer.error, {}};
+  if (!out.ok) return out;
+  try {
+    out.submitted = protocol::ParseBody<protocol::SubmitReply>(answer.bodies.at(0));
+  } catch (const std::exception& e) {  // a missing chunk or a body this build cannot read
+    out = {false, std::string("the coordinator's submit reply is not one this build reads: ") + e.what(), {}};
+  }
   return out;
 }
 
 ControlOutcome LiveLink::Cancel(const std::string& sweep_id) {
   const client::ControlAnswer answer = impl_->Ask(protocol::ControlCommand::kCancel, sweep_id, "");
-  return {answer.ok, answer.error, nlohmann::json::object()};
+  return {answer.ok, answer.error, {}};
 }
 
 WorkersView LiveLink::Workers() {

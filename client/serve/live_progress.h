@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "client/serve/live_board.h"
+#include "core/protocol/control_bodies.h"
 
 // The dashboard's one door to DDS: follows the coordinator's progress topic into a LiveBoard,
 // asks the coordinator for its status (per-worker rows) and, with --allow-control, submits and
@@ -25,18 +28,17 @@ struct LiveConfig {
 struct ControlOutcome {
   bool ok = false;
   std::string error;     // when not ok: the coordinator's words, or why none answered
-  nlohmann::json body;   // the reply (submit: sweep_id, total, jobs)
+  protocol::SubmitReply submitted;  // submit's reply, when ok
 };
 
 // Per-worker state from the coordinator's `status` reply.
 struct WorkersView {
-  bool available = false;       // a status reply with a "workers" array was had
-  std::string reason;           // when not: why ("no coordinator", "coordinator lists no workers")
-  nlohmann::json workers = nlohmann::json::array();  // [{id, host, threads, samples_per_s, last_seen_s}]
+  bool available = false;       // a status reply was had and read
+  std::string reason;           // when not: why ("no coordinator", a reply this build cannot read)
+  std::vector<protocol::WorkerRow> workers;
   std::optional<std::uint32_t> workers_alive;
-  // Results the coordinator refused or dropped, by cause ({wrong_version, malformed, stale,
-  // not_holder, wrong_model}), since it started; null when its reply has none.
-  nlohmann::json ignored_messages;
+  // Results the coordinator refused or dropped, by cause, since it started; none without a reply.
+  std::optional<protocol::IgnoredMessages> ignored_messages;
   double fetched_at_s = 0;      // unix time of the reply
 };
 
