@@ -6,19 +6,14 @@
 namespace hopsweep::serve {
 
 SweepLiveState StoredState(const store::SweepRow& row, const store::SweepCounts& counts) {
-  SweepLiveState s;
-  s.sweep_id = row.id;
-  s.name = row.name;
-  s.state = row.state;
-  s.total = row.total;
-  s.done = counts.done;
-  s.failed = counts.failed;
-  s.duplicates = row.duplicates;
-  s.refused_samples = row.refused_samples;
-  s.message = row.message;
-  s.source = ProgressSource::kDatabase;
-  s.received_at_s = UnixNow();
-  return s;
+  // Rates, the ETA and the workers are the coordinator's alone: unknown here (SweepLiveState).
+  protocol::Progress p{.sweep_id = row.id, .name = row.name, .owner = row.owner, .state = row.state,
+                       .total = row.total, .done = counts.done, .failed = counts.failed,
+                       .duplicates = row.duplicates, .quarantined_jobs = 0, .workers_alive = 0,
+                       .samples_per_s = 0, .eta_s = 0, .message = row.message,
+                       .refused_samples = row.refused_samples,
+                       .recomputed = row.duplicates + row.refused_samples};
+  return {std::move(p), ProgressSource::kDatabase, UnixNow()};
 }
 
 DatabaseProgress::DatabaseProgress(StorePool& pool, LiveBoard& board, double period_s)

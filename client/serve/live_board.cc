@@ -7,21 +7,22 @@ double UnixNow() {
 }
 
 nlohmann::ordered_json ToJson(const SweepLiveState& s) {
-  auto optional = [](const auto& v) -> nlohmann::ordered_json { return v ? nlohmann::ordered_json(*v) : nullptr; };
-  return {{"id", s.sweep_id},
-          {"name", s.name},
-          {"state", protocol::Name(s.state)},
-          {"total", s.total},
-          {"done", s.done},
-          {"failed", s.failed},
-          {"duplicates", s.duplicates},
-          {"refused_samples", s.refused_samples},
-          {"recomputed_samples", s.duplicates + s.refused_samples},
-          {"quarantined_jobs", s.quarantined_jobs},
-          {"workers_alive", optional(s.workers_alive)},
-          {"samples_per_s", optional(s.samples_per_s)},
-          {"eta_s", optional(s.eta_s)},
-          {"message", s.message},
+  const protocol::Progress& p = s.progress;
+  auto live_only = [&](const auto& v) -> nlohmann::ordered_json { return s.live() ? nlohmann::ordered_json(v) : nullptr; };
+  return {{"id", p.sweep_id},
+          {"name", p.name},
+          {"state", protocol::Name(p.state)},
+          {"total", p.total},
+          {"done", p.done},
+          {"failed", p.failed},
+          {"duplicates", p.duplicates},
+          {"refused_samples", p.refused_samples},
+          {"recomputed_samples", p.duplicates + p.refused_samples},
+          {"quarantined_jobs", p.quarantined_jobs},
+          {"workers_alive", live_only(p.workers_alive)},
+          {"samples_per_s", live_only(p.samples_per_s)},
+          {"eta_s", live_only(p.eta_s)},
+          {"message", p.message},
           {"source", s.source == ProgressSource::kLive ? "live" : "database"},
           {"received_at", s.received_at_s},
           {"version", s.version}};
@@ -29,23 +30,24 @@ nlohmann::ordered_json ToJson(const SweepLiveState& s) {
 
 void LiveBoard::Publish(SweepLiveState state) {
   std::lock_guard lock(mutex_);
-  auto it = states_.find(state.sweep_id);
+  const std::string id = state.progress.sweep_id;
+  auto it = states_.find(id);
   if (it != states_.end()) {
     const SweepLiveState& old = it->second;
-    const bool old_live_fresh = old.source == ProgressSource::kLive && state.received_at_s - old.received_at_s < kLiveFreshS;
-    if (state.source == ProgressSource::kDatabase && old_live_fresh) return;
+    const bool old_live_fresh = old.live() && state.received_at_s - old.received_at_s < kLiveFreshS;
+    if (!state.live() && old_live_fresh) return;
     // Nothing new: no wake-up (a stream sends on change, and its own heartbeat otherwise).
-    if (old.done == state.done && old.failed == state.failed && old.state == state.state &&
-        old.source == state.source && old.message == state.message && old.samples_per_s == state.samples_per_s &&
-        old.workers_alive == state.workers_alive && old.duplicates == state.duplicates &&
-        old.refused_samples == state.refused_samples) {
+    const protocol::Progress &a = old.progress, &b = state.progress;
+    if (a.done == b.done && a.failed == b.failed && a.state == b.state && old.source == state.source &&
+        a.message == b.message && a.samples_per_s == b.samples_per_s && a.workers_alive == b.workers_alive &&
+        a.duplicates == b.duplicates && a.refused_samples == b.refused_samples) {
       return;
     }
     state.version = old.version + 1;
   } else {
     state.version = 1;
   }
-  states_[state.sweep_id] = std::move(state);
+  states_[id] = std::move(state);
   ++changes_;
   changed_.notify_all();
 }
@@ -67,8 +69,7 @@ std::vector<SweepLiveState> LiveBoard::All() const {
 bool LiveBoard::HasFreshLive(const std::string& sweep_id) const {
   std::lock_guard lock(mutex_);
   const auto it = states_.find(sweep_id);
-  return it != states_.end() && it->second.source == ProgressSource::kLive &&
-         UnixNow() - it->second.received_at_s < kLiveFreshS;
+  return it != states_.end() && it->second.live() && UnixNow() - it->second.received_at_s < kLiveFreshS;
 }
 
 std::uint64_t LiveBoard::WaitChange(std::uint64_t seen, std::chrono::steady_clock::time_point deadline) const {

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/protocol/states.h"
+#include "core/protocol/messages.h"
 
 // The newest known progress of each sweep, from the coordinator's progress topic (live) or,
 // without one, from the database's counts; event streams wait here for the next change. No
@@ -21,19 +21,15 @@ namespace hopsweep::serve {
 
 enum class ProgressSource { kLive, kDatabase };
 
+// A sweep's progress is the coordinator's own record, as it came (live), or the database's row
+// and counts in the same record, whose workers_alive, samples_per_s and eta_s are then unknown.
 struct SweepLiveState {
-  std::string sweep_id, name;
-  protocol::SweepState state = protocol::SweepState::kRunning;
-  std::uint64_t total = 0, done = 0, failed = 0, duplicates = 0;
-  std::uint64_t refused_samples = 0;  // of batches refused (sender not the job's holder)
-  std::uint32_t quarantined_jobs = 0;
-  std::optional<std::uint32_t> workers_alive;  // live only
-  std::optional<double> samples_per_s;         // live only, samples/s
-  std::optional<double> eta_s;                 // live only, s
-  std::string message;
+  protocol::Progress progress;
   ProgressSource source = ProgressSource::kDatabase;
   double received_at_s = 0;  // unix time, s
   std::uint64_t version = 0; // increases at every publish of this sweep (set by the board)
+
+  bool live() const { return source == ProgressSource::kLive; }
 };
 
 nlohmann::ordered_json ToJson(const SweepLiveState& state);

@@ -30,23 +30,7 @@ class ProgressListener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Progress p;
       if (!info.valid_data || wire::Decode(m, p) != wire::Decoded::kOk) continue;
-      SweepLiveState s;
-      s.sweep_id = std::move(p.sweep_id);
-      s.name = std::move(p.name);
-      s.state = p.state;
-      s.total = p.total;
-      s.done = p.done;
-      s.failed = p.failed;
-      s.duplicates = p.duplicates;
-      s.refused_samples = p.refused_samples;
-      s.quarantined_jobs = p.quarantined_jobs;
-      s.workers_alive = p.workers_alive;
-      s.samples_per_s = p.samples_per_s;
-      s.eta_s = p.eta_s;
-      s.message = std::move(p.message);
-      s.source = ProgressSource::kLive;
-      s.received_at_s = UnixNow();
-      board_.Publish(std::move(s));
+      board_.Publish({std::move(p), ProgressSource::kLive, UnixNow()});
     }
   }
 

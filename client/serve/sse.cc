@@ -30,8 +30,8 @@ void RunLiveStream(const LiveBoard& board, const LiveStreamOptions& o, const Chu
       }
     }
     for (const SweepLiveState& s : states) {
-      finished = finished && protocol::HasEnded(s.state);
-      std::uint64_t& version = sent[s.sweep_id];
+      finished = finished && protocol::HasEnded(s.progress.state);
+      std::uint64_t& version = sent[s.progress.sweep_id];
       if (version == s.version) continue;
       version = s.version;
       if (!write(SseEvent("progress", ToJson(s).dump(), ++events))) return;

@@ -11,21 +11,22 @@ using nlohmann::ordered_json;
 
 ordered_json SweepSummaryJson(ServeContext& cx, const store::SweepRow& row) {
   const std::optional<SweepLiveState> known = cx.board.Latest(row.id);
-  const bool live = known && cx.board.HasFreshLive(row.id);
-  ordered_json json = store::SweepToJson(row, known ? store::SweepCounts{known->done, known->failed} : store::SweepCounts{});
+  const bool live = known && known->live() && cx.board.HasFreshLive(row.id);
+  const protocol::Progress* p = known ? &known->progress : nullptr;
+  ordered_json json = store::SweepToJson(row, p ? store::SweepCounts{p->done, p->failed} : store::SweepCounts{});
   if (!known) {  // not counted yet (DatabaseProgress does it within about a second)
     json["done"] = nullptr;
     json["failed"] = nullptr;
   }
   if (live) {  // the coordinator's counts run ahead of the committed ones
-    json["state"] = protocol::Name(known->state);
-    json["duplicates"] = known->duplicates;
-    json["refused_samples"] = known->refused_samples;
-    json["recomputed_samples"] = known->duplicates + known->refused_samples;
+    json["state"] = protocol::Name(p->state);
+    json["duplicates"] = p->duplicates;
+    json["refused_samples"] = p->refused_samples;
+    json["recomputed_samples"] = p->duplicates + p->refused_samples;
   }
-  json["samples_per_s"] = live && known->samples_per_s ? ordered_json(*known->samples_per_s) : ordered_json();
-  json["eta_s"] = live && known->eta_s && !protocol::HasEnded(known->state) ? ordered_json(*known->eta_s) : ordered_json();
-  json["workers_alive"] = live && known->workers_alive ? ordered_json(*known->workers_alive) : ordered_json();
+  json["samples_per_s"] = live ? ordered_json(p->samples_per_s) : ordered_json();
+  json["eta_s"] = live && !protocol::HasEnded(p->state) ? ordered_json(p->eta_s) : ordered_json();
+  json["workers_alive"] = live ? ordered_json(p->workers_alive) : ordered_json();
   json["progress_source"] = live ? "live" : known ? "database" : "counting";
   return json;
 }

@@ -95,7 +95,7 @@ std::string ViewsCache::NextToCompute(store::ResultsStore& store) {
     const std::optional<store::SweepRow> row = store.Sweep(c.id);
     const std::optional<SweepLiveState> known = board_.Latest(c.id);
     if (!row || !known) continue;
-    if (row->state != c.views->state || known->done != c.views->done) return c.id;
+    if (row->state != c.views->state || known->progress.done != c.views->done) return c.id;
   }
   return "";
 }
