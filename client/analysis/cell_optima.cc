@@ -13,6 +13,7 @@
 #include "core/model/sample_fields.h"
 #include "core/model/units.h"
 #include "core/spec/sweep_spec.h"
+#include "core/protocol/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -158,21 +159,16 @@ std::optional<double> PrefactorFree(const CellOptimum& o) {
   return model::PrefactorFreeOptimum(o.params.robot, o.apex_height_m);
 }
 
-std::string_view Name(FitTarget target) {
-  switch (target) {
-    case FitTarget::kOptimum: return "opt";
-    case FitTarget::kStableFrom: return "stable_from";
-    case FitTarget::kOptStable: return "opt_stable";
-  }
-  return "?";
-}
+namespace {
+constexpr protocol::EnumNames<FitTarget, 3> kFitTargets = {{
+    {FitTarget::kOptimum, "opt"},
+    {FitTarget::kStableFrom, "stable_from"},
+    {FitTarget::kOptStable, "opt_stable"},
+}};
+}  // namespace
 
-std::optional<FitTarget> ParseFitTarget(std::string_view name) {
-  for (FitTarget t : {FitTarget::kOptimum, FitTarget::kStableFrom, FitTarget::kOptStable}) {
-    if (Name(t) == name) return t;
-  }
-  return std::nullopt;
-}
+std::string_view Name(FitTarget target) { return protocol::NameIn(kFitTargets, target); }
+std::optional<FitTarget> ParseFitTarget(std::string_view name) { return protocol::ParseIn(kFitTargets, name); }
 
 std::optional<double> TargetDeg(const CellOptimum& o, FitTarget target) {
   switch (target) {

@@ -6,6 +6,7 @@
 #include "core/model/analytic.h"
 #include "core/model/units.h"
 #include "core/model/validation_error.h"
+#include "core/protocol/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -99,21 +100,16 @@ ordered_json ToJson(const FitFile& f) {
   return j;
 }
 
-std::string_view Name(FitModel model) {
-  switch (model) {
-    case FitModel::kGlobal: return "global";
-    case FitModel::kPowerLaw: return "powerlaw";
-    case FitModel::kSurface: return "surface";
-  }
-  return "?";
-}
+namespace {
+constexpr protocol::EnumNames<FitModel, 3> kFitModels = {{
+    {FitModel::kGlobal, "global"},
+    {FitModel::kPowerLaw, "powerlaw"},
+    {FitModel::kSurface, "surface"},
+}};
+}  // namespace
 
-std::optional<FitModel> ParseFitModel(std::string_view name) {
-  for (FitModel m : {FitModel::kGlobal, FitModel::kPowerLaw, FitModel::kSurface}) {
-    if (Name(m) == name) return m;
-  }
-  return std::nullopt;
-}
+std::string_view Name(FitModel model) { return protocol::NameIn(kFitModels, model); }
+std::optional<FitModel> ParseFitModel(std::string_view name) { return protocol::ParseIn(kFitModels, name); }
 
 FitFile FitFileFromJson(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "hopsweep-fit") {

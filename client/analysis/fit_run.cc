@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "core/protocol/enum_names.h"
+
 #include "core/model/units.h"
 #include "core/model/user_error.h"
 #include "core/model/validation_error.h"
@@ -49,17 +51,17 @@ FitFile FileOf(const FitOptions& options, long cells) {
   return file;
 }
 
+// The solvers' names on the command line (--solver) and in fit files, shorter than their Name.
+constexpr protocol::EnumNames<LeastSquaresSolver::Kind, 2> kSolverFlags = {{
+    {LeastSquaresSolver::Kind::kSuiteSparseQR, "spqr"},
+    {LeastSquaresSolver::Kind::kDenseQR, "dense"},
+}};
+
 }  // namespace
 
-std::string_view FlagName(LeastSquaresSolver::Kind kind) {
-  return kind == LeastSquaresSolver::Kind::kDenseQR ? "dense" : "spqr";
-}
-
+std::string_view FlagName(LeastSquaresSolver::Kind kind) { return protocol::NameIn(kSolverFlags, kind); }
 std::optional<LeastSquaresSolver::Kind> ParseSolverFlag(std::string_view name) {
-  for (auto kind : {LeastSquaresSolver::Kind::kSuiteSparseQR, LeastSquaresSolver::Kind::kDenseQR}) {
-    if (FlagName(kind) == name) return kind;
-  }
-  return std::nullopt;
+  return protocol::ParseIn(kSolverFlags, name);
 }
 
 SurfaceFitRun FitSurface(const FitOptions& options, const std::vector<CellOptimum>& all) {

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/protocol/enum_names.h"
+
 namespace hopsweep::analysis {
 namespace {
 
@@ -133,20 +135,22 @@ std::unique_ptr<LeastSquaresSolver> LeastSquaresSolver::Create(Kind kind, QrOrde
   return std::make_unique<DenseQrSolver>();
 }
 
-std::string_view Name(LeastSquaresSolver::Kind kind) {
-  return kind == LeastSquaresSolver::Kind::kSuiteSparseQR ? "suitesparse_qr" : "dense_qr";
-}
+namespace {
+constexpr protocol::EnumNames<LeastSquaresSolver::Kind, 2> kSolverNames = {{
+    {LeastSquaresSolver::Kind::kSuiteSparseQR, "suitesparse_qr"},
+    {LeastSquaresSolver::Kind::kDenseQR, "dense_qr"},
+}};
+constexpr protocol::EnumNames<QrOrdering, 6> kOrderings = {{
+    {QrOrdering::kDefault, "default"},
+    {QrOrdering::kColamd, "colamd"},
+    {QrOrdering::kAmd, "amd"},
+    {QrOrdering::kMetis, "metis"},
+    {QrOrdering::kBestAmd, "bestamd"},
+    {QrOrdering::kBest, "best"},
+}};
+}  // namespace
 
-std::string_view Name(QrOrdering o) {
-  switch (o) {
-    case QrOrdering::kDefault: return "default";
-    case QrOrdering::kColamd: return "colamd";
-    case QrOrdering::kAmd: return "amd";
-    case QrOrdering::kMetis: return "metis";
-    case QrOrdering::kBestAmd: return "bestamd";
-    case QrOrdering::kBest: return "best";
-  }
-  return "default";
-}
+std::string_view Name(LeastSquaresSolver::Kind kind) { return protocol::NameIn(kSolverNames, kind); }
+std::string_view Name(QrOrdering o) { return protocol::NameIn(kOrderings, o); }
 
 }  // namespace hopsweep::analysis

@@ -1,16 +1,18 @@
 #include "client/cli/command_table.h"
 
+#include "core/protocol/enum_names.h"
 
 namespace hopsweep::client {
-std::string_view ProgramName(Program program) {
-  switch (program) {
-    case Program::kHopsweep: return "hopsweep";
-    case Program::kSweeps: return "hopsweep-sweeps";
-    case Program::kAnalysis: return "hopsweep-analysis";
-    case Program::kServe: return "hopsweep-serve";
-    case Program::kResults: return "hopsweep-results";
-  }
-  return "hopsweep";
-}
+namespace {
+constexpr protocol::EnumNames<Program, 5> kPrograms = {{
+    {Program::kHopsweep, "hopsweep"},
+    {Program::kSweeps, "hopsweep-sweeps"},
+    {Program::kAnalysis, "hopsweep-analysis"},
+    {Program::kServe, "hopsweep-serve"},
+    {Program::kResults, "hopsweep-results"},
+}};
+}  // namespace
+
+std::string_view ProgramName(Program program) { return protocol::NameIn(kPrograms, program); }
 
 }  // namespace hopsweep::client

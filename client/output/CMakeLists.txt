@@ -9,4 +9,4 @@ add_library(hopsweep_output
   sample_report.cc
 )
 target_include_directories(hopsweep_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hopsweep_output PUBLIC hopsweep_model nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)
+target_link_libraries(hopsweep_output PUBLIC hopsweep_model nlohmann_json::nlohmann_json PRIVATE hopsweep_enum_names hopsweep_warnings)

@@ -3,24 +3,21 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/protocol/enum_names.h"
+
 
 namespace hopsweep::client {
 
-std::string_view Name(RowFormat format) {
-  switch (format) {
-    case RowFormat::kTable: return "table";
-    case RowFormat::kCsv: return "csv";
-    case RowFormat::kJson: return "json";
-  }
-  return "?";
-}
+namespace {
+constexpr protocol::EnumNames<RowFormat, 3> kRowFormats = {{
+    {RowFormat::kTable, "table"},
+    {RowFormat::kCsv, "csv"},
+    {RowFormat::kJson, "json"},
+}};
+}  // namespace
 
-std::optional<RowFormat> ParseRowFormat(std::string_view name) {
-  for (RowFormat f : {RowFormat::kTable, RowFormat::kCsv, RowFormat::kJson}) {
-    if (Name(f) == name) return f;
-  }
-  return std::nullopt;
-}
+std::string_view Name(RowFormat format) { return protocol::NameIn(kRowFormats, format); }
+std::optional<RowFormat> ParseRowFormat(std::string_view name) { return protocol::ParseIn(kRowFormats, name); }
 
 std::string CellText(const nlohmann::ordered_json& cell) {
   if (cell.is_null()) return "";

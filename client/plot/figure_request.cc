@@ -1,12 +1,11 @@
 #include "client/plot/figure_request.h"
 
-#include <array>
-#include <utility>
+#include "core/protocol/enum_names.h"
 
 namespace hopsweep::plot {
 namespace {
 
-constexpr std::array<std::pair<FigureKind, std::string_view>, 7> kNames = {{
+constexpr protocol::EnumNames<FigureKind, 7> kNames = {{
     {FigureKind::kCurves, "curves"},
     {FigureKind::kOptimum, "optimum"},
     {FigureKind::kErrors, "errors"},
@@ -18,25 +17,9 @@ constexpr std::array<std::pair<FigureKind, std::string_view>, 7> kNames = {{
 
 }  // namespace
 
-std::string_view Name(FigureKind kind) {
-  for (const auto& [k, name] : kNames) {
-    if (k == kind) return name;
-  }
-  return "?";
-}
-
-std::optional<FigureKind> ParseFigureKind(std::string_view name) {
-  for (const auto& [k, n] : kNames) {
-    if (n == name) return k;
-  }
-  return std::nullopt;
-}
-
-std::string FigureKindNames() {
-  std::string names;
-  for (const auto& [k, name] : kNames) names += (names.empty() ? "" : "|") + std::string(name);
-  return names;
-}
+std::string_view Name(FigureKind kind) { return protocol::NameIn(kNames, kind); }
+std::optional<FigureKind> ParseFigureKind(std::string_view name) { return protocol::ParseIn(kNames, name); }
+std::string FigureKindNames() { return protocol::NamesIn(kNames); }
 
 std::string PlotPrefix(const FigureRequest& request) { return "plot " + std::string(Name(request.kind)); }
 

@@ -1,14 +1,12 @@
 #include "core/protocol/states.h"
 
+#include "core/protocol/enum_names.h"
 #include "core/protocol/roles.h"
-
-#include <array>
-#include <utility>
 
 namespace hopsweep::protocol {
 namespace {
 
-constexpr std::array<std::pair<SweepState, std::string_view>, 5> kSweepStates = {{
+constexpr EnumNames<SweepState, 5> kSweepStates = {{
     {SweepState::kRunning, "running"},
     {SweepState::kDone, "done"},
     {SweepState::kCancelled, "cancelled"},
@@ -16,7 +14,7 @@ constexpr std::array<std::pair<SweepState, std::string_view>, 5> kSweepStates = 
     {SweepState::kIncomplete, "incomplete"},
 }};
 
-constexpr std::array<std::pair<ControlCommand, std::string_view>, 6> kCommands = {{
+constexpr EnumNames<ControlCommand, 6> kCommands = {{
     {ControlCommand::kSubmit, "submit"},
     {ControlCommand::kCancel, "cancel"},
     {ControlCommand::kList, "list"},
@@ -25,29 +23,19 @@ constexpr std::array<std::pair<ControlCommand, std::string_view>, 6> kCommands =
     {ControlCommand::kRetry, "retry"},
 }};
 
-template <typename Enum, std::size_t N>
-std::string_view NameIn(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum value) {
-  for (const auto& [e, name] : table) {
-    if (e == value) return name;
-  }
-  return "unknown";
-}
-
-template <typename Enum, std::size_t N>
-std::optional<Enum> ParseIn(const std::array<std::pair<Enum, std::string_view>, N>& table,
-                            std::string_view name) {
-  for (const auto& [e, n] : table) {
-    if (n == name) return e;
-  }
-  return std::nullopt;
-}
-
-constexpr std::array<std::pair<Role, std::string_view>, 5> kRoles = {{
+constexpr EnumNames<Role, 5> kRoles = {{
     {Role::kCoordinator, "coordinator"},
     {Role::kWorker, "worker"},
     {Role::kClient, "client"},
     {Role::kViewer, "viewer"},
     {Role::kAdmin, "admin"},
+}};
+
+// Named in text only: on the wire and in the store a role is its number (ParseSampleRole).
+constexpr EnumNames<SampleRole, 3> kSampleRoles = {{
+    {SampleRole::kGridPoint, "grid_point"},
+    {SampleRole::kEvaluation, "evaluation"},
+    {SampleRole::kOptimum, "optimum"},
 }};
 
 }  // namespace
@@ -59,12 +47,7 @@ std::string_view Name(SweepState state) { return NameIn(kSweepStates, state); }
 std::optional<SweepState> ParseSweepState(std::string_view name) { return ParseIn(kSweepStates, name); }
 
 std::string_view Name(SampleRole role) {
-  switch (role) {
-    case SampleRole::kGridPoint: return "grid_point";
-    case SampleRole::kEvaluation: return "evaluation";
-    case SampleRole::kOptimum: return "optimum";
-  }
-  return "unknown";
+  return NameIn(kSampleRoles, role);
 }
 
 std::optional<SampleRole> ParseSampleRole(std::uint8_t value) {
