@@ -41,14 +41,14 @@ protocol::SweepState ParsedState(const ordered_json& name) {
   return protocol::ParseSweepState(name.get<std::string>()).value_or(protocol::SweepState::kDone);
 }
 
-std::string ReadFile(const std::string& path) {
+}  // namespace
+
+std::string ReadSpecText(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
-
-}  // namespace
 
 Registered AddSubmit(CLI::App& sub) {
   auto c = std::make_shared<SweepCommand>();
@@ -112,7 +112,7 @@ int RunSubmit(const SweepCommand& c, std::ostream& out) {
   // Validate here first: a bad spec is reported without any coordinator, and never sent.
   spec::LoadSpecFile(c.spec_path, {c.max_points});
   ControlClient client = Connect(c.dds);
-  const ControlAnswer answer = Ask(client, protocol::ControlCommand::kSubmit, c.spec_path, ReadFile(c.spec_path));
+  const ControlAnswer answer = Ask(client, protocol::ControlCommand::kSubmit, c.spec_path, ReadSpecText(c.spec_path));
   const auto reply = ParseBody<protocol::SubmitReply>(answer.bodies.at(0));
   if (c.json) out << protocol::Json(reply).dump() << "\n";
   else out << reply.sweep_id << "\n";

@@ -26,6 +26,9 @@ struct SweepCommand {          // submit, watch, status, list, cancel, retry, qu
   DdsOptions dds;
 };
 
+// The spec file's text, as sent to a coordinator (submit, run).
+std::string ReadSpecText(const std::string& path);
+
 int RunSubmit(const SweepCommand& command, std::ostream& out);
 int RunWatch(const SweepCommand& command, std::ostream& out);
 int RunStatus(const SweepCommand& command, std::ostream& out);

@@ -74,17 +74,9 @@ std::vector<analysis::CellOptimum> MotorCells(const std::vector<analysis::CellOp
   return out.empty() ? optima : out;
 }
 
-}  // namespace
-
-LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
-  const bool motor = c.kind == FigureKind::kMotor;
-  const std::vector<analysis::CellOptimum> cells = motor ? MotorCells(data.optima) : data.optima;
-  if (cells.size() > kMaxCurves) {
-    throw PlotError(PlotPrefix(c) + ": " + std::to_string(cells.size()) +
-                       " cells selected, at most " + std::to_string(kMaxCurves) +
-                       " curves fit one plot; narrow them with --where");
-  }
-  const std::vector<std::string> varying = VaryingColumns(cells);
+// The plot's titles and legend labels; the fixed parameters in its subtitle.
+LinePlot CurveFrame(const FigureRequest& c, const std::vector<analysis::CellOptimum>& cells,
+                    const std::vector<std::string>& varying, bool motor) {
   plot::LinePlot plot;
   plot.title = motor ? "Motor-limited optimum (cf. paper Fig. 6)" : "Energy per metre along #gh#d0#u (cf. paper Fig. 3)";
   const std::string shared = SharedParams(cells[0], varying, motor);
@@ -96,6 +88,60 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
   plot.points_label = motor ? "optimum (motor-feasible)" : "optimum (refined)";
   plot.shaded_label = "motor saturates (V > V#dmax#u)";
   plot.boundaries_label = "self-stability boundary |λ| = 1";
+  return plot;
+}
+
+// One voltage-limited cell's limits on the motor plot: where its motor saturates (shaded) and
+// its critical angle, simulated and by Eqs. (36)+(48) (markers; `tag` names the curve).
+void AddMotorLimits(LinePlot& plot, const analysis::CellOptimum& o, const std::vector<SamplePoint>& points,
+                    double vmax, const std::string& tag) {
+  std::vector<double> theta, v;
+  std::vector<bool> feasible;
+  for (const SamplePoint& p : points) {
+    if (!p.gait) continue;
+    theta.push_back(p.theta_deg);
+    v.push_back(p.v_peak);
+    feasible.push_back(p.motor_feasible);
+  }
+  std::vector<plot::Interval> intervals = plot::InfeasibleIntervals(theta, feasible);
+  const std::optional<double> crit = plot::UpwardCrossing(theta, v, vmax);
+  const double step = theta.size() > 1 ? theta[1] - theta[0] : 0.0;
+  for (plot::Interval& i : intervals) {
+    // A run starts halfway into the grid gap; the simulated critical angle, within that
+    // gap, is the better boundary.
+    if (crit && std::abs(*crit - i.from) <= step / 2) i.from = *crit;
+    plot.shaded.push_back(i);
+  }
+  if (crit) plot.markers.push_back({*crit, "#gh#d0,crit#u simulated = " + FormatNumber("%.2f°", *crit) + tag});
+  if (const auto eq36 = model::CriticalAngleEq36(o.params.robot, o.params.motor, o.apex_height_m)) {
+    plot.markers.push_back({*eq36 / model::kDegToRad,
+                            "#gh#d0,crit#u Eq. (36)+(48) = " + FormatNumber("%.2f°", *eq36 / model::kDegToRad) + tag});
+  }
+}
+
+// A motor plot with nothing to show is refused when no cell has a voltage limit at all.
+void CheckMotorPlotHasLimits(const LinePlot& plot, const std::vector<analysis::CellOptimum>& cells) {
+  if (!plot.shaded.empty() || !plot.markers.empty()) return;
+  bool limited = false;
+  for (const auto& o : cells) limited = limited || std::isfinite(AxisValue(o, "vmax"));
+  if (!limited) {
+    throw PlotError("plot motor: no selected cell has a voltage limit (column vmax is empty); "
+                    "the motor plot needs a sweep with V_max");
+  }
+}
+
+}  // namespace
+
+LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
+  const bool motor = c.kind == FigureKind::kMotor;
+  const std::vector<analysis::CellOptimum> cells = motor ? MotorCells(data.optima) : data.optima;
+  if (cells.size() > kMaxCurves) {
+    throw PlotError(PlotPrefix(c) + ": " + std::to_string(cells.size()) +
+                       " cells selected, at most " + std::to_string(kMaxCurves) +
+                       " curves fit one plot; narrow them with --where");
+  }
+  const std::vector<std::string> varying = VaryingColumns(cells);
+  plot::LinePlot plot = CurveFrame(c, cells, varying, motor);
   for (const auto& o : cells) {
     const std::vector<SamplePoint>& points = SamplesOf(data, o);
     std::vector<std::pair<double, double>> boundaries;
@@ -111,39 +157,10 @@ LinePlot CurvePlot(const FigureRequest& c, const SweepData& data) {
     plot.series.back().label += ": " + FormatNumber("%.2f°", o.theta0_opt_deg) + (o.on_edge ? " (grid edge)" : "");
     const double vmax = AxisValue(o, "vmax");
     if (!motor || !std::isfinite(vmax)) continue;
-    std::vector<double> theta, v;
-    std::vector<bool> feasible;
-    for (const SamplePoint& p : points) {
-      if (!p.gait) continue;
-      theta.push_back(p.theta_deg);
-      v.push_back(p.v_peak);
-      feasible.push_back(p.motor_feasible);
-    }
-    std::vector<plot::Interval> intervals = plot::InfeasibleIntervals(theta, feasible);
-    const std::optional<double> crit = plot::UpwardCrossing(theta, v, vmax);
-    const double step = theta.size() > 1 ? theta[1] - theta[0] : 0.0;
-    for (plot::Interval& i : intervals) {
-      // A run starts halfway into the grid gap; the simulated critical angle, within that
-      // gap, is the better boundary.
-      if (crit && std::abs(*crit - i.from) <= step / 2) i.from = *crit;
-      plot.shaded.push_back(i);
-    }
-    const std::string tag = plot.series.size() > 1 || cells.size() > 1 ? " (" + s.label + ")" : "";
-    if (crit) plot.markers.push_back({*crit, "#gh#d0,crit#u simulated = " + FormatNumber("%.2f°", *crit) + tag});
-    if (const auto eq36 = model::CriticalAngleEq36(o.params.robot, o.params.motor, o.apex_height_m)) {
-      plot.markers.push_back({*eq36 / model::kDegToRad,
-                              "#gh#d0,crit#u Eq. (36)+(48) = " + FormatNumber("%.2f°", *eq36 / model::kDegToRad) + tag});
-    }
+    AddMotorLimits(plot, o, points, vmax, plot.series.size() > 1 || cells.size() > 1 ? " (" + s.label + ")" : "");
   }
   if (plot.series.empty()) throw PlotError(PlotPrefix(c) + ": no selected sample has a gait");
-  if (motor && plot.shaded.empty() && plot.markers.empty()) {
-    bool limited = false;
-    for (const auto& o : cells) limited = limited || std::isfinite(AxisValue(o, "vmax"));
-    if (!limited) {
-      throw PlotError("plot motor: no selected cell has a voltage limit (column vmax is empty); "
-                         "the motor plot needs a sweep with V_max");
-    }
-  }
+  if (motor) CheckMotorPlotHasLimits(plot, cells);
   return plot;
 }
 
