@@ -16,6 +16,7 @@ add_custom_command(OUTPUT ${HOPSWEEP_SERVE_ASSETS_CC}
 
 add_library(hopsweep_serve
   api_handlers.cc
+  background_loop.cc
   dashboard.cc
   db_progress.cc
   html_escape.cc

@@ -17,16 +17,12 @@ SweepLiveState StoredState(const store::SweepRow& row, const store::SweepCounts&
 }
 
 DatabaseProgress::DatabaseProgress(StorePool& pool, LiveBoard& board, double period_s)
-    : pool_(pool), board_(board), period_s_(period_s), thread_([this] { Loop(); }) {}
+    : pool_(pool), board_(board), loop_(std::chrono::duration<double>(period_s), [this] {
+        Step();
+        return false;
+      }) {}
 
-DatabaseProgress::~DatabaseProgress() {
-  {
-    std::lock_guard lock(mutex_);
-    stopping_ = true;
-  }
-  wake_.notify_all();
-  thread_.join();
-}
+DatabaseProgress::~DatabaseProgress() = default;
 
 void DatabaseProgress::CountAll(store::ResultsStore& store) {
   const std::vector<std::string> watched = board_.Watched();
@@ -44,18 +40,12 @@ void DatabaseProgress::CountAll(store::ResultsStore& store) {
   }
 }
 
-void DatabaseProgress::Loop() {
-  std::unique_lock lock(mutex_);
-  while (!stopping_) {
-    lock.unlock();
-    try {
-      StorePool::Lease store = pool_.Acquire();
-      CountAll(*store);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "hopsweep serve: progress from the database: %s\n", e.what());
-    }
-    lock.lock();
-    wake_.wait_for(lock, std::chrono::duration<double>(period_s_), [&] { return stopping_; });
+void DatabaseProgress::Step() {
+  try {
+    StorePool::Lease store = pool_.Acquire();
+    CountAll(*store);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hopsweep serve: progress from the database: %s\n", e.what());
   }
 }
 

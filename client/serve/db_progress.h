@@ -1,11 +1,9 @@
 #pragma once
 
-#include <condition_variable>
 #include <map>
-#include <mutex>
 #include <string>
-#include <thread>
 
+#include "client/serve/background_loop.h"
 #include "client/serve/live_board.h"
 #include "client/serve/store_pool.h"
 
@@ -26,7 +24,7 @@ class DatabaseProgress {
   DatabaseProgress& operator=(const DatabaseProgress&) = delete;
 
  private:
-  void Loop();
+  void Step();
   void CountAll(store::ResultsStore& store);
 
   struct Counted {
@@ -37,11 +35,7 @@ class DatabaseProgress {
 
   StorePool& pool_;
   LiveBoard& board_;
-  double period_s_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool stopping_ = false;
-  std::thread thread_;
+  BackgroundLoop loop_;  // last: its step uses the rest
 };
 
 // The state of a stored sweep as the board holds it, from its row and counts.

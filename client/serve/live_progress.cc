@@ -1,13 +1,12 @@
 #include "client/serve/live_progress.h"
 
 #include <atomic>
-#include <condition_variable>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <mutex>
-#include <thread>
 
 #include "client/remote/control_client.h"
+#include "client/serve/background_loop.h"
 #include "idl/hopsweepPubSubTypes.h"
 #include "idl/participant.h"
 #include "idl/topics.h"
@@ -71,16 +70,14 @@ struct LiveLink::Impl {
         participant(std::make_unique<dds::Participant>(dds_config, "hopsweep serve")) {
     progress_reader = participant->CreateReader(
         participant->TopicFor(dds::kProgressTopic, new msg::ProgressPubSubType()), &listener);
-    status_thread = std::thread([this] { RefreshStatus(); });
+    status_loop = std::make_unique<BackgroundLoop>(std::chrono::duration<double>(kStatusPeriodS), [this] {
+      RefreshStatus();
+      return false;
+    });
   }
 
   ~Impl() {
-    {
-      std::lock_guard lock(status_mutex);
-      stopping = true;
-    }
-    status_wake.notify_all();
-    status_thread.join();
+    status_loop->Stop();
     participant->Close();  // before the listener it calls goes
   }
 
@@ -97,18 +94,15 @@ struct LiveLink::Impl {
     }
   }
 
+  // Asks while someone looked within kStatusInterestS.
   void RefreshStatus() {
-    std::unique_lock lock(status_mutex);
-    while (!stopping) {
-      if (UnixNow() - status_asked_at < kStatusInterestS) {
-        lock.unlock();
-        WorkersView view = ParseStatus(Ask(protocol::ControlCommand::kStatus, "", ""));
-        lock.lock();
-        status = std::move(view);
-      }
-      status_wake.wait_for(lock, std::chrono::duration<double>(kStatusPeriodS), [&] { return stopping || kick; });
-      kick = false;
+    {
+      std::lock_guard lock(status_mutex);
+      if (UnixNow() - status_asked_at >= kStatusInterestS) return;
     }
+    WorkersView view = ParseStatus(Ask(protocol::ControlCommand::kStatus, "", ""));
+    std::lock_guard lock(status_mutex);
+    status = std::move(view);
   }
 
   dds::DdsConfig dds_config;
@@ -121,12 +115,9 @@ struct LiveLink::Impl {
   std::unique_ptr<client::ControlClient> control;
 
   std::mutex status_mutex;
-  std::condition_variable status_wake;
-  bool stopping = false;
-  bool kick = false;  // someone asked after a quiet spell: refresh now
   double status_asked_at = 0;
   WorkersView status{false, "asking the coordinator", {}, std::nullopt, std::nullopt, 0};
-  std::thread status_thread;
+  std::unique_ptr<BackgroundLoop> status_loop;  // made last, stopped first
 };
 
 LiveLink::LiveLink(const LiveConfig& config, LiveBoard& board) : impl_(std::make_unique<Impl>(config, board)) {}
@@ -157,11 +148,10 @@ WorkersView LiveLink::Workers() {
   {
     std::lock_guard lock(impl_->status_mutex);
     first = UnixNow() - impl_->status_asked_at >= kStatusInterestS;
-    impl_->kick = impl_->kick || first;
     impl_->status_asked_at = UnixNow();
     view = impl_->status;
   }
-  if (first) impl_->status_wake.notify_all();  // wake the refresh now, not at its next period
+  if (first) impl_->status_loop->Wake();  // someone asked after a quiet spell: refresh now, not at its next period
   return view;
 }
 

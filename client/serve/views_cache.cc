@@ -13,16 +13,11 @@ constexpr auto kIdleWait = std::chrono::milliseconds(500);
 }  // namespace
 
 ViewsCache::ViewsCache(StorePool& pool, const LiveBoard& board, Builder builder, const ServerLimits& limits)
-    : pool_(pool), board_(board), builder_(std::move(builder)), limits_(limits), thread_([this] { Loop(); }) {}
+    : pool_(pool), board_(board), builder_(std::move(builder)), limits_(limits), loop_(kIdleWait, [this] {
+        return Step();
+      }) {}
 
-ViewsCache::~ViewsCache() {
-  {
-    std::lock_guard lock(mutex_);
-    stopping_ = true;
-  }
-  wake_.notify_all();
-  thread_.join();
-}
+ViewsCache::~ViewsCache() = default;
 
 std::shared_ptr<const SweepViews> ViewsCache::Get(const std::string& sweep_id) {
   std::lock_guard lock(mutex_);
@@ -32,7 +27,7 @@ std::shared_ptr<const SweepViews> ViewsCache::Get(const std::string& sweep_id) {
   lru_.push_front(sweep_id);
   if (inserted) {
     Evict();
-    wake_.notify_all();
+    loop_.Wake();  // a new sweep is computed now, not at the end of the idle wait
   }
   return it->second.views;
 }
@@ -100,37 +95,28 @@ std::string ViewsCache::NextToCompute(store::ResultsStore& store) {
   return "";
 }
 
-void ViewsCache::Loop() {
-  for (;;) {
-    {
-      std::lock_guard lock(mutex_);
-      if (stopping_) return;
-    }
-    std::string id;
-    std::shared_ptr<const SweepViews> views;
-    std::string error;
-    try {
-      StorePool::Lease store = pool_.Acquire();
-      id = NextToCompute(*store);
-      if (!id.empty()) {
-        {
-          std::lock_guard lock(mutex_);
-          computing_ = id;
-        }
-        const std::optional<store::SweepRow> row = store->Sweep(id);
-        const bool ended = row && protocol::HasEnded(row->state);
-        views = std::make_shared<const SweepViews>(builder_(*store, id, ended));
-      }
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
+bool ViewsCache::Step() {
+  std::string id;
+  std::shared_ptr<const SweepViews> views;
+  std::string error;
+  try {
+    StorePool::Lease store = pool_.Acquire();
+    id = NextToCompute(*store);
     if (!id.empty()) {
-      Store(id, std::move(views), error.empty() && !views ? "no views" : error);
-      continue;
+      {
+        std::lock_guard lock(mutex_);
+        computing_ = id;
+      }
+      const std::optional<store::SweepRow> row = store->Sweep(id);
+      const bool ended = row && protocol::HasEnded(row->state);
+      views = std::make_shared<const SweepViews>(builder_(*store, id, ended));
     }
-    std::unique_lock lock(mutex_);
-    wake_.wait_for(lock, kIdleWait, [&] { return stopping_; });
+  } catch (const std::exception& e) {
+    error = e.what();
   }
+  if (id.empty()) return false;
+  Store(id, std::move(views), error.empty() && !views ? "no views" : error);
+  return true;
 }
 
 void ViewsCache::Store(const std::string& sweep_id, std::shared_ptr<const SweepViews> views, const std::string& error) {

@@ -1,14 +1,13 @@
 #pragma once
 
-#include <condition_variable>
 #include <functional>
 #include <list>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 
+#include "client/serve/background_loop.h"
 #include "client/serve/live_board.h"
 #include "client/serve/server_limits.h"
 #include "client/serve/store_pool.h"
@@ -54,7 +53,8 @@ class ViewsCache {
     double checked_at_s = 0;   // last look at the stored count
     std::string error;
   };
-  void Loop();
+  // Computes the sweep that most needs it, if any; whether one was computed.
+  bool Step();
   // The sweep that most needs a computation now, or "".
   std::string NextToCompute(store::ResultsStore& store);
   void Store(const std::string& sweep_id, std::shared_ptr<const SweepViews> views, const std::string& error);
@@ -65,13 +65,11 @@ class ViewsCache {
   Builder builder_;
   ServerLimits limits_;
   mutable std::mutex mutex_;
-  std::condition_variable wake_;
   std::map<std::string, Entry> entries_;
   std::list<std::string> lru_;  // most recently used first
   std::string computing_;
   std::size_t bytes_ = 0;
-  bool stopping_ = false;
-  std::thread thread_;
+  BackgroundLoop loop_;  // last: its step uses the rest
 };
 
 }  // namespace hopsweep::serve
