@@ -5,7 +5,9 @@ add_library(hopsweep_spec
   axis_values.cc
   job_plan.cc
   point_cursor.cc
+  point_decoding.cc
   point_key.cc
+  spec_validation.cc
   sweep_spec.cc
 )
 target_include_directories(hopsweep_spec PUBLIC ${PROJECT_SOURCE_DIR})
