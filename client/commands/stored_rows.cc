@@ -27,22 +27,29 @@ void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id,
   printer.Finish();
 }
 
-nlohmann::ordered_json StoredSweeps(const std::string& db) {
+protocol::SweepSummary SummaryOf(const store::SweepRow& row, const store::SweepCounts& counts) {
+  return {.id = row.id, .name = row.name, .state = row.state, .total = row.total, .done = counts.done,
+          .failed = counts.failed, .duplicates = row.duplicates, .refused_samples = row.refused_samples,
+          .created_at = row.created_at, .finished_at = row.finished_at, .message = row.message, .owner = row.owner};
+}
+
+std::vector<protocol::SweepSummary> StoredSweeps(const std::string& db) {
   store::ResultsStore store(db, store::ResultsStore::Access::kRead);
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const store::SweepRow& s : store.Sweeps()) list.push_back(store::SweepToJson(s, store.Counts(s.id)));
+  std::vector<protocol::SweepSummary> list;
+  for (const store::SweepRow& s : store.Sweeps()) list.push_back(SummaryOf(s, store.Counts(s.id)));
   return list;
 }
 
-void PrintSweeps(const nlohmann::ordered_json& list, RowFormat format, std::ostream& out) {
+void PrintSweeps(const std::vector<protocol::SweepSummary>& list, RowFormat format, std::ostream& out) {
   // owner last: the certificate subject of who submitted it, empty on an unsecured domain.
   // recomputed_samples: computed more than once (duplicates + samples of refused batches).
   const std::vector<std::string> columns = {"id", "name", "state", "total", "done", "failed",
                                             "duplicates", "recomputed_samples", "message", "owner"};
   RowPrinter printer(format, columns, out);
-  for (const auto& sweep : list) {
+  for (const protocol::SweepSummary& summary : list) {
+    const protocol::Json sweep = summary;
     nlohmann::ordered_json row = nlohmann::ordered_json::array();
-    for (const std::string& c : columns) row.push_back(sweep.value(c, nlohmann::ordered_json()));
+    for (const std::string& c : columns) row.push_back(sweep.at(c));
     printer.Row(row);
   }
   printer.Finish();

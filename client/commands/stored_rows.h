@@ -5,6 +5,7 @@
 #include <string>
 
 #include "client/output/result_printer.h"
+#include "core/protocol/control_bodies.h"
 #include "core/store/results_store.h"
 
 // A results database read directly (--db), as `query` and `list` print it; the report writes
@@ -20,10 +21,12 @@ void PrintStoredSamples(const std::string& db, const std::string& sweep_id, cons
 void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id, const std::string& where,
                         RowFormat format, std::ostream& out);
 
-// Every sweep of the database with its counts, as the coordinator's list reply holds them.
-nlohmann::ordered_json StoredSweeps(const std::string& db);
+// A stored sweep with its counts, as the coordinator's list reply holds it.
+protocol::SweepSummary SummaryOf(const store::SweepRow& row, const store::SweepCounts& counts);
+// Every sweep of the database so.
+std::vector<protocol::SweepSummary> StoredSweeps(const std::string& db);
 
 // `list`'s rows: a list as StoredSweeps or the coordinator's reply holds it.
-void PrintSweeps(const nlohmann::ordered_json& list, RowFormat format, std::ostream& out);
+void PrintSweeps(const std::vector<protocol::SweepSummary>& list, RowFormat format, std::ostream& out);
 
 }  // namespace hopsweep::client

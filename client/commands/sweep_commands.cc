@@ -36,11 +36,6 @@ ControlAnswer Ask(ControlClient& client, protocol::ControlCommand command, const
   return answer;
 }
 
-// A state as the coordinator's JSON names it; one this build does not know counts as ended.
-protocol::SweepState ParsedState(const ordered_json& name) {
-  return protocol::ParseSweepState(name.get<std::string>()).value_or(protocol::SweepState::kDone);
-}
-
 }  // namespace
 
 std::string ReadSpecText(const std::string& path) {
@@ -147,12 +142,12 @@ int RunStatus(const SweepCommand& c, std::ostream& out) {
 }
 
 int RunList(const SweepCommand& c, std::ostream& out) {
-  ordered_json list = ordered_json::array();
+  std::vector<protocol::SweepSummary> list;
   if (!c.db.empty()) {
     list = StoredSweeps(c.db);
   } else {
     ControlClient client = Connect(c.dds);
-    list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
+    list = ParseBody<std::vector<protocol::SweepSummary>>(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
   }
   PrintSweeps(list, FormatFlag(c.format), out);
   return 0;
@@ -203,12 +198,12 @@ int RunWatch(const SweepCommand& c, std::ostream& out) {
   }
   if (status.sweeps.empty()) {
     // Not in the coordinator's memory: finished before it started, or cancelled.
-    const ordered_json list = ordered_json::parse(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
-    for (const auto& s : list) {
-      if (s["id"] != c.sweep_id) continue;
-      state = ParsedState(s["state"]);
-      line = {s["done"].get<std::uint64_t>(), s["total"].get<std::uint64_t>(), s["failed"].get<std::uint64_t>(),
-              0, -1, status.workers_alive};
+    const auto list =
+        ParseBody<std::vector<protocol::SweepSummary>>(Ask(client, protocol::ControlCommand::kList, "").bodies.at(0));
+    for (const protocol::SweepSummary& s : list) {
+      if (s.id != c.sweep_id) continue;
+      state = s.state;
+      line = {s.done, s.total, s.failed, 0, -1, status.workers_alive};
     }
   }
   auto last_update = std::chrono::steady_clock::now();

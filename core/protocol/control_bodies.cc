@@ -103,6 +103,21 @@ const auto kStatusFields = std::tuple{
     Field{"refused_messages", &StatusReply::refused_messages},
     Field{"unauthenticated_participants", &StatusReply::unauthenticated_participants},
     Field{"workers", &StatusReply::workers}};
+const auto kSweepSummaryFields = std::tuple{
+    Field{"id", &SweepSummary::id},
+    Field{"name", &SweepSummary::name},
+    Field{"state", &SweepSummary::state},
+    Field{"total", &SweepSummary::total},
+    Field{"done", &SweepSummary::done},
+    Field{"failed", &SweepSummary::failed},
+    Field{"duplicates", &SweepSummary::duplicates},
+    Field{"refused_samples", &SweepSummary::refused_samples},
+    Derived<SweepSummary, std::uint64_t (*)(const SweepSummary&)>{
+        "recomputed_samples", [](const SweepSummary& s) { return s.duplicates + s.refused_samples; }},
+    Field{"created_at", &SweepSummary::created_at},
+    Field{"finished_at", &SweepSummary::finished_at},
+    Field{"message", &SweepSummary::message},
+    Field{"owner", &SweepSummary::owner}};
 const auto kQueryHeaderFields = std::tuple{Field{"columns", &QueryHeader::columns}};
 
 }  // namespace
@@ -127,6 +142,8 @@ void to_json(Json& j, const Progress& p) { WriteAll(j, p, kProgressFields); }
 void from_json(const Json& j, Progress& p) { ReadAll(j, p, kProgressFields); }
 void to_json(Json& j, const StatusReply& r) { WriteAll(j, r, kStatusFields); }
 void from_json(const Json& j, StatusReply& r) { ReadAll(j, r, kStatusFields); }
+void to_json(Json& j, const SweepSummary& s) { WriteAll(j, s, kSweepSummaryFields); }
+void from_json(const Json& j, SweepSummary& s) { ReadAll(j, s, kSweepSummaryFields); }
 void to_json(Json& j, const QueryHeader& h) { WriteAll(j, h, kQueryHeaderFields); }
 void from_json(const Json& j, QueryHeader& h) { ReadAll(j, h, kQueryHeaderFields); }
 

@@ -87,6 +87,25 @@ struct StatusReply {
   bool operator==(const StatusReply&) const = default;
 };
 
+// list: one stored sweep with its counts (an array of these is the reply). The coordinator reads
+// it from its database (store::SweepToJson gives the same JSON; the client's tests compare them).
+struct SweepSummary {
+  std::string id;
+  std::string name;
+  SweepState state = SweepState::kRunning;
+  std::uint64_t total = 0;
+  std::uint64_t done = 0;             // points with a stored result
+  std::uint64_t failed = 0;           // of those, without a gait
+  std::uint64_t duplicates = 0;
+  std::uint64_t refused_samples = 0;  // with duplicates, recomputed_samples (derived)
+  double created_at = 0;              // unix time, s
+  double finished_at = 0;             // 0 while running
+  std::string message;
+  std::string owner;                  // certificate subject; empty on an unsecured domain
+
+  bool operator==(const SweepSummary&) const = default;
+};
+
 // query: the first chunk names the columns; every later chunk carries rows of cells.
 struct QueryHeader {
   std::vector<std::string> columns;
@@ -114,6 +133,8 @@ void to_json(Json& j, const Progress& p);
 void from_json(const Json& j, Progress& p);
 void to_json(Json& j, const StatusReply& r);
 void from_json(const Json& j, StatusReply& r);
+void to_json(Json& j, const SweepSummary& s);
+void from_json(const Json& j, SweepSummary& s);
 void to_json(Json& j, const QueryHeader& h);
 void from_json(const Json& j, QueryHeader& h);
 
