@@ -71,18 +71,64 @@ bool WantsLive(const ServeOptions& c) {
   return c.domain >= 0 || !c.dds_profile.empty() || !c.identity.empty() || std::getenv("HOPSWEEP_DOMAIN") != nullptr;
 }
 
-}  // namespace
-
-int Serve(const ServeOptions& c, std::ostream& out) {
+// The options checked, in this order; the address to listen on.
+ListenAddress CheckedListen(const ServeOptions& c) {
   Validate(c.limits);
   const ListenAddress address = ParseListen(c.listen);
   if (!c.token_file.empty() && !c.allow_control) throw UserError("--token-file needs --allow-control");
   if (!fs::is_regular_file(c.db)) throw UserError("no results database at --db " + c.db);
+  return address;
+}
+
+void CatchStopSignals() {
   struct sigaction on_stop {};
   on_stop.sa_handler = OnStopSignal;
   sigemptyset(&on_stop.sa_mask);
   sigaction(SIGINT, &on_stop, nullptr);
   sigaction(SIGTERM, &on_stop, nullptr);
+}
+
+// A sweep's tables and plots, from its stored points (the fit surface only once it has ended).
+ViewsCache::Builder ViewsBuilder(const std::string& db, const std::string& scratch_dir) {
+  return [db, scratch_dir](store::ResultsStore& store, const std::string& id, bool ended) {
+    ViewInputs in;
+    in.db_path = db;
+    in.sweep_id = id;
+    in.scratch_dir = scratch_dir;
+    in.fit_surface = ended;
+    return BuildSweepViews(store, in);
+  };
+}
+
+void PrintListening(const ServeOptions& c, const ListenAddress& address, int port, const LiveLink* live,
+                    const std::string& token, std::ostream& out) {
+  const std::string host = address.host.find(':') != std::string::npos ? "[" + address.host + "]" : address.host;
+  out << "hopsweep serve: http://" << host << ":" << port << "/ on " << c.db << " ("
+      << (c.allow_control ? "control enabled" : "read-only") << "; "
+      << (live ? "live progress on DDS domain " + std::to_string(live->domain_id()) : std::string("progress from the database"))
+      << ")\n";
+  if (c.allow_control && c.token_file.empty()) out << "control token: " << token << "\n";
+  out.flush();
+}
+
+// Serves until a stop signal (or the server's own end); open event streams end at once.
+void ServeUntilStopped(HttpServer& server, LiveBoard& board) {
+  std::atomic<bool> served{false};
+  std::thread stopper([&] {
+    while (stop_signal.load() == 0 && !served.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    board.Shutdown();
+    server.Stop();
+  });
+  server.Run();
+  served = true;
+  stopper.join();
+}
+
+}  // namespace
+
+int Serve(const ServeOptions& c, std::ostream& out) {
+  const ListenAddress address = CheckedListen(c);
+  CatchStopSignals();
 
   ScratchDir scratch;
   StorePool pool(c.db, static_cast<std::size_t>(c.limits.threads) + 2);
@@ -90,37 +136,13 @@ int Serve(const ServeOptions& c, std::ostream& out) {
   std::unique_ptr<LiveLink> live;
   if (WantsLive(c)) live = std::make_unique<LiveLink>(LiveConfig{c.dds_profile, c.domain, c.timeout_s, c.identity}, board);
   DatabaseProgress db_progress(pool, board);
-  const std::string db = c.db, dir = scratch.path();
-  ViewsCache views(pool, board, [db, dir](store::ResultsStore& store, const std::string& id, bool ended) {
-    ViewInputs in;
-    in.db_path = db;
-    in.sweep_id = id;
-    in.scratch_dir = dir;
-    in.fit_surface = ended;
-    return BuildSweepViews(store, in);
-  }, c.limits);
+  ViewsCache views(pool, board, ViewsBuilder(c.db, scratch.path()), c.limits);
   ServeContext context{pool, views, board, live.get(), c.limits, {c.allow_control, ""}, address.host};
   if (c.allow_control) context.control.token = c.token_file.empty() ? NewToken() : ReadToken(c.token_file);
 
   HttpServer server(context, c.limits);
-  const int port = server.Bind(address);
-  const std::string host = address.host.find(':') != std::string::npos ? "[" + address.host + "]" : address.host;
-  out << "hopsweep serve: http://" << host << ":" << port << "/ on " << c.db << " ("
-      << (c.allow_control ? "control enabled" : "read-only") << "; "
-      << (live ? "live progress on DDS domain " + std::to_string(live->domain_id()) : std::string("progress from the database"))
-      << ")\n";
-  if (c.allow_control && c.token_file.empty()) out << "control token: " << context.control.token << "\n";
-  out.flush();
-
-  std::atomic<bool> served{false};
-  std::thread stopper([&] {
-    while (stop_signal.load() == 0 && !served.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    board.Shutdown();  // open event streams end at once
-    server.Stop();
-  });
-  server.Run();
-  served = true;
-  stopper.join();
+  PrintListening(c, address, server.Bind(address), live.get(), context.control.token, out);
+  ServeUntilStopped(server, board);
   // A views computation cannot be interrupted (~40 s at 10^6 points) and reads a database it
   // never writes: a stop does not wait for it. Everything else is closed by now but the
   // read-only connections and the DDS participant, which the process's end closes.
