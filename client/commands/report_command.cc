@@ -24,13 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kStyle =
-    "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-    "table{border-collapse:collapse;font-size:0.85em;margin:0.5em 0}"
-    "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#eee}"
-    "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto}img{max-width:100%}"
-    ".note{color:#555;font-style:italic}figure{margin:1em 0}.wide{overflow-x:auto}";
-
 void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -120,13 +113,8 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
   WriteFile(dir / "samples.csv", samples.str());
   WriteFile(dir / "optima.csv", report::OptimaCsv(data.optima));
   std::vector<std::string> files = {"optima.csv", "samples.csv"};
-  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>hopsweep report " +
-                     report::Escape(c.sweep_id) + "</title><style>" + kStyle + "</style></head><body>\n" +
-                     report::SummarySection(data) + AnalysisSections(c, data, dir, files);
-  html += "<h2>Files</h2>\n<ul>";
-  for (const std::string& f : files) html += "<li>" + report::Escape(f) + "</li>";
-  html += "</ul>\n</body></html>\n";
-  WriteFile(dir / "index.html", html);
+  const std::string sections = report::SummarySection(data) + AnalysisSections(c, data, dir, files);
+  WriteFile(dir / "index.html", report::Page(c.sweep_id, sections, files));
   std::error_code ec;
   fs::remove_all(dir / ".report-plots", ec);
   out << "wrote " << (dir / "index.html").string() << " (" << data.optima.size() << " cells) and ";

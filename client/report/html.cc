@@ -58,4 +58,25 @@ std::string Figure(const std::string& png_bytes, const std::string& caption) {
          "\"><figcaption>" + Escape(caption) + "</figcaption></figure>\n";
 }
 
+namespace {
+
+// The report's styles, inline so the page stands alone.
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+    "table{border-collapse:collapse;font-size:0.85em;margin:0.5em 0}"
+    "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#eee}"
+    "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto}img{max-width:100%}"
+    ".note{color:#555;font-style:italic}figure{margin:1em 0}.wide{overflow-x:auto}";
+
+}  // namespace
+
+std::string Page(const std::string& sweep_id, const std::string& sections, const std::vector<std::string>& files) {
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>hopsweep report " +
+                     Escape(sweep_id) + "</title><style>" + kStyle + "</style></head><body>\n" + sections;
+  html += "<h2>Files</h2>\n<ul>";
+  for (const std::string& f : files) html += "<li>" + Escape(f) + "</li>";
+  html += "</ul>\n</body></html>\n";
+  return html;
+}
+
 }  // namespace hopsweep::client::report

@@ -22,4 +22,8 @@ std::string Note(const std::string& text);
 // A PNG as an <img> with a data URI, captioned.
 std::string Figure(const std::string& png_bytes, const std::string& caption);
 
+// The whole page: its head (title and the report's one stylesheet), the sections, and the list
+// of the files written beside it.
+std::string Page(const std::string& sweep_id, const std::string& sections, const std::vector<std::string>& files);
+
 }  // namespace hopsweep::client::report
