@@ -268,21 +268,35 @@ void ParseRobot(Parser& parser, const toml::node& n, SweepSpec& spec) {
   }
 }
 
-}  // namespace
-
-SweepSpec ParseSpec(const std::string& text, const std::string& source, const SpecLimits& limits) {
+// The spec's TOML, refused above kMaxSpecBytes or on a syntax error.
+toml::table ParseToml(const std::string& text, const std::string& source) {
   if (text.size() > kMaxSpecBytes) {
     throw SpecError(source, 0, "(spec)", std::to_string(text.size()) + " bytes",
                     "larger than the " + std::to_string(kMaxSpecBytes) + " bytes any coordinator or worker accepts");
   }
-  Parser parser(source, limits);
-  toml::table root;
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     throw SpecError(source, static_cast<int>(e.source().begin.line), "(syntax)", "",
                     std::string(e.description()));
   }
+}
+
+// The line of a key ("robot.h"), for value errors found while validating points; 0 when unset.
+int LineOfKey(const toml::table& root, const std::string& key) {
+  std::string head = key.substr(0, key.find('.'));
+  const toml::node* node = root.get(head);
+  if (node && key.find('.') != std::string::npos && node->is_table()) {
+    if (auto sub = node->as_table()->get(key.substr(key.find('.') + 1))) node = sub;
+  }
+  return node ? Line(*node) : 0;
+}
+
+}  // namespace
+
+SweepSpec ParseSpec(const std::string& text, const std::string& source, const SpecLimits& limits) {
+  const toml::table root = ParseToml(text, source);
+  Parser parser(source, limits);
   parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
                                       "motor", "rows", "solver", "optimize"});
   SweepSpec spec;
@@ -323,15 +337,7 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
   }
   ValidateAndCount(spec, limits, [&](int line, const std::string& key, const std::string& why) {
     parser.Fail(line, key, why);
-  }, [&](const std::string& key) {
-    // The line of a key, for value errors found while validating points.
-    std::string head = key.substr(0, key.find('.'));
-    const toml::node* node = root.get(head);
-    if (node && key.find('.') != std::string::npos && node->is_table()) {
-      if (auto sub = node->as_table()->get(key.substr(key.find('.') + 1))) node = sub;
-    }
-    return node ? Line(*node) : 0;
-  });
+  }, [&](const std::string& key) { return LineOfKey(root, key); });
   return spec;
 }
 
