@@ -91,7 +91,7 @@ ordered_json ToJson(const FitFile& f) {
   }
   j["residuals"] = ordered_json::array();
   for (const FitResidual& r : f.residuals) {
-    j["residuals"].push_back({{"model", r.model}, {"m", r.m}, {"k", r.k}, {"L", r.L}, {"h", r.h},
+    j["residuals"].push_back({{"model", std::string(model::Name(r.model))}, {"m", r.m}, {"k", r.k}, {"L", r.L}, {"h", r.h},
                               {"theta_num_deg", r.theta_num_deg}, {"theta_fit_deg", r.theta_fit_deg},
                               {"relative", r.relative}});
   }
@@ -147,7 +147,10 @@ FitFile FitFileFromJson(const json& j, const std::string& where) {
   }
   for (const json& r : Array(j, "residuals", where)) {
     const std::string w = where + ": residual";
-    f.residuals.push_back({String(r, "model", w), Number(r, "m", w), Number(r, "k", w), Number(r, "L", w), Number(r, "h", w),
+    const std::string physics = String(r, "model", w);
+    const std::optional<model::ModelKind> kind = model::ParseModelKind(physics);
+    if (!kind) throw FitFileError(w + ": unknown model \"" + physics + "\" (slip|full)");
+    f.residuals.push_back({*kind, Number(r, "m", w), Number(r, "k", w), Number(r, "L", w), Number(r, "h", w),
                            Number(r, "theta_num_deg", w), Number(r, "theta_fit_deg", w), Number(r, "relative", w)});
   }
   f.rms_relative_residual = Number(j, "rms_relative_residual", where);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "client/analysis/surface_fit.h"
+#include "core/model/params.h"
 #include "core/model/user_error.h"
 
 // The fit file ("format": "hopsweep-fit", version 1): what `hopsweep fit --out` writes and
@@ -31,7 +32,7 @@ struct FitCoefficient {
 };
 
 struct FitResidual {
-  std::string model;  // physics model, slip | full
+  model::ModelKind model = model::ModelKind::kFull;  // the cell's physics (named in the file)
   double m = 0, k = 0, L = 0, h = 0;  // kg, N/m, m, m
   double theta_num_deg = 0, theta_fit_deg = 0, relative = 0;
 };

@@ -37,7 +37,7 @@ std::string SurfacePhysics(const std::vector<CellOptimum>& optima, const std::st
 FitResidual Residual(const CellOptimum& o, double theta_num_deg, double theta_fit_rad) {
   const double num = theta_num_deg * model::kDegToRad;
   const model::RobotParams& r = o.params.robot;
-  return {ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
+  return {o.params.model.kind, r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
           theta_fit_rad / model::kDegToRad, (num - theta_fit_rad) / num};
 }
 

@@ -95,7 +95,7 @@ Heatmap ResidualHeatmap(const FigureRequest& c, const analysis::FitFile& fit) {
   std::map<std::pair<double, double>, double> worst;  // max |relative| per (x, y)
   bool collapsed = false;
   for (const analysis::FitResidual& r : fit.residuals) {
-    if (!physics.empty() && r.model != physics) continue;
+    if (!physics.empty() && model::Name(r.model) != physics) continue;
     const double s = 100.0 * r.relative;
     const auto key = std::pair{Coordinate(r, x), Coordinate(r, y)};
     auto it = worst.find(key);

@@ -114,6 +114,10 @@ TEST(FitFile, MalformedFilesAreClearErrors) {
   j = ToJson(SurfaceFile());
   j.erase("residuals");
   expect_error(j.dump(), "missing key \"residuals\"");
+  j = ToJson(SurfaceFile());
+  j["residuals"] = nlohmann::json::parse(R"([{"model": "walker", "m": 5, "k": 4000, "L": 0.5, "h": 0.7,
+                                             "theta_num_deg": 21.9, "theta_fit_deg": 21.8, "relative": 0.004}])");
+  expect_error(j.dump(), "unknown model \"walker\" (slip|full)");
   EXPECT_THROW(ReadFitFile(dir.path() + "/absent.json"), FitFileError);
 }
 
