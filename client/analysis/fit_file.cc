@@ -6,6 +6,7 @@
 #include "core/model/analytic.h"
 #include "core/model/units.h"
 #include "core/model/validation_error.h"
+#include "core/protocol/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -90,7 +91,7 @@ ordered_json ToJson(const FitFile& f) {
   }
   j["residuals"] = ordered_json::array();
   for (const FitResidual& r : f.residuals) {
-    j["residuals"].push_back({{"model", r.model}, {"m", r.m}, {"k", r.k}, {"L", r.L}, {"h", r.h},
+    j["residuals"].push_back({{"model", std::string(model::Name(r.model))}, {"m", r.m}, {"k", r.k}, {"L", r.L}, {"h", r.h},
                               {"theta_num_deg", r.theta_num_deg}, {"theta_fit_deg", r.theta_fit_deg},
                               {"relative", r.relative}});
   }
@@ -99,21 +100,16 @@ ordered_json ToJson(const FitFile& f) {
   return j;
 }
 
-std::string_view Name(FitModel model) {
-  switch (model) {
-    case FitModel::kGlobal: return "global";
-    case FitModel::kPowerLaw: return "powerlaw";
-    case FitModel::kSurface: return "surface";
-  }
-  return "?";
-}
+namespace {
+constexpr protocol::EnumNames<FitModel, 3> kFitModels = {{
+    {FitModel::kGlobal, "global"},
+    {FitModel::kPowerLaw, "powerlaw"},
+    {FitModel::kSurface, "surface"},
+}};
+}  // namespace
 
-std::optional<FitModel> ParseFitModel(std::string_view name) {
-  for (FitModel m : {FitModel::kGlobal, FitModel::kPowerLaw, FitModel::kSurface}) {
-    if (Name(m) == name) return m;
-  }
-  return std::nullopt;
-}
+std::string_view Name(FitModel model) { return protocol::NameIn(kFitModels, model); }
+std::optional<FitModel> ParseFitModel(std::string_view name) { return protocol::ParseIn(kFitModels, name); }
 
 FitFile FitFileFromJson(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "hopsweep-fit") {
@@ -151,7 +147,10 @@ FitFile FitFileFromJson(const json& j, const std::string& where) {
   }
   for (const json& r : Array(j, "residuals", where)) {
     const std::string w = where + ": residual";
-    f.residuals.push_back({String(r, "model", w), Number(r, "m", w), Number(r, "k", w), Number(r, "L", w), Number(r, "h", w),
+    const std::string physics = String(r, "model", w);
+    const std::optional<model::ModelKind> kind = model::ParseModelKind(physics);
+    if (!kind) throw FitFileError(w + ": unknown model \"" + physics + "\" (slip|full)");
+    f.residuals.push_back({*kind, Number(r, "m", w), Number(r, "k", w), Number(r, "L", w), Number(r, "h", w),
                            Number(r, "theta_num_deg", w), Number(r, "theta_fit_deg", w), Number(r, "relative", w)});
   }
   f.rms_relative_residual = Number(j, "rms_relative_residual", where);

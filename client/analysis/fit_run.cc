@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "core/protocol/enum_names.h"
+
 #include "core/model/units.h"
 #include "core/model/user_error.h"
 #include "core/model/validation_error.h"
@@ -35,7 +37,7 @@ std::string SurfacePhysics(const std::vector<CellOptimum>& optima, const std::st
 FitResidual Residual(const CellOptimum& o, double theta_num_deg, double theta_fit_rad) {
   const double num = theta_num_deg * model::kDegToRad;
   const model::RobotParams& r = o.params.robot;
-  return {ModelName(o), r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
+  return {o.params.model.kind, r.mass_kg, r.stiffness_N_per_m, r.leg_length_m, o.apex_height_m, theta_num_deg,
           theta_fit_rad / model::kDegToRad, (num - theta_fit_rad) / num};
 }
 
@@ -49,17 +51,17 @@ FitFile FileOf(const FitOptions& options, long cells) {
   return file;
 }
 
+// The solvers' names on the command line (--solver) and in fit files, shorter than their Name.
+constexpr protocol::EnumNames<LeastSquaresSolver::Kind, 2> kSolverFlags = {{
+    {LeastSquaresSolver::Kind::kSuiteSparseQR, "spqr"},
+    {LeastSquaresSolver::Kind::kDenseQR, "dense"},
+}};
+
 }  // namespace
 
-std::string_view FlagName(LeastSquaresSolver::Kind kind) {
-  return kind == LeastSquaresSolver::Kind::kDenseQR ? "dense" : "spqr";
-}
-
+std::string_view FlagName(LeastSquaresSolver::Kind kind) { return protocol::NameIn(kSolverFlags, kind); }
 std::optional<LeastSquaresSolver::Kind> ParseSolverFlag(std::string_view name) {
-  for (auto kind : {LeastSquaresSolver::Kind::kSuiteSparseQR, LeastSquaresSolver::Kind::kDenseQR}) {
-    if (FlagName(kind) == name) return kind;
-  }
-  return std::nullopt;
+  return protocol::ParseIn(kSolverFlags, name);
 }
 
 SurfaceFitRun FitSurface(const FitOptions& options, const std::vector<CellOptimum>& all) {

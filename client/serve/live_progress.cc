@@ -1,13 +1,12 @@
 #include "client/serve/live_progress.h"
 
 #include <atomic>
-#include <condition_variable>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <mutex>
-#include <thread>
 
 #include "client/remote/control_client.h"
+#include "client/serve/background_loop.h"
 #include "idl/hopsweepPubSubTypes.h"
 #include "idl/participant.h"
 #include "idl/topics.h"
@@ -30,23 +29,7 @@ class ProgressListener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Progress p;
       if (!info.valid_data || wire::Decode(m, p) != wire::Decoded::kOk) continue;
-      SweepLiveState s;
-      s.sweep_id = std::move(p.sweep_id);
-      s.name = std::move(p.name);
-      s.state = p.state;
-      s.total = p.total;
-      s.done = p.done;
-      s.failed = p.failed;
-      s.duplicates = p.duplicates;
-      s.refused_samples = p.refused_samples;
-      s.quarantined_jobs = p.quarantined_jobs;
-      s.workers_alive = p.workers_alive;
-      s.samples_per_s = p.samples_per_s;
-      s.eta_s = p.eta_s;
-      s.message = std::move(p.message);
-      s.source = ProgressSource::kLive;
-      s.received_at_s = UnixNow();
-      board_.Publish(std::move(s));
+      board_.Publish({std::move(p), ProgressSource::kLive, UnixNow()});
     }
   }
 
@@ -65,22 +48,14 @@ WorkersView ParseStatus(const client::ControlAnswer& answer) {
     view.reason = answer.ok ? "empty status reply" : answer.error;
     return view;
   }
-  const nlohmann::json body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
-  if (body.is_discarded()) {
-    view.reason = "status reply is not JSON";
-    return view;
-  }
-  if (body.contains("workers_alive") && body["workers_alive"].is_number_unsigned()) {
-    view.workers_alive = body["workers_alive"].get<std::uint32_t>();
-  }
-  if (!body.contains("workers") || !body["workers"].is_array()) {
-    view.reason = "this coordinator's status reply has no per-worker rows";
-    return view;
-  }
-  view.available = true;
-  view.workers = body["workers"];
-  if (body.contains("ignored_messages") && body["ignored_messages"].is_object()) {
-    view.ignored_messages = body["ignored_messages"];
+  try {
+    const auto status = protocol::ParseBody<protocol::StatusReply>(answer.bodies[0]);
+    view.available = true;
+    view.workers_alive = status.workers_alive;
+    view.workers = status.workers;
+    view.ignored_messages = status.ignored_messages;
+  } catch (const nlohmann::json::exception& e) {
+    view.reason = std::string("this coordinator's status reply is not one this build reads: ") + e.what();
   }
   return view;
 }
@@ -95,16 +70,14 @@ struct LiveLink::Impl {
         participant(std::make_unique<dds::Participant>(dds_config, "hopsweep serve")) {
     progress_reader = participant->CreateReader(
         participant->TopicFor(dds::kProgressTopic, new msg::ProgressPubSubType()), &listener);
-    status_thread = std::thread([this] { RefreshStatus(); });
+    status_loop = std::make_unique<BackgroundLoop>(std::chrono::duration<double>(kStatusPeriodS), [this] {
+      RefreshStatus();
+      return false;
+    });
   }
 
   ~Impl() {
-    {
-      std::lock_guard lock(status_mutex);
-      stopping = true;
-    }
-    status_wake.notify_all();
-    status_thread.join();
+    status_loop->Stop();
     participant->Close();  // before the listener it calls goes
   }
 
@@ -121,18 +94,15 @@ struct LiveLink::Impl {
     }
   }
 
+  // Asks while someone looked within kStatusInterestS.
   void RefreshStatus() {
-    std::unique_lock lock(status_mutex);
-    while (!stopping) {
-      if (UnixNow() - status_asked_at < kStatusInterestS) {
-        lock.unlock();
-        WorkersView view = ParseStatus(Ask(protocol::ControlCommand::kStatus, "", ""));
-        lock.lock();
-        status = std::move(view);
-      }
-      status_wake.wait_for(lock, std::chrono::duration<double>(kStatusPeriodS), [&] { return stopping || kick; });
-      kick = false;
+    {
+      std::lock_guard lock(status_mutex);
+      if (UnixNow() - status_asked_at >= kStatusInterestS) return;
     }
+    WorkersView view = ParseStatus(Ask(protocol::ControlCommand::kStatus, "", ""));
+    std::lock_guard lock(status_mutex);
+    status = std::move(view);
   }
 
   dds::DdsConfig dds_config;
@@ -145,12 +115,9 @@ struct LiveLink::Impl {
   std::unique_ptr<client::ControlClient> control;
 
   std::mutex status_mutex;
-  std::condition_variable status_wake;
-  bool stopping = false;
-  bool kick = false;  // someone asked after a quiet spell: refresh now
   double status_asked_at = 0;
-  WorkersView status{false, "asking the coordinator", nlohmann::json::array(), std::nullopt, 0};
-  std::thread status_thread;
+  WorkersView status{false, "asking the coordinator", {}, std::nullopt, std::nullopt, 0};
+  std::unique_ptr<BackgroundLoop> status_loop;  // made last, stopped first
 };
 
 LiveLink::LiveLink(const LiveConfig& config, LiveBoard& board) : impl_(std::make_unique<Impl>(config, board)) {}
@@ -160,14 +127,19 @@ int LiveLink::domain_id() const { return impl_->participant->domain_id(); }
 
 ControlOutcome LiveLink::Submit(const std::string& origin, const std::string& spec_text) {
   const client::ControlAnswer answer = impl_->Ask(protocol::ControlCommand::kSubmit, origin, spec_text);
-  ControlOutcome out{answer.ok, answer.error, nullptr};
-  if (answer.ok && !answer.bodies.empty()) out.body = nlohmann::json::parse(answer.bodies[0], nullptr, false);
+  ControlOutcome out{answer.ok, answer.error, {}};
+  if (!out.ok) return out;
+  try {
+    out.submitted = protocol::ParseBody<protocol::SubmitReply>(answer.bodies.at(0));
+  } catch (const std::exception& e) {  // a missing chunk or a body this build cannot read
+    out = {false, std::string("the coordinator's submit reply is not one this build reads: ") + e.what(), {}};
+  }
   return out;
 }
 
 ControlOutcome LiveLink::Cancel(const std::string& sweep_id) {
   const client::ControlAnswer answer = impl_->Ask(protocol::ControlCommand::kCancel, sweep_id, "");
-  return {answer.ok, answer.error, nlohmann::json::object()};
+  return {answer.ok, answer.error, {}};
 }
 
 WorkersView LiveLink::Workers() {
@@ -176,11 +148,10 @@ WorkersView LiveLink::Workers() {
   {
     std::lock_guard lock(impl_->status_mutex);
     first = UnixNow() - impl_->status_asked_at >= kStatusInterestS;
-    impl_->kick = impl_->kick || first;
     impl_->status_asked_at = UnixNow();
     view = impl_->status;
   }
-  if (first) impl_->status_wake.notify_all();  // wake the refresh now, not at its next period
+  if (first) impl_->status_loop->Wake();  // someone asked after a quiet spell: refresh now, not at its next period
   return view;
 }
 
