@@ -4,6 +4,7 @@
 #include <pthread.h>
 #include <nlohmann/json.hpp>
 
+#include "core/protocol/control_bodies.h"
 #include "core/spec/spec_error.h"
 #include "core/spec/sweep_spec.h"
 #include "core/store/sweep_json.h"
@@ -198,7 +199,7 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
         const std::uint32_t retried = scheduler_->Retry(c.sweep_id, RequesterOf(event), now, reply.error);
         reply.ok = retried > 0;
         if (!reply.ok) break;
-        reply.body = nlohmann::json{{"sweep_id", c.sweep_id}, {"retried_jobs", retried}}.dump();
+        reply.body = protocol::Json(protocol::RetryReply{c.sweep_id, retried}).dump();
         // Running again: announced at once (workers that heard it end take its jobs again), and
         // its next end is announced as any end is.
         finished_published_.erase(c.sweep_id);
@@ -244,7 +245,7 @@ void Coordinator::AnswerSubmit(const protocol::ControlRequest& c, const Requeste
                                             request_key);
   reply.ok = r.ok;
   reply.error = r.error;
-  reply.body = nlohmann::json{{"sweep_id", r.sweep_id}, {"total", r.total}, {"jobs", r.jobs}}.dump();
+  reply.body = protocol::Json(protocol::SubmitReply{r.sweep_id, r.total, r.jobs}).dump();
 }
 
 std::optional<std::string> Coordinator::SubmitQuotaRefusal(const protocol::ControlRequest& c, const Requester& owner,
@@ -267,59 +268,40 @@ std::optional<std::string> Coordinator::SubmitQuotaRefusal(const protocol::Contr
 
 void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::ControlReply& reply) {
   const CoordinatorStatus status = StatusOnLoop();
-  nlohmann::ordered_json sweeps = nlohmann::ordered_json::array();
+  protocol::StatusReply body;
+  body.workers_alive = status.workers_alive;
   for (const protocol::Progress& p : status.sweeps) {
-    if (!c.sweep_id.empty() && p.sweep_id != c.sweep_id) continue;
-    sweeps.push_back({{"id", p.sweep_id}, {"name", p.name}, {"owner", p.owner}, {"state", std::string(protocol::Name(p.state))},
-                      {"total", p.total}, {"done", p.done}, {"failed", p.failed}, {"duplicates", p.duplicates},
-                      {"refused_samples", p.refused_samples}, {"recomputed_samples", p.duplicates + p.refused_samples},
-                      {"recomputed", p.recomputed}, {"quarantined_jobs", p.quarantined_jobs}, {"samples_per_s", p.samples_per_s},
-                      {"eta_s", p.eta_s}, {"message", p.message}});
+    if (c.sweep_id.empty() || p.sweep_id == c.sweep_id) body.sweeps.push_back(p);
   }
-  if (!c.sweep_id.empty() && sweeps.empty() && !store_.Sweep(c.sweep_id)) {
+  if (!c.sweep_id.empty() && body.sweeps.empty() && !store_.Sweep(c.sweep_id)) {
     reply.ok = false;
     reply.error = "unknown sweep id " + c.sweep_id;
   }
-  nlohmann::ordered_json workers = nlohmann::ordered_json::array();
-  for (const WorkerStatus& w : status.workers) {
-    workers.push_back({{"id", w.info.id}, {"host", w.info.host}, {"threads", w.info.threads},
-                       {"build_version", w.info.build_version}, {"samples_per_s", w.samples_per_s},
-                       {"last_seen_s", w.last_seen_s}, {"held_jobs", w.held_jobs}});
-  }
+  const SchedulerCounters& n = status.counters;
+  body.ignored_messages = {status.wrong_version, status.malformed_messages + n.malformed, n.stale, n.not_holder,
+                           n.wrong_model};
+  body.duplicates = n.duplicates;
+  body.rewritten_samples = n.rewritten;
+  body.refused_samples = n.refused_samples;
+  body.reissued_jobs = n.reissued;
+  body.reused_points = n.reused;
+  body.resent_assignments = n.resent;
+  body.released_jobs = n.released;
+  body.adopted_jobs = n.adopted;
+  body.earlier_holder_batches = n.earlier_holder;
+  body.dropped_jobs = n.dropped;
+  body.crash_reports = n.crash_reports;
+  body.verified_jobs = n.verified;
+  body.verify_mismatches = n.verify_mismatches;
+  body.verify_samples = n.verify_samples;
   const RoleRefusals refused = edge_->refusals();  // secured domains only (else all 0)
-  reply.body = nlohmann::ordered_json{
-      {"workers_alive", status.workers_alive},
-      {"sweeps", sweeps},
-      {"ignored_messages", {{"wrong_version", status.wrong_version},
-                            {"malformed", status.malformed_messages + status.counters.malformed},
-                            {"stale", status.counters.stale},
-                            {"not_holder", status.counters.not_holder},
-                            {"wrong_model", status.counters.wrong_model}}},
-      {"duplicates", status.counters.duplicates},
-      // Samples of batches a worker wrote again and that were stored already: sent twice,
-      // computed once (not counted in duplicates).
-      {"rewritten_samples", status.counters.rewritten},
-      {"refused_samples", status.counters.refused_samples},
-      {"reissued_jobs", status.counters.reissued},
-      {"reused_points", status.counters.reused},
-      {"resent_assignments", status.counters.resent},
-      {"released_jobs", status.counters.released},
-      {"adopted_jobs", status.counters.adopted},
-      // Results taken from a holder of an earlier attempt, holders told to drop a job so
-      // completed, and crashes restarted workers reported (the only evidence against a job
-      // besides a failure a worker reports itself).
-      {"earlier_holder_batches", status.counters.earlier_holder},
-      {"dropped_jobs", status.counters.dropped},
-      {"crash_reports", status.counters.crash_reports},
-      // [verify]: jobs whose second copy matched, jobs whose copies differed (discarded and
-      // computed by a third worker: the verifications table names both), samples of second copies.
-      {"verified_jobs", status.counters.verified},
-      {"verify_mismatches", status.counters.verify_mismatches},
-      {"verify_samples", status.counters.verify_samples},
-      {"refused_messages", {{"work_requests", refused.work_requests}, {"results", refused.results},
-                            {"controls", refused.controls}, {"foreign_worker_ids", refused.foreign_worker_ids}}},
-      {"unauthenticated_participants", refused.unauthenticated_participants},
-      {"workers", workers}}.dump();
+  body.refused_messages = {refused.work_requests, refused.results, refused.controls, refused.foreign_worker_ids};
+  body.unauthenticated_participants = refused.unauthenticated_participants;
+  for (const WorkerStatus& w : status.workers) {
+    body.workers.push_back({w.info.id, w.info.host, w.info.threads, w.info.build_version, w.samples_per_s,
+                            w.last_seen_s, w.held_jobs});
+  }
+  reply.body = protocol::Json(body).dump();
 }
 
 void Coordinator::RunQuery(protocol::ControlRequest c) {
@@ -328,7 +310,7 @@ void Coordinator::RunQuery(protocol::ControlRequest c) {
     store::ResultsStore reader(options_.db_path, store::ResultsStore::Access::kRead);
     if (!reader.Sweep(c.sweep_id)) throw std::runtime_error("unknown sweep id " + c.sweep_id);
     const store::SqlFilter filter = store::CompileFilter(c.argument, store::ResultsStore::QueryColumns());
-    reply.body = nlohmann::json{{"columns", store::ResultsStore::QueryColumns()}}.dump();
+    reply.body = protocol::Json(protocol::QueryHeader{store::ResultsStore::QueryColumns()}).dump();
     edge_->Reply(reply);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     auto flush = [&](bool last) {
