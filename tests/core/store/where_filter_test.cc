@@ -1,6 +1,7 @@
 #include "core/store/where_filter.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <string>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "core/store/results_store.h"
+#include "core/store/sqlite.h"
 
 namespace hopsweep::store {
 namespace {
@@ -268,6 +270,29 @@ TEST(CompileFilter, LongChainsAreFlatAndPrepare) {
   EXPECT_EQ(f.values.size(), 90u);
   EXPECT_EQ(Compile("ehat < 1 or k > 2 or m = 3").sql, "(ehat < ? OR k > ? OR m = ?)");
   EXPECT_EQ(Compile("ehat < 1 and k > 2 and m = 3 or h = 4").sql, "((ehat < ? AND k > ? AND m = ?) OR h = ?)");
+}
+
+// The harm the flat form removes: the same 90-term chain with a pair of parentheses per term (each
+// term wrapping the rest), as a recursive compiler writes it, does not prepare in SQLite (its
+// parser stack is ~100 entries):
+// the dashboard answered such a filter 503 "database cannot be read", and its CSV route 200
+// with an empty body. The flat form of the same chain prepares.
+TEST(CompileFilter, TheSameChainNestedPerTermDoesNotEvenPrepare) {
+  Database db(":memory:", Database::Mode::kReadWrite);
+  db.Execute("CREATE TABLE f(ehat)");
+  auto prepares = [&](const std::string& where) {
+    sqlite3_stmt* statement = nullptr;
+    const int code = sqlite3_prepare_v2(db.get(), ("SELECT 1 FROM f WHERE " + where).c_str(), -1, &statement, nullptr);
+    sqlite3_finalize(statement);
+    return code == SQLITE_OK;
+  };
+  std::string chain = "ehat < 0", nested = "ehat < ?";
+  for (int i = 1; i < 90; ++i) {
+    chain += " or ehat < " + std::to_string(i);
+    nested = "(ehat < ? OR " + nested + ")";
+  }
+  EXPECT_FALSE(prepares(nested)) << "90 nested pairs of parentheses prepared: the old harm is gone anyway";
+  EXPECT_TRUE(prepares(Compile(chain).sql));
 }
 
 TEST(CompileFilterRejects, TooManyComparisons) {
