@@ -9,6 +9,8 @@ printf 'name = "x"\n[robot]\nm = -3\nh = 0.6\ntheta0 = [10]\n' >"$bad/out-of-ran
 printf 'name = "x"\n[robot]\nh = 0.6\ntheta0 = []\n' >"$bad/empty-axis.toml"
 printf 'name = "x"\n[robot]\nm = { linspace = [5, 30, 1000] }\nk = { linspace = [4000, 20000, 1000] }\nh = 0.6\ntheta0 = { from = 5, to = 30, step = 0.01 }\n' >"$bad/over-cap.toml"
 printf 'name = "x"\n[robot\n' >"$bad/syntax.toml"
+# A valid spec padded with a comment past the one byte cap every program shares (1 MiB).
+{ printf 'name = "big"\n[robot]\nh = 0.57\ntheta0 = 15.0\n#'; head -c 1048576 /dev/zero | tr '\0' x; echo; } >"$bad/oversize.toml"
 expect() { # file, text the message must contain
   local out
   if out=$("$HOPSWEEP" "${@:3}" "$1" 2>&1 >/dev/null); then fail "$1 was accepted by ${*:3}"; fi
@@ -49,6 +51,7 @@ coordinator_rejects "$bad/out-of-range.toml" "out-of-range.toml:3: robot.m: m = 
 coordinator_rejects "$bad/empty-axis.toml" "empty-axis.toml:4: robot.theta0 = [...]: empty axis"
 coordinator_rejects "$bad/over-cap.toml" "the cap of 1000000000 points"
 coordinator_rejects "$bad/syntax.toml" "syntax.toml:2: (syntax)"
+coordinator_rejects "$bad/oversize.toml" "larger than the 1048576"
 [ "$(snapshot)" = "$before" ] || fail "a rejected submit changed the database: $(diff <(echo "$before") <(snapshot) | head -5)"
 pass "the coordinator rejects every bad spec with its one-line error and leaves the database untouched"
 
@@ -59,3 +62,14 @@ case "$out" in "reply ok=1 error= body="*'"sweep_id":"raw-submit'*) ;; *) fail "
 [ "$(snapshot)" != "$before" ] || fail "an accepted raw submit left the database as it was"
 [ "$(sql "$db" "SELECT count(*) FROM sweeps WHERE name = 'raw-submit'")" = 1 ] || fail "raw-submit sweep not stored"
 pass "a good spec through the same path is stored"
+
+# The harm of caps that differ: a spec over the workers' byte cap that a coordinator took would
+# reach every worker in its assignments, and each would skip the job (issue 22: such sweeps'
+# jobs ended quarantined). Shown on domain + 1 with the injector as that coordinator: the worker
+# skips the job, naming the cap. The real coordinator refused the same file above.
+cap_domain=$((HOPSWEEP_DOMAIN + 1))
+HOPSWEEP_DOMAIN=$cap_domain start_worker w-cap
+HOPSWEEP_DOMAIN=$cap_domain "$HOPSWEEP_INJECT" assign w-cap "$bad/oversize.toml" cap-sweep >"$WORK/assign.out" 2>&1 ||
+  fail "the injector's assignment failed: $(cat "$WORK/assign.out")"
+wait_until 20 grep -q "skipped job 0 of cap-sweep: .*larger than 1048576 bytes" "$WORK/w-cap.log"
+pass "a spec over the shared cap is refused by the coordinator; given to a worker anyway, the worker skips its job"
