@@ -314,6 +314,10 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
   worker.info.build_version = r.worker.build_version;
   worker.last_seen = now;
   worker.received = std::max(worker.received, r.received_jobs);
+  // Its assignments of these sweeps leave the spec out (as many as a worker names; it hands back
+  // one that reaches it without a spec it has, and that one comes again with it).
+  constexpr std::size_t kNamedSpecs = 64;
+  worker.specs = {r.specs.begin(), r.specs.begin() + static_cast<std::ptrdiff_t>(std::min(r.specs.size(), kNamedSpecs))};
   RenewOrAdopt(worker, r.held, now);
   TakeBack(worker, r.released);
   TakeCrashReports(worker, r.crashed);
@@ -382,6 +386,7 @@ void Scheduler::TakeBack(Worker& worker, const std::vector<protocol::JobRef>& re
       continue;
     }
     worker.holding.erase({it->sweep_id, it->job});
+    worker.specs.erase(it->sweep_id);  // handed back perhaps for want of the spec: the next one carries it
     Release(*sweep, it->job);
     ++counters_.released;
   }
@@ -540,6 +545,7 @@ void Scheduler::Dispatch(Worker& worker, double now) {
         protocol::Assignment a;
         a.worker_id = worker.info.id;
         if (!PrepareJob(*sweep, *j, a)) continue;
+        if (worker.specs.count(sweep->row.id) > 0) a.spec_text.clear();
         a.attempt = sweep->jobs[*j].next_attempt;
         Assign(*sweep, *j, worker, a.attempt, now, /*send=*/true);
         worker.holding[{sweep->row.id, *j}] = {a, now, now, false};
@@ -632,6 +638,10 @@ void Scheduler::TakeCrashReports(Worker& worker, const std::vector<protocol::Job
   for (const protocol::JobRef& ref : crashed) {
     Sweep* sweep = Find(ref.sweep_id);
     if (!sweep || ref.job >= sweep->job_count) continue;
+    // A job already quarantined (or done) takes no more evidence: a crash that happened while
+    // the report that quarantined it was on its way is not counted.
+    const JobStatus status = sweep->jobs[ref.job].status;
+    if (status != JobStatus::kPending && status != JobStatus::kAssigned) continue;
     const bool given = GaveAttempt(*sweep, ref.job, worker.info.id, ref.attempt);
     if (!given && !HeldAnAttempt(*sweep, ref.job, worker.info.id, ref.attempt)) continue;
     auto key = std::make_tuple(given ? worker.info.id : std::string(IdentityOf(worker.info.id)), ref.sweep_id, ref.job,

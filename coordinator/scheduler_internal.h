@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -104,6 +105,7 @@ struct Scheduler::Worker {
   std::map<std::pair<std::string, std::uint64_t>, Held> holding;
   RateMeter rate;  // points it stored
   std::uint64_t stored_batches = 0;  // batches of its that stored points: what it has shown
+  std::set<std::string> specs;       // sweeps its last request said it has the spec of
   double last_progress = -1e300;     // when it last stored points (never: a job's first lease only)
 };
 

@@ -45,6 +45,7 @@ void Encode(const protocol::WorkRequest& in, msg::WorkRequest& out) {
   refs(in.held, out.held());
   refs(in.released, out.released());
   refs(in.crashed, out.crashed());
+  out.specs(in.specs);
 }
 
 Decoded Decode(msg::WorkRequest& in, protocol::WorkRequest& out) {
@@ -61,6 +62,7 @@ Decoded Decode(msg::WorkRequest& in, protocol::WorkRequest& out) {
   refs(in.held(), out.held);
   refs(in.released(), out.released);
   refs(in.crashed(), out.crashed);
+  out.specs = std::move(in.specs());
   return Decoded::kOk;
 }
 

@@ -10,6 +10,9 @@ namespace {
 constexpr std::size_t kRemembered = 4096;
 // Sweeps end a few at a time; an ended sweep is heard of again for ~5 s.
 constexpr std::size_t kRememberedEnds = 256;
+// Sweeps a request names as read (the latest that have not ended): a worker serves a few
+// sweeps at a time; any other's assignments simply carry their spec.
+constexpr std::size_t kNamedSpecs = 64;
 // Requests that name a crash once a coordinator assigns work: 5 s at the 0.2 s request period,
 // past a lost message and a coordinator's 0.5 s adoption window.
 constexpr int kCrashReports = 25;
@@ -49,7 +52,9 @@ Admission WorkerCore::Admit(protocol::Assignment a, std::string source, double n
   if (seen_.count(key) > 0) return Admission::kCopy;
   Remember(std::move(key));
   ++received_;
-  if (stopping_) {
+  if (stopping_ || (a.spec_text.empty() && !HasSpec(a.sweep_id))) {
+    // Stopping; or sent without its spec on the word of a request from before this worker lost
+    // it (a restart the coordinator has not noticed): handed back, to come again with the spec.
     to_release_.push_back(RefOf(a));
     return Admission::kReleased;
   }
@@ -124,6 +129,10 @@ void WorkerCore::ReopenSweep(const std::string& sweep_id) {
   std::erase(ended_order_, sweep_id);
 }
 
+void WorkerCore::NoteSpec(const std::string& sweep_id) {
+  if (specs_.insert(sweep_id).second) spec_order_.push_back(sweep_id);
+}
+
 void WorkerCore::Stop(double now) {
   stopping_ = true;
   for (const HeldJob& j : queue_) to_release_.push_back(RefOf(j.assignment));
@@ -141,6 +150,9 @@ protocol::WorkRequest WorkerCore::NextRequest(const protocol::WorkerInfo& info) 
   for (const HeldJob& j : queue_) r.held.push_back(RefOf(j.assignment));
   r.released = std::move(to_release_);
   to_release_.clear();
+  for (auto it = spec_order_.rbegin(); it != spec_order_.rend() && r.specs.size() < kNamedSpecs; ++it) {
+    if (!HasEnded(*it)) r.specs.push_back(*it);
+  }
   if (crashed_ && crash_reports_left_ > 0) {
     r.crashed.push_back(*crashed_);
     if (!bound_.empty()) --crash_reports_left_;  // heard by a coordinator that assigns work

@@ -30,7 +30,7 @@ enum class Admission {
   kCopy,      // an assignment already received (same sender, sweep, job and attempt)
   kEnded,     // its sweep has ended: sent before the end reached this worker
   kNotForMe,  // addressed to another worker
-  kReleased,  // arrived while stopping: handed back with the next request
+  kReleased,  // arrived while stopping, or without a spec this worker has: handed back with the next request
   kNotBound,  // from another coordinator than the one this worker serves
   kDropped,   // a drop: the job was forgotten (queued) or is stopping (running)
 };
@@ -74,6 +74,10 @@ class WorkerCore {
   bool HasEnded(const std::string& sweep_id) const;
   // The sweep runs again (`hopsweep retry`): its assignments are taken again.
   void ReopenSweep(const std::string& sweep_id);
+  // The sweep's spec has been read (and is kept): its later assignments may come without it, and
+  // the requests say so. An assignment without a spec this worker has is handed back.
+  void NoteSpec(const std::string& sweep_id);
+  bool HasSpec(const std::string& sweep_id) const { return specs_.count(sweep_id) > 0; }
   // Counts the sweeps ended and running jobs dropped so far: a running job need only look itself
   // up (Stopped) when this changes.
   std::uint64_t sweeps_ended() const { return sweeps_ended_; }
@@ -115,6 +119,8 @@ class WorkerCore {
   int crash_reports_left_ = 0;
   std::set<AssignmentKey> seen_;  // (source, sweep, job, attempt), the latest kRemembered
   std::deque<AssignmentKey> seen_order_;
+  std::set<std::string> specs_;   // sweeps whose spec was read (NoteSpec)
+  std::deque<std::string> spec_order_;
   std::set<std::string> ended_;   // the latest kRememberedEnds sweeps that ended
   std::deque<std::string> ended_order_;
   std::uint64_t sweeps_ended_ = 0;

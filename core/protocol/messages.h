@@ -50,6 +50,9 @@ struct WorkRequest {
   std::vector<JobRef> held;
   std::vector<JobRef> released;
   std::vector<JobRef> crashed;
+  // Sweeps whose spec this worker has read: their assignments to it leave the spec out (it can
+  // be up to 1 MiB, and a sweep has thousands of jobs).
+  std::vector<std::string> specs = {};
 
   bool operator==(const WorkRequest&) const = default;
 };

@@ -1455,6 +1455,27 @@ TEST_F(SchedulerTest, AJobFinishedWithPointsMissingIsReissuedForTheMissingPoints
 // A worker counts received_jobs over its whole life (worker_node.cc), so after a coordinator
 // restart (or after the scheduler dropped and re-admitted it) its first report is already
 // large. Assignments still in flight must count against its credits all the same.
+// A worker whose request says it has read the sweep's spec gets that sweep's assignments without
+// it; others get it. A job handed back (perhaps for want of the spec) comes again with it.
+TEST_F(SchedulerTest, AssignmentsLeaveTheSpecOutForAWorkerThatHasReadIt) {
+  const std::string id = SubmitOk(SpecText("spec-once"), 0.0);
+  FakeWorker reader("reader", transport_), fresh("fresh", transport_);
+  scheduler_->OnWorkRequest({reader.info(), 1, 0, {}, {}, {}, {id}}, 0.0);
+  ASSERT_EQ(transport_.log.size(), 1u);
+  const Assignment bare = transport_.log[0];
+  EXPECT_TRUE(bare.spec_text.empty());
+  scheduler_->OnWorkRequest({fresh.info(), 1, 0, {}, {}, {}, {}}, 0.0);
+  ASSERT_EQ(transport_.log.size(), 2u);
+  EXPECT_FALSE(transport_.log[1].spec_text.empty());
+  // The reader hands its job back: it had lost the spec after all.
+  scheduler_->OnWorkRequest({reader.info(), 1, 1, {}, {{id, bare.job, bare.attempt}}, {}, {id}}, 0.1);
+  EXPECT_EQ(scheduler_->counters().released, 1u);
+  // Its next assignment (given in that same request, before its next one names the spec) carries it.
+  ASSERT_EQ(transport_.log.size(), 3u);
+  EXPECT_EQ(transport_.log[2].job, bare.job) << "handed back, first in line";
+  EXPECT_FALSE(transport_.log[2].spec_text.empty());
+}
+
 // Two assignments that never reached a one-thread worker, whose jobs then ended here anyway
 // (an earlier holder's late results completed them): nothing of them is in flight any more, so
 // the worker's next request gets its full credits, not none for ever.

@@ -74,11 +74,12 @@ base=$(bash "$HOPSWEEP_SOURCE_DIR/deploy/container/build-local.sh" "$BUILD" "$im
 size=$(pm image inspect --format '{{.Size}}' "$image")
 pass "image $image built on $base in $((SECONDS - started)) s, $((size / 1000000)) MB"
 
-# A 101,000-point SLIP sweep: about ten seconds of work on two cores, so that the faults below
-# land mid-sweep (each is checked to have done so), with room for the newcomers' first results
-# (one poll, ~0.3 s, is ~10k points of two workers) before they are held.
-sed 's/^m = .*/m = { linspace = [8.0, 12.0, 25] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
-total=101000
+# A 323,200-point SLIP sweep: well over ten seconds of work on two cores, so that the faults
+# below land mid-sweep (each is checked to have done so), with room for the newcomers' first
+# results before they are held (two newcomers with nothing else to wait for once finished a
+# 101,000-point sweep before both had been seen storing).
+sed 's/^m = .*/m = { linspace = [8.0, 12.0, 80] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+total=323200
 chmod 644 "$WORK/spec.toml"
 chmod 755 "$WORK"  # the containers' uid 10001 reads the profiles and the spec mounted from here
 

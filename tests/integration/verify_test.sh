@@ -53,6 +53,9 @@ run_with_liar() {
   PIDS+=("$liar_pid")
   start_worker honest1; h1=$WORKER_PID
   start_worker honest2; h2=$WORKER_PID
+  # All three asking before the submit, so each gets jobs at once: the sweep takes well under a
+  # second, and a liar still being discovered would compute nothing (the harm run would show none).
+  wait_until 30 eval '[ "$(status_counter "$(coordinator_status)" workers_alive)" = 3 ]'
   SWEEP=$("$HOPSWEEP" submit "$2" --timeout 20) || fail "submit failed"
   local started=$SECONDS
   wait_until 60 is_done "$1" "$SWEEP"

@@ -31,6 +31,32 @@ TEST(WorkerCoreTest, CreditsAreOneJobPerThreadPlusOneQueued) {
   EXPECT_EQ(core.received(), 4u);
 }
 
+// A sweep's spec travels with its assignments until the worker's requests say it has read it;
+// then they leave it out. One that comes without a spec this worker has (the coordinator trusted
+// a request of a process before this one) is handed back, so it comes again with the spec.
+TEST(WorkerCoreTest, ASpecIsNamedOnceReadAndAnAssignmentWithoutAKnownSpecIsHandedBack) {
+  WorkerCore core("w1", 1, 0.0);
+  protocol::Assignment bare = Job("s", 1);
+  bare.spec_text.clear();
+  EXPECT_EQ(core.Admit(bare, kCoordinator), Admission::kReleased);
+  EXPECT_EQ(core.received(), 1u) << "received, then handed back";
+  protocol::WorkRequest r = core.NextRequest(Info());
+  ASSERT_EQ(r.released.size(), 1u);
+  EXPECT_EQ(r.released[0].job, 1u);
+  EXPECT_TRUE(r.specs.empty());
+
+  ASSERT_EQ(core.Admit(Job("s", 2), kCoordinator), Admission::kQueued);
+  core.NoteSpec("s");  // the node read it when the job started
+  core.NoteSpec("t");
+  r = core.NextRequest(Info());
+  EXPECT_EQ(r.specs, (std::vector<std::string>{"t", "s"})) << "latest first";
+  protocol::Assignment later = Job("s", 3);
+  later.spec_text.clear();
+  EXPECT_EQ(core.Admit(later, kCoordinator), Admission::kQueued);
+  core.EndSweep("t", 1.0);
+  EXPECT_EQ(core.NextRequest(Info()).specs, std::vector<std::string>{"s"}) << "an ended sweep is not named";
+}
+
 TEST(WorkerCoreTest, ACopyIsIgnoredButTheSameJobFromAnotherCoordinatorIsNot) {
   WorkerCore core("w1", 1, 0.0);
   EXPECT_EQ(core.Admit(Job("s", 0, 0), kCoordinator), Admission::kQueued);
