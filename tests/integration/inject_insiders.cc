@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <thread>
 
@@ -30,6 +31,9 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
     return 1;
   }
   const std::vector<double> values(model::SampleFields().size(), 1.0);
+  // A sweep's spec comes with a worker's first assignments of it only (until its requests say it
+  // has read it): kept from those.
+  std::map<std::string, spec::SweepSpec> specs;
   int forged = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
@@ -38,8 +42,10 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
     while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       protocol::Assignment a;
       if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != victim || a.drop) continue;
-      const spec::SweepSpec spec = spec::ParseSpec(a.spec_text, a.sweep_id, {});
-      spec::PointCursor points(spec);
+      if (!a.spec_text.empty() && !specs.count(a.sweep_id)) specs.emplace(a.sweep_id, spec::ParseSpec(a.spec_text, a.sweep_id, {}));
+      const auto known = specs.find(a.sweep_id);
+      if (known == specs.end()) continue;  // its first assignment came before we listened
+      spec::PointCursor points(known->second);
       protocol::SampleColumns columns;
       columns.Clear(model::SampleFields().size());
       for (std::uint64_t idx = a.begin; idx < a.end; ++idx) {
