@@ -27,16 +27,10 @@ void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id,
   printer.Finish();
 }
 
-protocol::SweepSummary SummaryOf(const store::SweepRow& row, const store::SweepCounts& counts) {
-  return {.id = row.id, .name = row.name, .state = row.state, .total = row.total, .done = counts.done,
-          .failed = counts.failed, .duplicates = row.duplicates, .refused_samples = row.refused_samples,
-          .created_at = row.created_at, .finished_at = row.finished_at, .message = row.message, .owner = row.owner};
-}
-
 std::vector<protocol::SweepSummary> StoredSweeps(const std::string& db) {
   store::ResultsStore store(db, store::ResultsStore::Access::kRead);
   std::vector<protocol::SweepSummary> list;
-  for (const store::SweepRow& s : store.Sweeps()) list.push_back(SummaryOf(s, store.Counts(s.id)));
+  for (const store::SweepRow& s : store.Sweeps()) list.push_back(store::SummaryOf(s, store.Counts(s.id)));
   return list;
 }
 

@@ -21,9 +21,8 @@ void PrintStoredSamples(const std::string& db, const std::string& sweep_id, cons
 void PrintStoredSamples(store::ResultsStore& store, const std::string& sweep_id, const std::string& where,
                         RowFormat format, std::ostream& out);
 
-// A stored sweep with its counts, as the coordinator's list reply holds it.
-protocol::SweepSummary SummaryOf(const store::SweepRow& row, const store::SweepCounts& counts);
-// Every sweep of the database so.
+// Every sweep of the database with its counts, as the coordinator's list reply holds them
+// (store::SummaryOf).
 std::vector<protocol::SweepSummary> StoredSweeps(const std::string& db);
 
 // `list`'s rows: a list as StoredSweeps or the coordinator's reply holds it.

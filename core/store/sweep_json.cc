@@ -2,13 +2,13 @@
 
 namespace hopsweep::store {
 
-nlohmann::ordered_json SweepToJson(const SweepRow& s, const SweepCounts& counts) {
-  return {{"id", s.id},           {"name", s.name},         {"state", std::string(protocol::Name(s.state))},
-          {"total", s.total},     {"done", counts.done},    {"failed", counts.failed},
-          {"duplicates", s.duplicates}, {"refused_samples", s.refused_samples},
-          {"recomputed_samples", s.duplicates + s.refused_samples}, {"created_at", s.created_at},
-          {"finished_at", s.finished_at}, {"message", s.message}, {"owner", s.owner}};
+protocol::SweepSummary SummaryOf(const SweepRow& row, const SweepCounts& counts) {
+  return {.id = row.id, .name = row.name, .state = row.state, .total = row.total, .done = counts.done,
+          .failed = counts.failed, .duplicates = row.duplicates, .refused_samples = row.refused_samples,
+          .created_at = row.created_at, .finished_at = row.finished_at, .message = row.message, .owner = row.owner};
 }
+
+nlohmann::ordered_json SweepToJson(const SweepRow& s, const SweepCounts& counts) { return protocol::Json(SummaryOf(s, counts)); }
 
 nlohmann::ordered_json CellToJson(const ResultsStore::Cell& cell) {
   if (!cell) return nullptr;
