@@ -21,6 +21,30 @@ namespace hopsweep::inject {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+
+// A work-request writer once a coordinator has matched it; null (and said, as `who`) if none did.
+fdds::DataWriter* MatchedRequestWriter(dds::Participant& p, const char* who) {
+  auto* requests = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
+  if (WaitMatched(requests)) return requests;
+  std::printf("%s: no coordinator matched\n", who);
+  return nullptr;
+}
+
+// Calls each(assignment) for every valid assignment (drops aside) to `worker` waiting in the reader.
+template <class Each>
+void TakeAssignmentsFor(fdds::DataReader* assignments, const std::string& worker, Each&& each) {
+  msg::JobAssignment m;
+  fdds::SampleInfo info;
+  while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    protocol::Assignment a;
+    if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != worker || a.drop) continue;
+    each(a);
+  }
+}
+
+}  // namespace
+
 int ForgeResults(dds::Participant& p, const std::string& victim, double seconds) {
   // Every assignment (a worker identity may read the whole topic), answered before the victim
   // has computed it.
@@ -37,14 +61,10 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
   int forged = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
-    msg::JobAssignment m;
-    fdds::SampleInfo info;
-    while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      protocol::Assignment a;
-      if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != victim || a.drop) continue;
+    TakeAssignmentsFor(assignments, victim, [&](const protocol::Assignment& a) {
       if (!a.spec_text.empty() && !specs.count(a.sweep_id)) specs.emplace(a.sweep_id, spec::ParseSpec(a.spec_text, a.sweep_id, {}));
       const auto known = specs.find(a.sweep_id);
-      if (known == specs.end()) continue;  // its first assignment came before we listened
+      if (known == specs.end()) return;  // its first assignment came before we listened
       spec::PointCursor points(known->second);
       protocol::SampleColumns columns;
       columns.Clear(model::SampleFields().size());
@@ -68,7 +88,7 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
       wire::Encode(std::move(batch), out);
       results->write(&out);
       ++forged;
-    }
+    });
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   results->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
@@ -78,25 +98,18 @@ int ForgeResults(dds::Participant& p, const std::string& victim, double seconds)
 
 int Hoard(dds::Participant& p, const std::string& id, double seconds) {
   auto* assignments = p.CreateReader(p.TopicFor(dds::kAssignmentTopic, new msg::JobAssignmentPubSubType()));
-  auto* requests = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
-  if (!WaitMatched(requests)) {
-    std::printf("hoard: no coordinator matched\n");
-    return 1;
-  }
+  auto* requests = MatchedRequestWriter(p, "hoard");
+  if (!requests) return 1;
   protocol::WorkRequest request;
   request.worker = {id, "hoarder", "hoarder", 100000};
   request.credits = 100001;
   std::size_t most = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
-    msg::JobAssignment m;
-    fdds::SampleInfo info;
-    while (assignments->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      protocol::Assignment a;
-      if (!info.valid_data || wire::Decode(m, a) != wire::Decoded::kOk || a.worker_id != id || a.drop) continue;
+    TakeAssignmentsFor(assignments, id, [&](const protocol::Assignment& a) {
       ++request.received_jobs;
       request.held.push_back({a.sweep_id, a.job, a.attempt});
-    }
+    });
     most = std::max(most, request.held.size());
     msg::WorkRequest out;
     wire::Encode(request, out);
@@ -108,11 +121,8 @@ int Hoard(dds::Participant& p, const std::string& id, double seconds) {
 }
 
 int ClaimCrashes(dds::Participant& p, const std::string& sweep_id, std::uint64_t jobs, const std::string& ids) {
-  auto* requests = p.CreateWriter(p.TopicFor(dds::kWorkRequestTopic, new msg::WorkRequestPubSubType()));
-  if (!WaitMatched(requests)) {
-    std::printf("claim: no coordinator matched\n");
-    return 1;
-  }
+  auto* requests = MatchedRequestWriter(p, "claim");
+  if (!requests) return 1;
   std::vector<std::string> names;
   for (std::size_t at = 0; at <= ids.size();) {
     const std::size_t comma = std::min(ids.find(',', at), ids.size());
