@@ -316,8 +316,8 @@ void Scheduler::OnWorkRequest(const protocol::WorkRequest& r, double now) {
   worker.received = std::max(worker.received, r.received_jobs);
   // Its assignments of these sweeps leave the spec out (as many as a worker names; it hands back
   // one that reaches it without a spec it has, and that one comes again with it).
-  constexpr std::size_t kNamedSpecs = 64;
-  worker.specs = {r.specs.begin(), r.specs.begin() + static_cast<std::ptrdiff_t>(std::min(r.specs.size(), kNamedSpecs))};
+  worker.specs = {r.specs.begin(),
+                  r.specs.begin() + static_cast<std::ptrdiff_t>(std::min(r.specs.size(), protocol::kMaxNamedSpecs))};
   RenewOrAdopt(worker, r.held, now);
   TakeBack(worker, r.released);
   TakeCrashReports(worker, r.crashed);

@@ -10,9 +10,6 @@ namespace {
 constexpr std::size_t kRemembered = 4096;
 // Sweeps end a few at a time; an ended sweep is heard of again for ~5 s.
 constexpr std::size_t kRememberedEnds = 256;
-// Sweeps a request names as read (the latest that have not ended): a worker serves a few
-// sweeps at a time; any other's assignments simply carry their spec.
-constexpr std::size_t kNamedSpecs = 64;
 // Requests that name a crash once a coordinator assigns work: 5 s at the 0.2 s request period,
 // past a lost message and a coordinator's 0.5 s adoption window.
 constexpr int kCrashReports = 25;
@@ -150,7 +147,7 @@ protocol::WorkRequest WorkerCore::NextRequest(const protocol::WorkerInfo& info) 
   for (const HeldJob& j : queue_) r.held.push_back(RefOf(j.assignment));
   r.released = std::move(to_release_);
   to_release_.clear();
-  for (auto it = spec_order_.rbegin(); it != spec_order_.rend() && r.specs.size() < kNamedSpecs; ++it) {
+  for (auto it = spec_order_.rbegin(); it != spec_order_.rend() && r.specs.size() < protocol::kMaxNamedSpecs; ++it) {
     if (!HasEnded(*it)) r.specs.push_back(*it);
   }
   if (crashed_ && crash_reports_left_ > 0) {

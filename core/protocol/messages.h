@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,6 +44,10 @@ struct JobRef {
 // hands back the queued jobs it will not run (released), so they are re-issued at once. A worker
 // restarted after a crash names the job its crashed thread was computing (crashed): the only
 // evidence against a job besides a failure the worker reports itself (docs/architecture.md).
+// Sweeps a work request names as read at most: a worker serves a few sweeps at a time, and any
+// other's assignments simply carry their spec.
+inline constexpr std::size_t kMaxNamedSpecs = 64;
+
 struct WorkRequest {
   WorkerInfo worker;
   std::uint32_t credits = 0;
@@ -51,7 +56,7 @@ struct WorkRequest {
   std::vector<JobRef> released;
   std::vector<JobRef> crashed;
   // Sweeps whose spec this worker has read: their assignments to it leave the spec out (it can
-  // be up to 1 MiB, and a sweep has thousands of jobs).
+  // be up to 1 MiB, and a sweep has thousands of jobs). At most kMaxNamedSpecs, the latest.
   std::vector<std::string> specs = {};
 
   bool operator==(const WorkRequest&) const = default;
