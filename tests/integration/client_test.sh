@@ -35,17 +35,19 @@ if out=$("$HOPSWEEP" query "$id" --where "ehat <" 2>&1); then fail "bad filter a
 echo "$out" | grep -q "^hopsweep: error: bad filter at position 6" || fail "bad filter: $out"
 pass "unknown ids and bad filters are clear errors"
 
-write_big_spec "$WORK/big.toml"
+write_long_spec "$WORK/big.toml"
 big=$("$HOPSWEEP" submit "$WORK/big.toml" --timeout 20)
 wait_until 20 at_least "$db" "$big" 1  # the workers are busy with it
-"$HOPSWEEP" cancel "$big" --timeout 20 | grep -q "cancelled $big" || fail "cancel"
+out=$("$HOPSWEEP" cancel "$big" --timeout 20 2>&1) || fail "cancel: $out"
+echo "$out" | grep -q "cancelled $big" || fail "cancel: $out"
 at_cancel=$(done_points "$db" "$big")
+[ "$at_cancel" -lt "$LONG_TOTAL" ] || fail "the sweep had finished before the cancel; the test proved nothing"
 is_cancelled() { [ "$(sweep_state "$db" "$big")" = cancelled ]; }
 wait_until 20 is_cancelled
 # The workers hear of the end from the coordinator's progress: each drops its queued job and
 # stops its running one at the next point, discarding the samples it had not sent. Each holds
 # jobs of the big sweep when it is cancelled (a one-thread worker holds one running and one
-# queued while the sweep has jobs left, and this one has 20), so each logs one of the two.
+# queued while the sweep has jobs left), so each logs one of the two.
 for w in w1 w2; do
   wait_until 10 grep -q "of $big: the sweep has ended" "$WORK/$w.log"
 done
@@ -53,7 +55,7 @@ sleep 1
 before=$(done_points "$db" "$big")
 sleep 2
 [ "$(done_points "$db" "$big")" = "$before" ] || fail "cancelled sweep kept being stored"
-# What landed after the cancel was already sent: at most one job (20 lines of 101 points) per
-# worker. Without the workers stopping, their queued jobs (2 per worker) landed too.
-[ "$before" -le $((at_cancel + 2 * 2020)) ] || fail "cancelled sweep: $((before - at_cancel)) points after the cancel"
+# What landed after the cancel was already sent: at most one job per worker. Without the
+# workers stopping, their queued jobs (2 per worker) landed too.
+[ "$before" -le $((at_cancel + 2 * LONG_JOB)) ] || fail "cancelled sweep: $((before - at_cancel)) points after the cancel"
 pass "cancel stops a running sweep"

@@ -79,7 +79,7 @@ pass "adaptive sweep: optima within 0.01 deg of the science core, $evaluations s
 
 # A run whose sweep is cancelled from another shell ends at once, says so (exit 3) and leaves
 # no process behind; before, it waited for a sweep that no longer reported progress.
-write_big_spec "$WORK/big.toml"
+write_long_spec "$WORK/big.toml"
 "$HOPSWEEP" run "$WORK/big.toml" --workers 1 --db "$WORK/cancel.db" --domain "$HOPSWEEP_DOMAIN" \
   >"$WORK/run4.out" 2>>"$WORK/run.log" &
 run=$!
