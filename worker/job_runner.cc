@@ -178,7 +178,10 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
       throw TransientFailure("point " + std::to_string(idx) + ": " + e.what());
     }
     const double wall_time_us = MicrosecondsSince(start);
-    if (model::HasGait(sample)) warm.Remember(point.gait.touchdown_angle_rad, sample.apex_speed_m_per_s);
+    if (model::HasGait(sample)) {
+      warm.Remember(point.gait.touchdown_angle_rad, sample.apex_speed_m_per_s,
+                    sample.stats.measured_curvature);
+    }
     Record(offsets[n], point.gait.touchdown_angle_rad, sample, wall_time_us, protocol::SampleRole::kGridPoint, batch);
     const bool last = n + 1 == offsets.size();
     if (batch.size() >= kBatchSamples || last) {

@@ -58,7 +58,7 @@ int RunCurve(const CurveCommand& command, std::ostream& out) {
         model::ComputeSample(params, model::GaitParams{h, theta}, workspace, warm.Guess(theta));
     const bool has_gait =
         s.status == model::SampleStatus::kOk || s.status == model::SampleStatus::kMotorSaturates;
-    if (has_gait) warm.Remember(theta, s.apex_speed_m_per_s);
+    if (has_gait) warm.Remember(theta, s.apex_speed_m_per_s, s.stats.measured_curvature);
     char line[160];
     if (command.csv) {
       std::snprintf(line, sizeof line, "%.6g,%s,%.12g,%.12g,%.12g,%d\n", theta_deg,

@@ -23,15 +23,18 @@
 namespace hopsweep::model {
 
 // The stability integration's rtol: min(factor * rtol, cap), per integrator. Its
-// sensitivities are outside error control, so lambda's error follows the state's tolerance;
-// measured over theta0 = 2..60 deg at h = 0.57 and 0.70 m (docs/validation.md §8), the max
-// error is 3.9e-8 for ARKODE at 1e-8 and 3.2e-7 for CVODE at 1e-9, against a 1e-6 target,
-// with 27 % / 23 % fewer steps than at the sample's default rtol (docs/benchmarks.md).
+// sensitivities are outside error control, so lambda's error follows the state's tolerance and
+// the steps the state allows. CVODE, measured over theta0 = 2..60 deg at h = 0.57 and 0.70 m
+// (docs/validation.md §8): max error 3.2e-7 at 1e-9, with 23 % fewer steps than at the sample's
+// default rtol. ARKODE, whose first step is set (arkode_stance_integrator.cc), so that its
+// early steps are no longer tiny: over 1,278 warm samples (SLIP and full; k 5, 10, 20 kN/m;
+// h 0.57, 0.7, 1.0 m; theta0 5..40 deg) against rtol 1e-13, max error 4.9e-8 at 3e-9, 1.6e-7 at
+// 1e-8, in fewer steps at 3e-9 than ARKODE's own first step took at 1e-8 (docs/benchmarks.md).
 struct StabilityTolerance {
   double factor;  // times the sample's rtol
   double cap;     // never looser than this
 };
-inline constexpr StabilityTolerance kArkodeStabilityTolerance{100.0, 1e-8};
+inline constexpr StabilityTolerance kArkodeStabilityTolerance{30.0, 3e-9};
 inline constexpr StabilityTolerance kCvodeStabilityTolerance{10.0, 1e-9};
 
 double StabilityRtol(const SolverOptions& solver);

@@ -1,5 +1,7 @@
 #include <arkode/arkode_erkstep.h>
 
+#include <cmath>
+
 #include "core/model/sundials_stance_integrator.h"
 
 // ARKODE's explicit Runge-Kutta stepper with the Dormand-Prince 5(4) table.
@@ -13,6 +15,14 @@ struct ArkodeMemoryDeleter {
 using UniqueArkodeMemory = std::unique_ptr<void, ArkodeMemoryDeleter>;
 
 constexpr long kMaxSteps = 20000;
+
+// The first step, as a fraction of rtol^(1/5) sqrt(m/k) (DP5's local error grows as h^5, and a
+// stance lasts ~pi sqrt(m/k)). ARKODE's own estimate starts ~1e-11 s, eight decades below the
+// steps it settles on, and spends ~9 of a half-stance's ~40 steps climbing; this start is about
+// a twentieth of the settled step, so it passes its error test and the climb is short (the
+// fraction that takes fewest steps, docs/benchmarks.md). Error control is unchanged: a start
+// too large would only cost a rejected step.
+constexpr double kFirstStepFraction = 0.1;
 
 class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
  public:
@@ -47,6 +57,9 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
     CheckSetup(ERKStepReInit(memory, stance_callbacks::Rhs, 0.0, State(slot)), "ERKStepReInit");
     CheckSetup(ERKStepSetUserData(memory, data), "ERKStepSetUserData");
     CheckSetup(ERKStepSetStopTime(memory, stop_time), "ERKStepSetStopTime");
+    const double first_step = kFirstStepFraction * std::pow(data->rtol, 0.2) /
+                              std::sqrt(data->constants.k_over_m_per_s2);
+    CheckSetup(ERKStepSetInitStep(memory, first_step), "ERKStepSetInitStep");
   }
 
   StepResult Advance(Slot slot, double stop_time, double* t, int* flag) override {

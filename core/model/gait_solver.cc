@@ -124,25 +124,31 @@ std::string Describe(const Evaluation& e) {
 // Safeguarded Newton from the guess. Returns false when it should hand over to bracketing.
 //
 // The last Newton step is applied without another integration when the quadratic model says it
-// lands within tolerance: with r'' estimated from the last two derivatives, the residual at
-// x + step is about r'' step^2 / 2, and every output moves by its sensitivity times step with
-// an error of the same (second) order. This saves the verifying integration, i.e. one of the
-// two integrations a warm-started solve needs.
-bool RunNewton(Residual& residual, double guess, const SolverOptions& options,
+// lands within tolerance: with r'' the residual's curvature, the residual at x + step is about
+// r'' step^2 / 2, and every output moves by its sensitivity times step with an error of the
+// same (second) order. r'' comes from the last two derivatives; before the second integration
+// only from a neighbour's (GaitGuess), taken kCarriedCurvatureSafety times over. A warm start
+// close enough (warm_start.h) then ends the solve after a single integration.
+bool RunNewton(Residual& residual, const GaitGuess& guess, const SolverOptions& options,
                GaitSolution& solution) {
-  double x = guess;
+  double x = guess.apex_speed_m_per_s;
   std::optional<Evaluation> previous;
   for (int i = 0; i < kMaxNewtonIterations; ++i) {
     ++solution.iterations;
     const Evaluation e = residual.Evaluate(x, /*with_sensitivity=*/true);
     if (e.failed || !e.reached_mid) return false;
+    std::optional<double> curvature;
+    if (previous) {
+      curvature = std::abs(e.derivative - previous->derivative) / std::abs(e.x - previous->x);
+      solution.measured_curvature = *curvature;  // for the next warm start, even if done now
+    } else if (guess.curvature_rad_s2_per_m2 > 0.0) {
+      curvature = kCarriedCurvatureSafety * guess.curvature_rad_s2_per_m2;
+    }
     if (residual.converged()) return true;
     const double step = -e.residual / e.derivative;
     if (!std::isfinite(step)) return false;
-    if (previous && std::abs(step) < 0.5 * x) {
-      const double curvature =
-          std::abs(e.derivative - previous->derivative) / std::abs(e.x - previous->x);
-      const double predicted = 0.5 * curvature * step * step;
+    if (curvature && std::abs(step) < 0.5 * x) {
+      const double predicted = 0.5 * *curvature * step * step;
       if (predicted <= options.gait_tol_rad) {
         residual.AcceptLinearised(e, step, predicted);
         return true;
@@ -196,10 +202,10 @@ void RunBracketing(Residual& residual, double start, GaitSolution& solution, boo
 }  // namespace
 
 GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait,
-                              StanceIntegrator& integrator, std::optional<double> guess_m_per_s) {
+                              StanceIntegrator& integrator, std::optional<GaitGuess> warm) {
   GaitSolution solution;
   Residual residual(params, gait, integrator, solution);
-  const double guess = guess_m_per_s.value_or(LinearTheoryApexSpeed(params.robot, gait));
+  const GaitGuess guess = warm.value_or(GaitGuess(LinearTheoryApexSpeed(params.robot, gait)));
 
   bool done = params.solver.method == GaitMethod::kNewton &&
               RunNewton(residual, guess, params.solver, solution);
@@ -208,7 +214,7 @@ GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait
   std::optional<Evaluation> failure;
   if (!done) {
     solution.used_fallback = params.solver.method == GaitMethod::kNewton;
-    const double start = residual.best() ? residual.best()->x : guess;
+    const double start = residual.best() ? residual.best()->x : guess.apex_speed_m_per_s;
     RunBracketing(residual, start, solution, fell_nearby, bracketed, failure);
   }
 

@@ -25,6 +25,21 @@ inline constexpr double kResidualFloorFactor = 1000.0;
 
 enum class GaitStatus { kOk, kNoPeriodicGait, kFalls, kIntegratorFailed };
 
+// Where a solve starts: an apex speed and, when a nearby solve measured it, the curvature of the
+// residual theta(t_mid)(x_dot0) there. With the curvature known before the first integration,
+// the linearised last step (see below) can end a warm solve after that one integration.
+struct GaitGuess {
+  GaitGuess(double speed_m_per_s, double curvature = 0.0)  // implicit: a bare speed is a guess
+      : apex_speed_m_per_s(speed_m_per_s), curvature_rad_s2_per_m2(curvature) {}
+  double apex_speed_m_per_s;
+  double curvature_rad_s2_per_m2;  // |d^2 theta(t_mid) / d x_dot0^2| nearby; 0 = unknown
+};
+
+// A curvature carried from a neighbour is trusted only this many times over: along a theta0
+// line it changes by a few per cent per 0.5 deg (docs/benchmarks.md), so a factor 4 covers
+// every step a warm start uses it across, and the predicted residual stays a bound.
+inline constexpr double kCarriedCurvatureSafety = 4.0;
+
 struct GaitSolution {
   GaitStatus status = GaitStatus::kIntegratorFailed;
   std::string message;
@@ -37,13 +52,16 @@ struct GaitSolution {
   long steps = 0;                   // integrator steps, summed
   long rhs_evals = 0;               // right-hand-side evaluations, summed
   bool used_fallback = false;       // Newton gave up and the bracketing search finished
+  // |d^2 theta(t_mid) / d x_dot0^2| from Newton's last two derivatives (rad s^2/m^2); 0 when
+  // the solve did not measure it (one integration, or bracketing).
+  double measured_curvature = 0.0;
 };
 
-// guess_m_per_s: a warm start (e.g. the neighbouring theta0's solution); the linear-theory
-// guess otherwise. Never throws for physics outcomes; they are statuses.
+// guess: a warm start (e.g. from the neighbouring theta0's solutions, warm_start.h); the
+// linear-theory speed otherwise. Never throws for physics outcomes; they are statuses.
 GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait,
                               StanceIntegrator& integrator,
-                              std::optional<double> guess_m_per_s = std::nullopt);
+                              std::optional<GaitGuess> guess = std::nullopt);
 
 std::string_view Name(GaitStatus status);
 

@@ -68,10 +68,10 @@ std::string_view Name(SampleStatus status) {
 }
 
 Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
-                     std::optional<double> guess_m_per_s) {
+                     std::optional<GaitGuess> guess) {
   const RobotParams& robot = params.robot;
   const GaitSolution gait_solution = SolvePassiveGait(
-      params, gait, workspace.Integrator(params.solver.integrator), guess_m_per_s);
+      params, gait, workspace.Integrator(params.solver.integrator), guess);
 
   Sample s;
   s.status = ToSampleStatus(gait_solution.status);
@@ -79,6 +79,7 @@ Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspa
   s.stats = SolverStats{gait_solution.iterations, gait_solution.integrations,
                         gait_solution.steps,      gait_solution.rhs_evals,
                         gait_solution.used_fallback, gait_solution.residual_rad};
+  s.stats.measured_curvature = gait_solution.measured_curvature;
   if (gait_solution.status != GaitStatus::kOk) return s;
 
   const double theta0 = gait.touchdown_angle_rad;

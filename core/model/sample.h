@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/model/apex_stability.h"
+#include "core/model/gait_solver.h"
 #include "core/model/params.h"
 #include "core/model/workspace.h"
 
@@ -33,6 +34,7 @@ struct SolverStats {
   double residual_rad = 0.0;  // theta at mid-stance of the accepted gait
   long stability_steps = 0;      // of the stability integration (not in `integrations`/`steps`)
   long stability_rhs_evals = 0;
+  double measured_curvature = 0.0;  // GaitSolution::measured_curvature, for the next warm start
 };
 
 struct Sample {
@@ -75,8 +77,8 @@ struct Sample {
   SolverStats stats;
 };
 
-// params and gait must have passed Validate(). guess_m_per_s warm-starts the gait solve.
+// params and gait must have passed Validate(). guess warm-starts the gait solve (WarmStart).
 Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
-                     std::optional<double> guess_m_per_s = std::nullopt);
+                     std::optional<GaitGuess> guess = std::nullopt);
 
 }  // namespace hopsweep::model

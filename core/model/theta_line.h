@@ -28,7 +28,7 @@ class ThetaLine {
     Sample s = ComputeSample(params_, gait, workspace_, warm_.Guess(theta0_rad));
     ++count_;
     if (observer_) observer_(theta0_rad, s);
-    if (HasGait(s)) warm_.Remember(theta0_rad, s.apex_speed_m_per_s);
+    if (HasGait(s)) warm_.Remember(theta0_rad, s.apex_speed_m_per_s, s.stats.measured_curvature);
     return s;
   }
   int count() const { return count_; }

@@ -53,7 +53,7 @@ double GridOptimum(const Cell& c, double step_deg, model::Workspace& ws, int& sa
     const model::Sample s = model::ComputeSample(c.params, {c.h, t * kDeg}, ws, warm.Guess(t * kDeg));
     ++samples;
     if (!model::HasGait(s)) continue;
-    warm.Remember(t * kDeg, s.apex_speed_m_per_s);
+    warm.Remember(t * kDeg, s.apex_speed_m_per_s, s.stats.measured_curvature);
     pts.push_back({t, s.energy_per_metre_J_per_m});
   }
   const auto best = std::min_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.second < b.second; });

@@ -39,7 +39,7 @@ void Line(const char* label, ModelKind kind, IntegratorKind integrator) {
   for (double theta = 5.0; theta <= 30.0 + 1e-9; theta += 0.5) {
     const Sample s = ComputeSample(params, GaitParams{0.57, theta * kDeg}, workspace,
                                    warm.Guess(theta * kDeg));
-    warm.Remember(theta * kDeg, s.apex_speed_m_per_s);
+    warm.Remember(theta * kDeg, s.apex_speed_m_per_s, s.stats.measured_curvature);
     Print(label, theta, s);
   }
 }

@@ -95,7 +95,7 @@ std::vector<double> GaitsAtEnergy(const HopperParams& params, double theta0, dou
   auto excess = [&](double h) -> std::optional<double> {
     const Sample s = ComputeSample(scan, GaitParams{h, theta0}, workspace, warm.Guess(h));
     if (!HasGait(s)) return std::nullopt;
-    warm.Remember(h, s.apex_speed_m_per_s);
+    warm.Remember(h, s.apex_speed_m_per_s, s.stats.measured_curvature);
     return g * h + 0.5 * s.apex_speed_m_per_s * s.apex_speed_m_per_s - e;
   };
   constexpr int kGrid = 120;
@@ -329,10 +329,10 @@ void Cost(bool stability, bool warm_start) {
     for (double h : {0.57, 0.70}) {
       WarmStart warm;
       for (double theta = 5.0; theta <= 30.0 + 1e-9; theta += 0.5) {
-        const std::optional<double> guess =
-            warm_start ? warm.Guess(theta * kDeg) : std::optional<double>();
+        const std::optional<GaitGuess> guess =
+            warm_start ? warm.Guess(theta * kDeg) : std::optional<GaitGuess>();
         const Sample s = ComputeSample(params, GaitParams{h, theta * kDeg}, workspace, guess);
-        warm.Remember(theta * kDeg, s.apex_speed_m_per_s);
+        warm.Remember(theta * kDeg, s.apex_speed_m_per_s, s.stats.measured_curvature);
         checksum += s.energy_per_metre_J_per_m + s.apex_eigenvalue;
         ++samples;
         steps += s.stats.steps;
