@@ -44,6 +44,8 @@ packages=(
   # the dashboard's browser test (serve_test): headless Chromium driven by Selenium from
   # Debian's own python3 (/usr/bin/python3), ChromeDriver matching the browser
   chromium chromium-driver python3-selenium
+  # the dashboard's interactive plots: dygraphs, read by hopsweep serve from /usr/share/javascript
+  libjs-dygraphs
 )
 
 missing=()

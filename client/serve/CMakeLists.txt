@@ -5,7 +5,9 @@
 
 set(HOPSWEEP_SERVE_ASSETS
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/explore.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/explore.js)
 set(HOPSWEEP_SERVE_ASSETS_CC ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc)
 add_custom_command(OUTPUT ${HOPSWEEP_SERVE_ASSETS_CC}
   COMMAND ${CMAKE_COMMAND} "-DINPUTS=${HOPSWEEP_SERVE_ASSETS}" -DOUT=${HOPSWEEP_SERVE_ASSETS_CC}
@@ -17,13 +19,16 @@ add_custom_command(OUTPUT ${HOPSWEEP_SERVE_ASSETS_CC}
 add_library(hopsweep_serve
   api_handlers.cc
   background_loop.cc
+  curve_thinning.cc
   dashboard.cc
   db_progress.cc
+  explore_views.cc
   html_escape.cc
   html_pages.cc
   html_render.cc
   http_server.cc
   http_types.cc
+  library_assets.cc
   live_board.cc
   live_progress.cc
   plot_panels.cc

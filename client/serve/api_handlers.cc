@@ -2,11 +2,13 @@
 #include <numeric>
 
 #include "client/serve/dashboard.h"
+#include "client/serve/explore_views.h"
 #include "client/serve/request_params.h"
 #include "client/serve/sample_query.h"
 #include "client/serve/sse.h"
 #include "client/serve/sweep_json_views.h"
 #include "core/spec/sweep_spec.h"
+#include "client/plot/sweep_data.h"
 #include "core/store/sweep_json.h"
 
 // The JSON API (docs/dashboard.md): every reply is JSON (or SVG, CSV, an event stream), every
@@ -143,6 +145,48 @@ HttpReply PlotSvg(ServeContext& cx, const Route& route) {
   return ErrorReply(404, "sweep " + route.sweep_id + " has no plot named " + route.name);
 }
 
+HttpReply Cells(ServeContext& cx, const std::string& id) {
+  RequireSweep(cx, id);
+  const auto views = cx.views.Get(id);
+  static const TableView kEmpty;
+  const TableView& table = views ? views->cells : kEmpty;
+  return Json({{"columns", table.columns}, {"rows", ordered_json(table.rows)},
+               {"varying", views ? views->varying : std::vector<std::string>{}},
+               {"views", ViewsStatusJson(cx, id, views)}});
+}
+
+// A few cells' curves straight from the store (so they follow a running sweep), each thinned
+// to at most points= samples: what a page asks for stays bounded however large the sweep.
+HttpReply Curves(ServeContext& cx, const std::string& id, const HttpRequest& request) {
+  RequireSweep(cx, id);
+  constexpr std::size_t kMaxCells = 64, kMaxPoints = 5000;
+  const std::size_t points = UnsignedParam(request, "points", 400, 4, kMaxPoints);
+  std::vector<std::int64_t> cells;
+  const std::string list = request.Param("cells");
+  for (std::size_t start = 0; start < list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string item = list.substr(start, comma - start);
+    std::size_t used = 0;
+    long long cell = -1;
+    try { cell = std::stoll(item, &used); } catch (const std::exception&) { used = 0; }
+    if (item.empty() || used != item.size() || cell < 0) throw ApiError(400, "cells = '" + list + "': expected cell ids separated by commas");
+    cells.push_back(cell);
+    start = comma + 1;
+  }
+  if (cells.empty()) throw ApiError(400, "cells= is needed: the ids of the cells to draw (GET .../cells lists them)");
+  if (cells.size() > kMaxCells) {
+    throw ApiError(400, std::to_string(cells.size()) + " cells asked for: at most " + std::to_string(kMaxCells) + " per request");
+  }
+  const auto samples = plot::ReadSamples(*cx.store.Acquire(), id, cells);
+  ordered_json curves = ordered_json::array();
+  static const std::vector<plot::SamplePoint> kNone;
+  for (std::int64_t cell : cells) {
+    const auto it = samples.find(cell);
+    curves.push_back(CurveJson(cell, it == samples.end() ? kNone : it->second, points));
+  }
+  return Json({{"points_per_curve", points}, {"curves", curves}});
+}
+
 HttpReply Samples(ServeContext& cx, const std::string& id, const HttpRequest& request) {
   RequireSweep(cx, id);
   const PageRequest page = ParsePage(request, cx.limits);
@@ -256,6 +300,8 @@ HttpReply HandleApi(ServeContext& cx, const Route& route, const HttpRequest& req
     case RouteKind::kWorkers: return Workers(cx, route.sweep_id);
     case RouteKind::kPlots: return Plots(cx, route.sweep_id);
     case RouteKind::kPlot: return PlotSvg(cx, route);
+    case RouteKind::kCells: return Cells(cx, route.sweep_id);
+    case RouteKind::kCurves: return Curves(cx, route.sweep_id, request);
     default: throw ApiError(404, "no such endpoint: " + request.path);
   }
 }

@@ -26,8 +26,9 @@ std::string HostName(const std::string& header) {
 
 bool IsControl(RouteKind kind) { return kind == RouteKind::kSubmit || kind == RouteKind::kCancel; }
 
-HttpReply AssetReply(const std::string& name) {
-  const std::optional<StaticAsset> asset = FindAsset(name);
+HttpReply AssetReply(const ServeContext& context, const std::string& name) {
+  std::optional<StaticAsset> asset = FindAsset(name);
+  if (!asset && context.libraries) asset = context.libraries->Find(name);
   if (!asset) return ErrorReply(404, "no asset named " + name);
   HttpReply reply;
   reply.content_type = std::string(asset->content_type);
@@ -62,7 +63,7 @@ HttpReply Answer(ServeContext& context, const HttpRequest& request) {
       return reply;
     }
   }
-  if (route.kind == RouteKind::kAsset) return AssetReply(route.name);
+  if (route.kind == RouteKind::kAsset) return AssetReply(context, route.name);
   switch (route.kind) {
     case RouteKind::kSweepsPage:
     case RouteKind::kSweepPage:

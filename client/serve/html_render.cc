@@ -12,7 +12,8 @@ std::string RenderPage(const PageFrame& f, const std::string& main_html) {
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>" + EscapeHtml(f.title) + " - hopsweep</title>"
          "<link rel=\"stylesheet\" href=\"/assets/dashboard.css\">"
-         "<script src=\"/assets/dashboard.js\" defer></script></head>\n"
+         "<script src=\"/assets/dashboard.js\" defer></script>"
+         "<script src=\"/assets/explore.js\" defer></script></head>\n"
          "<body data-page=\"" + EscapeHtml(f.page) + "\" data-sweep=\"" + EscapeHtml(f.sweep_id) +
          "\" data-control=\"" + (f.control ? "1" : "0") + "\">\n"
          "<header><a href=\"/\">hopsweep</a> dashboard <span class=\"mode\">" +

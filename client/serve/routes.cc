@@ -45,6 +45,8 @@ RouteMatch UnderSweep(std::string_view method, std::string_view id, const std::v
     if (what == "events") return Only("GET", method, Found(RouteKind::kEvents, id));
     if (what == "workers") return Only("GET", method, Found(RouteKind::kWorkers, id));
     if (what == "plots") return Only("GET", method, Found(RouteKind::kPlots, id));
+    if (what == "cells") return Only("GET", method, Found(RouteKind::kCells, id));
+    if (what == "curves") return Only("GET", method, Found(RouteKind::kCurves, id));
     return NotFound();
   }
   if (rest.size() == 2 && rest[0] == "plots" && rest[1].size() > 4 &&

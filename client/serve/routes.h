@@ -31,6 +31,8 @@ enum class RouteKind {
   kWorkers,       // GET /api/sweeps/ID/workers
   kPlots,         // GET /api/sweeps/ID/plots
   kPlot,          // GET /api/sweeps/ID/plots/NAME.svg
+  kCells,         // GET /api/sweeps/ID/cells   (the interactive plots' cells)
+  kCurves,        // GET /api/sweeps/ID/curves  (their e_hat curves, thinned)
 };
 
 struct Route {

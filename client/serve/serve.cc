@@ -140,6 +140,11 @@ int Serve(const ServeOptions& c, std::ostream& out) {
   ServeContext context{pool, views, board, live.get(), c.limits, {c.allow_control, ""}, address.host};
   if (c.allow_control) context.control.token = c.token_file.empty() ? NewToken() : ReadToken(c.token_file);
 
+  const LibraryAssets libraries = LibraryAssets::Load(LibraryAssets::DefaultDir());
+  context.libraries = &libraries;
+  for (const std::string& m : libraries.missing()) {
+    out << "hopsweep serve: interactive plots off (static figures only): cannot read " << m << "\n";
+  }
   HttpServer server(context, c.limits);
   PrintListening(c, address, server.Bind(address), live.get(), context.control.token, out);
   ServeUntilStopped(server, board);

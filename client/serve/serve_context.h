@@ -3,6 +3,7 @@
 #include <atomic>
 #include <string>
 
+#include "client/serve/library_assets.h"
 #include "client/serve/live_board.h"
 #include "client/serve/live_progress.h"
 #include "client/serve/server_limits.h"
@@ -29,6 +30,7 @@ struct ServeContext {
   ControlSettings control;
   std::string listen_host;            // what --listen bound, for the Host check
   std::atomic<int> live_clients{0};   // open event streams
+  const LibraryAssets* libraries = nullptr;  // Debian's plotting libraries (none: static figures only)
 };
 
 }  // namespace hopsweep::serve

@@ -1,9 +1,8 @@
 #include "client/serve/static_assets.h"
 
 namespace hopsweep::serve {
-namespace {
 
-std::string_view ContentType(std::string_view name) {
+std::string_view ContentTypeOf(std::string_view name) {
   auto ends = [&](std::string_view ext) {
     return name.size() >= ext.size() && name.substr(name.size() - ext.size()) == ext;
   };
@@ -13,13 +12,11 @@ std::string_view ContentType(std::string_view name) {
   return "application/octet-stream";
 }
 
-}  // namespace
-
 std::optional<StaticAsset> FindAsset(std::string_view name) {
   for (std::size_t i = 0; i < kEmbeddedFileCount; ++i) {
     const EmbeddedFile& f = kEmbeddedFiles[i];
     if (name == f.name) {
-      return StaticAsset{f.name, ContentType(name), {reinterpret_cast<const char*>(f.data), f.size}};
+      return StaticAsset{f.name, ContentTypeOf(name), {reinterpret_cast<const char*>(f.data), f.size}};
     }
   }
   return std::nullopt;

@@ -15,6 +15,9 @@ struct StaticAsset {
   std::string_view body;
 };
 
+// The Content-Type for a file name's extension (.js, .css, .svg; else octet-stream).
+std::string_view ContentTypeOf(std::string_view name);
+
 // Exactly one of the embedded names, or nothing.
 std::optional<StaticAsset> FindAsset(std::string_view name);
 

@@ -22,20 +22,13 @@
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/render.h"
 #include "client/plot/sweep_data.h"
+#include "client/serve/explore_views.h"
 
 namespace hopsweep::serve {
 namespace {
 
 namespace fs = std::filesystem;
 using analysis::CellOptimum;
-
-// A cell column's value as JSON: the number the tables print, the text of a text column, or
-// null when unset.
-nlohmann::json CellJson(const CellOptimum& o, const std::string& column) {
-  if (const std::optional<double> v = analysis::ShownNumber(o, column)) return *v;
-  const std::string text = analysis::CellText(o, column);
-  return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
-}
 
 TableView OptimaTable(const std::vector<CellOptimum>& optima) {
   TableView t;
@@ -236,7 +229,7 @@ void AddPlots(SweepViews& v, store::ResultsStore& store, const ViewInputs& in, c
 }  // namespace
 
 std::size_t SweepViews::Bytes() const {
-  std::size_t bytes = sizeof(*this) + optima.rows.dump().size() + errors.rows.dump().size();
+  std::size_t bytes = sizeof(*this) + optima.rows.dump().size() + errors.rows.dump().size() + cells.rows.dump().size();
   for (const auto& s : error_summaries) bytes += s.table.rows.dump().size();
   for (const auto& f : fits) bytes += f.summary.dump().size() + f.coefficients.rows.dump().size();
   for (const auto& p : plots) bytes += p.svg.size() + p.caption.size() + p.note.size();
@@ -257,6 +250,9 @@ SweepViews BuildSweepViews(store::ResultsStore& store, const ViewInputs& in) {
     v.notes.push_back("no cell with a gait yet: no optima, errors, fits or plots");
   } else {
     AddErrors(v, optima);
+    CellsView cells = BuildCellsView(optima);
+    v.cells = std::move(cells.table);
+    v.varying = std::move(cells.varying);
     AddPlots(v, store, in, optima);
     AddFits(v, in, optima);  // after the plots: the surface's two figures come last
   }

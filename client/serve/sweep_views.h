@@ -54,6 +54,8 @@ struct SweepViews {
   std::vector<FitView> fits;
   std::vector<PlotView> plots;
   std::vector<std::string> notes;    // what is not shown and why
+  TableView cells;                   // the interactive plots' cells (explore_views.h)
+  std::vector<std::string> varying;  // the cell columns that vary over them
 
   std::size_t Bytes() const;         // roughly, for the cache's bound
 };

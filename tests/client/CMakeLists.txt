@@ -18,6 +18,7 @@ hopsweep_add_test(client/commands/sweep_list LIBS hopsweep_client)
 hopsweep_add_test(client/serve/routes LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/request_params LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/plot_panels LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/curve_thinning LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/live_board LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/background_loop LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/dashboard LIBS hopsweep_serve hopsweep_client)  # compares with `query`

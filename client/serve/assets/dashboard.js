@@ -143,6 +143,7 @@ async function reloadViews(id, tables) {
   notes.textContent = '';
   for (const n of plots.notes) notes.appendChild(el('li', n, {class: 'note'}));
   const v = plots.views;
+  document.dispatchEvent(new CustomEvent('hopsweep:views'));  // explore.js re-reads its cells
   $('#views-status').textContent = `computed from ${v.done} stored points at ${new Date(v.computed_at * 1000).toISOString()} (${cellText(v.compute_s)} s)`;
 }
 
@@ -194,6 +195,7 @@ function sweepPage(id) {
   source.addEventListener('progress', ev => {
     const s = JSON.parse(ev.data);
     showProgress(live, s);
+    document.dispatchEvent(new CustomEvent('hopsweep:progress', {detail: s}));  // explore.js follows it
     running = s.state === 'running';
     if (!running) source.close();
   });

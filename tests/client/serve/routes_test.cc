@@ -24,6 +24,9 @@ TEST(RoutesTest, MatchesEveryRouteWithItsParts) {
   EXPECT_EQ(plot.route->name, "optimum-2");
   EXPECT_EQ(MatchRoute("HEAD", "/api/sweeps/x/events").route->kind, RouteKind::kEvents);
   EXPECT_EQ(MatchRoute("GET", "/assets/dashboard.js").route->name, "dashboard.js");
+  EXPECT_EQ(MatchRoute("GET", "/api/sweeps/x/cells").route->kind, RouteKind::kCells);
+  EXPECT_EQ(MatchRoute("GET", "/api/sweeps/x/curves").route->kind, RouteKind::kCurves);
+  EXPECT_EQ(MatchRoute("POST", "/api/sweeps/x/curves").error, RouteError::kMethodNotAllowed);
 }
 
 TEST(RoutesTest, RefusesPathTraversalInEveryNamedSegment) {
