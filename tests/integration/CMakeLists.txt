@@ -69,6 +69,7 @@ hopsweep_add_integration_test(verify LABELS security)  # [verify] against a lyin
 hopsweep_add_integration_test(k8s_profile)  # its discovery server serves domain 0 in the namespace
 if(HOPSWEEP_WITH_DASHBOARD)
   hopsweep_add_integration_test(serve LABELS browser)
+  hopsweep_add_integration_test(serve_explore LABELS browser)  # the interactive plots
 endif()
 if(HOPSWEEP_WITH_PLOTS)  # it draws the premium figure and the report
   hopsweep_add_integration_test(stability)

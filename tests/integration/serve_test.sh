@@ -13,18 +13,8 @@ command -v chromium >/dev/null && command -v chromedriver >/dev/null || fail "ch
 # 3 m x 3 k x 2 h = 18 SLIP cells; 3201 angles each (~58k points) keeps one worker thread busy
 # for ~15-20 s, long enough to read the progress twice while it runs.
 name='fig <script>window.pwned=1</script> & "x"'
-cat >"$WORK/spec.toml" <<TOML
-name = '$name'
-description = "the <b>dashboard</b> test sweep"
-model = "slip"
-[robot]
-m = [8.0, 10.0, 12.0]
-k = [8000.0, 10000.0, 12000.0]
-h = [0.6, 0.7]
-theta0 = { from = 10.0, to = 26.0, step = 0.005 }
-[solver]
-rtol = 1e-8
-TOML
+{ printf "name = '%s'\ndescription = \"the <b>dashboard</b> test sweep\"\n" "$name"
+  cat "$HOPSWEEP_SOURCE_DIR/tests/integration/serve-sweep.toml"; } >"$WORK/spec.toml"
 db="$WORK/results.db"
 start_coordinator "$db"
 wait_until 20 test -f "$db"
@@ -44,46 +34,13 @@ total=$(sql "$db" "SELECT total FROM sweeps WHERE id = '$id'")
 
 cat >"$WORK/browser.py" <<'PY'
 import json, os, subprocess, sys, time
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
+sys.path.insert(0, os.environ["HOPSWEEP_SOURCE_DIR"] + "/tests/integration")
+from browser_lib import Browser
 
 url, sweep, name, out, where, hopsweep, db = sys.argv[1:8]
-opts = webdriver.ChromeOptions()
-opts.binary_location = "/usr/bin/chromium"
-for flag in ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             "--window-size=1400,1000", "--user-data-dir=" + os.path.join(out, ".chrome-profile")]:
-    opts.add_argument(flag)
-driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
-driver.set_page_load_timeout(30)
-
-def fail(why):
-    print("FAIL: " + why, file=sys.stderr)
-    driver.quit()
-    sys.exit(1)
-
-def wait(what, predicate, limit):
-    deadline = time.time() + limit
-    while time.time() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.2)
-    fail("timed out after %d s waiting for %s" % (limit, what))
-
-def shot(file):
-    height = driver.execute_script("return document.documentElement.scrollHeight")
-    driver.set_window_size(1400, min(max(height, 800), 12000))
-    # Every figure in the picture: lazy ones are asked for now and awaited (bounded).
-    driver.set_script_timeout(30)
-    driver.execute_async_script("""
-        const done = arguments[arguments.length - 1];
-        const imgs = Array.from(document.images);
-        imgs.forEach(i => { i.loading = 'eager'; });
-        Promise.all(imgs.map(i => i.decode().catch(() => null))).then(() => done());""")
-    driver.save_screenshot(os.path.join(out, file))
-    driver.set_window_size(1400, 1000)
+browser = Browser(out)
+driver, fail, wait, shot = browser.driver, browser.fail, browser.wait, browser.shot
 
 def field(name):
     return driver.find_element(By.CSS_SELECTOR, '#live [data-f="%s"]' % name).text
@@ -141,7 +98,8 @@ try:
     if driver.find_element(By.CSS_SELECTOR, "h1.name").text != name:
         fail("the heading does not show the name as text")
     scripts = driver.execute_script("return Array.from(document.scripts).map(s => s.src)")
-    if scripts != [url + "/assets/dashboard.js"]:
+    # explore.js adds Debian's dygraphs (served by hopsweep serve itself) when it starts.
+    if scripts != [url + "/assets/dashboard.js", url + "/assets/explore.js", url + "/assets/dygraph.min.js"]:
         fail("scripts on the page: %s" % scripts)
     shot("sweep-done.png")
     print("PASS: the spec name is shown as text, nothing of it ran")
