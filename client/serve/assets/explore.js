@@ -90,8 +90,10 @@
     ex.cells = cells;
     if (!cells.rows.length) { status('no cell with a gait yet'); return true; }
     ex.selected = ex.selected.filter(id => cells.byId.has(id));
-    if (!ex.selected.length) ex.selected = defaultSelection();
+    // Until a reader chooses, the first panel is redrawn with the cells a running sweep adds.
+    if (!ex.chosen || !ex.selected.length) ex.selected = defaultSelection();
     drawCellList();
+    if (!ex.axesChosen) ex.axes = {};  // the first two varying columns, as the running sweep adds some
     drawHeatmapControls();
     drawHeatmap();
     await loadCurves();
@@ -101,6 +103,7 @@
   function status(text) { $('#explore-status').textContent = text; }
 
   function toggle(id) {
+    ex.chosen = true;
     const i = ex.selected.indexOf(id);
     if (i >= 0) ex.selected.splice(i, 1);
     else if (ex.selected.length >= MAX_LINES) { status(`at most ${MAX_LINES} curves at once: remove one first`); return; }
@@ -244,7 +247,7 @@
         const o = s.appendChild(el('option', labels[v] || String(v), {value: String(v)}));
         if (String(v) === String(current)) o.selected = true;
       }
-      s.addEventListener('change', () => { ex.axes[name] = s.value; drawHeatmapControls(); drawHeatmap(); });
+      s.addEventListener('change', () => { ex.axes[name] = s.value; ex.axesChosen = true; drawHeatmapControls(); drawHeatmap(); });
       return s;
     };
     const a = ex.axes;
