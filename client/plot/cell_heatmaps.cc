@@ -118,12 +118,20 @@ std::pair<std::string, std::string> CellHeatmapAxes(const FigureRequest& c, cons
   return ChooseHeatmapAxes(c, VaryingColumns(data.optima), allowed);
 }
 
+double CellHeatmapValue(FigureKind kind, const analysis::CellOptimum& o) {
+  if (kind == FigureKind::kOptimum) return o.theta0_opt_deg;
+  if (kind == FigureKind::kPremium) return o.stable_premium_pct.value_or(kNaN);
+  const double an = Eq41Deg(o);
+  return std::isfinite(an) ? 100.0 * (o.theta0_opt_deg - an) / o.theta0_opt_deg : kNaN;
+}
+
 Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
   const auto [x, y] = CellHeatmapAxes(c, data);
+  const auto value = [&c](const analysis::CellOptimum& o) { return CellHeatmapValue(c.kind, o); };
   plot::Heatmap map;
   const std::string fixed = FixedParams(c, data.optima[0], x, y);
   if (c.kind == FigureKind::kOptimum) {
-    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.theta0_opt_deg; });
+    map.field = CellGrid(c, data, x, y, value);
     map.title = "Energy-optimal touchdown angle #gh#d0,opt#u";
     map.z_label = "#gh#d0,opt#u (deg)";
     map.value_format = "%.2f°";
@@ -142,16 +150,13 @@ Heatmap CellHeatmap(const FigureRequest& c, const SweepData& data) {
       throw PlotError(PlotPrefix(c) + ": no selected cell has a self-stable gait in its grid (the sweep's [solver] "
                       "stability is off, or |lambda| >= 1 at every feasible angle)");
     }
-    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) { return o.stable_premium_pct.value_or(kNaN); });
+    map.field = CellGrid(c, data, x, y, value);
     map.title = "What self-stability costs: ê premium over ê#dmin#u";
     map.z_label = "premium (%)";
     map.value_format = "%.2f %%";
     map.subtitle = Subtitle(c, fixed) + " · grey: no cell, or no self-stable gait";
   } else {
-    map.field = CellGrid(c, data, x, y, [](const analysis::CellOptimum& o) {
-      const double an = Eq41Deg(o);
-      return std::isfinite(an) ? 100.0 * (o.theta0_opt_deg - an) / o.theta0_opt_deg : kNaN;
-    });
+    map.field = CellGrid(c, data, x, y, value);
     map.title = "Relative error of Eq. (41): s = (#gh#dnum#u - #gh#d41#u)/#gh#dnum#u";
     map.z_label = "s (%)";
     map.value_format = "%.2f %%";

@@ -19,6 +19,10 @@ namespace hopsweep::plot {
 // --where. kPremium throws PlotError when no cell has a self-stable gait.
 Heatmap CellHeatmap(const FigureRequest& request, const SweepData& data);
 
+// The value a cell shows in the heatmap of `kind` (kOptimum: theta0,opt in deg; kErrors: s of
+// Eq. (41) in %; kPremium: stable_premium_pct): NaN where it has none.
+double CellHeatmapValue(FigureKind kind, const analysis::CellOptimum& cell);
+
 // The two cell columns CellHeatmap draws `data` over: request.x_axis and .y_axis where given,
 // else the first numeric columns that vary. Throws as CellHeatmap does when there are not two.
 std::pair<std::string, std::string> CellHeatmapAxes(const FigureRequest& request, const SweepData& data);

@@ -1,6 +1,7 @@
 #include "client/report/figures.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -69,14 +70,18 @@ std::string Joined(const std::vector<std::string>& figures) {
 // The fewest columns whose values split the cells into groups of at most plot::kMaxCurves: the
 // varying column that does it with the fewest groups, else all of them but the first.
 std::vector<std::string> CurveSplit(const plot::SweepData& cells) {
-  if (cells.optima.size() <= plot::kMaxCurves) return {};
   const std::vector<std::string> varying = plot::VaryingColumns(cells.optima);
+  const auto fits = [](const std::vector<plot::SweepData>& groups) {
+    return std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
+  };
+  // The paper's Fig. 3: one plot per apex height, one line per cell (the model is split above).
+  if (std::find(varying.begin(), varying.end(), "h") != varying.end() && fits(SplitBy(cells, {"h"}))) return {"h"};
+  if (cells.optima.size() <= plot::kMaxCurves) return {};
   std::vector<std::string> best;
   std::size_t best_groups = SIZE_MAX;
   for (const std::string& column : varying) {
     const std::vector<plot::SweepData> groups = SplitBy(cells, {column});
-    const bool fit = std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
-    if (fit && groups.size() < best_groups) {
+    if (fits(groups) && groups.size() < best_groups) {
       best = {column};
       best_groups = groups.size();
     }
@@ -100,8 +105,15 @@ std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plo
   return Joined(drawn);
 }
 
+std::string ValueHeader(FigureKind kind) {
+  if (kind == FigureKind::kOptimum) return "theta0,opt (deg)";
+  if (kind == FigureKind::kPremium) return "stable premium (%)";
+  return "s of Eq. (41) (%)";
+}
+
 // An optimum or error heatmap over the two axes that vary first; one per combination of the
-// values of the other columns that vary.
+// values of the other columns that vary, but a combination with one cell is a row of one table
+// of values (a one-cell heatmap is a square of one colour).
 std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
                            const std::string& caption, FigureEmbedder& figures) {
   plot::FigureRequest request{sweep_id, kind, "", "", "", {}};
@@ -114,8 +126,16 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
     if (column != request.x_axis && column != request.y_axis) request.panel_columns.push_back(column);
   }
   std::vector<std::string> drawn, without_stable_gait;
+  std::vector<Row> single;  // a panel of one cell is a value, not a heatmap
   for (const plot::SweepData& group : SplitBy(cells, request.panel_columns)) {
     const std::string label = request.panel_columns.empty() ? "" : PlainLabel(group.optima[0], request.panel_columns);
+    if (group.optima.size() == 1) {
+      const analysis::CellOptimum& o = group.optima[0];
+      const double v = plot::CellHeatmapValue(kind, o);
+      single.push_back({label, PlainLabel(o, {request.x_axis, request.y_axis}),
+                        std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json("none")});
+      continue;
+    }
     // A premium needs a self-stable gait: a panel with none in any cell has nothing to show,
     // which is a result (said once below), not a figure that failed.
     if (kind == FigureKind::kPremium &&
@@ -126,6 +146,10 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
     }
     drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CellHeatmap(request, group); },
                                   caption + (label.empty() ? "" : ": " + label)));
+  }
+  if (!single.empty()) {
+    drawn.push_back("<p class=\"single-cells\">" + Escape(caption) + ", panels of one cell:</p>" +
+                    HtmlTable({"panel", "cell", ValueHeader(kind)}, single));
   }
   if (!without_stable_gait.empty()) {
     std::string list;

@@ -365,9 +365,10 @@ TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
   EXPECT_FALSE(fs::exists(out + "/.report-plots"));
 }
 
-TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotor) {
+TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotorOfSeveralCells) {
   // examples/paper.toml: per physics model 8 robots (h = 0.57 m once, 0.7 m seven times) with
-  // two motors each; the heatmaps go over m and k, so h and the motor make the panels.
+  // two motors each; the heatmaps go over m and k, so h and the motor make the panels. At
+  // h = 0.57 m each panel has one cell: a value in a table, not a heatmap.
   WriteSweep(db_, "paper", "paper.toml");
   const std::string out = dir_.path() + "/paper-report";
   const Result r = Cli({"report", "paper", "--db", db_, "--out", out});
@@ -375,15 +376,26 @@ TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotor) {
   const std::string html = ReadFile(out + "/index.html");
   EXPECT_EQ(html.find("not drawn"), std::string::npos);
   for (const char* model : {"full", "slip"}) {
-    const std::string optimum = std::string("<figcaption>theta0,opt over two cell axes with Eq. (41) contours (model ") + model + "): ";
-    const std::string errors = std::string("<figcaption>relative error s of Eq. (41) (model ") + model + "): ";
-    EXPECT_EQ(Count(html, optimum), 4u) << model;
-    EXPECT_EQ(Count(html, errors), 4u) << model;
-    for (const char* panel : {"h = 0.57 m, ge = 20 rad/m, vmax = 48 V", "h = 0.57 m, ge = 50 rad/m, unlimited motor",
-                              "h = 0.7 m, ge = 20 rad/m, vmax = 48 V", "h = 0.7 m, ge = 50 rad/m, unlimited motor"}) {
-      EXPECT_NE(html.find(optimum + panel + "</figcaption>"), std::string::npos) << model << ": " << panel;
+    const std::string optimum = std::string("theta0,opt over two cell axes with Eq. (41) contours (model ") + model + ")";
+    const std::string errors = std::string("relative error s of Eq. (41) (model ") + model + ")";
+    EXPECT_EQ(Count(html, "<figcaption>" + optimum + ": "), 2u) << model;
+    EXPECT_EQ(Count(html, "<figcaption>" + errors + ": "), 2u) << model;
+    for (const char* panel : {"h = 0.7 m, ge = 20 rad/m, vmax = 48 V", "h = 0.7 m, ge = 50 rad/m, unlimited motor"}) {
+      EXPECT_NE(html.find("<figcaption>" + optimum + ": " + panel + "</figcaption>"), std::string::npos) << model << ": " << panel;
+    }
+    for (const std::string& caption : {optimum, errors}) {
+      const std::size_t table = html.find(caption + ", panels of one cell:</p>");
+      ASSERT_NE(table, std::string::npos) << caption;
+      const std::size_t end = html.find("</table>", table);
+      for (const char* panel : {"h = 0.57 m, ge = 20 rad/m, vmax = 48 V", "h = 0.57 m, ge = 50 rad/m, unlimited motor"}) {
+        const std::size_t row = html.find(std::string("<td>") + panel + "</td><td>m = 10 kg, k = 10000 N/m</td>", table);
+        EXPECT_LT(row, end) << caption << ": " << panel;
+      }
     }
   }
+  // Fig. 3's layout: one curves figure per model and apex height.
+  EXPECT_EQ(Count(html, "<figcaption>e_hat vs theta0 per cell, optimum marked (model slip): h = "), 2u);
+  EXPECT_EQ(Count(html, "<figcaption>e_hat vs theta0 per cell, optimum marked (model full): h = "), 2u);
 }
 
 TEST_F(PlotReportTest, ReportOfAGivenFitFileShowsItsSummaryAndPlots) {
