@@ -97,6 +97,11 @@ std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plo
   const std::vector<std::string> split = CurveSplit(cells);
   std::vector<std::string> drawn;
   for (const plot::SweepData& group : SplitBy(cells, split)) {
+    // The motor plot is about cells with a voltage limit: an apex height without one has none.
+    if (kind == FigureKind::kMotor && std::none_of(group.optima.begin(), group.optima.end(),
+                                                   [](const analysis::CellOptimum& o) { return o.motor_limited; })) {
+      continue;
+    }
     const plot::FigureRequest request{sweep_id, kind, "", "", "", split};
     const std::string panel = split.empty() ? "" : ": " + PlainLabel(group.optima[0], split);
     drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CurvePlot(request, group); },

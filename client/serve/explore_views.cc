@@ -1,6 +1,8 @@
 #include "client/serve/explore_views.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "client/analysis/cell_columns.h"
 #include "client/analysis/error_table.h"
@@ -9,7 +11,15 @@
 namespace hopsweep::serve {
 namespace {
 
-nlohmann::json Optional(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+// The page shows 5 significant digits: 7 keep its readouts exact and /cells half as long as
+// full doubles (10^4 cells: ~1.4 MB -> ~0.9 MB).
+double Shown(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", v);
+  return std::strtod(text, nullptr);
+}
+
+nlohmann::json Optional(const std::optional<double>& v) { return v ? nlohmann::json(Shown(*v)) : nlohmann::json(nullptr); }
 
 // s of Eq. (41) per cell, in the optima's order; null where it does not apply (or cannot be had).
 std::vector<nlohmann::json> Eq41Errors(const std::vector<analysis::CellOptimum>& optima) {
@@ -19,7 +29,7 @@ std::vector<nlohmann::json> Eq41Errors(const std::vector<analysis::CellOptimum>&
     for (std::size_t f = 0; f < table.formulas.size(); ++f) {
       if (table.formulas[f].name != "eq41") continue;
       for (std::size_t i = 0; i < optima.size(); ++i) {
-        if (!table.cells[i].formulas.empty()) s[i] = table.cells[i].formulas[f].s_percent;
+        if (!table.cells[i].formulas.empty()) s[i] = Shown(table.cells[i].formulas[f].s_percent);
       }
     }
   } catch (const std::exception&) {
@@ -49,8 +59,8 @@ CellsView BuildCellsView(const std::vector<analysis::CellOptimum>& optima) {
     const analysis::CellOptimum& o = optima[i];
     nlohmann::json row = nlohmann::json::array({o.cell_id});
     for (const std::string& c : v.varying) row.push_back(CellJson(o, c));
-    row.push_back(o.theta0_opt_deg);
-    row.push_back(o.ehat_min);
+    row.push_back(Shown(o.theta0_opt_deg));
+    row.push_back(Shown(o.ehat_min));
     row.push_back(s[i]);
     row.push_back(Optional(o.stable_premium_pct));
     row.push_back(o.stable_boundary ? Optional(o.theta0_stable_from_deg) : nlohmann::json(nullptr));

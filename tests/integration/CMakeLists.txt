@@ -73,6 +73,7 @@ if(HOPSWEEP_WITH_DASHBOARD)
 endif()
 if(HOPSWEEP_WITH_PLOTS)  # it draws the premium figure and the report
   hopsweep_add_integration_test(stability)
+  hopsweep_add_integration_test(report_browser LABELS browser)  # the main job's report read in Chromium
 endif()
 
 # Workers started by a real one-node Slurm cluster the test starts itself. Slurm's daemons

@@ -6,10 +6,8 @@
 # without the plotting library still starts and says so. Screenshots go to
 # SERVE_EXPLORE_TEST_OUT (default ./serve_explore_test_output), printed at the end.
 source "$(dirname "$0")/lib.sh"
-OUT=${SERVE_EXPLORE_TEST_OUT:-$(pwd)/serve_explore_test_output}
-rm -rf "$OUT" && mkdir -p "$OUT"
-command -v chromium >/dev/null && command -v chromedriver >/dev/null || fail "chromium and chromium-driver are needed (deploy/install-deps.sh)"
-/usr/bin/python3 -c "import selenium" 2>/dev/null || fail "python3-selenium is needed (deploy/install-deps.sh)"
+source "$(dirname "$0")/browser_lib.sh"
+needs_browser serve_explore_test
 [ -f /usr/share/javascript/dygraphs/dygraph.min.js ] || fail "libjs-dygraphs is needed (deploy/install-deps.sh)"
 
 # 3 m x 3 k x 2 h = 18 cells of 32001 angles (~576k points, ~1 min on one worker thread): long

@@ -5,10 +5,8 @@
 # SERVE_TEST_OUT (default ./serve_test_output), printed at the end. Then the control endpoints
 # over the real coordinator: refused without the token, submit and cancel with it.
 source "$(dirname "$0")/lib.sh"
-OUT=${SERVE_TEST_OUT:-$(pwd)/serve_test_output}
-rm -rf "$OUT" && mkdir -p "$OUT"
-command -v chromium >/dev/null && command -v chromedriver >/dev/null || fail "chromium and chromium-driver are needed (deploy/install-deps.sh)"
-/usr/bin/python3 -c "import selenium" 2>/dev/null || fail "python3-selenium is needed (deploy/install-deps.sh)"
+source "$(dirname "$0")/browser_lib.sh"
+needs_browser serve_test
 
 # 3 m x 3 k x 2 h = 18 SLIP cells; 3201 angles each (~58k points) keeps one worker thread busy
 # for ~15-20 s, long enough to read the progress twice while it runs.

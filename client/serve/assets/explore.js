@@ -72,8 +72,8 @@
     return ex.cells.rows.filter(same).slice(0, MAX_LINES).map(r => r[0]);
   }
 
-  async function loadCells() {
-    const cells = await getJson(api('cells'));
+  async function loadCells(pending) {
+    const cells = await (pending || getJson(api('cells')));
     if (cells.views.status !== 'ready') return false;
     // The listing order is by text ("10" before "8"): order by each varying column's value.
     const at = c => cells.columns.indexOf(c);
@@ -232,6 +232,7 @@
       delete options.file;
       ex.chart = new Dygraph(root, data, options);
     }
+    if (ex.interactiveAt === undefined) ex.interactiveAt = performance.now();  // for the benchmark
   }
 
   // --- heatmap ------------------------------------------------------------------------------
@@ -349,22 +350,38 @@
     plots.parentNode.insertBefore(section, heading && heading.tagName === 'H2' ? heading : plots);
   }
 
+  // The static figures below (a dozen SVGs of up to 200 KB) take the browser's main thread for
+  // seconds at 10^4 cells: they are put back once the interactive plots are drawn.
+  function holdStaticFigures() {
+    const held = Array.from(document.querySelectorAll('#plots img')).filter(i => !i.complete);
+    for (const i of held) { i.dataset.src = i.getAttribute('src'); i.removeAttribute('src'); }
+    return () => { for (const i of held) if (!i.getAttribute('src')) i.setAttribute('src', i.dataset.src); };
+  }
+
   async function start(id) {
     ex.sweep = id;
+    const release = holdStaticFigures();
     buildSection();
+    const first = getJson(api('cells'));  // asked for while the library loads
+    first.catch(() => null);
     try {
       await loadLibrary();
     } catch (e) {
+      release();
       status(`interactive plots not available: ${e.message}; the figures below are static`);
       return;
     }
+    let pending = first;
     const tryCells = async () => {
+      const asked = pending;
+      pending = null;
       try {
-        if (!(await loadCells())) { status('the cells are being computed…'); setTimeout(tryCells, 2000); return; }
+        if (!(await loadCells(asked))) { status('the cells are being computed…'); setTimeout(tryCells, 2000); return; }
         status('');
       } catch (e) { status(`cannot load the cells: ${e.message}`); setTimeout(tryCells, 5000); }
     };
     await tryCells();
+    release();
     // Live: the curves come from the store, so they grow with every progress event (at most one
     // request in flight and one per second); the cells follow each recomputation of the views.
     let busy = false, last = 0;
