@@ -85,7 +85,7 @@ std::string AnalysisSections(const ReportCommand& c, const report::ReportData& d
   std::string html = report::OptimaSection(data.optima) + report::ErrorsSection(data.optima, errors_csv);
   WriteFile(dir / "errors.csv", errors_csv);
   files.push_back("errors.csv");
-  report::FigureEmbedder figures(dir / ".report-plots");
+  report::FigureEmbedder figures(dir / ".report-plots", dir);  // each figure also as dir/figures/figNN.svg + .csv
   html += report::FitsSection(data.optima) + report::PlotsSection(data, figures);
   return html + SurfaceSection(c, data, dir, figures, files);
 }

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <set>
 
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
+#include "client/plot/figure_csv.h"
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/render.h"
 #include "client/plot/sweep_data.h"
@@ -168,13 +170,31 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
 
 std::string FigureEmbedder::Embed(const plot::FigureRequest& request, const std::function<Built()>& build,
                                   const std::string& caption) {
-  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(count_++) + ".png");
+  const int number = count_++;
+  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(number) + ".png");
+  std::string links;
   try {
-    std::visit([&](const auto& figure) { plot::RenderFigure(request, figure, png.string()); }, build());
+    const Built figure = build();
+    std::visit([&](const auto& f) { plot::RenderFigure(request, f, png.string()); }, figure);
+    links = Downloads(request, figure, number);
   } catch (const UserError& e) {
     return Note(caption + ": not drawn: " + e.what());
   }
-  return Figure(ReadFile(png), caption);
+  return Figure(ReadFile(png), caption) + links;
+}
+
+std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const Built& figure, int number) {
+  if (downloads_.empty()) return "";
+  char name[32];
+  std::snprintf(name, sizeof name, "fig%02d", number);
+  const std::filesystem::path dir = downloads_ / "figures";
+  std::filesystem::create_directories(dir);
+  const std::string base = std::string("figures/") + name;
+  std::visit([&](const auto& f) {
+    plot::RenderFigure(request, f, (dir / (std::string(name) + ".svg")).string());
+    std::ofstream(dir / (std::string(name) + ".csv"), std::ios::binary) << plot::FigureCsv(f);
+  }, figure);
+  return "<p class=\"downloads\"><a href=\"" + base + ".svg\">SVG</a> · <a href=\"" + base + ".csv\">data (CSV)</a></p>\n";
 }
 
 std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {

@@ -18,7 +18,10 @@ namespace hopsweep::client::report {
 
 class FigureEmbedder {
  public:
-  explicit FigureEmbedder(std::filesystem::path scratch) : scratch_(std::move(scratch)) {}
+  // downloads: where each figure is also written as figures/figNN.svg and its data as
+  // figures/figNN.csv, linked under it (empty: not written).
+  explicit FigureEmbedder(std::filesystem::path scratch, std::filesystem::path downloads = {})
+      : scratch_(std::move(scratch)), downloads_(std::move(downloads)) {}
 
   using Built = std::variant<plot::LinePlot, plot::Heatmap>;
   // The figure `build` makes for `request` as an embedded PNG, or a note "CAPTION: not drawn:
@@ -26,7 +29,10 @@ class FigureEmbedder {
   std::string Embed(const plot::FigureRequest& request, const std::function<Built()>& build, const std::string& caption);
 
  private:
-  std::filesystem::path scratch_;
+  // The figure as SVG and CSV under downloads_, and the links to them.
+  std::string Downloads(const plot::FigureRequest& request, const Built& figure, int number);
+
+  std::filesystem::path scratch_, downloads_;
   int count_ = 0;
 };
 

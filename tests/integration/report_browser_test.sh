@@ -54,6 +54,11 @@ try:
         curves = [c for c in captions if c.startswith("e_hat vs theta0 per cell, optimum marked (model %s): h = " % model)]
         if len(curves) != 2:
             fail("model %s: %d curve figures, not one per apex height: %s" % (model, len(curves), curves))
+    links = driver.execute_script("""return Array.from(document.querySelectorAll('figure'))
+        .filter(f => { const d = f.nextElementSibling; return d && d.matches('p.downloads') &&
+                       d.querySelector('a[href$=".svg"]') && d.querySelector('a[href$=".csv"]'); }).length""")
+    if links != len(figures):
+        fail("%d of %d figures have their SVG and CSV links" % (links, len(figures)))
     print("PASS: %d figures, all decoded; no one-cell heatmap (6 value tables instead); Fig. 3 per model and apex height" % len(figures))
     browser.shot("report.png")
     for i, f in enumerate(figures):
@@ -67,5 +72,10 @@ PY
   fail "browser checks"
 }
 rm -rf "$OUT/.chrome-profile"
+# The files the links name: each figure as SVG, its data as CSV.
+[ "$(ls "$WORK/report/figures/"*.svg | wc -l)" = 12 ] && [ "$(ls "$WORK/report/figures/"*.csv | wc -l)" = 12 ] ||
+  fail "figures/: $(ls "$WORK/report/figures" | tr '\n' ' ')"
+grep -q "<svg" "$WORK/report/figures/fig00.svg" || fail "fig00.svg is not an SVG"
+pass "every figure downloadable: 12 SVGs and 12 CSVs in figures/"
 echo "screenshots: $OUT"
 ls "$OUT" | head -30

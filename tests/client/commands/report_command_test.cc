@@ -396,6 +396,20 @@ TEST_F(PlotReportTest, ReportOfTheMainJobDrawsAHeatmapPerApexHeightAndMotorOfSev
   // Fig. 3's layout: one curves figure per model and apex height.
   EXPECT_EQ(Count(html, "<figcaption>e_hat vs theta0 per cell, optimum marked (model slip): h = "), 2u);
   EXPECT_EQ(Count(html, "<figcaption>e_hat vs theta0 per cell, optimum marked (model full): h = "), 2u);
+  // Each figure downloadable as SVG with its data as CSV, linked under it.
+  const std::size_t figures = Count(html, "<figure>");
+  EXPECT_GE(figures, 12u);
+  EXPECT_EQ(Count(html, "<p class=\"downloads\">"), figures);
+  for (std::size_t i = 0; i < figures; ++i) {
+    const std::string name = (i < 10 ? "fig0" : "fig") + std::to_string(i);
+    const std::string svg = ReadFile(out + "/figures/" + name + ".svg");
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
+    const std::string csv = ReadFile(out + "/figures/" + name + ".csv");
+    EXPECT_TRUE(csv.rfind("series,x,y\n", 0) == 0 || csv.rfind("x,y,z\n", 0) == 0) << name << ": " << csv.substr(0, 40);
+    EXPECT_GT(Lines(csv), 2u) << name;
+  }
+  // The first figure is the first model's curves at h = 0.57 m: one row per drawn point.
+  EXPECT_NE(ReadFile(out + "/figures/fig00.csv").find(": marked"), std::string::npos);
 }
 
 TEST_F(PlotReportTest, ReportOfAGivenFitFileShowsItsSummaryAndPlots) {
