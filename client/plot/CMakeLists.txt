@@ -18,6 +18,7 @@ add_library(hopsweep_plot
   plot_stream.cc
   render.cc
   sweep_data.cc
+  text_fit.cc
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_plot

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "client/plot/plot_stream.h"
+#include "client/plot/text_fit.h"
 
 namespace hopsweep::plot {
 
@@ -23,16 +24,30 @@ void RenderToFile(const std::string& path, int width_px, int height_px,
   std::filesystem::rename(partial, path);
 }
 
+namespace {
+
+// Characters at `scale`, or smaller when `text` would run off the page (centred titles may use
+// the margins: the page's width less 2 % each side).
+void FittedChars(const std::string& text, double scale) {
+  plschr(0, scale);
+  PLFLT default_mm = 0, height_mm = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  plgchr(&default_mm, &height_mm);
+  plgspa(&x0, &x1, &y0, &y1);
+  plschr(0, FittedScale(text, scale, height_mm, 0.96 * (x1 - x0)));
+}
+
+}  // namespace
+
 void Titles(const std::string& title, const std::string& subtitle, const std::string& x_label,
             const std::string& y_label) {
   plcol0(kBlack);
   plschr(0, 1.0);
   plmtex("b", 3.0, 0.5, 0.5, x_label.c_str());
   plmtex("l", 4.2, 0.5, 0.5, y_label.c_str());
-  plschr(0, 1.15);
+  FittedChars(title, 1.15);
   plmtex("t", subtitle.empty() ? 1.2 : 2.6, 0.5, 0.5, title.c_str());
   if (!subtitle.empty()) {
-    plschr(0, 0.8);
+    FittedChars(subtitle, 0.8);
     plmtex("t", 1.0, 0.5, 0.5, subtitle.c_str());
   }
   plschr(0, 1.0);
