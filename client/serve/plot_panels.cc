@@ -90,10 +90,14 @@ void AddPanels(PanelPlan& plan, plot::FigureKind kind, const std::string& title,
                std::vector<std::size_t>>>& groups, const PanelLimits& limits, const std::string& x = "",
                const std::string& y = "") {
   const std::string kind_name(plot::Name(kind));
-  std::size_t drawn = 0, too_many_curves = 0;
+  std::size_t drawn = 0, too_many_curves = 0, single = 0;
   for (const auto& [values, members] : groups) {
     if (x.empty() && members.size() > limits.max_curves) {
       ++too_many_curves;
+      continue;
+    }
+    if (!x.empty() && members.size() == 1) {  // a heatmap of one cell is a square of one colour
+      ++single;
       continue;
     }
     if (drawn == limits.max_panels_per_kind) break;
@@ -112,6 +116,7 @@ void AddPanels(PanelPlan& plan, plot::FigureKind kind, const std::string& title,
                        (by.empty() ? std::string("every cell in one") : "one per value of " + Join(by, ", ")) + ")";
     if (too_many_curves) note += "; " + std::to_string(too_many_curves) + " have more than " +
                                  std::to_string(limits.max_curves) + " curves";
+    if (single) note += "; " + std::to_string(single) + " of one cell, a value in the optimum table";
     plan.notes.push_back(note + "; the query page selects any cells");
   }
 }
@@ -132,11 +137,26 @@ PanelPlan PlanPanels(const std::vector<PanelCell>& cells, const std::vector<std:
   if (cells.empty()) return plan;
   const Axes axes = FindAxes(cells, columns, text_columns);
 
-  // Curves along the first numeric axis (or none: one curve per cell of each panel).
+  // Curves along the first numeric axis (or none: one curve per cell of each panel); or, as the
+  // paper's Fig. 3 draws them, one panel per physics model and apex height with one line per
+  // cell, when that makes fewer panels of at most max_curves lines.
   const std::vector<std::string> along = axes.numeric.empty() ? std::vector<std::string>{}
                                                                 : std::vector<std::string>{axes.numeric[0]};
-  const std::vector<std::string> curve_by = Without(axes.varying, along);
-  const auto curve_groups = GroupBy(cells, curve_by);
+  std::vector<std::string> curve_by = Without(axes.varying, along);
+  auto curve_groups = GroupBy(cells, curve_by);
+  if (Contains(axes.varying, "h")) {
+    std::vector<std::string> fig3;
+    for (const std::string& c : axes.varying) {
+      if (Contains(text_columns, c)) fig3.push_back(c);
+    }
+    fig3.push_back("h");
+    const auto groups = GroupBy(cells, fig3);
+    const bool fit = std::all_of(groups.begin(), groups.end(), [&](const auto& g) { return g.second.size() <= limits.max_curves; });
+    if (fit && groups.size() < curve_groups.size()) {
+      curve_by = fig3;
+      curve_groups = groups;
+    }
+  }
   AddPanels(plan, plot::FigureKind::kCurves, "e_hat along theta0, optimum marked", curve_by, curve_groups, limits);
 
   std::vector<std::pair<std::vector<std::string>, std::vector<std::size_t>>> motor_groups;
