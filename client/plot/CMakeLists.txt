@@ -5,6 +5,7 @@
 add_library(hopsweep_plot
   cell_heatmaps.cc
   curves.cc
+  figure_csv.cc
   figure_request.cc
   heatmap.cc
   legend_place.cc
@@ -17,6 +18,7 @@ add_library(hopsweep_plot
   plot_stream.cc
   render.cc
   sweep_data.cc
+  text_fit.cc
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_plot

@@ -1,13 +1,16 @@
 #include "client/report/figures.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <set>
 
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
+#include "client/plot/figure_csv.h"
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/render.h"
 #include "client/plot/sweep_data.h"
@@ -69,14 +72,18 @@ std::string Joined(const std::vector<std::string>& figures) {
 // The fewest columns whose values split the cells into groups of at most plot::kMaxCurves: the
 // varying column that does it with the fewest groups, else all of them but the first.
 std::vector<std::string> CurveSplit(const plot::SweepData& cells) {
-  if (cells.optima.size() <= plot::kMaxCurves) return {};
   const std::vector<std::string> varying = plot::VaryingColumns(cells.optima);
+  const auto fits = [](const std::vector<plot::SweepData>& groups) {
+    return std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
+  };
+  // The paper's Fig. 3: one plot per apex height, one line per cell (the model is split above).
+  if (std::find(varying.begin(), varying.end(), "h") != varying.end() && fits(SplitBy(cells, {"h"}))) return {"h"};
+  if (cells.optima.size() <= plot::kMaxCurves) return {};
   std::vector<std::string> best;
   std::size_t best_groups = SIZE_MAX;
   for (const std::string& column : varying) {
     const std::vector<plot::SweepData> groups = SplitBy(cells, {column});
-    const bool fit = std::all_of(groups.begin(), groups.end(), [](const plot::SweepData& g) { return g.optima.size() <= plot::kMaxCurves; });
-    if (fit && groups.size() < best_groups) {
+    if (fits(groups) && groups.size() < best_groups) {
       best = {column};
       best_groups = groups.size();
     }
@@ -92,6 +99,11 @@ std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plo
   const std::vector<std::string> split = CurveSplit(cells);
   std::vector<std::string> drawn;
   for (const plot::SweepData& group : SplitBy(cells, split)) {
+    // The motor plot is about cells with a voltage limit: an apex height without one has none.
+    if (kind == FigureKind::kMotor && std::none_of(group.optima.begin(), group.optima.end(),
+                                                   [](const analysis::CellOptimum& o) { return o.motor_limited; })) {
+      continue;
+    }
     const plot::FigureRequest request{sweep_id, kind, "", "", "", split};
     const std::string panel = split.empty() ? "" : ": " + PlainLabel(group.optima[0], split);
     drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CurvePlot(request, group); },
@@ -100,8 +112,15 @@ std::string CurveFigures(const std::string& sweep_id, FigureKind kind, const plo
   return Joined(drawn);
 }
 
+std::string ValueHeader(FigureKind kind) {
+  if (kind == FigureKind::kOptimum) return "theta0,opt (deg)";
+  if (kind == FigureKind::kPremium) return "stable premium (%)";
+  return "s of Eq. (41) (%)";
+}
+
 // An optimum or error heatmap over the two axes that vary first; one per combination of the
-// values of the other columns that vary.
+// values of the other columns that vary, but a combination with one cell is a row of one table
+// of values (a one-cell heatmap is a square of one colour).
 std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const plot::SweepData& cells,
                            const std::string& caption, FigureEmbedder& figures) {
   plot::FigureRequest request{sweep_id, kind, "", "", "", {}};
@@ -114,8 +133,16 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
     if (column != request.x_axis && column != request.y_axis) request.panel_columns.push_back(column);
   }
   std::vector<std::string> drawn, without_stable_gait;
+  std::vector<Row> single;  // a panel of one cell is a value, not a heatmap
   for (const plot::SweepData& group : SplitBy(cells, request.panel_columns)) {
     const std::string label = request.panel_columns.empty() ? "" : PlainLabel(group.optima[0], request.panel_columns);
+    if (group.optima.size() == 1) {
+      const analysis::CellOptimum& o = group.optima[0];
+      const double v = plot::CellHeatmapValue(kind, o);
+      single.push_back({label, PlainLabel(o, {request.x_axis, request.y_axis}),
+                        std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json("none")});
+      continue;
+    }
     // A premium needs a self-stable gait: a panel with none in any cell has nothing to show,
     // which is a result (said once below), not a figure that failed.
     if (kind == FigureKind::kPremium &&
@@ -126,6 +153,10 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
     }
     drawn.push_back(figures.Embed(request, [&]() -> FigureEmbedder::Built { return plot::CellHeatmap(request, group); },
                                   caption + (label.empty() ? "" : ": " + label)));
+  }
+  if (!single.empty()) {
+    drawn.push_back("<p class=\"single-cells\">" + Escape(caption) + ", panels of one cell:</p>" +
+                    HtmlTable({"panel", "cell", ValueHeader(kind)}, single));
   }
   if (!without_stable_gait.empty()) {
     std::string list;
@@ -139,13 +170,31 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
 
 std::string FigureEmbedder::Embed(const plot::FigureRequest& request, const std::function<Built()>& build,
                                   const std::string& caption) {
-  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(count_++) + ".png");
+  const int number = count_++;
+  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(number) + ".png");
+  std::string links;
   try {
-    std::visit([&](const auto& figure) { plot::RenderFigure(request, figure, png.string()); }, build());
+    const Built figure = build();
+    std::visit([&](const auto& f) { plot::RenderFigure(request, f, png.string()); }, figure);
+    links = Downloads(request, figure, number);
   } catch (const UserError& e) {
     return Note(caption + ": not drawn: " + e.what());
   }
-  return Figure(ReadFile(png), caption);
+  return Figure(ReadFile(png), caption) + links;
+}
+
+std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const Built& figure, int number) {
+  if (downloads_.empty()) return "";
+  char name[32];
+  std::snprintf(name, sizeof name, "fig%02d", number);
+  const std::filesystem::path dir = downloads_ / "figures";
+  std::filesystem::create_directories(dir);
+  const std::string base = std::string("figures/") + name;
+  std::visit([&](const auto& f) {
+    plot::RenderFigure(request, f, (dir / (std::string(name) + ".svg")).string());
+    std::ofstream(dir / (std::string(name) + ".csv"), std::ios::binary) << plot::FigureCsv(f);
+  }, figure);
+  return "<p class=\"downloads\"><a href=\"" + base + ".svg\">SVG</a> · <a href=\"" + base + ".csv\">data (CSV)</a></p>\n";
 }
 
 std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
