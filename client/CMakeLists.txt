@@ -2,6 +2,7 @@
 # includes only those below it; tests/client/layers_test.sh checks, docs/architecture.md draws it):
 #   output     tables, number text, progress lines: the formats every layer prints in
 #   analysis   typed options -> run -> typed result (optima, errors, fits); no flags, no printing
+#   design     a robot design's search (nlopt) over per-cell optimum evaluations; typed spec -> run
 #   plot       figures from analysis results (PLplot)
 #   report     the HTML report's pages and tables from analysis results and figures
 #   remote     the coordinator's control topic, and the local workers of `run` (Fast DDS)
@@ -21,6 +22,7 @@
 #   hopsweep-serve     serve: the web dashboard (client/serve/) + cpp-httplib
 add_subdirectory(output)
 add_subdirectory(analysis)
+add_subdirectory(design)
 if(HOPSWEEP_WITH_PLOTS)
   add_subdirectory(plot)
   add_subdirectory(report)

@@ -5,6 +5,7 @@
 # linked in.
 add_library(hopsweep_commands
   curve_command.cc
+  design_command.cc
   errors_command.cc
   export_command.cc
   invalidate_command.cc
@@ -21,7 +22,7 @@ add_library(hopsweep_commands
 )
 target_include_directories(hopsweep_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_commands
-  PUBLIC hopsweep_cli hopsweep_output hopsweep_analysis hopsweep_model hopsweep_spec hopsweep_store
+  PUBLIC hopsweep_cli hopsweep_output hopsweep_analysis hopsweep_design hopsweep_model hopsweep_spec hopsweep_store
   PRIVATE hopsweep_netcdf hopsweep_warnings)
 # `plot` and `report` exist only with the plots part.
 if(HOPSWEEP_WITH_PLOTS)

@@ -41,6 +41,8 @@ HOPSWEEP_COMMAND(fit, "Fit a correction factor to a stored sweep's optima", kAna
 HOPSWEEP_COMMAND(plot, "Draw one figure of a stored sweep to PNG or SVG", kAnalysis, AddPlot)
 HOPSWEEP_COMMAND(report, "Write a self-contained HTML report of a sweep", kAnalysis, AddReport)
 #endif
+HOPSWEEP_COMMAND(design, "Optimise a robot's design: best parameters, theta0, e_hat, Pareto fronts (exit 3: none feasible)",
+                 kAnalysis, AddDesign)
 HOPSWEEP_COMMAND(predict, "theta0,opt predicted by a fit file at one robot", kAnalysis, AddPredict)
 #if HOPSWEEP_WITH_DASHBOARD
 HOPSWEEP_COMMAND(serve, "A live web dashboard of a results database", kServe, AddServe)

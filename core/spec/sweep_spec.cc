@@ -307,7 +307,10 @@ SweepSpec ParseSpec(const std::string& text, const std::string& source, const Sp
   const toml::table root = ParseToml(text, source);
   Parser parser(source, limits);
   parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
-                                      "motor", "rows", "solver", "optimize", "verify"});
+                                      "motor", "rows", "solver", "optimize", "verify", "design"});
+  if (auto n = root.get("design"); n != nullptr && !limits.design_section) {
+    parser.Fail(*n, "design", "a design spec: run it with `hopsweep design SPEC`, not as one sweep");
+  }
   SweepSpec spec;
   spec.source = source;
   spec.text = text;

@@ -85,6 +85,9 @@ struct SpecLimits {
   std::uint64_t max_points = kMaxPointsEver;
   // No single axis may list more values than this (each axis is kept in memory).
   std::uint64_t max_axis_values = 1'000'000;
+  // Accept a [design] table (core/design reads it; the sweep parser leaves it alone). Off, a
+  // spec with one is refused: a design is run by `hopsweep design`, not as one sweep.
+  bool design_section = false;
 };
 
 // Parses and validates; throws SpecError naming file, line, key, value and reason.

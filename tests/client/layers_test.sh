@@ -13,9 +13,10 @@ declare -A allowed=(
   [remote]=""
   [certs]=""
   [netcdf]=""
+  [design]=""
   [serve]="analysis plot report remote output"
   [cli]="output"
-  [commands]="cli output analysis plot report remote certs netcdf serve"
+  [commands]="cli output analysis design plot report remote certs netcdf serve"
   [programs]="cli commands"
 )
 bad=0

@@ -1,0 +1,13 @@
+# hopsweep_design: optimising a robot's design (client-side search, docs/design.md). Each
+# evaluation is the per-cell optimum search of an adaptive sweep; the search is nlopt's.
+# Below commands/: typed spec in, typed run out; no flags, no printing but its one codec.
+find_package(NLopt REQUIRED)
+add_library(hopsweep_design
+  design_json.cc
+  design_search.cc
+  evaluation.cc
+  local_evaluator.cc
+)
+target_include_directories(hopsweep_design PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopsweep_design
+  PUBLIC hopsweep_design_spec hopsweep_model nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt hopsweep_warnings)

@@ -1,0 +1,133 @@
+#include "client/design/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/model/units.h"
+
+namespace hopsweep::design {
+namespace {
+
+using model::kDegToRad;
+using model::kRadToDeg;
+
+// A constraint is reported active (binding) within these of its limit: |lambda| within 1e-3 of
+// 1 (the stable set's end is located to 1e-6 deg, where |lambda| - 1 is ~1e-7), a speed within
+// 0.1 % of the minimum, a variable within the search's x tolerance of its bound.
+constexpr double kActiveMargin = 1e-3;
+constexpr double kActiveSpeed = 1e-3;
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void FillFromSample(const model::Sample& s, double theta0_rad, CellOutcome& c) {
+  c.theta0_deg = theta0_rad * kRadToDeg;
+  c.ehat_J_per_m = s.energy_per_metre_J_per_m;
+  c.stability_known = s.stability == model::StabilityStatus::kOk;
+  c.apex_eigenvalue = s.apex_eigenvalue;
+  const double period = s.stance_time_s + s.flight_time_s;
+  c.speed_m_per_s = period > 0 ? (s.stance_distance_m + s.flight_distance_m) / period : 0;
+}
+
+}  // namespace
+
+model::OptimumOptions SearchOptions(const DesignSpec& spec) {
+  const spec::AdaptiveTheta0& o = *spec.base.optimize;
+  model::OptimumOptions options = model::AdaptiveOptimumOptions(
+      o.from_deg * kDegToRad, o.to_deg * kDegToRad, o.tol_deg * kDegToRad, o.scan_step_deg * kDegToRad);
+  options.stable_search = o.stable;
+  return options;
+}
+
+CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params, const model::OptimumResult& r) {
+  CellOutcome c;
+  c.samples = r.samples;
+  c.motor_binds = r.motor_constraint_active;
+  if (r.status != model::OptimumStatus::kOk) {
+    c.reason = std::string(model::Name(r.status));
+    return c;
+  }
+  const spec::AdaptiveTheta0& o = *spec.base.optimize;
+  double theta0_rad = r.theta0_opt_rad;
+  const model::Sample* s = &r.at_optimum;
+  if (spec.objective == Objective::kEhatOptStable) {
+    if (!r.stable || !r.stable->theta0_opt_stable_rad) {
+      c.reason = "no self-stable gait the motor can hold";
+      return c;
+    }
+    theta0_rad = *r.stable->theta0_opt_stable_rad;
+    s = &r.stable->at_opt_stable;
+  }
+  c.has_gait = true;
+  FillFromSample(*s, theta0_rad, c);
+  if (params.motor.max_voltage_V) c.voltage_margin_V = *params.motor.max_voltage_V - s->peak_voltage_V;
+  c.on_range_edge = spec.objective == Objective::kEhatOpt
+                        ? r.minimum_on_scan_edge
+                        : (theta0_rad <= o.from_deg * kDegToRad || theta0_rad >= o.to_deg * kDegToRad);
+  return c;
+}
+
+Evaluation Judge(const DesignSpec& spec, std::vector<double> x, std::vector<CellOutcome> cells) {
+  Evaluation e;
+  e.x = std::move(x);
+  e.cells = std::move(cells);
+  const DesignConstraints& k = spec.constraints;
+  auto fail = [&](std::size_t cell, const std::string& why) {
+    if (!e.verdict.empty()) return;
+    e.verdict = why + (e.cells.size() > 1 ? " (cell " + std::to_string(cell) + ")" : "");
+  };
+  double sum = 0;
+  e.speed_m_per_s = INFINITY;
+  e.stability_margin = INFINITY;
+  bool stable_active = false, motor_active = false, speed_active = false;
+  for (std::size_t i = 0; i < e.cells.size(); ++i) {
+    const CellOutcome& c = e.cells[i];
+    e.samples += c.samples;
+    if (!c.has_gait) {
+      fail(i, k.motor_feasible && c.reason == "motor_infeasible" ? "motor_feasible: the motor can hold no gait"
+                                                                 : "no gait: " + c.reason);
+      continue;
+    }
+    sum += c.ehat_J_per_m;
+    e.speed_m_per_s = std::min(e.speed_m_per_s, c.speed_m_per_s);
+    const double margin = c.stability_known ? 1 - std::abs(c.apex_eigenvalue) : -INFINITY;
+    e.stability_margin = std::min(e.stability_margin, margin);
+    if (c.voltage_margin_V) e.voltage_margin_V = std::min(e.voltage_margin_V.value_or(INFINITY), *c.voltage_margin_V);
+    if (k.self_stable && !(margin > 0)) fail(i, "self_stable: |lambda| = " + Num(std::abs(c.apex_eigenvalue)) + " >= 1");
+    if (k.min_speed_m_per_s > 0 && c.speed_m_per_s < k.min_speed_m_per_s) {
+      fail(i, "min_speed: " + Num(c.speed_m_per_s) + " m/s < " + Num(k.min_speed_m_per_s) + " m/s");
+    }
+    if (k.theta0_within_bounds && c.on_range_edge) {
+      fail(i, "theta0_within_bounds: theta0 = " + Num(c.theta0_deg) + " deg is on the [optimize] range's edge");
+    }
+    stable_active = stable_active || (k.self_stable && margin < kActiveMargin);
+    motor_active = motor_active || (k.motor_feasible && c.motor_binds);
+    speed_active = speed_active || (k.min_speed_m_per_s > 0 && c.speed_m_per_s < k.min_speed_m_per_s * (1 + kActiveSpeed));
+  }
+  if (!e.cells.empty()) {
+    e.theta0_deg = e.cells[0].theta0_deg;
+    e.apex_eigenvalue = e.cells[0].apex_eigenvalue;
+  }
+  e.feasible = e.verdict.empty() && !e.cells.empty();
+  if (!e.feasible) return e;
+  e.verdict = "feasible";
+  e.objective_J_per_m = sum / static_cast<double>(e.cells.size());
+  if (motor_active) e.active_constraints.push_back("motor_feasible");
+  if (stable_active) e.active_constraints.push_back("self_stable");
+  if (speed_active) e.active_constraints.push_back("min_speed");
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const DesignVariable& v = spec.variables[i];
+    const double span = v.log ? std::log(v.to / v.from) : v.to - v.from;
+    const double below = v.log ? std::log(e.x[i] / v.from) : e.x[i] - v.from;
+    const double above = v.log ? std::log(v.to / e.x[i]) : v.to - e.x[i];
+    if (below <= spec.search.xtol * span) e.active_constraints.push_back(v.name + " >= " + Num(v.from));
+    if (above <= spec.search.xtol * span) e.active_constraints.push_back(v.name + " <= " + Num(v.to));
+  }
+  return e;
+}
+
+}  // namespace hopsweep::design
