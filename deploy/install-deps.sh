@@ -17,6 +17,8 @@ packages=(
   libsqlite3-dev sqlite3 libzstd-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   # plotting
   libplplot-dev plplot-driver-cairo
+  # hopsweep design: the search over design variables (Subplex, client/design)
+  libnlopt-cxx-dev
   # hopsweep export --format netcdf, and the test that reads its files with xarray and pandas
   libnetcdf-dev python3-xarray python3-netcdf4 python3-pandas python3-matplotlib
   # hopsweep serve: the dashboard's HTTP server (header-only, SSE via chunked responses)

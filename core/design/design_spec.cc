@@ -23,9 +23,9 @@ constexpr protocol::EnumNames<Objective, 2> kObjectiveNames{{
 constexpr std::string_view kDesignParams[] = {"m", "k", "L", "Ib", "Il", "b", "g", "km", "ge", "r", "vmax"};
 constexpr std::string_view kMotorParams[] = {"km", "ge", "r", "vmax"};
 
-// Bounds on the search itself: a scan of 2..101 values per variable, at most 10^5 evaluations,
+// Bounds on the search itself: a scan of 2..1001 values per variable (a dense grid, to check a search against), at most 10^5 evaluations,
 // an x tolerance between 1e-8 and 0.1 of each variable's (log) range.
-constexpr int kMaxScan = 101;
+constexpr int kMaxScan = 1001;
 constexpr int kMaxEvaluations = 100'000;
 // Forward speeds a constraint may ask for, m/s: a hopper of the paper's size runs at 0.5-5 m/s.
 constexpr double kMaxSpeedConstraint = 50.0;

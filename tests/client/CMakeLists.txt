@@ -33,3 +33,4 @@ endif()
 # The client's folders include only the layers below them (client/CMakeLists.txt).
 add_test(NAME client.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(client.layers PROPERTIES LABELS unit)
+hopsweep_add_test(client/design/design_search LIBS hopsweep_design)
