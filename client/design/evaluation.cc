@@ -17,6 +17,9 @@ using model::kRadToDeg;
 // 0.1 % of the minimum, a variable within the search's x tolerance of its bound.
 constexpr double kActiveMargin = 1e-3;
 constexpr double kActiveSpeed = 1e-3;
+// The motor binds when the chosen gait's peak voltage is within 0.1 % of V_max: theta0,crit is
+// located to a tenth of the search tolerance (margin ~1e-9 V), the stable set's end to 1e-6 deg.
+constexpr double kActiveVoltage = 1e-3;
 
 std::string Num(double v) {
   char buf[32];
@@ -64,7 +67,10 @@ CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params,
   }
   c.has_gait = true;
   FillFromSample(*s, theta0_rad, c);
-  if (params.motor.max_voltage_V) c.voltage_margin_V = *params.motor.max_voltage_V - s->peak_voltage_V;
+  if (params.motor.max_voltage_V) {
+    c.max_voltage_V = *params.motor.max_voltage_V;
+    c.voltage_margin_V = c.max_voltage_V - s->peak_voltage_V;
+  }
   c.on_range_edge = spec.objective == Objective::kEhatOpt
                         ? r.minimum_on_scan_edge
                         : (theta0_rad <= o.from_deg * kDegToRad || theta0_rad >= o.to_deg * kDegToRad);
@@ -105,7 +111,8 @@ Evaluation Judge(const DesignSpec& spec, std::vector<double> x, std::vector<Cell
       fail(i, "theta0_within_bounds: theta0 = " + Num(c.theta0_deg) + " deg is on the [optimize] range's edge");
     }
     stable_active = stable_active || (k.self_stable && margin < kActiveMargin);
-    motor_active = motor_active || (k.motor_feasible && c.motor_binds);
+    const bool at_voltage_limit = c.voltage_margin_V && *c.voltage_margin_V < kActiveVoltage * c.max_voltage_V;
+    motor_active = motor_active || (k.motor_feasible && (c.motor_binds || at_voltage_limit));
     speed_active = speed_active || (k.min_speed_m_per_s > 0 && c.speed_m_per_s < k.min_speed_m_per_s * (1 + kActiveSpeed));
   }
   if (!e.cells.empty()) {

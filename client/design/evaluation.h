@@ -24,6 +24,7 @@ struct CellOutcome {
   bool stability_known = false;
   double speed_m_per_s = 0;       // forward speed (x_s + x_f) / (T_s + T_f)
   std::optional<double> voltage_margin_V;  // V_max - peak voltage over the stance
+  double max_voltage_V = 0;       // V_max (0: unlimited)
   bool motor_binds = false;       // theta0_opt sits on theta0,crit
   bool on_range_edge = false;     // the chosen theta0 is the [optimize] range's first or last
   int samples = 0;                // samples the search took
