@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "core/model/sample_fields.h"
 #include "core/model/units.h"
 
 namespace hopsweep::design {
@@ -27,13 +29,19 @@ std::string Num(double v) {
   return buf;
 }
 
-void FillFromSample(const model::Sample& s, double theta0_rad, CellOutcome& c) {
-  c.theta0_deg = theta0_rad * kRadToDeg;
-  c.ehat_J_per_m = s.energy_per_metre_J_per_m;
-  c.stability_known = s.stability == model::StabilityStatus::kOk;
-  c.apex_eigenvalue = s.apex_eigenvalue;
-  const double period = s.stance_time_s + s.flight_time_s;
-  c.speed_m_per_s = period > 0 ? (s.stance_distance_m + s.flight_distance_m) / period : 0;
+double Value(const SearchSample& s, std::string_view field) { return s.values[model::SampleFieldIndex(field)]; }
+
+void FillFromSample(const SearchSample& s, CellOutcome& c) {
+  c.theta0_deg = s.theta0_deg;
+  c.ehat_J_per_m = Value(s, "ehat");
+  c.stability_known = Value(s, "stability_computed") == 1.0;
+  c.apex_eigenvalue = c.stability_known ? Value(s, "apex_eigenvalue") : 0.0;
+  const double period = Value(s, "stance_time") + Value(s, "flight_time");
+  c.speed_m_per_s = period > 0 ? (Value(s, "x_s") + Value(s, "x_f")) / period : 0;
+}
+
+bool StableAndHeld(const SearchSample& s) {
+  return s.status == model::SampleStatus::kOk && Value(s, "stability_computed") == 1.0 && Value(s, "self_stable") == 1.0;
 }
 
 }  // namespace
@@ -46,34 +54,51 @@ model::OptimumOptions SearchOptions(const DesignSpec& spec) {
   return options;
 }
 
-CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params, const model::OptimumResult& r) {
+SearchSample ToSearchSample(double theta0_rad, const model::Sample& sample) {
+  SearchSample s;
+  s.theta0_deg = theta0_rad * kRadToDeg;
+  s.status = sample.status;
+  const auto fields = model::SampleFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const double v = fields[i].get(sample);
+    s.values.push_back(v);
+  }
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (!model::FieldKnown(i, s.status, s.values)) s.values[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+  return s;
+}
+
+CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params, const SearchSummary& summary,
+                      const std::vector<SearchSample>& samples) {
   CellOutcome c;
-  c.samples = r.samples;
-  c.motor_binds = r.motor_constraint_active;
-  if (r.status != model::OptimumStatus::kOk) {
-    c.reason = std::string(model::Name(r.status));
+  c.samples = static_cast<int>(samples.size());
+  c.motor_binds = summary.motor_constraint_active;
+  if (summary.status != model::OptimumStatus::kOk || samples.empty()) {
+    c.reason = std::string(model::Name(summary.status));
     return c;
   }
   const spec::AdaptiveTheta0& o = *spec.base.optimize;
-  double theta0_rad = r.theta0_opt_rad;
-  const model::Sample* s = &r.at_optimum;
+  const SearchSample* s = &samples.back();
   if (spec.objective == Objective::kEhatOptStable) {
-    if (!r.stable || !r.stable->theta0_opt_stable_rad) {
+    s = nullptr;
+    for (const SearchSample& x : samples) {
+      if (StableAndHeld(x) && (s == nullptr || Value(x, "ehat") < Value(*s, "ehat"))) s = &x;
+    }
+    if (s == nullptr) {
       c.reason = "no self-stable gait the motor can hold";
       return c;
     }
-    theta0_rad = *r.stable->theta0_opt_stable_rad;
-    s = &r.stable->at_opt_stable;
   }
   c.has_gait = true;
-  FillFromSample(*s, theta0_rad, c);
+  FillFromSample(*s, c);
   if (params.motor.max_voltage_V) {
     c.max_voltage_V = *params.motor.max_voltage_V;
-    c.voltage_margin_V = c.max_voltage_V - s->peak_voltage_V;
+    c.voltage_margin_V = c.max_voltage_V - Value(*s, "v_peak");
   }
   c.on_range_edge = spec.objective == Objective::kEhatOpt
-                        ? r.minimum_on_scan_edge
-                        : (theta0_rad <= o.from_deg * kDegToRad || theta0_rad >= o.to_deg * kDegToRad);
+                        ? summary.on_scan_edge
+                        : (c.theta0_deg <= o.from_deg || c.theta0_deg >= o.to_deg);
   return c;
 }
 

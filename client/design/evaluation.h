@@ -45,9 +45,30 @@ struct Evaluation {
   int samples = 0;
 };
 
-// The outcome of one cell's search for this objective.
-CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params,
-                      const model::OptimumResult& result);
+// One sample a cell's search took, as it is stored: its angle, status and outputs in
+// model::SampleFields() order (NaN where none). The same form in this process and from a database,
+// so a design judged from either is judged alike.
+struct SearchSample {
+  double theta0_deg = 0;
+  model::SampleStatus status = model::SampleStatus::kIntegratorFailed;
+  std::vector<double> values;
+};
+
+// What the search itself concluded (table `searches`, or model::OptimumResult).
+struct SearchSummary {
+  model::OptimumStatus status = model::OptimumStatus::kNoGait;
+  bool motor_constraint_active = false;
+  bool on_scan_edge = false;
+};
+
+SearchSample ToSearchSample(double theta0_rad, const model::Sample& sample);
+
+// The outcome of one cell's search for this objective. `samples` in the order taken; when the
+// search succeeded its optimum is the last (the search evaluates it last, as a worker stores it).
+// ehat_opt_stable picks the cheapest self-stable sample the motor holds (status ok): the stable
+// search evaluates the cheapest stable gait, so it is among them.
+CellOutcome OutcomeOf(const DesignSpec& spec, const model::HopperParams& params, const SearchSummary& summary,
+                      const std::vector<SearchSample>& samples);
 
 // Applies the constraints and the objective; `x` is the design, `cells` in base-spec order.
 Evaluation Judge(const DesignSpec& spec, std::vector<double> x, std::vector<CellOutcome> cells);

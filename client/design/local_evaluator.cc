@@ -21,9 +21,11 @@ CellOutcome SearchCell(const DesignSpec& spec, const spec::Point& point, model::
     c.reason = e.what();
     return c;
   }
-  const model::OptimumResult r =
-      model::FindOptimum(point.params, point.gait.apex_height_m, workspace, SearchOptions(spec));
-  return OutcomeOf(spec, point.params, r);
+  std::vector<SearchSample> samples;
+  model::OptimumOptions options = SearchOptions(spec);
+  options.on_sample = [&](double theta0_rad, const model::Sample& s) { samples.push_back(ToSearchSample(theta0_rad, s)); };
+  const model::OptimumResult r = model::FindOptimum(point.params, point.gait.apex_height_m, workspace, options);
+  return OutcomeOf(spec, point.params, {r.status, r.motor_constraint_active, r.minimum_on_scan_edge}, samples);
 }
 
 }  // namespace
