@@ -1,7 +1,7 @@
 # hopsweep_design: design specs ([design] over an adaptive sweep spec), parsed and validated in
 # one place. The search over them (nlopt) and its evaluations live in client/design.
 find_package(tomlplusplus REQUIRED)
-add_library(hopsweep_design_spec design_spec.cc)
+add_library(hopsweep_design_spec design_spec.cc evaluation_spec.cc)
 target_include_directories(hopsweep_design_spec PUBLIC ${PROJECT_SOURCE_DIR})
 get_target_property(HOPSWEEP_TOMLPP_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(hopsweep_design_spec SYSTEM PRIVATE ${HOPSWEEP_TOMLPP_INCLUDE})

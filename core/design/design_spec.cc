@@ -115,10 +115,11 @@ bool RowsSet(const spec::Axis& rows, std::string_view name) {
 // variable must have one value there (the design sets it), else its cells would collide.
 std::optional<std::string> AxisOf(const spec::SweepSpec& base, std::string_view name) {
   for (const spec::Axis& axis : base.axes) {
+    // [[rows]] name robot values: even one row setting a variable would hide the design's value.
+    if (axis.param == spec::AxisParam::kRow && RowsSet(axis, name)) return axis.name;
     if (axis.size() < 2) continue;
     if (axis.name == "robot." + std::string(name)) return axis.name;
     if (axis.param == spec::AxisParam::kMotor && Contains(kMotorParams, name)) return axis.name;
-    if (axis.param == spec::AxisParam::kRow && RowsSet(axis, name)) return axis.name;
   }
   return std::nullopt;
 }
