@@ -30,6 +30,12 @@ HOPSWEEP_COMMAND(export, "Stream a stored sweep's samples as CSV or JSON lines, 
 HOPSWEEP_COMMAND(invalidate, "Exclude a worker's stored results from reuse by later sweeps", kResults, AddInvalidate)
 #if HOPSWEEP_WITH_DDS
 HOPSWEEP_COMMAND(run, "Run a sweep here: embedded coordinator + local workers, then exit", kSweeps, AddRun)
+// design SPEC --db runs on local workers (Fast DDS); design ID --db reads the database.
+HOPSWEEP_COMMAND(design, "Optimise a robot's design: best parameters, theta0, e_hat, Pareto fronts (exit 3: none feasible)",
+                 kSweeps, AddDesign)
+#else
+HOPSWEEP_COMMAND(design, "Optimise a robot's design: best parameters, theta0, e_hat, Pareto fronts (exit 3: none feasible)",
+                 kAnalysis, AddDesign)
 #endif
 #if HOPSWEEP_WITH_SECURITY
 HOPSWEEP_COMMAND(certs, "Make the CAs and identities of a secured domain (docs/security.md)", kSweeps, AddCerts)
@@ -41,8 +47,6 @@ HOPSWEEP_COMMAND(fit, "Fit a correction factor to a stored sweep's optima", kAna
 HOPSWEEP_COMMAND(plot, "Draw one figure of a stored sweep to PNG or SVG", kAnalysis, AddPlot)
 HOPSWEEP_COMMAND(report, "Write a self-contained HTML report of a sweep", kAnalysis, AddReport)
 #endif
-HOPSWEEP_COMMAND(design, "Optimise a robot's design: best parameters, theta0, e_hat, Pareto fronts (exit 3: none feasible)",
-                 kAnalysis, AddDesign)
 HOPSWEEP_COMMAND(predict, "theta0,opt predicted by a fit file at one robot", kAnalysis, AddPredict)
 #if HOPSWEEP_WITH_DASHBOARD
 HOPSWEEP_COMMAND(serve, "A live web dashboard of a results database", kServe, AddServe)

@@ -15,6 +15,7 @@
 #include "client/output/progress_bar.h"
 #include "client/remote/local_workers.h"
 #include "coordinator/coordinator.h"
+#include "core/design/design_spec.h"
 #include "core/spec/job_plan.h"
 #include "core/spec/sweep_spec.h"
 #include "core/model/validation_error.h"
@@ -149,6 +150,7 @@ Registered AddRun(CLI::App& sub) {
 }
 
 int RunSweep(const RunCommand& c, std::ostream& out) {
+  if (design::HasDesignTable(ReadSpecText(c.spec_path))) return RunDesignOnFleet(c, out);
   // The spec is validated before anything is opened or started: a rejected sweep writes nothing.
   const spec::SweepSpec sweep = spec::LoadSpecFile(c.spec_path, {c.max_points});
   CheckProcessCounts(c, sweep);

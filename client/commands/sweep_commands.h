@@ -50,9 +50,14 @@ struct RunCommand {
   std::uint64_t max_points = spec::kMaxPointsEver;
   double lease_s = 30.0;
   bool secure = false;         // DDS-Security with throw-away identities of this run only
+  bool json = false;           // a design (RunDesignOnFleet): its result as one JSON object
   DdsOptions dds;
 };
 
 int RunSweep(const RunCommand& command, std::ostream& out);
+
+// `run DESIGN` and `design DESIGN --db FILE`: a design spec ([design], docs/design.md) on an
+// embedded coordinator and local workers, every evaluation an adaptive sweep in the database.
+int RunDesignOnFleet(const RunCommand& command, std::ostream& out);
 
 }  // namespace hopsweep::client

@@ -6,8 +6,10 @@ add_library(hopsweep_design
   design_json.cc
   design_search.cc
   evaluation.cc
+  fleet_evaluator.cc
   local_evaluator.cc
+  stored_evaluation.cc
 )
 target_include_directories(hopsweep_design PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_design
-  PUBLIC hopsweep_design_spec hopsweep_model nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt hopsweep_warnings)
+  PUBLIC hopsweep_design_spec hopsweep_model hopsweep_store nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt hopsweep_warnings)

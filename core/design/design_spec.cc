@@ -1,6 +1,7 @@
 #include "core/design/design_spec.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -289,6 +290,23 @@ DesignSpec ParseDesignSpec(const std::string& text, const std::string& source) {
   }
   CheckBounds(in, *vars, d);
   return d;
+}
+
+bool HasDesignTable(const std::string& text) {
+  try {
+    return toml::parse(text).contains("design");
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
+std::string DesignId(const std::string& spec_text) {
+  // FNV-1a, 64 bits: the same on every build and machine (std::hash is not).
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : spec_text) h = (h ^ c) * 1099511628211ull;
+  char id[32];
+  std::snprintf(id, sizeof id, "design-%016llx", static_cast<unsigned long long>(h));
+  return id;
 }
 
 DesignSpec LoadDesignFile(const std::string& path) {

@@ -66,6 +66,13 @@ std::optional<Objective> ParseObjective(std::string_view name);
 DesignSpec ParseDesignSpec(const std::string& text, const std::string& source);
 DesignSpec LoadDesignFile(const std::string& path);
 
+// Whether the TOML text has a [design] table (false on a syntax error: the sweep parser says why).
+bool HasDesignTable(const std::string& text);
+
+// A design's id in a results database: "design-" and 16 hex digits of a hash of its spec text,
+// so the same spec run again (to resume it) is the same design.
+std::string DesignId(const std::string& spec_text);
+
 // The base spec's cell `cell` with the design `x` (one value per variable, in SI units) set.
 spec::Point DesignPoint(const DesignSpec& spec, std::uint64_t cell, const std::vector<double>& x);
 

@@ -306,10 +306,15 @@ int LineOfKey(const toml::table& root, const std::string& key) {
 SweepSpec ParseSpec(const std::string& text, const std::string& source, const SpecLimits& limits) {
   const toml::table root = ParseToml(text, source);
   Parser parser(source, limits);
-  parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
-                                      "motor", "rows", "solver", "optimize", "verify", "design"});
   if (auto n = root.get("design"); n != nullptr && !limits.design_section) {
     parser.Fail(*n, "design", "a design spec: run it with `hopsweep design SPEC`, not as one sweep");
+  }
+  if (limits.design_section) {
+    parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
+                                        "motor", "rows", "solver", "optimize", "verify", "design"});
+  } else {
+    parser.RejectUnknownKeys(root, "", {"name", "description", "model", "touchdown", "robot",
+                                        "motor", "rows", "solver", "optimize", "verify"});
   }
   SweepSpec spec;
   spec.source = source;

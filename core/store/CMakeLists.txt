@@ -4,6 +4,7 @@ add_library(hopsweep_store
   db_files.cc
   point_reader.cc
   results_queries.cc
+  design_rows.cc
   results_store.cc
   sample_rows_table.cc
   schema.cc

@@ -130,6 +130,14 @@ struct StoredSample {
   protocol::SampleRole role = protocol::SampleRole::kGridPoint;
 };
 
+// A design (hopsweep design): its id and spec text (TOML with a [design] table).
+struct DesignRow {
+  std::string id;
+  std::string name;
+  std::string spec_text;
+  double created_at = 0;
+};
+
 struct JobBlock {
   std::int64_t id = 0;
   std::string worker_id;
@@ -184,6 +192,13 @@ class ResultsStore {
   std::vector<SweepRow> Sweeps();
   std::optional<SweepRow> Sweep(const std::string& id);
   void SetState(const std::string& id, protocol::SweepState state, const std::string& message);
+  // The sweep whose spec text is exactly `spec_text`: a done one first, else a running one,
+  // else none (cancelled and incomplete ones are not answers). design_rows.cc.
+  std::optional<SweepRow> SweepWithSpec(const std::string& spec_text);
+  // Designs: recorded once (a second record of one id keeps the first), read back by id.
+  void RecordDesign(const DesignRow& design);
+  std::optional<DesignRow> Design(const std::string& id);
+  std::vector<DesignRow> Designs();
 
   // Writes one result batch (and its searches) in the open group transaction.
   void RecordBlock(const BlockWrite& block);

@@ -57,6 +57,10 @@ std::vector<std::string> CreateTables() {
       // Workers whose results no later sweep reuses (hopsweep invalidate): their blocks stay with
       // the sweeps that stored them but are never linked again.
       "CREATE TABLE IF NOT EXISTS distrusted(worker_id TEXT PRIMARY KEY, reason TEXT, created_at REAL)",
+      // Designs (hopsweep design, docs/design.md): the design spec under its id. Its evaluations
+      // are ordinary adaptive sweeps, found again by their spec text.
+      "CREATE TABLE IF NOT EXISTS designs(id TEXT PRIMARY KEY, name TEXT, spec TEXT, created_at REAL)",
+      "CREATE INDEX IF NOT EXISTS sweeps_by_spec ON sweeps(spec)",
   };
 }
 

@@ -1,0 +1,57 @@
+# hopsweep design on the fleet (docs/design.md): every evaluation an adaptive sweep computed by
+# real worker processes through an embedded coordinator, stored once, reused by a second run
+# and by a run with wider bounds, resumed after the coordinator is killed mid-search, and read
+# back by `hopsweep design ID --db`; the fleet's answer is the in-process search's, bit for bit.
+source "$(dirname "$0")/lib.sh"
+spec="$HOPSWEEP_SOURCE_DIR/examples/redesign-fig3.toml"
+db="$WORK/design.db"
+best() { python3 -c 'import json,sys; j=json.load(sys.stdin); print(json.dumps(j["best"], sort_keys=True), j["evaluations"])'; }
+
+"$HOPSWEEP" design "$spec" --json | best >"$WORK/here.txt" || fail "in-process design failed"
+"$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/fleet.out" 2>"$WORK/fleet.log" || fail "hopsweep run of a design exited $?"
+id=$(sql "$db" "SELECT id FROM designs")
+[ -n "$id" ] || fail "no design recorded"
+grep -q "26 evaluation sweep(s) computed, 0 reused" "$WORK/fleet.log" || fail "first run: $(grep 'design:' "$WORK/fleet.log")"
+[ "$(sql "$db" "SELECT count(*) FROM sweeps WHERE state = 'done'")" = 26 ] || fail "expected 26 done evaluation sweeps"
+pass "a design on the fleet: 26 evaluations, each one adaptive sweep"
+
+"$HOPSWEEP" design "$id" --db "$db" --json | best >"$WORK/stored.txt" || fail "design ID --db failed"
+cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "stored best differs from in-process: $(cat "$WORK/stored.txt") vs $(cat "$WORK/here.txt")"
+"$HOPSWEEP" design "$id" --db "$db" | grep -q "active constraints motor_feasible" || fail "text output lacks the active constraint"
+pass "design ID --db prints the in-process search's best, bit for bit: $(cut -c1-80 "$WORK/here.txt")"
+
+"$HOPSWEEP" design "$spec" --db "$db" 2>"$WORK/again.log" >/dev/null || fail "second run exited $?"
+grep -q "0 evaluation sweep(s) computed, 26 reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
+sed 's/^to = 2000.0/to = 4000.0/' "$spec" >"$WORK/wider.toml"
+"$HOPSWEEP" design "$WORK/wider.toml" --db "$db" 2>"$WORK/wider.log" >/dev/null || fail "wider run exited $?"
+reused=$(grep -o "[0-9]* reused" "$WORK/wider.log" | cut -d' ' -f1)
+[ "${reused:-0}" -ge 1 ] || fail "the wider design reused nothing: $(grep 'design:' "$WORK/wider.log")"
+[ "$(sql "$db" "SELECT count(*) - count(DISTINCT spec) FROM sweeps")" = 0 ] || fail "an evaluation was computed twice"
+pass "a repeated design recomputes nothing; one with wider bounds reuses $reused stored evaluations"
+
+# Killed mid-search (the embedded coordinator with it), then run again: it resumes.
+cat "$spec" - >"$WORK/2d.toml" <<'TOML'
+
+[[design.variables]]
+name = "k"
+from = 5000.0
+to = 20000.0
+TOML
+sed -i 's/^scan = 9/scan = 5/; s/^max_evaluations = 60/max_evaluations = 120/' "$WORK/2d.toml"
+"$HOPSWEEP" design "$WORK/2d.toml" --json | best >"$WORK/2d-here.txt" || fail "in-process 2-D design failed"
+db2="$WORK/resume.db"
+"$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 >"$WORK/killed.out" 2>"$WORK/killed.log" &
+killed=$!
+PIDS+=("$killed")
+wait_until 60 bash -c "[ \"\$(sqlite3 '$db2' \"SELECT count(*) FROM sweeps WHERE state = 'done'\" 2>/dev/null || echo 0)\" -ge 30 ]"
+kill -9 "$killed"
+wait "$killed" 2>/dev/null || true
+for pid in $(pgrep -f "hopsweep-worker.*--id local-$killed-" || true); do kill -9 "$pid"; done
+before=$(sql "$db2" "SELECT count(*) FROM sweeps WHERE state = 'done'")
+"$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 --json 2>"$WORK/resumed.log" | best >"$WORK/2d-fleet.txt" ||
+  fail "resumed run failed: $(tail -3 "$WORK/resumed.log")"
+cmp -s "$WORK/2d-here.txt" "$WORK/2d-fleet.txt" || fail "resumed best differs: $(cat "$WORK/2d-fleet.txt") vs $(cat "$WORK/2d-here.txt")"
+reused=$(grep -o "[0-9]* reused" "$WORK/resumed.log" | cut -d' ' -f1)
+[ "${reused:-0}" -ge "$before" ] || fail "resumed run reused $reused of the $before stored: $(grep 'design:' "$WORK/resumed.log")"
+[ "$(sql "$db2" "SELECT count(*) - count(DISTINCT spec) FROM sweeps WHERE state = 'done'")" = 0 ] || fail "an evaluation was stored twice"
+pass "killed after $before evaluations, resumed: $(grep -o '[0-9]* evaluation.*resumed' "$WORK/resumed.log"), same best as in-process"
