@@ -75,6 +75,7 @@ nlohmann::json DesignRunToJson(const DesignSpec& spec, const DesignRun& run) {
   j["evaluations"] = run.evaluations.size();
   j["feasible_evaluations"] = feasible;
   j["scan_evaluations"] = run.scan_evaluations;
+  j["optimum_evaluations"] = run.optimum_evaluations;
   j["samples"] = samples;
   j["stop"] = run.stop;
   j["pareto"] = {{"speed", Front(spec, run, run.pareto_speed)},
@@ -92,7 +93,7 @@ std::string DesignRunToText(const DesignSpec& spec, const DesignRun& run) {
   std::size_t feasible = 0;
   for (const Evaluation& e : run.evaluations) feasible += e.feasible ? 1 : 0;
   out << "  evaluations        " << run.evaluations.size() << " (" << run.scan_evaluations << " in the scan, "
-      << feasible << " feasible)\n";
+      << run.optimum_evaluations << " to the optimum, " << feasible << " feasible)\n";
   out << "  search             " << run.stop << "\n";
   if (!run.best) {
     out << "  " << NoFeasibleMessage(run) << "\n";

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <nlopt.hpp>
 
 namespace hopsweep::design {
@@ -79,47 +80,88 @@ std::vector<std::vector<double>> ScanDesigns(const DesignSpec& spec) {
   return designs;
 }
 
-void LocalSearch(const DesignSpec& spec, Ledger& ledger, DesignRun& run) {
+// e as `judge` sees it (the same constraints as the run's: e itself).
+Evaluation Rejudged(const DesignSpec& judge, const DesignSpec& spec, const Evaluation& e) {
+  return &judge == &spec ? e : Judge(judge, e.x, e.cells);
+}
+
+// The best feasible evaluation under `judge`'s constraints, if any.
+std::optional<std::size_t> BestUnder(const DesignSpec& judge, const DesignSpec& spec, const DesignRun& run) {
+  std::optional<std::size_t> best;
+  double value = INFINITY;
+  for (std::size_t i = 0; i < run.evaluations.size(); ++i) {
+    const Evaluation e = Rejudged(judge, spec, run.evaluations[i]);
+    if (e.feasible && e.objective_J_per_m < value) {
+      best = i;
+      value = e.objective_J_per_m;
+    }
+  }
+  return best;
+}
+
+// Subplex from evaluation `start`, inside the scan cells around it, judged by `judge` (the spec,
+// or the spec with a tighter constraint for a point of a Pareto front). Returns why it stopped.
+std::string LocalSearch(const DesignSpec& judge, const DesignSpec& spec, Ledger& ledger, const DesignRun& run,
+                        std::size_t start) {
   const std::size_t n = spec.variables.size();
   const double cell = 1.0 / (spec.search.scan - 1);
-  std::vector<double> u = ToUnit(spec, run.evaluations[*run.best].x);
+  std::vector<double> u = ToUnit(spec, run.evaluations[start].x);
   std::vector<double> lower(n), upper(n);
   for (std::size_t i = 0; i < n; ++i) {
     u[i] = std::clamp(u[i], 0.0, 1.0);
     lower[i] = std::max(0.0, u[i] - cell);
     upper[i] = std::min(1.0, u[i] + cell);
   }
-  const int budget = spec.search.max_evaluations - static_cast<int>(ledger.size());
-  if (budget <= 0) {
-    run.stop = "max_evaluations reached in the scan";
-    return;
-  }
+  if (static_cast<int>(ledger.size()) >= spec.search.max_evaluations) return "max_evaluations reached";
   nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
   opt.set_xtol_abs(spec.search.xtol);
   opt.set_initial_step(cell / 2);
-  struct Context { const DesignSpec* spec; Ledger* ledger; int budget; };
-  Context context{&spec, &ledger, spec.search.max_evaluations};
+  struct Context { const DesignSpec* judge; const DesignSpec* spec; Ledger* ledger; };
+  Context context{&judge, &spec, &ledger};
   opt.set_min_objective(
       [](unsigned, const double* x, double*, void* data) -> double {
         auto* c = static_cast<Context*>(data);
         const std::vector<double> unit(x, x + c->spec->variables.size());
-        if (static_cast<int>(c->ledger->size()) >= c->budget) throw nlopt::forced_stop();
-        const Evaluation& e = *c->ledger->Get({FromUnit(*c->spec, unit)})[0];
+        if (static_cast<int>(c->ledger->size()) >= c->spec->search.max_evaluations) throw nlopt::forced_stop();
+        const Evaluation e = Rejudged(*c->judge, *c->spec, *c->ledger->Get({FromUnit(*c->spec, unit)})[0]);
         return e.feasible ? e.objective_J_per_m : HUGE_VAL;
       },
       &context);
   double value = 0;
   try {
     const nlopt::result r = opt.optimize(u, value);
-    run.stop = r == nlopt::XTOL_REACHED ? "converged: x tolerance reached" : "nlopt result " + std::to_string(r);
+    return r == nlopt::XTOL_REACHED ? "converged: x tolerance reached" : "nlopt result " + std::to_string(r);
   } catch (const nlopt::forced_stop&) {
-    run.stop = "max_evaluations reached";
+    return "max_evaluations reached";
   } catch (const nlopt::roundoff_limited&) {
-    run.stop = "converged: limited by round-off";
+    return "converged: limited by round-off";
   }
 }
+
+// An epsilon-constraint front: the least e_hat subject to score >= each of `levels` evenly
+// between the best design's score and the best score seen, each a local search from the best
+// design meeting it. Its evaluations join the run's; the front is then read off them all.
+void FrontSearches(const DesignSpec& spec, Ledger& ledger, DesignRun& run, double (*score)(const Evaluation&),
+                   void (*require)(DesignSpec&, double)) {
+  const int levels = spec.search.front_points;
+  const double from = score(run.evaluations[*run.best]);
+  double to = from;
+  for (const Evaluation& e : run.evaluations) {
+    if (e.feasible && std::isfinite(score(e))) to = std::max(to, score(e));
+  }
+  if (!(std::isfinite(from) && to > from)) return;
+  for (int k = 1; k <= levels; ++k) {
+    DesignSpec judge = spec;
+    require(judge, from + (to - from) * k / (levels + 1));
+    const std::optional<std::size_t> start = BestUnder(judge, spec, run);
+    if (start) LocalSearch(judge, spec, ledger, run, *start);
+  }
+}
+
+void RequireSpeed(DesignSpec& s, double v) { s.constraints.min_speed_m_per_s = std::max(s.constraints.min_speed_m_per_s, v); }
+void RequireMargin(DesignSpec& s, double m) { s.constraints.min_stability_margin = std::max(s.constraints.min_stability_margin, m); }
 
 }  // namespace
 
@@ -165,8 +207,14 @@ DesignRun SearchDesign(const DesignSpec& spec, const BatchEvaluator& evaluate) {
   run.scan_evaluations = ledger.size();
   if (!run.best) {
     run.stop = "no feasible design in the scan";
+    run.optimum_evaluations = ledger.size();
   } else {
-    LocalSearch(spec, ledger, run);
+    run.stop = LocalSearch(spec, spec, ledger, run, *run.best);
+    run.optimum_evaluations = ledger.size();
+    if (spec.search.front_points > 0) {
+      FrontSearches(spec, ledger, run, &Speed, &RequireSpeed);
+      FrontSearches(spec, ledger, run, &Margin, &RequireMargin);
+    }
   }
   run.pareto_speed = ParetoFront(run.evaluations, &Speed);
   run.pareto_stability = ParetoFront(run.evaluations, &Margin);

@@ -10,7 +10,9 @@
 // The search over a design space: a full-factorial scan of the unit box (each variable 0..1,
 // log-scaled where asked), evaluated as one batch, then nlopt's Subplex (LN_SBPLX, a bounded
 // derivative-free local method that tolerates the infeasible designs' +inf) from the scan's
-// best feasible design, inside the scan cells around it. Deterministic: no random start, so a
+// best feasible design, inside the scan cells around it; with [design] front_points, more local
+// searches for the Pareto fronts (epsilon-constraint: least e_hat with the speed, or the
+// stability margin, at least each of front_points levels). Deterministic: no random start, so a
 // run repeated (after a crash, with a cache of evaluations) asks for the same designs in the
 // same order. Every distinct design is evaluated once (designs are compared bit for bit).
 
@@ -26,6 +28,7 @@ struct DesignRun {
   std::vector<double> best_so_far;
   std::optional<std::size_t> best;      // index into evaluations; none when none is feasible
   std::size_t scan_evaluations = 0;
+  std::size_t optimum_evaluations = 0;  // evaluations until the optimum's search ended (scan included)
   std::string stop;                     // why the search ended, in words
   // Non-dominated feasible designs (indices, by ascending objective): least e_hat against
   // greatest forward speed, and against greatest stability margin 1 - |lambda|.

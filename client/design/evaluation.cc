@@ -129,6 +129,9 @@ Evaluation Judge(const DesignSpec& spec, std::vector<double> x, std::vector<Cell
     e.stability_margin = std::min(e.stability_margin, margin);
     if (c.voltage_margin_V) e.voltage_margin_V = std::min(e.voltage_margin_V.value_or(INFINITY), *c.voltage_margin_V);
     if (k.self_stable && !(margin > 0)) fail(i, "self_stable: |lambda| = " + Num(std::abs(c.apex_eigenvalue)) + " >= 1");
+    if (margin < k.min_stability_margin) {
+      fail(i, "min_margin: 1 - |lambda| = " + Num(margin) + " < " + Num(k.min_stability_margin));
+    }
     if (k.min_speed_m_per_s > 0 && c.speed_m_per_s < k.min_speed_m_per_s) {
       fail(i, "min_speed: " + Num(c.speed_m_per_s) + " m/s < " + Num(k.min_speed_m_per_s) + " m/s");
     }

@@ -28,6 +28,8 @@ constexpr std::string_view kMotorParams[] = {"km", "ge", "r", "vmax"};
 // an x tolerance between 1e-8 and 0.1 of each variable's (log) range.
 constexpr int kMaxScan = 1001;
 constexpr int kMaxEvaluations = 100'000;
+// Points per Pareto front searched for (each a local search): 0 to 20.
+constexpr int kMaxFrontPoints = 20;
 // Forward speeds a constraint may ask for, m/s: a hopper of the paper's size runs at 0.5-5 m/s.
 constexpr double kMaxSpeedConstraint = 50.0;
 // Cells a design is averaged over (each costs one optimum search per evaluation).
@@ -147,7 +149,7 @@ DesignVariable ParseVariable(const Reader& in, const toml::table& t, const std::
 }
 
 void ParseConstraints(const Reader& in, const toml::table& t, DesignSpec& d, bool& motor_given) {
-  constexpr std::string_view kKeys[] = {"self_stable", "motor_feasible", "min_speed", "theta0_within_bounds"};
+  constexpr std::string_view kKeys[] = {"self_stable", "motor_feasible", "min_speed", "min_margin", "theta0_within_bounds"};
   in.Only(t, "design.constraints.", kKeys);
   DesignConstraints& c = d.constraints;
   if (auto n = t.get("self_stable")) c.self_stable = in.Boolean(*n, "design.constraints.self_stable");
@@ -157,6 +159,15 @@ void ParseConstraints(const Reader& in, const toml::table& t, DesignSpec& d, boo
   }
   if (auto n = t.get("theta0_within_bounds")) {
     c.theta0_within_bounds = in.Boolean(*n, "design.constraints.theta0_within_bounds");
+  }
+  if (auto n = t.get("min_margin")) {
+    c.min_stability_margin = in.Number(*n, "design.constraints.min_margin");
+    if (!(c.min_stability_margin >= 0 && c.min_stability_margin < 1)) {
+      in.Fail(*n, "design.constraints.min_margin", "out of range: 0 <= min_margin < 1 (1 - |lambda|)");
+    }
+    if (!d.base.base.solver.stability) {
+      in.Fail(*n, "design.constraints.min_margin", "needs every sample's eigenvalue: [solver] stability = true (the default)");
+    }
   }
   if (auto n = t.get("min_speed")) {
     c.min_speed_m_per_s = in.Number(*n, "design.constraints.min_speed");
@@ -169,6 +180,7 @@ void ParseConstraints(const Reader& in, const toml::table& t, DesignSpec& d, boo
 void ParseSearch(const Reader& in, const toml::table& t, SearchSettings& s) {
   if (auto n = t.get("scan")) s.scan = in.Integer(*n, "design.scan", 2, kMaxScan);
   if (auto n = t.get("max_evaluations")) s.max_evaluations = in.Integer(*n, "design.max_evaluations", 1, kMaxEvaluations);
+  if (auto n = t.get("front_points")) s.front_points = in.Integer(*n, "design.front_points", 0, kMaxFrontPoints);
   if (auto n = t.get("xtol")) {
     s.xtol = in.Number(*n, "design.xtol");
     if (!(s.xtol >= 1e-8 && s.xtol <= 0.1)) in.Fail(*n, "design.xtol", "out of range: 1e-8 to 0.1");
@@ -221,7 +233,8 @@ DesignSpec ParseDesignSpec(const std::string& text, const std::string& source) {
   const toml::node* dn = root.get("design");
   if (dn == nullptr) throw spec::SpecError(source, 0, "design", "", "missing: a design spec needs a [design] table");
   const toml::table& t = in.Table(*dn, "design");
-  constexpr std::string_view kKeys[] = {"objective", "variables", "constraints", "scan", "max_evaluations", "xtol"};
+  constexpr std::string_view kKeys[] = {"objective", "variables", "constraints", "scan", "max_evaluations", "xtol",
+                                        "front_points"};
   in.Only(t, "design.", kKeys);
   if (!d.base.optimize) {
     in.Fail(t, "robot.theta0", "a design's every evaluation is a per-cell optimum: needs theta0 = \"optimize\"");

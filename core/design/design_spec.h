@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct DesignConstraints {
   bool motor_feasible = true;
   // Forward speed (x_s + x_f) / (T_s + T_f) of the chosen gait, m/s; 0: none.
   double min_speed_m_per_s = 0;
+  // Stability margin 1 - |lambda| of the chosen gait; -inf: none. Set by the Pareto front's
+  // epsilon-constraint searches (and `min_margin`, 0 to 1).
+  double min_stability_margin = -std::numeric_limits<double>::infinity();
   // The chosen theta0 must lie inside [optimize] from..to, not on its edge (where the search
   // stopped, not where e_hat is least).
   bool theta0_within_bounds = true;
@@ -49,6 +53,10 @@ struct SearchSettings {
   int scan = 9;
   int max_evaluations = 200;       // scan included; the search stops at this many
   double xtol = 1e-3;              // nlopt's x tolerance in the unit box (each variable 0..1)
+  // Points of each Pareto front searched for after the optimum (epsilon-constraint: the least
+  // e_hat with speed, or margin, at least each of this many levels); 0: the fronts are read off
+  // the evaluations the optimum's search made.
+  int front_points = 0;
 };
 
 struct DesignSpec {

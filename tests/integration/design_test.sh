@@ -11,9 +11,10 @@ best() { python3 -c 'import json,sys; j=json.load(sys.stdin); print(json.dumps(j
 "$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/fleet.out" 2>"$WORK/fleet.log" || fail "hopsweep run of a design exited $?"
 id=$(sql "$db" "SELECT id FROM designs")
 [ -n "$id" ] || fail "no design recorded"
-grep -q "26 evaluation sweep(s) computed, 0 reused" "$WORK/fleet.log" || fail "first run: $(grep 'design:' "$WORK/fleet.log")"
-[ "$(sql "$db" "SELECT count(*) FROM sweeps WHERE state = 'done'")" = 26 ] || fail "expected 26 done evaluation sweeps"
-pass "a design on the fleet: 26 evaluations, each one adaptive sweep"
+n=$(cut -d' ' -f2- "$WORK/here.txt" | awk '{print $NF}')
+grep -q "$n evaluation sweep(s) computed, 0 reused" "$WORK/fleet.log" || fail "first run: $(grep 'design:' "$WORK/fleet.log")"
+[ "$(sql "$db" "SELECT count(*) FROM sweeps WHERE state = 'done'")" = "$n" ] || fail "expected $n done evaluation sweeps"
+pass "a design on the fleet: $n evaluations, each one adaptive sweep"
 
 "$HOPSWEEP" design "$id" --db "$db" --json | best >"$WORK/stored.txt" || fail "design ID --db failed"
 cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "stored best differs from in-process: $(cat "$WORK/stored.txt") vs $(cat "$WORK/here.txt")"
@@ -21,7 +22,7 @@ cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "stored best differs from in-
 pass "design ID --db prints the in-process search's best, bit for bit: $(cut -c1-80 "$WORK/here.txt")"
 
 "$HOPSWEEP" design "$spec" --db "$db" 2>"$WORK/again.log" >/dev/null || fail "second run exited $?"
-grep -q "0 evaluation sweep(s) computed, 26 reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
+grep -q "0 evaluation sweep(s) computed, $n reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
 sed 's/^to = 2000.0/to = 4000.0/' "$spec" >"$WORK/wider.toml"
 "$HOPSWEEP" design "$WORK/wider.toml" --db "$db" 2>"$WORK/wider.log" >/dev/null || fail "wider run exited $?"
 reused=$(grep -o "[0-9]* reused" "$WORK/wider.log" | cut -d' ' -f1)
@@ -37,7 +38,7 @@ name = "k"
 from = 5000.0
 to = 20000.0
 TOML
-sed -i 's/^scan = 9/scan = 5/; s/^max_evaluations = 60/max_evaluations = 120/' "$WORK/2d.toml"
+sed -i 's/^scan = 9/scan = 5/; s/^front_points = 4.*/front_points = 0/' "$WORK/2d.toml"
 "$HOPSWEEP" design "$WORK/2d.toml" --json | best >"$WORK/2d-here.txt" || fail "in-process 2-D design failed"
 db2="$WORK/resume.db"
 "$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 >"$WORK/killed.out" 2>"$WORK/killed.log" &
@@ -55,3 +56,23 @@ reused=$(grep -o "[0-9]* reused" "$WORK/resumed.log" | cut -d' ' -f1)
 [ "${reused:-0}" -ge "$before" ] || fail "resumed run reused $reused of the $before stored: $(grep 'design:' "$WORK/resumed.log")"
 [ "$(sql "$db2" "SELECT count(*) - count(DISTINCT spec) FROM sweeps WHERE state = 'done'")" = 0 ] || fail "an evaluation was stored twice"
 pass "killed after $before evaluations, resumed: $(grep -o '[0-9]* evaluation.*resumed' "$WORK/resumed.log"), same best as in-process"
+
+# A bad design spec is refused with the field, the value and the allowed range, and writes nothing.
+sed 's/^to = 2000.0/to = 10.0/' "$spec" >"$WORK/empty.toml"
+set +e
+"$HOPSWEEP" run "$WORK/empty.toml" --db "$WORK/none.db" >"$WORK/bad.out" 2>"$WORK/bad.log"
+code=$?
+set -e
+[ "$code" = 2 ] || fail "bad design exited $code, not 2"
+grep -q "design.variables\[0\].to = 10: empty bounds: needs from < to (from = 10)" "$WORK/bad.log" || fail "bad design: $(cat "$WORK/bad.log")"
+[ ! -e "$WORK/none.db" ] || fail "a refused design wrote a database"
+# No evaluated design feasible: said plainly, exit 3, no best.
+sed 's/^motor_feasible = true/motor_feasible = true\nmin_speed = 40.0/' "$spec" >"$WORK/slow.toml"
+set +e
+"$HOPSWEEP" run "$WORK/slow.toml" --db "$WORK/slow.db" >"$WORK/slow.out" 2>>"$WORK/bad.log"
+code=$?
+set -e
+[ "$code" = 3 ] || fail "an infeasible design exited $code, not 3"
+grep -q "no evaluated design is feasible (9 evaluated" "$WORK/slow.out" || fail "infeasible design: $(cat "$WORK/slow.out")"
+! grep -q "best design" "$WORK/slow.out" || fail "an infeasible design printed a best design"
+pass "bad design refused before anything is written; an infeasible one ends saying so (exit 3)"

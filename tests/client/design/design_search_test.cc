@@ -48,7 +48,7 @@ void ExpectSameOptimum(const DesignSpec& spec, const DesignRun& run, const Desig
     EXPECT_LE(Distance(spec.variables[i], b.x[i], g.x[i]), GridStep(spec.variables[i], points))
         << spec.variables[i].name << ": search " << b.x[i] << ", grid " << g.x[i];
   }
-  EXPECT_GE(grid.evaluations.size(), 10 * run.evaluations.size());
+  EXPECT_GE(grid.evaluations.size(), 10 * run.optimum_evaluations);
 }
 
 TEST(DesignSearch, OneVariableMatchesADenseGrid) {
@@ -62,6 +62,31 @@ TEST(DesignSearch, OneVariableMatchesADenseGrid) {
   EXPECT_GT(b.x[0] * 0.04, std::sqrt(5.0 * 4.0));
   EXPECT_EQ(b.active_constraints, std::vector<std::string>{"motor_feasible"});
   EXPECT_LE(static_cast<int>(run.evaluations.size()), spec.search.max_evaluations);
+}
+
+TEST(DesignSearch, FrontSearchesAddNonDominatedDesigns) {
+  DesignSpec spec = LoadDesignFile(Example("redesign-fig3.toml"));
+  spec.search.front_points = 0;
+  spec.search.max_evaluations = 200;
+  const DesignRun plain = Search(spec);
+  spec.search.front_points = 4;
+  const DesignRun fronts = Search(spec);
+  // The optimum's search is the same either way and comes first; a front's search may only find
+  // a cheaper design still.
+  EXPECT_EQ(fronts.optimum_evaluations, plain.optimum_evaluations);
+  EXPECT_LE(fronts.evaluations[*fronts.best].objective_J_per_m, plain.evaluations[*plain.best].objective_J_per_m);
+  EXPECT_GT(fronts.evaluations.size(), plain.evaluations.size());
+  EXPECT_GT(fronts.pareto_speed.size(), plain.pareto_speed.size());
+  // Every front member is feasible and no evaluation dominates it.
+  for (std::size_t i : fronts.pareto_speed) {
+    const Evaluation& f = fronts.evaluations[i];
+    ASSERT_TRUE(f.feasible);
+    for (const Evaluation& e : fronts.evaluations) {
+      if (!e.feasible) continue;
+      EXPECT_FALSE(e.objective_J_per_m <= f.objective_J_per_m && e.speed_m_per_s >= f.speed_m_per_s &&
+                   (e.objective_J_per_m < f.objective_J_per_m || e.speed_m_per_s > f.speed_m_per_s));
+    }
+  }
 }
 
 TEST(DesignSearch, TheStableDesignSitsOnTheStableSetsEdge) {
@@ -99,6 +124,7 @@ TEST(DesignSearch, NoFeasibleDesignIsSaidPlainly) {
   const DesignRun run = Search(spec);
   EXPECT_FALSE(run.best.has_value());
   EXPECT_EQ(run.evaluations.size(), run.scan_evaluations);
+  EXPECT_EQ(run.optimum_evaluations, run.scan_evaluations);
   const nlohmann::json j = DesignRunToJson(spec, run);
   EXPECT_TRUE(j["best"].is_null());
   EXPECT_NE(j["message"].get<std::string>().find("no evaluated design is feasible (9 evaluated"), std::string::npos)
