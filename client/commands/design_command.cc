@@ -11,7 +11,7 @@
 #include "client/design/design_json.h"
 #include "client/design/design_search.h"
 #include "client/design/local_evaluator.h"
-#include "client/design/stored_evaluation.h"
+#include "client/design/stored_design.h"
 #include "core/design/design_spec.h"
 #include "core/store/results_store.h"
 #if HOPSWEEP_WITH_DDS
@@ -50,28 +50,19 @@ int Print(const design::DesignSpec& spec, const design::DesignRun& run, bool jso
   return run.best ? 0 : kNoFeasibleDesign;
 }
 
-// The stored design `id`, its search replayed from its stored evaluations (deterministic: it asks
-// for the same designs in the same order).
+// The stored design `id`, its search replayed from its stored evaluations.
 int RunStored(const DesignCommand& c, std::ostream& out) {
   if (!std::filesystem::exists(c.db)) throw CommandError("--db " + c.db + ": no such database");
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  const std::optional<store::DesignRow> row = store.Design(c.target);
-  if (!row) throw CommandError("design " + c.target + ": not in " + c.db + " (hopsweep design SPEC --db " + c.db + " makes one)");
-  const design::DesignSpec spec = design::ParseDesignSpec(row->spec_text, c.target);
-  const design::DesignRun run = design::SearchDesign(spec, [&](const std::vector<std::vector<double>>& designs) {
-    std::vector<design::Evaluation> out_batch;
-    for (const std::vector<double>& x : designs) {
-      const std::optional<std::string> sweep = design::StoredEvaluationSweep(spec, store, x);
-      if (!sweep) {
-        throw CommandError("design " + c.target + " is not finished: an evaluation it needs is not stored; "
-                           "run `hopsweep design SPEC --db " + c.db + "` again to resume it");
-      }
-      out_batch.push_back(design::StoredEvaluation(spec, store, *sweep, x));
+  design::StoredDesign stored = [&] {
+    try {
+      return design::LoadStoredDesign(store, c.target);
+    } catch (const std::runtime_error& e) {
+      throw CommandError(e.what());
     }
-    return out_batch;
-  });
-  out << (c.json ? "" : "design id " + row->id + "\n");
-  return Print(spec, run, c.json, out);
+  }();
+  out << (c.json ? "" : "design id " + stored.row.id + "\n");
+  return Print(stored.spec, stored.run, c.json, out);
 }
 
 }  // namespace

@@ -1,7 +1,11 @@
+#include <cmath>
 #include <ostream>
 
 #include "client/commands/analysis_commands.h"
+#include "client/cli/command_error.h"
 #include "client/commands/stored_sweep.h"
+#include "client/design/stored_design.h"
+#include "client/plot/design_figures.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figures.h"
@@ -28,8 +32,10 @@ plot::FigureRequest Request(const PlotCommand& c) {
 
 Registered AddPlot(CLI::App& sub) {
   auto c = std::make_shared<PlotCommand>();
-  sub.add_option("id", c->sweep_id, "sweep id")->required();
-  sub.add_option("kind", c->kind, "curves | optimum | errors | motor | surface | residuals | premium")->required();
+  sub.add_option("id", c->sweep_id, "sweep id, or a design's id (pareto, pareto_stability, convergence)")->required();
+  sub.add_option("kind", c->kind,
+                 "curves | optimum | errors | motor | surface | residuals | premium; a design: pareto | pareto_stability | convergence")
+      ->required();
   sub.add_option("--db", c->db, "results database")->required();
   sub.add_option("--out", c->out, "output file, .png or .svg")->required();
   sub.add_option("--fit", c->fit_path, "fit file from hopsweep fit --out (surface, residuals)");
@@ -39,7 +45,39 @@ Registered AddPlot(CLI::App& sub) {
   return Bind(c, RunPlot);
 }
 
+// A design's figures (pareto, pareto_stability, convergence: docs/design.md), from its stored run.
+int RunDesignPlot(const PlotCommand& c, std::ostream& out) {
+  if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
+  RequireDatabase(c.db, "plot");
+  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+  const design::StoredDesign d = [&] {
+    try {
+      return design::LoadStoredDesign(store, c.sweep_id);
+    } catch (const std::runtime_error& e) {
+      throw CommandError(e.what());
+    }
+  }();
+  const std::vector<design::Evaluation>& all = d.run.evaluations;
+  if (c.kind == "convergence") {
+    plot::ConvergenceData data{d.row.id, d.row.name, d.run.best_so_far, {}, d.run.scan_evaluations};
+    for (const design::Evaluation& e : all) data.evaluated.push_back(e.feasible ? e.objective_J_per_m : NAN);
+    plot::Render(plot::ConvergencePlot(data), c.out);
+  } else {
+    const bool speed = c.kind == "pareto";
+    auto score = [&](const design::Evaluation& e) { return speed ? e.speed_m_per_s : e.stability_margin; };
+    plot::ParetoData data{d.row.id, d.row.name, speed ? "forward speed (m/s)" : "stability margin 1 - |#gl|", {}, {}};
+    for (std::size_t i : speed ? d.run.pareto_speed : d.run.pareto_stability) data.front.push_back({score(all[i]), all[i].objective_J_per_m});
+    for (const design::Evaluation& e : all) {
+      if (e.feasible) data.evaluated.push_back({score(e), e.objective_J_per_m});
+    }
+    plot::Render(plot::ParetoPlot(data), c.out);
+  }
+  out << "wrote " << c.out << " (" << c.kind << ", " << all.size() << " evaluations)\n";
+  return 0;
+}
+
 int RunPlot(const PlotCommand& c, std::ostream& out) {
+  if (c.kind == "pareto" || c.kind == "pareto_stability" || c.kind == "convergence") return RunDesignPlot(c, out);
   const plot::FigureRequest request = Request(c);
   if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
   std::size_t cells = 0;

@@ -8,6 +8,7 @@ add_library(hopsweep_design
   evaluation.cc
   fleet_evaluator.cc
   local_evaluator.cc
+  stored_design.cc
   stored_evaluation.cc
 )
 target_include_directories(hopsweep_design PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 add_library(hopsweep_plot
   cell_heatmaps.cc
   curves.cc
+  design_figures.cc
   figure_request.cc
   heatmap.cc
   legend_place.cc

@@ -20,6 +20,11 @@ pass "a design on the fleet: $n evaluations, each one adaptive sweep"
 cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "stored best differs from in-process: $(cat "$WORK/stored.txt") vs $(cat "$WORK/here.txt")"
 "$HOPSWEEP" design "$id" --db "$db" | grep -q "active constraints motor_feasible" || fail "text output lacks the active constraint"
 pass "design ID --db prints the in-process search's best, bit for bit: $(cut -c1-80 "$WORK/here.txt")"
+for kind in pareto pareto_stability convergence; do
+  "$HOPSWEEP" plot "$id" "$kind" --db "$db" --out "$WORK/$kind.png" >/dev/null || fail "plot $kind failed"
+  [ "$(head -c 4 "$WORK/$kind.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "plot $kind wrote no PNG"
+done
+pass "plot ID pareto|pareto_stability|convergence draw the stored design"
 
 "$HOPSWEEP" design "$spec" --db "$db" 2>"$WORK/again.log" >/dev/null || fail "second run exited $?"
 grep -q "0 evaluation sweep(s) computed, $n reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
