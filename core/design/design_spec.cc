@@ -127,6 +127,17 @@ std::optional<std::string> AxisOf(const spec::SweepSpec& base, std::string_view 
   return std::nullopt;
 }
 
+// Whether every cell's motor has a V_max (given in the spec, or a design variable).
+bool HasVoltageLimit(const DesignSpec& d) {
+  for (const DesignVariable& v : d.variables) {
+    if (v.name == "vmax") return true;
+  }
+  for (std::uint64_t cell = 0; cell < d.base.total_points; ++cell) {
+    if (!spec::PointAt(d.base, cell).params.motor.max_voltage_V) return false;
+  }
+  return true;
+}
+
 DesignVariable ParseVariable(const Reader& in, const toml::table& t, const std::string& key) {
   constexpr std::string_view kKeys[] = {"name", "from", "to", "log"};
   in.Only(t, key + ".", kKeys);
@@ -269,8 +280,7 @@ DesignSpec ParseDesignSpec(const std::string& text, const std::string& source) {
   ParseSearch(in, t, d.search);
 
   // The constraint set must be one an evaluation can meet.
-  const bool has_vmax = d.base.base.motor.max_voltage_V.has_value() || spec::PointAt(d.base, 0).params.motor.max_voltage_V ||
-                        [&] { for (auto& v : d.variables) if (v.name == "vmax") return true; return false; }();
+  const bool has_vmax = HasVoltageLimit(d);
   if (!motor_given) d.constraints.motor_feasible = has_vmax;
   const toml::node* cn = t.get("constraints");
   if (d.constraints.motor_feasible && !has_vmax) {
