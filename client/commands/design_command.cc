@@ -18,7 +18,10 @@
 #include "client/cli/programs.h"
 #include "client/commands/sweep_commands.h"
 #include "client/design/fleet_evaluator.h"
+#include "client/remote/control_client.h"
 #include "client/remote/local_workers.h"
+#include "core/design/evaluation_spec.h"
+#include "core/protocol/control_bodies.h"
 #include "coordinator/coordinator.h"
 #endif
 
@@ -39,6 +42,7 @@ struct DesignCommand {
   int workers = 2;
   double lease_s = 30.0;
   bool json = false;
+  bool remote = false; // on the domain's long-running coordinator, whose database --db names
   DdsOptions dds;
 };
 
@@ -109,6 +113,55 @@ int RunDesignOnFleet(const RunCommand& c, std::ostream& out) {
   out << (c.json ? "" : "design id " + id + " (hopsweep design " + id + " --db " + c.db + ")\n");
   return Print(spec, run, c.json, out);
 }
+
+// A submit to the domain's coordinator; when none answers (it may be restarting), asked again of
+// whichever coordinator answers next, unless the sweep reached the database meanwhile.
+class RemoteSubmitter {
+ public:
+  RemoteSubmitter(const DdsOptions& dds, std::string db) : dds_(dds), db_(std::move(db)) {}
+
+  std::string operator()(const std::string& text) {
+    for (int attempt = 0;; ++attempt) {
+      try {
+        if (!client_) {
+          client_ = std::make_unique<ControlClient>(dds::DdsConfig{dds_.profile, dds_.domain, "hopsweep_participant", dds_.identity},
+                                                    std::chrono::milliseconds(static_cast<int>(dds_.timeout_s * 1000)));
+        }
+        const ControlAnswer answer = client_->Request(protocol::ControlCommand::kSubmit, "design evaluation", text);
+        if (!answer.ok) throw CommandError(answer.error);
+        return protocol::ParseBody<protocol::SubmitReply>(answer.bodies.at(0)).sweep_id;
+      } catch (const CommandError&) {
+        throw;  // the coordinator refused it
+      } catch (const std::runtime_error& e) {  // no coordinator answered in time
+        if (attempt >= kAttempts) throw CommandError(std::string("design --remote: ") + e.what());
+        client_.reset();  // bound to a coordinator that no longer answers
+        store::ResultsStore store(db_, store::ResultsStore::Access::kRead);
+        if (auto row = store.SweepWithSpec(text)) return row->id;  // the lost reply's sweep
+      }
+    }
+  }
+
+ private:
+  static constexpr int kAttempts = 5;  // of --timeout each: a restart takes a second or two
+  DdsOptions dds_;
+  std::string db_;
+  std::unique_ptr<ControlClient> client_;
+};
+
+int RunDesignRemote(const DesignCommand& c, std::ostream& out) {
+  const design::DesignSpec spec = design::LoadDesignFile(c.target);
+  if (!std::filesystem::exists(c.db)) {
+    throw CommandError("--db " + c.db + ": no such database (with --remote, the coordinator's, read directly)");
+  }
+  RemoteSubmitter submitter(c.dds, c.db);
+  design::FleetEvaluator fleet(spec, c.db, {std::ref(submitter), {}});
+  const design::DesignRun run = design::SearchDesign(spec, std::ref(fleet));
+  std::fprintf(stderr, "hopsweep design: %llu evaluation sweep(s) computed, %llu reused, %llu resumed\n",
+               static_cast<unsigned long long>(fleet.counts().submitted),
+               static_cast<unsigned long long>(fleet.counts().reused),
+               static_cast<unsigned long long>(fleet.counts().resumed));
+  return Print(spec, run, c.json, out);
+}
 #endif
 
 namespace {
@@ -122,6 +175,7 @@ int RunDesign(const DesignCommand& c, std::ostream& out) {
   }
   if (!c.db.empty()) {
 #if HOPSWEEP_WITH_DDS
+    if (c.remote) return RunDesignRemote(c, out);
     RunCommand run;
     run.spec_path = c.target;
     run.db = c.db;
@@ -156,7 +210,9 @@ Registered AddDesign(CLI::App& sub) {
   sub.add_option("--lease", c->lease_s, "with SPEC --db: job lease before re-issue, s (default 30)");
   sub.add_flag("--json", c->json, "print one JSON object");
 #if HOPSWEEP_WITH_DDS
-  AddDdsOptions(sub, c->dds, /*with_identity=*/false);
+  sub.add_flag("--remote", c->remote,
+               "with SPEC --db: on the domain's running coordinator (hopsweep-coordinator --db FILE on this machine)");
+  AddDdsOptions(sub, c->dds);
 #endif
   return Bind(c, RunDesign);
 }

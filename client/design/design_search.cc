@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
 #include <optional>
@@ -118,15 +119,22 @@ std::string LocalSearch(const DesignSpec& judge, const DesignSpec& spec, Ledger&
   opt.set_upper_bounds(upper);
   opt.set_xtol_abs(spec.search.xtol);
   opt.set_initial_step(cell / 2);
-  struct Context { const DesignSpec* judge; const DesignSpec* spec; Ledger* ledger; };
-  Context context{&judge, &spec, &ledger};
+  // An evaluator's exception (a refused submit, a lost fleet) would reach nlopt, which keeps only
+  // "nlopt failure": it is kept here, the search stopped, and thrown again as it was.
+  struct Context { const DesignSpec* judge; const DesignSpec* spec; Ledger* ledger; std::exception_ptr error; };
+  Context context{&judge, &spec, &ledger, nullptr};
   opt.set_min_objective(
       [](unsigned, const double* x, double*, void* data) -> double {
         auto* c = static_cast<Context*>(data);
         const std::vector<double> unit(x, x + c->spec->variables.size());
         if (static_cast<int>(c->ledger->size()) >= c->spec->search.max_evaluations) throw nlopt::forced_stop();
-        const Evaluation e = Rejudged(*c->judge, *c->spec, *c->ledger->Get({FromUnit(*c->spec, unit)})[0]);
-        return e.feasible ? e.objective_J_per_m : HUGE_VAL;
+        try {
+          const Evaluation e = Rejudged(*c->judge, *c->spec, *c->ledger->Get({FromUnit(*c->spec, unit)})[0]);
+          return e.feasible ? e.objective_J_per_m : HUGE_VAL;
+        } catch (...) {
+          c->error = std::current_exception();
+          throw nlopt::forced_stop();
+        }
       },
       &context);
   double value = 0;
@@ -134,6 +142,7 @@ std::string LocalSearch(const DesignSpec& judge, const DesignSpec& spec, Ledger&
     const nlopt::result r = opt.optimize(u, value);
     return r == nlopt::XTOL_REACHED ? "converged: x tolerance reached" : "nlopt result " + std::to_string(r);
   } catch (const nlopt::forced_stop&) {
+    if (context.error) std::rethrow_exception(context.error);
     return "max_evaluations reached";
   } catch (const nlopt::roundoff_limited&) {
     return "converged: limited by round-off";

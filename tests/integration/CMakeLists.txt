@@ -59,6 +59,7 @@ hopsweep_add_integration_test(quota LABELS security)
 hopsweep_add_integration_test(netcdf)
 hopsweep_add_integration_test(retry LABELS fault)  # a quarantined job, `incomplete`, `retry`
 hopsweep_add_integration_test(design LABELS fault)  # a design on the fleet: reuse, resume, design ID
+hopsweep_add_integration_test(design_remote LABELS fault)  # a design on a running coordinator, restarted mid-search
 hopsweep_add_integration_test(fault_combo LABELS fault)  # the issue's six faults; domain + 1: its fault-free run
 # Alone: its waste is measured in CPU time against a fault-free run, which a test on the other
 # core would make noisier than the 5 % bound.

@@ -5,9 +5,8 @@
 source "$(dirname "$0")/lib.sh"
 spec="$HOPSWEEP_SOURCE_DIR/examples/redesign-fig3.toml"
 db="$WORK/design.db"
-best() { python3 -c 'import json,sys; j=json.load(sys.stdin); print(json.dumps(j["best"], sort_keys=True), j["evaluations"])'; }
 
-"$HOPSWEEP" design "$spec" --json | best >"$WORK/here.txt" || fail "in-process design failed"
+"$HOPSWEEP" design "$spec" --json | design_best >"$WORK/here.txt" || fail "in-process design failed"
 "$HOPSWEEP" run "$spec" --workers 2 --db "$db" >"$WORK/fleet.out" 2>"$WORK/fleet.log" || fail "hopsweep run of a design exited $?"
 id=$(sql "$db" "SELECT id FROM designs")
 [ -n "$id" ] || fail "no design recorded"
@@ -16,7 +15,7 @@ grep -q "$n evaluation sweep(s) computed, 0 reused" "$WORK/fleet.log" || fail "f
 [ "$(sql "$db" "SELECT count(*) FROM sweeps WHERE state = 'done'")" = "$n" ] || fail "expected $n done evaluation sweeps"
 pass "a design on the fleet: $n evaluations, each one adaptive sweep"
 
-"$HOPSWEEP" design "$id" --db "$db" --json | best >"$WORK/stored.txt" || fail "design ID --db failed"
+"$HOPSWEEP" design "$id" --db "$db" --json | design_best >"$WORK/stored.txt" || fail "design ID --db failed"
 cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "stored best differs from in-process: $(cat "$WORK/stored.txt") vs $(cat "$WORK/here.txt")"
 "$HOPSWEEP" design "$id" --db "$db" | grep -q "active constraints motor_feasible" || fail "text output lacks the active constraint"
 pass "design ID --db prints the in-process search's best, bit for bit: $(cut -c1-80 "$WORK/here.txt")"
@@ -36,15 +35,8 @@ reused=$(grep -o "[0-9]* reused" "$WORK/wider.log" | cut -d' ' -f1)
 pass "a repeated design recomputes nothing; one with wider bounds reuses $reused stored evaluations"
 
 # Killed mid-search (the embedded coordinator with it), then run again: it resumes.
-cat "$spec" - >"$WORK/2d.toml" <<'TOML'
-
-[[design.variables]]
-name = "k"
-from = 5000.0
-to = 20000.0
-TOML
-sed -i 's/^scan = 9/scan = 5/; s/^front_points = 4.*/front_points = 0/' "$WORK/2d.toml"
-"$HOPSWEEP" design "$WORK/2d.toml" --json | best >"$WORK/2d-here.txt" || fail "in-process 2-D design failed"
+write_design_2d "$WORK/2d.toml"
+"$HOPSWEEP" design "$WORK/2d.toml" --json | design_best >"$WORK/2d-here.txt" || fail "in-process 2-D design failed"
 db2="$WORK/resume.db"
 "$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 >"$WORK/killed.out" 2>"$WORK/killed.log" &
 killed=$!
@@ -54,7 +46,7 @@ kill -9 "$killed"
 wait "$killed" 2>/dev/null || true
 for pid in $(pgrep -f "hopsweep-worker.*--id local-$killed-" || true); do kill -9 "$pid"; done
 before=$(sql "$db2" "SELECT count(*) FROM sweeps WHERE state = 'done'")
-"$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 --json 2>"$WORK/resumed.log" | best >"$WORK/2d-fleet.txt" ||
+"$HOPSWEEP" design "$WORK/2d.toml" --db "$db2" --workers 2 --json 2>"$WORK/resumed.log" | design_best >"$WORK/2d-fleet.txt" ||
   fail "resumed run failed: $(tail -3 "$WORK/resumed.log")"
 cmp -s "$WORK/2d-here.txt" "$WORK/2d-fleet.txt" || fail "resumed best differs: $(cat "$WORK/2d-fleet.txt") vs $(cat "$WORK/2d-here.txt")"
 reused=$(grep -o "[0-9]* reused" "$WORK/resumed.log" | cut -d' ' -f1)

@@ -135,3 +135,19 @@ BIG_TOTAL=40400
 write_long_spec() { sed 's/step = 0.25/step = 0.025/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$1"; }
 LONG_TOTAL=400400
 LONG_JOB=2002
+
+# Designs (docs/design.md). design_best: a `design --json` object's best design and evaluation
+# count on one line, for comparing runs bit for bit.
+design_best() { python3 -c 'import json,sys; j=json.load(sys.stdin); print(json.dumps(j["best"], sort_keys=True), j["evaluations"])'; }
+# write_design_2d FILE: examples/redesign-fig3.toml with the spring k free too (a 5 x 5 scan, no
+# fronts): 57 evaluations, enough to be killed part-way.
+write_design_2d() {
+  cat "$HOPSWEEP_SOURCE_DIR/examples/redesign-fig3.toml" - >"$1" <<'TOML'
+
+[[design.variables]]
+name = "k"
+from = 5000.0
+to = 20000.0
+TOML
+  sed -i 's/^scan = 9/scan = 5/; s/^front_points = 4.*/front_points = 0/' "$1"
+}

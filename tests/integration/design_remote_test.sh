@@ -1,0 +1,31 @@
+# hopsweep design --remote: a design on a long-running coordinator and its workers, the
+# coordinator killed (-9) mid-search and started again on the same database: the search goes on
+# (its running evaluations resumed by the new coordinator, a lost submit asked again), every
+# evaluation is stored once, and the answer is the in-process search's, bit for bit.
+source "$(dirname "$0")/lib.sh"
+db="$WORK/remote.db"
+write_design_2d "$WORK/2d.toml"
+"$HOPSWEEP" design "$WORK/2d.toml" --json | design_best >"$WORK/here.txt" || fail "in-process design failed"
+
+start_coordinator "$db" --commit-interval 0.05
+first=$COORDINATOR_PID
+start_worker w1
+start_worker w2
+wait_until 20 test -f "$db"
+"$HOPSWEEP" design "$WORK/2d.toml" --db "$db" --remote --timeout 3 --json >"$WORK/remote.json" 2>"$WORK/design.log" &
+client=$!
+PIDS+=("$client")
+done_sweeps() { sql "$db" "SELECT count(*) FROM sweeps WHERE state = 'done'" 2>/dev/null || echo 0; }
+wait_until 60 bash -c "[ \$(sqlite3 '$db' \"SELECT count(*) FROM sweeps WHERE state = 'done'\" 2>/dev/null || echo 0) -ge 30 ]"
+before=$(done_sweeps)
+kill -9 "$first"
+sleep 1
+start_coordinator "$db" --commit-interval 0.05
+wait "$client" || fail "the design failed across the coordinator's restart: $(tail -3 "$WORK/design.log")"
+design_best <"$WORK/remote.json" >"$WORK/remote.txt"
+cmp -s "$WORK/here.txt" "$WORK/remote.txt" || fail "remote best differs: $(cat "$WORK/remote.txt") vs $(cat "$WORK/here.txt")"
+n=$(awk '{print $NF}' "$WORK/here.txt")
+[ "$(sql "$db" "SELECT count(DISTINCT spec) FROM sweeps WHERE state = 'done'")" = "$n" ] || fail "expected $n distinct evaluations stored"
+[ "$(sql "$db" "SELECT count(*) - count(DISTINCT spec) FROM sweeps")" = 0 ] || fail "an evaluation was submitted twice"
+[ "$before" -ge 30 ] || fail "the coordinator was killed after only $before evaluations"
+pass "coordinator killed after $before of $n evaluations and restarted: the design finished with the in-process best ($(grep -o '[0-9]* evaluation.*resumed' "$WORK/design.log"))"
