@@ -11,7 +11,7 @@
 #include "client/design/design_json.h"
 #include "client/design/design_search.h"
 #include "client/design/local_evaluator.h"
-#include "client/design/stored_design.h"
+#include "client/commands/stored_sweep.h"
 #include "core/design/design_spec.h"
 #include "core/store/results_store.h"
 #if HOPSWEEP_WITH_DDS
@@ -58,13 +58,7 @@ int Print(const design::DesignSpec& spec, const design::DesignRun& run, bool jso
 int RunStored(const DesignCommand& c, std::ostream& out) {
   if (!std::filesystem::exists(c.db)) throw CommandError("--db " + c.db + ": no such database");
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  design::StoredDesign stored = [&] {
-    try {
-      return design::LoadStoredDesign(store, c.target);
-    } catch (const std::runtime_error& e) {
-      throw CommandError(e.what());
-    }
-  }();
+  const design::StoredDesign stored = LoadDesign(store, c.target);
   out << (c.json ? "" : "design id " + stored.row.id + "\n");
   return Print(stored.spec, stored.run, c.json, out);
 }

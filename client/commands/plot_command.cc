@@ -2,10 +2,8 @@
 #include <ostream>
 
 #include "client/commands/analysis_commands.h"
-#include "client/cli/command_error.h"
 #include "client/commands/stored_sweep.h"
-#include "client/design/stored_design.h"
-#include "client/plot/design_figures.h"
+#include "client/commands/design_figure_data.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figures.h"
@@ -50,28 +48,10 @@ int RunDesignPlot(const PlotCommand& c, std::ostream& out) {
   if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
   RequireDatabase(c.db, "plot");
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
-  const design::StoredDesign d = [&] {
-    try {
-      return design::LoadStoredDesign(store, c.sweep_id);
-    } catch (const std::runtime_error& e) {
-      throw CommandError(e.what());
-    }
-  }();
+  const design::StoredDesign d = LoadDesign(store, c.sweep_id);
+  if (c.kind == "convergence") plot::Render(plot::ConvergencePlot(ConvergenceDataOf(d)), c.out);
+  else plot::Render(plot::ParetoPlot(ParetoDataOf(d, c.kind == "pareto")), c.out);
   const std::vector<design::Evaluation>& all = d.run.evaluations;
-  if (c.kind == "convergence") {
-    plot::ConvergenceData data{d.row.id, d.row.name, d.run.best_so_far, {}, d.run.scan_evaluations};
-    for (const design::Evaluation& e : all) data.evaluated.push_back(e.feasible ? e.objective_J_per_m : NAN);
-    plot::Render(plot::ConvergencePlot(data), c.out);
-  } else {
-    const bool speed = c.kind == "pareto";
-    auto score = [&](const design::Evaluation& e) { return speed ? e.speed_m_per_s : e.stability_margin; };
-    plot::ParetoData data{d.row.id, d.row.name, speed ? "forward speed (m/s)" : "stability margin 1 - |#gl|", {}, {}};
-    for (std::size_t i : speed ? d.run.pareto_speed : d.run.pareto_stability) data.front.push_back({score(all[i]), all[i].objective_J_per_m});
-    for (const design::Evaluation& e : all) {
-      if (e.feasible) data.evaluated.push_back({score(e), e.objective_J_per_m});
-    }
-    plot::Render(plot::ParetoPlot(data), c.out);
-  }
   out << "wrote " << c.out << " (" << c.kind << ", " << all.size() << " evaluations)\n";
   return 0;
 }

@@ -24,4 +24,12 @@ void RequireSweep(store::ResultsStore& store, const std::string& db, const std::
   if (!store.Sweep(sweep_id)) throw CommandError("unknown sweep id " + sweep_id + " (not in " + db + ")");
 }
 
+design::StoredDesign LoadDesign(store::ResultsStore& store, const std::string& id) {
+  try {
+    return design::LoadStoredDesign(store, id);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(e.what());
+  }
+}
+
 }  // namespace hopsweep::client

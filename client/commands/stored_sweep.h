@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "client/design/stored_design.h"
 #include "client/output/result_printer.h"
 #include "core/store/results_store.h"
 
@@ -22,5 +23,9 @@ RowFormat FormatFlag(const std::string& text);
 
 // Throws CommandError "unknown sweep id ID (not in DB)" when the store has no such sweep.
 void RequireSweep(store::ResultsStore& store, const std::string& db, const std::string& sweep_id);
+
+// The stored design `id` (hopsweep design, docs/design.md), its search replayed; throws
+// CommandError when it is not stored or not finished.
+design::StoredDesign LoadDesign(store::ResultsStore& store, const std::string& id);
 
 }  // namespace hopsweep::client

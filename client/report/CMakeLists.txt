@@ -1,6 +1,7 @@
 # hopsweep_report: the HTML report's sections and tables (`hopsweep report`), from analysis
 # results and figures.
 add_library(hopsweep_report
+  design_section.cc
   figures.cc
   html.cc
   report_data.cc

@@ -23,7 +23,10 @@ for kind in pareto pareto_stability convergence; do
   "$HOPSWEEP" plot "$id" "$kind" --db "$db" --out "$WORK/$kind.png" >/dev/null || fail "plot $kind failed"
   [ "$(head -c 4 "$WORK/$kind.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "plot $kind wrote no PNG"
 done
-pass "plot ID pareto|pareto_stability|convergence draw the stored design"
+"$HOPSWEEP" report "$id" --db "$db" --out "$WORK/report" >/dev/null || fail "report of a design failed"
+[ "$(grep -c 'data:image/png' "$WORK/report/index.html")" = 3 ] || fail "the design report lacks its 3 figures"
+grep -q "<td>active constraints</td><td>motor_feasible</td>" "$WORK/report/index.html" || fail "the design report lacks the best design"
+pass "plot ID pareto|pareto_stability|convergence and report ID draw the stored design"
 
 "$HOPSWEEP" design "$spec" --db "$db" 2>"$WORK/again.log" >/dev/null || fail "second run exited $?"
 grep -q "0 evaluation sweep(s) computed, $n reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
