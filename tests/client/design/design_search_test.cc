@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "client/design/design_json.h"
@@ -153,6 +155,24 @@ TEST(DesignSearch, JsonNamesEveryVariableAndTheFronts) {
     last_speed = p["speed_m_per_s"].get<double>();
   }
   EXPECT_EQ(j["pareto"]["speed"][0]["ehat"].get<double>(), j["best"]["ehat"].get<double>());
+}
+
+TEST(DesignSearch, SeveralApexHeightsAreAveraged) {
+  std::ifstream in(Example("redesign-fig3.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string spec_text = text.str();
+  const std::string h = "h = 0.57        # m";
+  ASSERT_NE(spec_text.find(h), std::string::npos);
+  spec_text.replace(spec_text.find(h), h.size(), "h = [0.57, 0.70]");
+  const DesignSpec spec = ParseDesignSpec(spec_text, "heights.toml");
+  ASSERT_EQ(spec.base.total_points, 2u);
+  const Evaluation e = EvaluateHere(spec, {{300.0}}, 2)[0];
+  ASSERT_TRUE(e.feasible) << e.verdict;
+  ASSERT_EQ(e.cells.size(), 2u);
+  // The mean of the two heights' optima, as written (one rounding of the sum and one of /2).
+  EXPECT_EQ(e.objective_J_per_m, (e.cells[0].ehat_J_per_m + e.cells[1].ehat_J_per_m) / 2);
+  EXPECT_LT(e.cells[0].ehat_J_per_m, e.cells[1].ehat_J_per_m);  // a higher hop costs more per metre
 }
 
 TEST(DesignSearch, ARepeatedRunAsksForTheSameDesigns) {
