@@ -5,6 +5,7 @@
 # linked in.
 add_library(hopsweep_commands
   curve_command.cc
+  design_command.cc
   errors_command.cc
   export_command.cc
   invalidate_command.cc
@@ -21,11 +22,11 @@ add_library(hopsweep_commands
 )
 target_include_directories(hopsweep_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_commands
-  PUBLIC hopsweep_cli hopsweep_output hopsweep_analysis hopsweep_model hopsweep_spec hopsweep_store
+  PUBLIC hopsweep_cli hopsweep_output hopsweep_analysis hopsweep_design hopsweep_model hopsweep_spec hopsweep_store
   PRIVATE hopsweep_netcdf hopsweep_warnings)
 # `plot` and `report` exist only with the plots part.
 if(HOPSWEEP_WITH_PLOTS)
-  target_sources(hopsweep_commands PRIVATE plot_command.cc report_command.cc)
+  target_sources(hopsweep_commands PRIVATE design_figure_data.cc plot_command.cc report_command.cc)
   target_link_libraries(hopsweep_commands PUBLIC hopsweep_plot hopsweep_report)
 endif()
 # The commands over DDS, and `run` with its embedded coordinator.

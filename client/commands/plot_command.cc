@@ -1,7 +1,9 @@
+#include <cmath>
 #include <ostream>
 
 #include "client/commands/analysis_commands.h"
 #include "client/commands/stored_sweep.h"
+#include "client/commands/design_figure_data.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figures.h"
@@ -28,8 +30,10 @@ plot::FigureRequest Request(const PlotCommand& c) {
 
 Registered AddPlot(CLI::App& sub) {
   auto c = std::make_shared<PlotCommand>();
-  sub.add_option("id", c->sweep_id, "sweep id")->required();
-  sub.add_option("kind", c->kind, "curves | optimum | errors | motor | surface | residuals | premium")->required();
+  sub.add_option("id", c->sweep_id, "sweep id, or a design's id (pareto, pareto_stability, convergence)")->required();
+  sub.add_option("kind", c->kind,
+                 "curves | optimum | errors | motor | surface | residuals | premium; a design: pareto | pareto_stability | convergence")
+      ->required();
   sub.add_option("--db", c->db, "results database")->required();
   sub.add_option("--out", c->out, "output file, .png or .svg")->required();
   sub.add_option("--fit", c->fit_path, "fit file from hopsweep fit --out (surface, residuals)");
@@ -39,7 +43,21 @@ Registered AddPlot(CLI::App& sub) {
   return Bind(c, RunPlot);
 }
 
+// A design's figures (pareto, pareto_stability, convergence: docs/design.md), from its stored run.
+int RunDesignPlot(const PlotCommand& c, std::ostream& out) {
+  if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
+  RequireDatabase(c.db, "plot");
+  store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+  const design::StoredDesign d = LoadDesign(store, c.sweep_id);
+  if (c.kind == "convergence") plot::Render(plot::ConvergencePlot(ConvergenceDataOf(d)), c.out);
+  else plot::Render(plot::ParetoPlot(ParetoDataOf(d, c.kind == "pareto")), c.out);
+  const std::vector<design::Evaluation>& all = d.run.evaluations;
+  out << "wrote " << c.out << " (" << c.kind << ", " << all.size() << " evaluations)\n";
+  return 0;
+}
+
 int RunPlot(const PlotCommand& c, std::ostream& out) {
+  if (c.kind == "pareto" || c.kind == "pareto_stability" || c.kind == "convergence") return RunDesignPlot(c, out);
   const plot::FigureRequest request = Request(c);
   if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
   std::size_t cells = 0;
