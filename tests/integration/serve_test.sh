@@ -8,11 +8,12 @@ source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/browser_lib.sh"
 needs_browser serve_test
 
-# 3 m x 3 k x 2 h = 18 SLIP cells; 3201 angles each (~58k points) keeps one worker thread busy
-# for ~15-20 s, long enough to read the progress twice while it runs.
+# 3 m x 3 k x 2 h = 18 SLIP cells; 32,001 angles each (~576k points) keeps one worker thread
+# busy for ~10 s, long enough to read the progress twice while it runs (a tenth of it took ~1 s).
 name='fig <script>window.pwned=1</script> & "x"'
 { printf "name = '%s'\ndescription = \"the <b>dashboard</b> test sweep\"\n" "$name"
-  cat "$HOPSWEEP_SOURCE_DIR/tests/integration/serve-sweep.toml"; } >"$WORK/spec.toml"
+  sed 's/step = 0.005 }/step = 0.0005 }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/serve-sweep.toml"; } >"$WORK/spec.toml"
+grep -q "step = 0.0005 }" "$WORK/spec.toml" || fail "serve-sweep.toml no longer has the step this test refines"
 db="$WORK/results.db"
 start_coordinator "$db"
 wait_until 20 test -f "$db"
@@ -138,8 +139,9 @@ name = "second"
 model = "slip"
 [robot]
 h = [0.6, 0.65, 0.7]
-theta0 = { from = 10.0, to = 26.0, step = 0.001 }
+theta0 = { from = 10.0, to = 26.0, step = 0.0001 }
 TOML
+# (480k points: still running when the cancel comes, however fast the worker.)
 status=$(curl -s -o /dev/null -w '%{http_code}' -X POST --data-binary @"$WORK/second.toml" "$url/api/sweeps")
 [ "$status" = 401 ] || fail "submit without the token: $status"
 status=$(curl -s -o /dev/null -w '%{http_code}' -X POST -H "Authorization: Bearer wrong-token-0123456789" \
