@@ -1,6 +1,7 @@
 #include "coordinator/coordinator.h"
 
 #include <future>
+#include <optional>
 #include <pthread.h>
 #include <nlohmann/json.hpp>
 
@@ -338,14 +339,29 @@ void Coordinator::RunQuery(protocol::ControlRequest c) {
 
 void Coordinator::PublishProgress(double now) {
   last_progress_ = now;
+  bool published = false;
+  std::optional<protocol::Progress> latest_ended;
+  double latest_end = -1.0;
   for (const protocol::Progress& p : scheduler_->Progress()) {
     // Finished sweeps are announced for a few seconds, so late watchers still see the end.
     if (protocol::HasEnded(p.state)) {
       auto [it, inserted] = finished_published_.emplace(p.sweep_id, now);
-      if (!inserted && now - it->second > 5.0) continue;
+      if (!inserted && now - it->second > 5.0) {
+        if (it->second > latest_end) {
+          latest_end = it->second;
+          latest_ended = p;
+        }
+        continue;
+      }
     }
     edge_->PublishProgress(p);
+    published = true;
   }
+  // Idle is not gone: a worker this coordinator bound accepts another participant's assignments
+  // once it has heard nothing from it for kBoundSilentS (worker_core.h), so an idle coordinator
+  // keeps saying it is alive with the sweep that ended last (workers and watchers ignore an end
+  // they have heard).
+  if (!published && latest_ended) edge_->PublishProgress(*latest_ended);
 }
 
 }  // namespace hopsweep::coordinator

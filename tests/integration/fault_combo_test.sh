@@ -1,5 +1,5 @@
 # Faults combined, as a Slurm cluster with preemption or a pool of spot machines produces them:
-# one ~610k-point sweep on a coordinator and two single-thread workers, first fault-free (to
+# one ~760k-point sweep on a coordinator and two single-thread workers, first fault-free (to
 # measure the workers' CPU time), then with the issue's six faults, some of them on the same jobs,
 # when these fractions T of the sweep's points are stored (by progress, not by the clock: the
 # load of the machine changes between the two runs, and a fault placed by time can find the
@@ -13,19 +13,23 @@
 #   0.80  SIGSTOP of the coordinator for 4 s, with w1 stopped for 3 s inside it (both lose each
 #         other and every lease expires)
 # Asserted: the sweep ends done with 0 points lost and 0 stored twice (every point exactly once,
-# nothing quarantined); waste <= 5 % of the fault-free run's worker CPU time (a killed worker
-# costs its job in flight, a killed coordinator its open commit group, a pause nothing); each
+# nothing quarantined); at most the jobs the faulted processes held computed again (the sweep's
+# `recomputed` samples: 2 jobs, one running and one queued, for each of the six faults); waste
+# <= 10 % of the fault-free run's worker CPU time (a killed worker costs its job in flight, a
+# killed coordinator its open commit group, a pause nothing; the faults of the issue cost
+# 20-70 %); each
 # restarted coordinator stores its first batch within 2 s with the workers running (the issue's
 # bound; 0.37-1.11 s in ten runs at load 4-10, docs/benchmarks.md, and the test runs alone in
-# ctest). The machine's load changes the CPU time a point takes between the two runs: that noise
-# is inside the 5 %. (The poison-job
+# ctest). The machine's load changes the CPU time a point takes between the two runs, by several
+# per cent in a fault-free run of ~14 s (waste measured from -1.8 to +8.5 % with nothing
+# recomputed): the recomputed samples are the exact measure, the CPU time the sanity bound. (The poison-job
 # counterpart that is quarantined is tests/integration/poison_job_test.sh.)
 source "$(dirname "$0")/lib.sh"
 export TMPDIR="$WORK"  # the workers' crash journals: this test's alone
 cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-combo.toml" "$WORK/spec.toml"
-total=609520
+total=761520
 # Waste bound of the issue; CPU time is read from /proc in clock ticks.
-max_waste_percent=5
+max_waste_percent=10
 hz=$(getconf CLK_TCK)
 
 declare -A ticks  # worker pid -> its CPU ticks when last read (kept after it dies)
@@ -132,6 +136,11 @@ status=$(coordinator_status) || fail "status"
 waste=$(echo "scale=2; 100 * ($faulty_ticks - $clean_ticks) / $clean_ticks" | bc)
 echo "worker CPU: fault-free $clean_ticks ticks, with faults $faulty_ticks ticks: waste $waste %"
 echo "since the last restart: $(echo "$status" | python3 -c 'import json,sys; s=json.load(sys.stdin); print({k: s[k] for k in ("reissued_jobs","adopted_jobs","earlier_holder_batches","dropped_jobs","crash_reports")}, s["ignored_messages"], [(w["recomputed"], w["duplicates"]) for w in s["sweeps"]])')"
+recomputed=$(echo "$status" | python3 -c 'import json,sys; print(sum(w["recomputed"] for w in json.load(sys.stdin)["sweeps"]))')
+job_points=$(sql "$db" "SELECT job_size FROM sweeps WHERE id = '$id'")
+[ "$recomputed" -le $((6 * 2 * job_points)) ] ||
+  fail "$recomputed samples computed again: more than the 12 jobs of $job_points points the faulted processes held"
+pass "$recomputed samples computed again (at most the 12 jobs of $job_points points the faults held)"
 [ "$(echo "$waste <= $max_waste_percent" | bc)" = 1 ] || fail "waste $waste % of the fault-free worker CPU, above $max_waste_percent %"
 pass "waste $waste % of the fault-free run's worker CPU (<= $max_waste_percent %)"
 for ms in "${FIRST_BATCH_MS[@]}"; do

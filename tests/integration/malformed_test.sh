@@ -50,6 +50,11 @@ pass "malformed messages ignored and counted: $(echo "$status" | grep -o '"ignor
 # well-formed but from a participant that is not the coordinator w1 serves (the injector). Had
 # the worker computed any, its results would reach the coordinator as results of an unknown
 # sweep ("stale"). The worker logs its count of ignored messages when it stops: those four.
+# First the coordinator idles longer than it announces a finished sweep (5 s) and than a bound
+# worker waits before it takes another's assignments (1.5 s, worker_core.h): idle is not gone,
+# so its heartbeat keeps w1 bound (without it, w1 computes the forged assignment below).
+sleep 7
+status=$(coordinator_status)
 stale_before=$(status_counter "$status" stale)
 malformed_before=$(status_counter "$status" malformed)
 printf 'name = "small"\nmodel = "slip"\n[robot]\nh = 0.6\ntheta0 = { from = 10.0, to = 20.0, step = 1.0 }\n' >"$WORK/small.toml"
