@@ -30,7 +30,7 @@ void WriteFile(const fs::path& path, const std::string& text) {
   if (!out) throw CommandError("cannot write " + path.string());
 }
 
-// DIR and DIR/.report-plots (the PNGs before they are embedded).
+// DIR (the figures are drawn in memory: nothing but the report's own files is written).
 fs::path MakeDirectories(const std::string& out_dir) {
   const fs::path dir(out_dir);
   std::error_code ec;
@@ -38,8 +38,6 @@ fs::path MakeDirectories(const std::string& out_dir) {
   if (ec || !fs::is_directory(dir)) {
     throw CommandError("cannot create report directory " + out_dir + (ec ? ": " + ec.message() : ": not a directory"));
   }
-  fs::create_directories(dir / ".report-plots", ec);
-  if (ec) throw CommandError("cannot write in report directory " + out_dir + ": " + ec.message());
   return dir;
 }
 
@@ -85,7 +83,7 @@ std::string AnalysisSections(const ReportCommand& c, const report::ReportData& d
   std::string html = report::OptimaSection(data.optima) + report::ErrorsSection(data.optima, errors_csv);
   WriteFile(dir / "errors.csv", errors_csv);
   files.push_back("errors.csv");
-  report::FigureEmbedder figures(dir / ".report-plots");
+  report::FigureEmbedder figures;
   html += report::FitsSection(data.optima) + report::PlotsSection(data, figures);
   return html + SurfaceSection(c, data, dir, figures, files);
 }
@@ -115,8 +113,6 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
   std::vector<std::string> files = {"optima.csv", "samples.csv"};
   const std::string sections = report::SummarySection(data) + AnalysisSections(c, data, dir, files);
   WriteFile(dir / "index.html", report::Page(c.sweep_id, sections, files));
-  std::error_code ec;
-  fs::remove_all(dir / ".report-plots", ec);
   out << "wrote " << (dir / "index.html").string() << " (" << data.optima.size() << " cells) and ";
   for (std::size_t i = 0; i < files.size(); ++i) out << (i ? ", " : "") << files[i];
   out << "\n";

@@ -5,11 +5,13 @@
 #include <vector>
 
 #include "client/plot/plot_data.h"
+#include "client/plot/plot_stream.h"
 
 // The figures hopsweep draws, as plain data, and one function each that renders it with PLplot
-// to a PNG or SVG file chosen by the file's extension. Text may use PLplot escapes (#gh = theta,
-// #d/#u = sub/superscript) or UTF-8. Each render writes to a temporary file next to `path` and
-// renames it, so a failure leaves no partial file. Throws PlotError on bad input.
+// in memory to PNG or SVG bytes (RenderBytes), or to a file chosen by its extension (Render:
+// written to a temporary file next to `path` and renamed, so a failure leaves no partial file).
+// Text may use PLplot escapes (#gh = theta, #d/#u = sub/superscript) or UTF-8. Throws PlotError
+// on bad input.
 
 namespace hopsweep::plot {
 
@@ -66,6 +68,10 @@ struct Heatmap {
 inline constexpr int kDefaultWidthPx = 1000;
 inline constexpr int kDefaultHeightPx = 680;
 
+std::string RenderBytes(const LinePlot& plot, Device device, int width_px = kDefaultWidthPx,
+                        int height_px = kDefaultHeightPx);
+std::string RenderBytes(const Heatmap& plot, Device device, int width_px = kDefaultWidthPx,
+                        int height_px = kDefaultHeightPx);
 void Render(const LinePlot& plot, const std::string& path, int width_px = kDefaultWidthPx,
             int height_px = kDefaultHeightPx);
 void Render(const Heatmap& plot, const std::string& path, int width_px = kDefaultWidthPx,

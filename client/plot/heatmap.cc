@@ -102,7 +102,7 @@ double ColourPosition(double z, double z_min, double z_max) {
   return std::clamp((z - z_min) / (z_max - z_min), 0.0, 1.0);
 }
 
-void Render(const Heatmap& plot, const std::string& path, int width_px, int height_px) {
+std::string RenderBytes(const Heatmap& plot, Device device, int width_px, int height_px) {
   const Grid& f = plot.field;
   if (f.x.empty() || f.y.empty() || f.z.size() != f.x.size() * f.y.size()) {
     throw PlotError("heatmap '" + plot.title + "': empty or inconsistent grid");
@@ -112,7 +112,7 @@ void Render(const Heatmap& plot, const std::string& path, int width_px, int heig
   auto [z_min, z_max] = *range;
   if (!(z_max > z_min)) std::tie(z_min, z_max) = Padded(z_min, z_max, 0.0);
   const std::vector<double> ex = CellEdges(f.x), ey = CellEdges(f.y);
-  RenderToFile(path, width_px, height_px, [&, z_min = z_min, z_max = z_max] {
+  return RenderToBytes(device, width_px, height_px, [&, z_min = z_min, z_max = z_max] {
     Viridis();
     plvpor(0.1, 0.80, 0.11, 0.88);
     plwind(ex.front(), ex.back(), ey.front(), ey.back());
@@ -147,6 +147,10 @@ void Render(const Heatmap& plot, const std::string& path, int width_px, int heig
     Titles(plot.title, plot.subtitle, plot.x_label, plot.y_label);
     ColourBar(z_min, z_max, plot.z_label);
   });
+}
+
+void Render(const Heatmap& plot, const std::string& path, int width_px, int height_px) {
+  WriteFigureFile(path, [&](Device device) { return RenderBytes(plot, device, width_px, height_px); });
 }
 
 }  // namespace hopsweep::plot

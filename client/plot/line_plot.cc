@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "client/plot/figures.h"
 #include "client/plot/legend_place.h"
@@ -132,24 +131,16 @@ void SetCharacterPixels(double px, int height_px) {
   plschr(px * (ymax - ymin) / height_px, 1.0);
 }
 
-LegendSize MeasureLegend(const Legend& legend, const std::string& path, int width_px, int height_px) {
-  const std::string scratch = path + ".legend";
+// Measured on a page of its own, drawn in memory and dropped.
+LegendSize MeasureLegend(const Legend& legend, Device device, int width_px, int height_px) {
   LegendSize size;
-  try {
-    PlotStream stream(scratch, *DeviceForPath(path), width_px, height_px);
-    stream.Use();
-    const Viewport v;
-    plvpor(v.x0, v.x1, v.y0, v.y1);
-    plwind(0, 1, 0, 1);
-    size.char_px = CharacterPixels(height_px);
-    std::tie(size.width, size.height) = DrawLegend(legend, PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT, kGap, kGap);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(scratch, ignored);
-    throw;
-  }
-  std::error_code ignored;
-  std::filesystem::remove(scratch, ignored);
+  PlotStream stream(device, width_px, height_px);
+  stream.Use();
+  const Viewport v;
+  plvpor(v.x0, v.x1, v.y0, v.y1);
+  plwind(0, 1, 0, 1);
+  size.char_px = CharacterPixels(height_px);
+  std::tie(size.width, size.height) = DrawLegend(legend, PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT, kGap, kGap);
   return size;
 }
 
@@ -246,12 +237,11 @@ Window WindowOf(const LinePlot& plot) {
 
 }  // namespace
 
-void Render(const LinePlot& plot, const std::string& path, int width_px, int height_px) {
+std::string RenderBytes(const LinePlot& plot, Device device, int width_px, int height_px) {
   if (plot.series.empty()) throw PlotError("line plot '" + plot.title + "': no series");
-  if (!DeviceForPath(path)) throw PlotError("plot file " + path + ": the name must end in .png or .svg");
   const Window w = WindowOf(plot);
   const Legend legend = LegendOf(plot);
-  const LegendSize size = MeasureLegend(legend, path, width_px, height_px);
+  const LegendSize size = MeasureLegend(legend, device, width_px, height_px);
   const Viewport v;
   const double area_w_px = (v.x1 - v.x0) * width_px, area_h_px = (v.y1 - v.y0) * height_px;
   // The filled circle of a marked point is about half a character across; keep a third of a
@@ -262,7 +252,7 @@ void Render(const LinePlot& plot, const std::string& path, int width_px, int hei
   // None inside: below the plot, under the x axis' label (in the page's bottom margin), on a
   // page taller by the legend and half a character.
   const int below_px = spot ? 0 : static_cast<int>(std::ceil(size.height * area_h_px + 0.5 * size.char_px));
-  RenderToFile(path, width_px, height_px + below_px, [&] {
+  return RenderToBytes(device, width_px, height_px + below_px, [&] {
     // PLplot sizes text by the page's smaller side: keep the characters as on the measured page.
     if (below_px > 0) SetCharacterPixels(size.char_px, height_px + below_px);
     const Viewport page = ViewportFor(height_px + below_px, below_px);
@@ -272,6 +262,10 @@ void Render(const LinePlot& plot, const std::string& path, int width_px, int hei
     if (spot) DrawLegend(legend, PL_POSITION_INSIDE | PositionOf(*spot), *spot == LegendSpot::kTop || *spot == LegendSpot::kBottom ? 0 : kGap, kGap);
     else DrawLegend(legend, PL_POSITION_OUTSIDE | PL_POSITION_BOTTOM, 0, kLabelClearance * size.char_px / area_h_px);
   });
+}
+
+void Render(const LinePlot& plot, const std::string& path, int width_px, int height_px) {
+  WriteFigureFile(path, [&](Device device) { return RenderBytes(plot, device, width_px, height_px); });
 }
 
 }  // namespace hopsweep::plot

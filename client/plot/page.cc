@@ -1,24 +1,35 @@
 #include "client/plot/page.h"
 
 #include <filesystem>
-
-#include "client/plot/plot_stream.h"
+#include <fstream>
 
 namespace hopsweep::plot {
 
-void RenderToFile(const std::string& path, int width_px, int height_px,
-                  const std::function<void()>& draw) {
+std::string RenderToBytes(Device device, int width_px, int height_px, const std::function<void()>& draw) {
+  PlotStream stream(device, width_px, height_px);
+  stream.Use();
+  draw();
+  return stream.Finish();
+}
+
+void WriteFigureFile(const std::string& path, const std::function<std::string(Device)>& render) {
   const std::optional<Device> device = DeviceForPath(path);
   if (!device) throw PlotError("plot file " + path + ": the name must end in .png or .svg");
   const std::string partial = path + ".partial";
-  try {
-    PlotStream stream(partial, *device, width_px, height_px);
-    stream.Use();
-    draw();
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    throw;
+  {
+    std::ofstream out(partial, std::ios::binary);
+    if (!out) throw PlotError("cannot write plot file " + path);
+    try {
+      const std::string bytes = render(*device);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      out.close();
+      if (!out) throw PlotError("cannot write plot file " + path);
+    } catch (...) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw;
+    }
   }
   std::filesystem::rename(partial, path);
 }

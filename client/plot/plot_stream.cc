@@ -6,6 +6,7 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 
 namespace hopsweep::plot {
 namespace {
@@ -31,18 +32,14 @@ std::optional<Device> DeviceForPath(const std::string& path) {
   return std::nullopt;
 }
 
-PlotStream::PlotStream(const std::string& path, Device device, int width_px, int height_px) {
-  // PLplot aborts the process on a file it cannot open; check first, as a typed error.
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fclose(f);
-  } else {
-    throw PlotError("cannot write plot file " + path);
-  }
+PlotStream::PlotStream(Device device, int width_px, int height_px) {
+  std::FILE* memory = open_memstream(&bytes_, &size_);
+  if (!memory) throw PlotError("cannot open a memory stream for a plot");
   PLINT id = 0;
   plmkstrm(&id);  // creates the stream and makes it current
   id_ = id;
   plsdev(device == Device::kPng ? "pngcairo" : "svgcairo");
-  plsfnam(path.c_str());
+  plsfile(memory);  // closed by plend1 (plCloseFile), which fills bytes_ and size_
   plspage(0, 0, width_px, height_px, 0, 0);
   std::array<PLINT, kPalette.size()> r{}, g{}, b{};
   for (std::size_t i = 0; i < kPalette.size(); ++i) {
@@ -56,8 +53,20 @@ PlotStream::PlotStream(const std::string& path, Device device, int width_px, int
 }
 
 PlotStream::~PlotStream() {
+  End();
+  std::free(bytes_);
+}
+
+void PlotStream::End() {
+  if (ended_) return;
+  ended_ = true;
   Use();
   plend1();
+}
+
+std::string PlotStream::Finish() {
+  End();
+  return bytes_ ? std::string(bytes_, size_) : std::string();
 }
 
 void PlotStream::Use() const { plsstrm(id_); }

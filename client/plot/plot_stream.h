@@ -1,13 +1,15 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 #include "client/plot/plot_error.h"
 
-// One PLplot output stream, owned: created with plmkstrm, ended with plend1 (which writes and
-// closes its file), so several plots can be made, one after another or interleaved, in one
-// process. Every drawing call on the stream goes through Use(), which makes it current.
+// One PLplot output stream, owned: created with plmkstrm, ended with plend1, so several plots can
+// be made, one after another or interleaved, in one process. It draws into memory (a FILE* from
+// open_memstream, which PLplot closes in plend1): no file is written, Finish() hands the bytes
+// over. Every drawing call on the stream goes through Use(), which makes it current.
 
 namespace hopsweep::plot {
 
@@ -18,18 +20,25 @@ std::optional<Device> DeviceForPath(const std::string& path);
 
 class PlotStream {
  public:
-  // Opens `path` for writing (throws PlotError if it cannot be created) and starts a page of
-  // width x height pixels (PNG) or points (SVG) with a white background.
-  PlotStream(const std::string& path, Device device, int width_px, int height_px);
-  ~PlotStream();
+  // Starts a page of width x height pixels (PNG) or points (SVG) with a white background.
+  PlotStream(Device device, int width_px, int height_px);
+  ~PlotStream();  // ends the stream if Finish() did not; what it drew is dropped
   PlotStream(const PlotStream&) = delete;
   PlotStream& operator=(const PlotStream&) = delete;
 
   // Makes this the current PLplot stream; call before any pl* drawing function.
   void Use() const;
 
+  // Ends the stream (PLplot writes the whole PNG or SVG as it closes it) and returns its bytes.
+  std::string Finish();
+
  private:
+  void End();
+
   int id_ = -1;
+  bool ended_ = false;
+  char* bytes_ = nullptr;  // open_memstream's buffer: valid once PLplot has closed the stream
+  std::size_t size_ = 0;
 };
 
 }  // namespace hopsweep::plot

@@ -5,10 +5,10 @@
 namespace hopsweep::plot {
 namespace {
 
-template <typename Figure>
-void RenderPrefixed(const FigureRequest& request, const Figure& figure, const std::string& path) {
+template <typename Draw>
+auto Prefixed(const FigureRequest& request, const Draw& draw) {
   try {
-    Render(figure, path);
+    return draw();
   } catch (const PlotError& e) {
     throw PlotError(PlotPrefix(request) + ": " + e.what());
   }
@@ -17,11 +17,19 @@ void RenderPrefixed(const FigureRequest& request, const Figure& figure, const st
 }  // namespace
 
 void RenderFigure(const FigureRequest& request, const LinePlot& plot, const std::string& path) {
-  RenderPrefixed(request, plot, path);
+  Prefixed(request, [&] { Render(plot, path); });
 }
 
 void RenderFigure(const FigureRequest& request, const Heatmap& map, const std::string& path) {
-  RenderPrefixed(request, map, path);
+  Prefixed(request, [&] { Render(map, path); });
+}
+
+std::string RenderFigureBytes(const FigureRequest& request, const LinePlot& plot, Device device) {
+  return Prefixed(request, [&] { return RenderBytes(plot, device); });
+}
+
+std::string RenderFigureBytes(const FigureRequest& request, const Heatmap& map, Device device) {
+  return Prefixed(request, [&] { return RenderBytes(map, device); });
 }
 
 }  // namespace hopsweep::plot

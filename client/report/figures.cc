@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
-#include <iterator>
 #include <set>
 
 #include "client/plot/cell_heatmaps.h"
@@ -18,11 +16,6 @@ namespace hopsweep::client::report {
 namespace {
 
 using plot::FigureKind;
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::string Text(const nlohmann::ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -139,13 +132,13 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
 
 std::string FigureEmbedder::Embed(const plot::FigureRequest& request, const std::function<Built()>& build,
                                   const std::string& caption) {
-  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(count_++) + ".png");
+  std::string png;
   try {
-    std::visit([&](const auto& figure) { plot::RenderFigure(request, figure, png.string()); }, build());
+    png = std::visit([&](const auto& figure) { return plot::RenderFigureBytes(request, figure, plot::Device::kPng); }, build());
   } catch (const UserError& e) {
     return Note(caption + ": not drawn: " + e.what());
   }
-  return Figure(ReadFile(png), caption);
+  return Figure(png, caption);
 }
 
 std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <variant>
@@ -10,24 +9,18 @@
 #include "client/plot/figures.h"
 #include "client/report/report_data.h"
 
-// The report's figures: built by client/plot from the data loaded once, rendered to PNG in a
-// scratch directory and embedded in the page. A figure the data cannot make becomes a note
+// The report's figures: built by client/plot from the data loaded once, rendered to PNG in
+// memory and embedded in the page. A figure the data cannot make becomes a note
 // saying why.
 
 namespace hopsweep::client::report {
 
 class FigureEmbedder {
  public:
-  explicit FigureEmbedder(std::filesystem::path scratch) : scratch_(std::move(scratch)) {}
-
   using Built = std::variant<plot::LinePlot, plot::Heatmap>;
   // The figure `build` makes for `request` as an embedded PNG, or a note "CAPTION: not drawn:
   // WHY" when building or rendering it throws a UserError.
   std::string Embed(const plot::FigureRequest& request, const std::function<Built()>& build, const std::string& caption);
-
- private:
-  std::filesystem::path scratch_;
-  int count_ = 0;
 };
 
 // e_hat curves (and the motor plot when a cell has V_max), the optimum and the error heatmaps,

@@ -42,24 +42,6 @@ std::string ReadToken(const std::string& path) {
   return token;
 }
 
-// A private folder for the renderer's files, removed with everything in it at the end.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "hopsweep-serve.XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw UserError("cannot create a scratch folder in " + fs::temp_directory_path().string());
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 // Set by the SIGINT/SIGTERM handler (an atomic store is async-signal-safe), read by the thread
 // that stops the server. A sigwait thread would not do: libraries start threads before
 // Serve could block the signals in them.
@@ -89,12 +71,11 @@ void CatchStopSignals() {
 }
 
 // A sweep's tables and plots, from its stored points (the fit surface only once it has ended).
-ViewsCache::Builder ViewsBuilder(const std::string& db, const std::string& scratch_dir) {
-  return [db, scratch_dir](store::ResultsStore& store, const std::string& id, bool ended) {
+ViewsCache::Builder ViewsBuilder(const std::string& db) {
+  return [db](store::ResultsStore& store, const std::string& id, bool ended) {
     ViewInputs in;
     in.db_path = db;
     in.sweep_id = id;
-    in.scratch_dir = scratch_dir;
     in.fit_surface = ended;
     return BuildSweepViews(store, in);
   };
@@ -130,13 +111,12 @@ int Serve(const ServeOptions& c, std::ostream& out) {
   const ListenAddress address = CheckedListen(c);
   CatchStopSignals();
 
-  ScratchDir scratch;
   StorePool pool(c.db, static_cast<std::size_t>(c.limits.threads) + 2);
   LiveBoard board;
   std::unique_ptr<LiveLink> live;
   if (WantsLive(c)) live = std::make_unique<LiveLink>(LiveConfig{c.dds_profile, c.domain, c.timeout_s, c.identity}, board);
   DatabaseProgress db_progress(pool, board);
-  ViewsCache views(pool, board, ViewsBuilder(c.db, scratch.path()), c.limits);
+  ViewsCache views(pool, board, ViewsBuilder(c.db), c.limits);
   ServeContext context{pool, views, board, live.get(), c.limits, {c.allow_control, ""}, address.host};
   if (c.allow_control) context.control.token = c.token_file.empty() ? NewToken() : ReadToken(c.token_file);
 
@@ -151,8 +131,6 @@ int Serve(const ServeOptions& c, std::ostream& out) {
   if (views.busy()) {
     out << "hopsweep serve: stopped (a views computation was abandoned)\n";
     out.flush();
-    std::error_code ec;
-    fs::remove_all(scratch.path(), ec);
     std::_Exit(0);
   }
   out << "hopsweep serve: stopped\n";

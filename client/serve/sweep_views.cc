@@ -2,9 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -26,7 +23,6 @@
 namespace hopsweep::serve {
 namespace {
 
-namespace fs = std::filesystem;
 using analysis::CellOptimum;
 
 // A cell column's value as JSON: the number the tables print, the text of a text column, or
@@ -106,23 +102,13 @@ FitView FitOf(const std::string& name, const analysis::Fit& fit) {
   return f;
 }
 
-std::string ReadAndRemove(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  std::error_code ec;
-  fs::remove(path, ec);
-  return text;
-}
-
 // One figure as SVG text, or a note saying why it is not drawn.
 template <typename Figure, typename Build>
-PlotView Draw(const ViewInputs& in, std::string name, std::string kind, std::string caption, Build build) {
+PlotView Draw(std::string name, std::string kind, std::string caption, Build build) {
   PlotView view{std::move(name), std::move(kind), std::move(caption), "", ""};
-  const std::string path = (fs::path(in.scratch_dir) / (in.sweep_id + "-" + view.name + ".svg")).string();
   try {
     const Figure figure = build();
-    plot::Render(figure, path);
-    view.svg = ReadAndRemove(path);
+    view.svg = plot::RenderBytes(figure, plot::Device::kSvg);
   } catch (const std::exception& e) {
     view.note = e.what();
   }
@@ -165,10 +151,10 @@ void AddSurface(SweepViews& v, const ViewInputs& in, const std::vector<CellOptim
     }
     plot::FigureRequest r = RequestFor(in, plot::FigureKind::kSurface);
     r.fit_path = "the dashboard's surface fit";
-    v.plots.push_back(Draw<plot::Heatmap>(in, "surface-1", "surface", "fitted correction surface",
+    v.plots.push_back(Draw<plot::Heatmap>("surface-1", "surface", "fitted correction surface",
                                           [&] { return plot::SurfaceHeatmap(r, file); }));
     r.kind = plot::FigureKind::kResiduals;
-    v.plots.push_back(Draw<plot::Heatmap>(in, "residuals-1", "residuals", "residuals of the surface fit",
+    v.plots.push_back(Draw<plot::Heatmap>("residuals-1", "residuals", "residuals of the surface fit",
                                           [&] { return plot::ResidualHeatmap(r, file); }));
   } catch (const std::exception& e) {
     view.note = e.what();
@@ -226,9 +212,9 @@ void AddPlots(SweepViews& v, store::ResultsStore& store, const ViewInputs& in, c
     for (const auto& [column, value] : p.fixed) r.panel_columns.push_back(column);
     const std::string kind(plot::Name(p.kind));
     if (p.kind == plot::FigureKind::kCurves || p.kind == plot::FigureKind::kMotor) {
-      v.plots.push_back(Draw<plot::LinePlot>(in, p.name, kind, p.caption, [&] { return plot::CurvePlot(r, data); }));
+      v.plots.push_back(Draw<plot::LinePlot>(p.name, kind, p.caption, [&] { return plot::CurvePlot(r, data); }));
     } else {
-      v.plots.push_back(Draw<plot::Heatmap>(in, p.name, kind, p.caption, [&] { return plot::CellHeatmap(r, data); }));
+      v.plots.push_back(Draw<plot::Heatmap>(p.name, kind, p.caption, [&] { return plot::CellHeatmap(r, data); }));
     }
   }
 }

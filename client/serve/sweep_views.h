@@ -61,7 +61,6 @@ struct SweepViews {
 struct ViewInputs {
   std::string db_path;
   std::string sweep_id;
-  std::string scratch_dir;  // the renderer writes SVG files here first (removed after reading)
   PanelLimits panels;
   // The correction surface (~9 s and ~0.3 GB at 10^4 cells) is fitted only once a sweep has
   // ended, not at every recompute of a running one.

@@ -265,6 +265,25 @@ TEST(PlotTest, UnknownExtensionOrEmptyDataIsAnErrorAndWritesNothing) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+// Drawn in memory: the bytes are a whole PNG or SVG, the same a file render writes, and the
+// working folder (where a temporary file would go) gains nothing.
+TEST(PlotTest, RenderBytesDrawsInMemoryWhatAFileRenderWrites) {
+  ScratchDir dir;
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  const std::string png = RenderBytes(Parabolas(), Device::kPng);
+  const std::string svg = RenderBytes(KnownField(), Device::kSvg);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  std::filesystem::current_path(before);
+  ASSERT_GT(png.size(), kNonTrivialBytes);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);  // the SVG is complete: PLplot closed it
+  Render(KnownField(), dir.path() + "/field.svg");
+  // cairo numbers its surfaces and images per process: the second drawing's ids are higher.
+  const std::regex ids("(surface|image)[0-9]+");
+  EXPECT_EQ(std::regex_replace(ReadFile(dir.path() + "/field.svg"), ids, "$1"), std::regex_replace(svg, ids, "$1"));
+}
+
 TEST(PlotTest, DeviceFollowsTheExtension) {
   EXPECT_EQ(DeviceForPath("a/b.PNG"), Device::kPng);
   EXPECT_EQ(DeviceForPath("x.svg"), Device::kSvg);

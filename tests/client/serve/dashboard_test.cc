@@ -61,12 +61,11 @@ class DashboardTest : public ::testing::Test {
     }
     pool_ = std::make_unique<StorePool>(db_, 4);
     progress_ = std::make_unique<DatabaseProgress>(*pool_, board_, 0.05);
-    const std::string db = db_, scratch = dir_.path();
-    views_ = std::make_unique<ViewsCache>(*pool_, board_, [db, scratch](store::ResultsStore& s, const std::string& id, bool ended) {
+    const std::string db = db_;
+    views_ = std::make_unique<ViewsCache>(*pool_, board_, [db](store::ResultsStore& s, const std::string& id, bool ended) {
       ViewInputs in;
       in.db_path = db;
       in.sweep_id = id;
-      in.scratch_dir = scratch;
       in.fit_surface = ended;
       return BuildSweepViews(s, in);
     }, limits_);
