@@ -11,6 +11,7 @@
 #include <thread>
 #include <chrono>
 
+#include "client/serve/background_loop.h"
 #include "client/serve/db_progress.h"
 #include "client/serve/http_server.h"
 #include "client/serve/live_progress.h"
@@ -94,15 +95,21 @@ void PrintListening(const ServeOptions& c, const ListenAddress& address, int por
 
 // Serves until a stop signal (or the server's own end); open event streams end at once.
 void ServeUntilStopped(HttpServer& server, LiveBoard& board) {
-  std::atomic<bool> served{false};
-  std::thread stopper([&] {
-    while (stop_signal.load() == 0 && !served.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  bool stopped = false;  // the watcher's alone until watcher.Stop() has returned
+  auto stop = [&] {
+    if (stopped) return;
+    stopped = true;
     board.Shutdown();
     server.Stop();
+  };
+  // A signal is looked for every 50 ms: the handler may only set the flag.
+  BackgroundLoop watcher(std::chrono::milliseconds(50), [&] {
+    if (stop_signal.load() != 0) stop();
+    return false;
   });
   server.Run();
-  served = true;
-  stopper.join();
+  watcher.Stop();
+  stop();
 }
 
 }  // namespace
