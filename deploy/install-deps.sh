@@ -21,6 +21,8 @@ packages=(
   libnetcdf-dev python3-xarray python3-netcdf4 python3-pandas python3-matplotlib
   # hopsweep serve: the dashboard's HTTP server (header-only, SSE via chunked responses)
   libcpp-httplib-dev
+  # the report's and the dashboard's HTML templates (header-only Mustache, escaping by default)
+  libkainjow-mustache-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # network namespaces for integration tests; bc for the benchmark scripts

@@ -12,8 +12,8 @@ namespace hopsweep::client::report {
 std::string Escape(const std::string& text);
 std::string Base64(const std::string& bytes);
 
-// A table: the first row is the header (text), the others cells. Numbers are shown to 5
-// significant digits (the CSVs keep every digit); text that reads as a number likewise.
+// A table through client::HtmlTable, the dashboard's: numbers (and text that reads as one) to
+// its one format, 6 significant digits (the CSVs keep every digit).
 using Row = std::vector<nlohmann::ordered_json>;
 std::string HtmlTable(const std::vector<std::string>& header, const std::vector<Row>& rows);
 
@@ -22,8 +22,8 @@ std::string Note(const std::string& text);
 // A PNG as an <img> with a data URI, captioned.
 std::string Figure(const std::string& png_bytes, const std::string& caption);
 
-// The whole page: its head (title and the report's one stylesheet), the sections, and the list
-// of the files written beside it.
+// The whole page (assets/report_page.mustache): its head (title and the stylesheet the
+// dashboard shares, inline), the sections, and the list of the files written beside it.
 std::string Page(const std::string& sweep_id, const std::string& sections, const std::vector<std::string>& files);
 
 }  // namespace hopsweep::client::report

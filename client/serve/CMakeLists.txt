@@ -1,18 +1,13 @@
 # hopsweep_serve: `hopsweep serve`, the live web dashboard (docs/dashboard.md) on cpp-httplib
-# (Debian libcpp-httplib-dev). Its JS and CSS live in assets/ and are compiled in at build time
-# (embed_assets.cmake writes serve_assets.cc into the build tree; never committed).
+# (Debian libcpp-httplib-dev). Its JS lives in assets/ and is compiled in at build time
+# (client/output/embed_files.cmake writes serve_assets.cc into the build tree; never committed);
+# its stylesheet and page templates are client/output's, shared with the report.
 # (cpp-httplib and toml++ are found by the top-level CMakeLists.txt.)
 
 set(HOPSWEEP_SERVE_ASSETS
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js)
 set(HOPSWEEP_SERVE_ASSETS_CC ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cc)
-add_custom_command(OUTPUT ${HOPSWEEP_SERVE_ASSETS_CC}
-  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${HOPSWEEP_SERVE_ASSETS}" -DOUT=${HOPSWEEP_SERVE_ASSETS_CC}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
-  DEPENDS ${HOPSWEEP_SERVE_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
-  COMMENT "Embedding the dashboard's assets"
-  VERBATIM)
+hopsweep_embed_files(${HOPSWEEP_SERVE_ASSETS_CC} client/serve/static_assets.h hopsweep::serve ${HOPSWEEP_SERVE_ASSETS})
 
 add_library(hopsweep_serve
   api_handlers.cc

@@ -3,49 +3,26 @@
 #include <cstdio>
 #include <ctime>
 
+#include "client/output/html_table.h"
+#include "client/output/html_template.h"
 #include "client/serve/html_escape.h"
 
 namespace hopsweep::serve {
 
 std::string RenderPage(const PageFrame& f, const std::string& main_html) {
-  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
-         "<title>" + EscapeHtml(f.title) + " - hopsweep</title>"
-         "<link rel=\"stylesheet\" href=\"/assets/dashboard.css\">"
-         "<script src=\"/assets/dashboard.js\" defer></script></head>\n"
-         "<body data-page=\"" + EscapeHtml(f.page) + "\" data-sweep=\"" + EscapeHtml(f.sweep_id) +
-         "\" data-control=\"" + (f.control ? "1" : "0") + "\">\n"
-         "<header><a href=\"/\">hopsweep</a> dashboard <span class=\"mode\">" +
-         (f.control ? "control enabled" : "read-only") + "</span></header>\n<main>\n" + main_html +
-         "</main>\n</body></html>\n";
-}
-
-std::string CellText(const nlohmann::json& cell) {
-  if (cell.is_null()) return "";
-  if (cell.is_boolean()) return cell.get<bool>() ? "yes" : "no";
-  if (cell.is_number_integer() || cell.is_number_unsigned()) return cell.dump();
-  if (cell.is_number()) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", cell.get<double>());
-    return buffer;
-  }
-  if (cell.is_string()) return cell.get<std::string>();
-  return cell.dump();
+  client::TemplateData data;
+  data.set("title", f.title);
+  data.set("page", f.page);
+  data.set("sweep_id", f.sweep_id);
+  data.set("control", f.control ? "1" : "0");
+  data.set("mode", f.control ? "control enabled" : "read-only");
+  data.set("main", main_html);
+  return client::RenderTemplate("dashboard_page", data);
 }
 
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset,
                         std::size_t limit, const std::string& css_class) {
-  std::string html = "<div class=\"scroll\"><table" + (css_class.empty() ? "" : " class=\"" + css_class + "\"") +
-                     "><thead><tr>";
-  for (const std::string& c : columns) html += "<th data-col=\"" + EscapeHtml(c) + "\">" + EscapeHtml(c) + "</th>";
-  html += "</tr></thead><tbody>\n";
-  const std::size_t end = limit == 0 ? rows.size() : std::min(rows.size(), offset + limit);
-  for (std::size_t r = offset; r < end; ++r) {
-    html += "<tr>";
-    for (const auto& cell : rows[r]) html += "<td>" + EscapeHtml(CellText(cell)) + "</td>";
-    html += "</tr>\n";
-  }
-  return html + "</tbody></table></div>\n";
+  return client::HtmlTable(columns, rows, {offset, limit, css_class});
 }
 
 std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>& plots, double version) {

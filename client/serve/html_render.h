@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "client/output/html_table.h"
 #include "client/serve/sweep_views.h"
 
 // Pieces of the dashboard's HTML: the page frame, tables and figures. Every piece of text
@@ -20,11 +21,10 @@ struct PageFrame {
 
 std::string RenderPage(const PageFrame& frame, const std::string& main_html);
 
-// One JSON cell as table text: numbers to 6 significant digits, booleans yes/no, null empty.
-std::string CellText(const nlohmann::json& cell);
+using client::CellText;  // the one cell text of every table (client/output/html_table.h)
 
-// A <table> of rows [offset, offset + limit) of `table` (all when limit is 0), with th
-// data-col attributes the JS sorts by.
+// client::HtmlTable (the report's too) of rows [offset, offset + limit) of `table` (all when
+// limit is 0), with th data-col attributes the JS sorts by.
 // css_class: "kv" for two-column field/value tables (values left-aligned, long ones wrapped).
 std::string RenderTable(const std::vector<std::string>& columns, const nlohmann::json& rows, std::size_t offset = 0,
                         std::size_t limit = 0, const std::string& css_class = "");

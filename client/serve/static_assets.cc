@@ -22,6 +22,8 @@ std::optional<StaticAsset> FindAsset(std::string_view name) {
       return StaticAsset{f.name, ContentType(name), {reinterpret_cast<const char*>(f.data), f.size}};
     }
   }
+  // The stylesheet is the report's too: client/output's; its templates are not served.
+  if (name == kSharedStylesheet) return StaticAsset{kSharedStylesheet, ContentType(name), *client::OutputAsset(name)};
   return std::nullopt;
 }
 

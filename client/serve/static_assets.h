@@ -3,8 +3,11 @@
 #include <optional>
 #include <string_view>
 
-// The dashboard's JS and CSS, compiled into the program (client/serve/assets/, embedded by
-// embed_assets.cmake at build time): the pages work offline and no file is ever read from disk
+#include "client/output/embedded_files.h"
+
+// The dashboard's JS (client/serve/assets/) and the stylesheet it shares with the report
+// (client/output/assets/hopsweep.css), compiled into the program at build time
+// (client/output/embed_files.cmake): the pages work offline and no file is ever read from disk
 // for a URL.
 
 namespace hopsweep::serve {
@@ -18,12 +21,10 @@ struct StaticAsset {
 // Exactly one of the embedded names, or nothing.
 std::optional<StaticAsset> FindAsset(std::string_view name);
 
-// What the generated file defines.
-struct EmbeddedFile {
-  const char* name;
-  const unsigned char* data;
-  std::size_t size;
-};
+inline constexpr std::string_view kSharedStylesheet = "hopsweep.css";
+
+// What the generated file defines (client/serve's own files).
+using client::EmbeddedFile;
 extern const EmbeddedFile kEmbeddedFiles[];
 extern const std::size_t kEmbeddedFileCount;
 

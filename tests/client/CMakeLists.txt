@@ -1,6 +1,7 @@
 hopsweep_add_test(client/certs/authority LIBS hopsweep_certs)
 hopsweep_add_test(client/certs/revocation LIBS hopsweep_certs)
 hopsweep_add_test(client/cli/cli LIBS hopsweep_client)
+hopsweep_add_test(client/output/html_table LIBS hopsweep_output)
 hopsweep_add_test(client/analysis/least_squares LIBS hopsweep_analysis)
 hopsweep_add_test(client/analysis/fits LIBS hopsweep_analysis)
 hopsweep_add_test(client/analysis/surface_fit LIBS hopsweep_analysis)

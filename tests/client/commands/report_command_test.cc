@@ -359,9 +359,10 @@ TEST_F(PlotReportTest, ReportHasEveryTableAndEmbeddedPlotsAndItsCsvs) {
     EXPECT_NEAR(std::stod(row.at("s_eq41")), 0.0, kPlantedS);
     EXPECT_NEAR(std::stod(row.at("s_prefactor_free")), 100.0 * (1.0 - 1.0 / 1.2), kPlantedS);
   }
-  // The page shows those numbers to 5 digits: the summary's mean of s is 16.667 % over all cells.
-  EXPECT_NE(html.find("<tr><td>all</td><td>12</td><td>16.667</td>"), std::string::npos);
-  EXPECT_GE(Count(html, "<td>16.667</td>"), 12u);
+  // The page shows those numbers to 6 digits, as the dashboard does (client::kTableNumberFormat):
+  // the summary's mean of s is 16.6667 % over all cells.
+  EXPECT_NE(html.find("<tr><td>all</td><td>12</td><td>16.6667</td>"), std::string::npos);
+  EXPECT_GE(Count(html, "<td>16.6667</td>"), 12u);
   EXPECT_FALSE(fs::exists(out + "/.report-plots"));
 }
 

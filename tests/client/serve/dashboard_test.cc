@@ -290,7 +290,7 @@ TEST_F(DashboardTest, AssetsAreEmbedded) {
   EXPECT_EQ(js.status, 200);
   EXPECT_EQ(js.content_type, "text/javascript; charset=utf-8");
   EXPECT_NE(js.body.find("EventSource"), std::string::npos);
-  EXPECT_EQ(Get("/assets/dashboard.css").content_type, "text/css; charset=utf-8");
+  EXPECT_EQ(Get("/assets/hopsweep.css").content_type, "text/css; charset=utf-8");
 }
 
 TEST_F(DashboardTest, ForeignHostNamesAreRefusedOnALoopbackServer) {
