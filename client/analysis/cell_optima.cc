@@ -251,6 +251,7 @@ std::vector<CellOptimum> CellOptima(store::ResultsStore& store, const std::strin
   std::vector<std::pair<std::string, CellOptimum>> listed;
   ReadLines(store, sweep_id, stable_search, [&](Line& line) {
     std::optional<CellOptimum> o = adaptive_tol_deg ? SearchOptimum(line, searches, *adaptive_tol_deg) : GridOptimum(line);
+    if (o) o->stored_points = static_cast<int>(line.stability.size());
     if (o && (!o->adaptive || stable_search)) SetGridStability(std::move(line.stability), *o);
     if (o) listed.emplace_back(ListingKey(*o), *o);
   });

@@ -29,6 +29,9 @@ struct CellOptimum : CellParams {  // params and apex_height_m: the cell
   bool constraint_active = false;  // the motor binds: the optimum is theta0,crit, not e_hat's minimum
   bool adaptive = false;        // found by a search (theta0 = "optimize"), not on a grid
   int points = 0;               // grid points with a usable gait, or samples the search took
+  // The cell's stored grid points of every status: fewer than its theta0 axis while a running
+  // sweep's line is partly stored (its optimum is then provisional).
+  int stored_points = 0;
   // Self-stability along the cell's grid (docs/model.md §10), from the stored apex eigenvalues;
   // none when no stored sample of the cell has one (stability off), when no grid point is
   // self-stable, and for adaptive cells (their searches store no stable set).

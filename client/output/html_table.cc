@@ -46,7 +46,10 @@ std::string HtmlTable(const std::vector<TableColumn>& columns, const nlohmann::j
   const std::size_t end = options.limit == 0 ? rows.size() : std::min(rows.size(), options.offset + options.limit);
   for (std::size_t r = options.offset; r < end; ++r) {
     TemplateList cells;
-    for (const auto& cell : rows[r]) cells.push_back(TemplateData("text", CellText(cell)));
+    for (const auto& cell : rows[r]) {
+      const std::string text = CellText(cell);
+      cells.push_back(TemplateData("text", text.empty() ? kNoValue : text));
+    }
     TemplateData row;
     row.set("cells", cells);
     body.push_back(row);

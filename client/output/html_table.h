@@ -15,6 +15,9 @@ namespace hopsweep::client {
 // Every number in every HTML table: 6 significant digits (the CSVs and JSON keep all of them).
 inline constexpr const char* kTableNumberFormat = "%.6g";
 
+// What a table shows for a cell without a value (null, or empty text): never a blank cell.
+inline constexpr const char* kNoValue = "–";
+
 // A cell's text: numbers (and text that reads wholly as one) through kTableNumberFormat,
 // integers as they are, booleans yes/no, null empty, a list as its items joined by ", ".
 std::string CellText(const nlohmann::json& cell);
@@ -31,7 +34,8 @@ struct TableOptions {
   std::string css_class;   // e.g. "kv": two-column field/value tables (values left-aligned)
 };
 
-// Rows are arrays of cells, one per column. The table scrolls sideways inside its box.
+// Rows are arrays of cells, one per column; an empty cell shows kNoValue. The table scrolls
+// sideways inside its box.
 std::string HtmlTable(const std::vector<TableColumn>& columns, const nlohmann::json& rows, const TableOptions& options = {});
 // Columns without units, by name.
 std::string HtmlTable(const std::vector<std::string>& columns, const nlohmann::json& rows, const TableOptions& options = {});

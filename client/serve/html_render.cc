@@ -54,7 +54,8 @@ std::string RenderFits(const std::vector<FitView>& fits) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [key, value] : f.summary.items()) {
       if (key == "coefficients") continue;
-      const nlohmann::json cell = value.is_primitive() ? nlohmann::json::parse(value.dump()) : nlohmann::json(value.dump());
+      // A list (dropped_terms) is shown as its items, by CellText; "none" when it is empty.
+      const nlohmann::json cell = value.is_array() && value.empty() ? nlohmann::json("none") : nlohmann::json::parse(value.dump());
       rows.push_back({key, cell});
     }
     html += RenderTable({"field", "value"}, rows, 0, 0, "kv");

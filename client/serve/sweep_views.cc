@@ -1,5 +1,6 @@
 #include "client/serve/sweep_views.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <set>
@@ -19,6 +20,7 @@
 #include "client/plot/fit_heatmaps.h"
 #include "client/plot/render.h"
 #include "client/plot/sweep_data.h"
+#include "core/spec/sweep_spec.h"
 
 namespace hopsweep::serve {
 namespace {
@@ -33,7 +35,29 @@ nlohmann::json CellJson(const CellOptimum& o, const std::string& column) {
   return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
 }
 
-TableView OptimaTable(const std::vector<CellOptimum>& optima) {
+// "4 of 11 points" for a cell whose theta0 line is not all stored yet (a running sweep's), whose
+// optimum and errors would be provisional; none for a complete one. `expected`: the spec's
+// theta0 values per cell (0 when unknown: every cell is taken as complete).
+std::optional<std::string> Incomplete(const CellOptimum& o, std::uint64_t expected) {
+  if (static_cast<std::uint64_t>(o.stored_points) >= expected) return std::nullopt;
+  return std::to_string(o.stored_points) + " of " + std::to_string(expected) + " points";
+}
+
+std::uint64_t Theta0Points(const store::SweepRow& sweep) {
+  try {
+    return spec::Theta0Count(spec::ParseSpec(sweep.spec_text, "the stored spec", {}));
+  } catch (const std::exception&) {
+    return 0;  // a spec this build no longer reads: its cells cannot be checked
+  }
+}
+
+// A row's cells from `first` on say that the cell is incomplete instead of a provisional value.
+void MarkIncomplete(nlohmann::json& row, std::size_t first, std::size_t columns, const std::string& text) {
+  row.erase(row.begin() + static_cast<std::ptrdiff_t>(std::min(first, row.size())), row.end());
+  while (row.size() < columns) row.push_back(text);
+}
+
+TableView OptimaTable(const std::vector<CellOptimum>& optima, std::uint64_t expected) {
   TableView t;
   const std::vector<std::string> cell_columns = {"model", "m", "k", "L", "h", "b", "km", "ge", "r", "vmax"};
   t.columns = cell_columns;
@@ -51,36 +75,55 @@ TableView OptimaTable(const std::vector<CellOptimum>& optima) {
     row.push_back(o.on_edge);
     row.push_back(analysis::ActiveConstraint(o));
     row.push_back(o.points);
+    if (const auto text = Incomplete(o, expected)) MarkIncomplete(row, cell_columns.size(), t.columns.size(), *text);
     t.rows.push_back(std::move(row));
   }
   return t;
 }
 
-// Rows of ordered JSON objects (ErrorRow, SummaryRow) as a table in `columns` order.
-nlohmann::json RowCells(const nlohmann::ordered_json& row, const std::vector<std::string>& columns) {
-  nlohmann::json cells = nlohmann::json::array();
-  for (const std::string& col : columns) cells.push_back(row.contains(col) ? nlohmann::json::parse(row[col].dump()) : nullptr);
-  return cells;
-}
+// A row of ErrorRow or SummaryRow (cells in their columns' order) as a table's row.
+nlohmann::json RowCells(const nlohmann::ordered_json& row) { return nlohmann::json::parse(row.dump()); }
 
 // Table 1 of the paper for every cell, and its summary over all cells and (several apex
-// heights) per height: analysis::ComputeErrors, as `hopsweep errors` prints it.
-void AddErrors(SweepViews& v, const std::vector<CellOptimum>& optima) {
+// heights) per height: analysis::ComputeErrors, as `hopsweep errors` prints it. Only complete
+// cells are in the errors and their summaries; an incomplete one's row says how far it is.
+void AddErrors(SweepViews& v, const std::vector<CellOptimum>& optima, std::uint64_t expected) {
   try {
-    const analysis::ErrorTable table = analysis::ComputeErrors(optima, "");
-    v.errors.columns = analysis::ErrorColumns(table);
-    for (std::size_t i = 0; i < table.cells.size(); ++i) {
-      v.errors.rows.push_back(RowCells(analysis::ErrorRow(table, optima, i), v.errors.columns));
+    std::vector<CellOptimum> complete;
+    for (const CellOptimum& o : optima) {
+      if (!Incomplete(o, expected)) complete.push_back(o);
     }
-    std::set<std::string> heights;
-    for (const CellOptimum& o : optima) heights.insert(analysis::CellText(o, "h"));
-    for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
-      const analysis::ErrorTable grouped = by.empty() ? table : analysis::ComputeErrors(optima, by);
-      TitledTable summary{"summary of s (%)" + (by.empty() ? "" : " by " + by), {}};
-      summary.table.columns = analysis::SummaryColumns(grouped);
-      for (const analysis::ErrorGroup& g : grouped.groups) {
-        summary.table.rows.push_back(RowCells(analysis::SummaryRow(g), summary.table.columns));
+    const analysis::ErrorTable table = analysis::ComputeErrors(complete, "");
+    v.errors.columns = analysis::ErrorColumns(table);
+    // The cell's own columns (model .. vmax) come before its optimum's.
+    const std::size_t cell_columns = static_cast<std::size_t>(
+        std::find(v.errors.columns.begin(), v.errors.columns.end(), "theta0_opt_deg") - v.errors.columns.begin());
+    std::size_t next = 0;
+    for (const CellOptimum& o : optima) {
+      if (const auto text = Incomplete(o, expected)) {
+        nlohmann::json row = RowCells(analysis::ErrorRow(analysis::ComputeErrors({o}, ""), {o}, 0));
+        MarkIncomplete(row, cell_columns, v.errors.columns.size(), *text);
+        v.errors.rows.push_back(std::move(row));
+      } else {
+        v.errors.rows.push_back(RowCells(analysis::ErrorRow(table, complete, next++)));
       }
+    }
+    if (complete.empty()) {
+      v.notes.push_back("the summaries of s wait for a complete cell: none of the " + std::to_string(optima.size()) +
+                        " cells so far has its whole theta0 line stored");
+      return;
+    }
+    const std::string over = complete.size() < optima.size()
+                                 ? " over the " + std::to_string(complete.size()) + " complete cells of " +
+                                       std::to_string(optima.size())
+                                 : "";
+    std::set<std::string> heights;
+    for (const CellOptimum& o : complete) heights.insert(analysis::CellText(o, "h"));
+    for (const std::string& by : heights.size() > 1 ? std::vector<std::string>{"", "h"} : std::vector<std::string>{""}) {
+      const analysis::ErrorTable grouped = by.empty() ? table : analysis::ComputeErrors(complete, by);
+      TitledTable summary{"summary of s (%)" + (by.empty() ? "" : " by " + by) + over, {}};
+      summary.table.columns = analysis::SummaryColumns(grouped);
+      for (const analysis::ErrorGroup& g : grouped.groups) summary.table.rows.push_back(RowCells(analysis::SummaryRow(g)));
       if (!summary.table.rows.empty()) v.error_summaries.push_back(std::move(summary));
     }
   } catch (const std::exception& e) {
@@ -238,11 +281,12 @@ SweepViews BuildSweepViews(store::ResultsStore& store, const ViewInputs& in) {
   v.state = sweep->state;
   v.done = store.Counts(in.sweep_id).done;
   const std::vector<CellOptimum> optima = analysis::CellOptima(store, in.sweep_id);
-  v.optima = OptimaTable(optima);
+  const std::uint64_t expected = Theta0Points(*sweep);
+  v.optima = OptimaTable(optima, expected);
   if (optima.empty()) {
     v.notes.push_back("no cell with a gait yet: no optima, errors, fits or plots");
   } else {
-    AddErrors(v, optima);
+    AddErrors(v, optima, expected);
     AddPlots(v, store, in, optima);
     AddFits(v, in, optima);  // after the plots: the surface's two figures come last
   }

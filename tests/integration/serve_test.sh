@@ -136,6 +136,20 @@ try:
     errors = driver.execute_script("return document.querySelectorAll('#errors tbody tr').length")
     if errors != 18:
         fail("the error table has %d rows" % errors)
+    # Issue 24: no blank cell, no raw JSON in a table, and a wide table (the errors' 22 columns)
+    # scrolls inside its box instead of widening the page.
+    blank = driver.execute_script("""return Array.from(document.querySelectorAll('#views td'))
+            .filter(td => td.textContent.trim() === '').length""")
+    if blank:
+        fail("%d blank table cells on the sweep page" % blank)
+    raw = driver.execute_script("""return Array.from(document.querySelectorAll('#views td'))
+            .filter(td => /^\\s*[\\[{]/.test(td.textContent)).map(td => td.textContent)""")
+    if raw:
+        fail("raw JSON in a table: %s" % raw[:3])
+    page_w, window_w = driver.execute_script("return [document.documentElement.scrollWidth, document.documentElement.clientWidth]")
+    if page_w > window_w:
+        fail("the page is %d px wide in a %d px window: a table runs off it" % (page_w, window_w))
+    print("PASS: no blank cell, no raw JSON in a table, the page no wider than the window")
     if driver.execute_script("return window.pwned") is not None:
         fail("the spec name ran as a script")
     if driver.find_element(By.CSS_SELECTOR, "h1.name").text != name:

@@ -6,8 +6,10 @@
 const $ = (sel, root = document) => root.querySelector(sel);
 const $$ = (sel, root = document) => Array.from(root.querySelectorAll(sel));
 
+// As client::CellText and HtmlTable (client/output/html_table.h): no blank cell, a list as text.
 function cellText(v) {
-  if (v === null || v === undefined) return '';
+  if (v === null || v === undefined || v === '') return '–';
+  if (Array.isArray(v)) return v.length ? v.map(cellText).join(', ') : '–';
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
   if (typeof v === 'number') return Number.isInteger(v) ? String(v) : String(Number(v.toPrecision(6)));
   return String(v);
@@ -114,7 +116,8 @@ function renderFits(root, fits) {
     root.appendChild(el('h3', f.name));
     if (f.note) { root.appendChild(el('p', `not fitted: ${f.note}`, {class: 'note'})); continue; }
     if (f.coefficients.rows.length) root.appendChild(renderTable(f.coefficients.columns, f.coefficients.rows));
-    const rows = Object.entries(f.summary).map(([k, v]) => [k, typeof v === 'object' && v !== null ? JSON.stringify(v) : v]);
+    // As the server's RenderFits: an empty list (no dropped_terms) says "none".
+    const rows = Object.entries(f.summary).map(([k, v]) => [k, Array.isArray(v) && !v.length ? 'none' : v]);
     root.appendChild(renderTable(['field', 'value'], rows, 'kv'));
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -38,6 +39,10 @@ constexpr const char* kSweepId = "xss-000001";
 
 class DashboardTest : public ::testing::Test {
  protected:
+  // A finished sweep, every point stored; PartialSweepTest stores fewer.
+  virtual protocol::SweepState State() const { return protocol::SweepState::kDone; }
+  virtual std::uint64_t Stored(const spec::SweepSpec& spec) const { return spec.total_points; }
+
   void SetUp() override {
     db_ = dir_.path() + "/results.db";
     const spec::SweepSpec spec = spec::ParseSpec(kSpec, "test", {});
@@ -47,14 +52,14 @@ class DashboardTest : public ::testing::Test {
       row.id = kSweepId;
       row.name = spec.name;
       row.spec_text = kSpec;
-      row.state = protocol::SweepState::kDone;
+      row.state = State();
       row.total = spec.total_points;
       row.job_size = 11;
       row.created_at = 1000;
       row.finished_at = 1100;
       store.CreateSweep(row);
       std::vector<store::RecordedSample> samples;
-      for (std::uint64_t i = 0; i < spec.total_points; ++i) samples.push_back(Sample(spec, i));
+      for (std::uint64_t i = 0; i < Stored(spec); ++i) samples.push_back(Sample(spec, i));
       store.Record(kSweepId, {"w1", "host-a", "test"}, samples);
       store.AddDuplicates(kSweepId, 3);
       store.AddRefusedSamples(kSweepId, 11);  // a refused batch of one job
@@ -346,6 +351,51 @@ TEST_F(DashboardTest, EventStreamsAreBounded) {
   const HttpReply reply = Get("/api/sweeps/xss-000001/events");
   EXPECT_EQ(reply.status, 503);
   EXPECT_FALSE(reply.stream);
+}
+
+// A sweep still running: cells of 11 theta0 points each, the first two stored whole, the third
+// 4 of its 11 (a job's batches arrive one by one), the fourth not at all.
+class PartialSweepTest : public DashboardTest {
+ protected:
+  protocol::SweepState State() const override { return protocol::SweepState::kRunning; }
+  std::uint64_t Stored(const spec::SweepSpec&) const override { return 26; }
+};
+
+// Issue 24 item 3: no blank cells (they were every cell of the errors table and its summaries,
+// even of a finished sweep), an incomplete cell says how far it is, and the summaries are over
+// the complete cells only, saying so.
+TEST_F(PartialSweepTest, AnIncompleteCellSaysSoAndNoTableCellIsBlank) {
+  ASSERT_TRUE(Eventually([&] { return ViewsReady(); }));
+  const json errors = json::parse(Get("/api/sweeps/xss-000001/errors").body);
+  ASSERT_EQ(errors["rows"].size(), 3u);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(errors["columns"].begin(), errors["columns"].end(), name) - errors["columns"].begin());
+  };
+  std::size_t incomplete = 0;
+  for (const json& row : errors["rows"]) {
+    EXPECT_TRUE(row[col("m")].is_number()) << row;  // the cell's own columns are always there
+    if (row[col("s_eq41")] == "4 of 11 points") {
+      ++incomplete;
+      EXPECT_EQ(row[col("theta0_opt_deg")], "4 of 11 points") << "no provisional optimum";
+    } else {
+      EXPECT_TRUE(row[col("s_eq41")].is_number()) << row;
+      EXPECT_TRUE(row[col("theta0_opt_deg")].is_number()) << row;
+    }
+  }
+  EXPECT_EQ(incomplete, 1u);
+  ASSERT_EQ(errors["summaries"].size(), 1u);
+  EXPECT_EQ(errors["summaries"][0]["title"], "summary of s (%) over the 2 complete cells of 3");
+  ASSERT_EQ(errors["summaries"][0]["rows"].size(), 1u);
+  for (const json& cell : errors["summaries"][0]["rows"][0]) EXPECT_FALSE(cell.is_null()) << errors["summaries"];
+  EXPECT_EQ(errors["summaries"][0]["rows"][0][1], 2) << "cells";
+
+  const std::string page = Get("/sweeps/xss-000001").body;
+  EXPECT_NE(page.find("<td>4 of 11 points</td>"), std::string::npos);
+  EXPECT_NE(page.find("<h3>summary of s (%) over the 2 complete cells of 3</h3>"), std::string::npos);
+  EXPECT_EQ(page.find("<td></td>"), std::string::npos) << "a blank cell";
+  // dropped_terms as text, not the JSON array ["..."] (none are dropped here).
+  EXPECT_EQ(page.find("[]"), std::string::npos);
+  EXPECT_NE(page.find("<td>dropped_terms</td><td>none</td>"), std::string::npos);
 }
 
 }  // namespace
