@@ -13,4 +13,4 @@ add_library(hopsweep_analysis
 )
 target_include_directories(hopsweep_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_analysis
-  PUBLIC hopsweep_store hopsweep_output Eigen3::Eigen SuiteSparse::SPQR PRIVATE hopsweep_enum_names hopsweep_warnings)
+  PUBLIC hopsweep_store hopsweep_output Eigen3::Eigen SuiteSparse::SPQR PRIVATE hopsweep_warnings)

@@ -13,7 +13,7 @@
 #include "core/model/sample_fields.h"
 #include "core/model/units.h"
 #include "core/spec/sweep_spec.h"
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -160,15 +160,15 @@ std::optional<double> PrefactorFree(const CellOptimum& o) {
 }
 
 namespace {
-constexpr protocol::EnumNames<FitTarget, 3> kFitTargets = {{
+constexpr model::EnumNames<FitTarget, 3> kFitTargets = {{
     {FitTarget::kOptimum, "opt"},
     {FitTarget::kStableFrom, "stable_from"},
     {FitTarget::kOptStable, "opt_stable"},
 }};
 }  // namespace
 
-std::string_view Name(FitTarget target) { return protocol::NameIn(kFitTargets, target); }
-std::optional<FitTarget> ParseFitTarget(std::string_view name) { return protocol::ParseIn(kFitTargets, name); }
+std::string_view Name(FitTarget target) { return model::NameIn(kFitTargets, target); }
+std::optional<FitTarget> ParseFitTarget(std::string_view name) { return model::ParseIn(kFitTargets, name); }
 
 std::optional<double> TargetDeg(const CellOptimum& o, FitTarget target) {
   switch (target) {

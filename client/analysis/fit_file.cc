@@ -6,7 +6,7 @@
 #include "core/model/analytic.h"
 #include "core/model/units.h"
 #include "core/model/validation_error.h"
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -101,15 +101,15 @@ ordered_json ToJson(const FitFile& f) {
 }
 
 namespace {
-constexpr protocol::EnumNames<FitModel, 3> kFitModels = {{
+constexpr model::EnumNames<FitModel, 3> kFitModels = {{
     {FitModel::kGlobal, "global"},
     {FitModel::kPowerLaw, "powerlaw"},
     {FitModel::kSurface, "surface"},
 }};
 }  // namespace
 
-std::string_view Name(FitModel model) { return protocol::NameIn(kFitModels, model); }
-std::optional<FitModel> ParseFitModel(std::string_view name) { return protocol::ParseIn(kFitModels, name); }
+std::string_view Name(FitModel model) { return model::NameIn(kFitModels, model); }
+std::optional<FitModel> ParseFitModel(std::string_view name) { return model::ParseIn(kFitModels, name); }
 
 FitFile FitFileFromJson(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "hopsweep-fit") {

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 #include "core/model/units.h"
 #include "core/model/user_error.h"
@@ -52,16 +52,16 @@ FitFile FileOf(const FitOptions& options, long cells) {
 }
 
 // The solvers' names on the command line (--solver) and in fit files, shorter than their Name.
-constexpr protocol::EnumNames<LeastSquaresSolver::Kind, 2> kSolverFlags = {{
+constexpr model::EnumNames<LeastSquaresSolver::Kind, 2> kSolverFlags = {{
     {LeastSquaresSolver::Kind::kSuiteSparseQR, "spqr"},
     {LeastSquaresSolver::Kind::kDenseQR, "dense"},
 }};
 
 }  // namespace
 
-std::string_view FlagName(LeastSquaresSolver::Kind kind) { return protocol::NameIn(kSolverFlags, kind); }
+std::string_view FlagName(LeastSquaresSolver::Kind kind) { return model::NameIn(kSolverFlags, kind); }
 std::optional<LeastSquaresSolver::Kind> ParseSolverFlag(std::string_view name) {
-  return protocol::ParseIn(kSolverFlags, name);
+  return model::ParseIn(kSolverFlags, name);
 }
 
 SurfaceFitRun FitSurface(const FitOptions& options, const std::vector<CellOptimum>& all) {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 namespace hopsweep::analysis {
 namespace {
@@ -136,11 +136,11 @@ std::unique_ptr<LeastSquaresSolver> LeastSquaresSolver::Create(Kind kind, QrOrde
 }
 
 namespace {
-constexpr protocol::EnumNames<LeastSquaresSolver::Kind, 2> kSolverNames = {{
+constexpr model::EnumNames<LeastSquaresSolver::Kind, 2> kSolverNames = {{
     {LeastSquaresSolver::Kind::kSuiteSparseQR, "suitesparse_qr"},
     {LeastSquaresSolver::Kind::kDenseQR, "dense_qr"},
 }};
-constexpr protocol::EnumNames<QrOrdering, 6> kOrderings = {{
+constexpr model::EnumNames<QrOrdering, 6> kOrderings = {{
     {QrOrdering::kDefault, "default"},
     {QrOrdering::kColamd, "colamd"},
     {QrOrdering::kAmd, "amd"},
@@ -150,7 +150,7 @@ constexpr protocol::EnumNames<QrOrdering, 6> kOrderings = {{
 }};
 }  // namespace
 
-std::string_view Name(LeastSquaresSolver::Kind kind) { return protocol::NameIn(kSolverNames, kind); }
-std::string_view Name(QrOrdering o) { return protocol::NameIn(kOrderings, o); }
+std::string_view Name(LeastSquaresSolver::Kind kind) { return model::NameIn(kSolverNames, kind); }
+std::string_view Name(QrOrdering o) { return model::NameIn(kOrderings, o); }
 
 }  // namespace hopsweep::analysis

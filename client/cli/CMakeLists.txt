@@ -8,4 +8,4 @@ add_library(hopsweep_cli
 )
 target_include_directories(hopsweep_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_cli
-  PUBLIC hopsweep_output hopsweep_model CLI11::CLI11 PRIVATE hopsweep_enum_names hopsweep_warnings)
+  PUBLIC hopsweep_output hopsweep_model CLI11::CLI11 PRIVATE hopsweep_warnings)

@@ -1,10 +1,10 @@
 #include "client/cli/command_table.h"
 
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 namespace hopsweep::client {
 namespace {
-constexpr protocol::EnumNames<Program, 5> kPrograms = {{
+constexpr model::EnumNames<Program, 5> kPrograms = {{
     {Program::kHopsweep, "hopsweep"},
     {Program::kSweeps, "hopsweep-sweeps"},
     {Program::kAnalysis, "hopsweep-analysis"},
@@ -13,6 +13,6 @@ constexpr protocol::EnumNames<Program, 5> kPrograms = {{
 }};
 }  // namespace
 
-std::string_view ProgramName(Program program) { return protocol::NameIn(kPrograms, program); }
+std::string_view ProgramName(Program program) { return model::NameIn(kPrograms, program); }
 
 }  // namespace hopsweep::client

@@ -2,6 +2,7 @@
 # (result_printer), numbers as text (number_text.h), a sample's report, the progress line, HTML
 # escaping, the HTML templates and the one table renderer of the report and the dashboard.
 # Nothing here reads a database or parses flags.
+
 # hopsweep_embed_files(OUT HEADER NAMESPACE FILES...): OUT, a C++ file generated at build time
 # that defines NAMESPACE::kEmbeddedFiles (declared in HEADER) from FILES (embed_files.cmake).
 # client/serve embeds its JS the same way.
@@ -17,13 +18,12 @@ endfunction()
 
 # The templates (Mustache, Debian libkainjow-mustache-dev, header-only) and the one stylesheet
 # of the report and the dashboard.
+set(HOPSWEEP_OUTPUT_ASSETS hopsweep.css table.mustache note.mustache figure.mustache report_page.mustache
+  dashboard_page.mustache sweeps_page.mustache sweep_page.mustache query_page.mustache unknown_sweep.mustache
+  view_table.mustache plots.mustache fits.mustache)
+list(TRANSFORM HOPSWEEP_OUTPUT_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/assets/)
 hopsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/output_assets.cc client/output/embedded_files.h hopsweep::client
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/hopsweep.css
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/table.mustache
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/report_page.mustache
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard_page.mustache
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/figure.mustache
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/note.mustache)
+  ${HOPSWEEP_OUTPUT_ASSETS})
 
 add_library(hopsweep_output
   embedded_files.cc
@@ -38,4 +38,4 @@ add_library(hopsweep_output
 )
 find_path(HOPSWEEP_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 target_include_directories(hopsweep_output PUBLIC ${PROJECT_SOURCE_DIR} ${HOPSWEEP_MUSTACHE_INCLUDE_DIR})
-target_link_libraries(hopsweep_output PUBLIC hopsweep_model nlohmann_json::nlohmann_json PRIVATE hopsweep_enum_names hopsweep_warnings)
+target_link_libraries(hopsweep_output PUBLIC hopsweep_model nlohmann_json::nlohmann_json PRIVATE hopsweep_warnings)

@@ -3,21 +3,21 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 
 namespace hopsweep::client {
 
 namespace {
-constexpr protocol::EnumNames<RowFormat, 3> kRowFormats = {{
+constexpr model::EnumNames<RowFormat, 3> kRowFormats = {{
     {RowFormat::kTable, "table"},
     {RowFormat::kCsv, "csv"},
     {RowFormat::kJson, "json"},
 }};
 }  // namespace
 
-std::string_view Name(RowFormat format) { return protocol::NameIn(kRowFormats, format); }
-std::optional<RowFormat> ParseRowFormat(std::string_view name) { return protocol::ParseIn(kRowFormats, name); }
+std::string_view Name(RowFormat format) { return model::NameIn(kRowFormats, format); }
+std::optional<RowFormat> ParseRowFormat(std::string_view name) { return model::ParseIn(kRowFormats, name); }
 
 std::string CellText(const nlohmann::ordered_json& cell) {
   if (cell.is_null()) return "";

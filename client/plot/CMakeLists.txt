@@ -20,4 +20,4 @@ add_library(hopsweep_plot
 )
 target_include_directories(hopsweep_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_plot
-  PUBLIC hopsweep_analysis hopsweep_output hopsweep_store hopsweep_model PkgConfig::PLPLOT PRIVATE hopsweep_enum_names hopsweep_warnings)
+  PUBLIC hopsweep_analysis hopsweep_output hopsweep_store hopsweep_model PkgConfig::PLPLOT PRIVATE hopsweep_warnings)

@@ -26,41 +26,42 @@ std::string RenderTable(const std::vector<std::string>& columns, const nlohmann:
 }
 
 std::string RenderPlots(const std::string& sweep_id, const std::vector<PlotView>& plots, double version) {
-  std::string html;
   char v[32];
   std::snprintf(v, sizeof v, "%.3f", version);
+  client::TemplateList list;
   for (const PlotView& p : plots) {
-    if (p.svg.empty()) {
-      html += "<p class=\"note\">" + EscapeHtml(p.caption + ": not drawn: " + p.note) + "</p>\n";
-      continue;
-    }
-    const std::string url = "/api/sweeps/" + EscapeUrlComponent(sweep_id) + "/plots/" + p.name + ".svg?v=" + v;
-    html += "<figure class=\"plot\" data-plot=\"" + EscapeHtml(p.name) + "\"><img src=\"" + EscapeHtml(url) +
-            "\" alt=\"" + EscapeHtml(p.caption) + "\" width=\"500\" height=\"340\" loading=\"lazy\" decoding=\"async\"><figcaption>" +
-            EscapeHtml(p.caption) + "</figcaption></figure>\n";
+    client::TemplateData plot;
+    plot.set("drawn", !p.svg.empty());
+    plot.set("name", p.name);
+    plot.set("caption", p.caption);
+    plot.set("note", p.note);
+    plot.set("url", "/api/sweeps/" + EscapeUrlComponent(sweep_id) + "/plots/" + p.name + ".svg?v=" + v);
+    list.push_back(plot);
   }
-  return html;
+  return client::RenderTemplate("plots", client::TemplateData("plots", list));
 }
 
 std::string RenderFits(const std::vector<FitView>& fits) {
-  std::string html;
+  client::TemplateList list;
   for (const FitView& f : fits) {
-    html += "<h3>" + EscapeHtml(f.name) + "</h3>\n";
-    if (!f.note.empty()) {
-      html += "<p class=\"note\">not fitted: " + EscapeHtml(f.note) + "</p>\n";
-      continue;
+    client::TemplateData fit;
+    fit.set("name", f.name);
+    fit.set("has_note", !f.note.empty());
+    fit.set("note", f.note);
+    if (f.note.empty()) {
+      if (!f.coefficients.rows.empty()) fit.set("coefficients", RenderTable(f.coefficients.columns, f.coefficients.rows));
+      nlohmann::json rows = nlohmann::json::array();
+      for (const auto& [key, value] : f.summary.items()) {
+        if (key == "coefficients") continue;
+        // A list (dropped_terms) is shown as its items, by CellText; "none" when it is empty.
+        const nlohmann::json cell = value.is_array() && value.empty() ? nlohmann::json("none") : nlohmann::json::parse(value.dump());
+        rows.push_back({key, cell});
+      }
+      fit.set("summary", RenderTable({"field", "value"}, rows, 0, 0, "kv"));
     }
-    if (!f.coefficients.rows.empty()) html += RenderTable(f.coefficients.columns, f.coefficients.rows);
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& [key, value] : f.summary.items()) {
-      if (key == "coefficients") continue;
-      // A list (dropped_terms) is shown as its items, by CellText; "none" when it is empty.
-      const nlohmann::json cell = value.is_array() && value.empty() ? nlohmann::json("none") : nlohmann::json::parse(value.dump());
-      rows.push_back({key, cell});
-    }
-    html += RenderTable({"field", "value"}, rows, 0, 0, "kv");
+    list.push_back(fit);
   }
-  return html;
+  return client::RenderTemplate("fits", client::TemplateData("fits", list));
 }
 
 std::string FormatTime(double unix_s) {

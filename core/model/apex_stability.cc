@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/model/enum_names.h"
 #include "core/model/flight.h"
 
 namespace hopsweep::model {
@@ -84,15 +85,12 @@ void TransitionMatrix(const StanceConstants& c, const StanceStart& start, const 
 
 }  // namespace
 
-std::string_view Name(StabilityStatus status) {
-  switch (status) {
-    case StabilityStatus::kNotRequested: return "not_requested";
-    case StabilityStatus::kNotDefined: return "not_defined";
-    case StabilityStatus::kOk: return "ok";
-    case StabilityStatus::kFailed: return "failed";
-  }
-  return "unknown";
-}
+constexpr EnumNames<StabilityStatus, 4> kStabilityStatuses = {{{StabilityStatus::kNotRequested, "not_requested"},
+                                                               {StabilityStatus::kNotDefined, "not_defined"},
+                                                               {StabilityStatus::kOk, "ok"},
+                                                               {StabilityStatus::kFailed, "failed"}}};
+
+std::string_view Name(StabilityStatus status) { return NameIn(kStabilityStatuses, status); }
 
 double StabilityRtol(const SolverOptions& solver) {
   const StabilityTolerance t = solver.integrator == IntegratorKind::kCvodeAdams

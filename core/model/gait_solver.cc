@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/model/enum_names.h"
 #include "core/model/flight.h"
 
 namespace hopsweep::model {
@@ -246,14 +247,15 @@ GaitSolution SolvePassiveGait(const HopperParams& params, const GaitParams& gait
   return solution;
 }
 
-std::string_view Name(GaitStatus status) {
-  switch (status) {
-    case GaitStatus::kOk: return "ok";
-    case GaitStatus::kNoPeriodicGait: return "no_periodic_gait";
-    case GaitStatus::kFalls: return "falls";
-    case GaitStatus::kIntegratorFailed: return "integrator_failed";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr EnumNames<GaitStatus, 4> kGaitStatuses = {{{GaitStatus::kOk, "ok"},
+                                                     {GaitStatus::kNoPeriodicGait, "no_periodic_gait"},
+                                                     {GaitStatus::kFalls, "falls"},
+                                                     {GaitStatus::kIntegratorFailed, "integrator_failed"}}};
+
+}  // namespace
+
+std::string_view Name(GaitStatus status) { return NameIn(kGaitStatuses, status); }
 
 }  // namespace hopsweep::model

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/model/enum_names.h"
 #include "core/model/stable_optimum.h"
 #include "core/model/theta_line.h"
 
@@ -40,21 +41,13 @@ std::optional<double> FindCrossing(ThetaLine& line, const std::vector<ScanPoint>
 
 }  // namespace
 
-std::string_view Name(OptimumStatus status) {
-  switch (status) {
-    case OptimumStatus::kOk: return "ok";
-    case OptimumStatus::kNoGait: return "no_gait";
-    case OptimumStatus::kMotorInfeasible: return "motor_infeasible";
-  }
-  return "unknown";
-}
+constexpr EnumNames<OptimumStatus, 3> kOptimumStatuses = {{{OptimumStatus::kOk, "ok"},
+                                                           {OptimumStatus::kNoGait, "no_gait"},
+                                                           {OptimumStatus::kMotorInfeasible, "motor_infeasible"}}};
 
-std::optional<OptimumStatus> ParseOptimumStatus(std::string_view name) {
-  for (OptimumStatus s : {OptimumStatus::kOk, OptimumStatus::kNoGait, OptimumStatus::kMotorInfeasible}) {
-    if (Name(s) == name) return s;
-  }
-  return std::nullopt;
-}
+std::string_view Name(OptimumStatus status) { return NameIn(kOptimumStatuses, status); }
+
+std::optional<OptimumStatus> ParseOptimumStatus(std::string_view name) { return ParseIn(kOptimumStatuses, name); }
 
 OptimumOptions AdaptiveOptimumOptions(double from_rad, double to_rad, double tol_rad,
                                       double scan_step_rad) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/model/enum_names.h"
 #include "core/model/validation_error.h"
 
 namespace hopsweep::model {
@@ -77,43 +78,26 @@ void ValidateApexHeight(const HopperParams& params, double apex_height_m) {
   }
 }
 
-std::string_view Name(ModelKind kind) { return kind == ModelKind::kSlip ? "slip" : "full"; }
-
-std::string_view Name(TouchdownKind kind) {
-  return kind == TouchdownKind::kMatched ? "matched" : "at_rest";
-}
-
-std::string_view Name(IntegratorKind kind) {
-  return kind == IntegratorKind::kCvodeAdams ? "cvode_adams" : "arkode_erk";
-}
-
-std::string_view Name(GaitMethod method) {
-  return method == GaitMethod::kNewton ? "newton" : "bracketing";
-}
-
 namespace {
 
-template <typename Enum, std::size_t N>
-std::optional<Enum> ParseOf(const Enum (&values)[N], std::string_view name) {
-  for (Enum e : values) {
-    if (Name(e) == name) return e;
-  }
-  return std::nullopt;
-}
+constexpr EnumNames<ModelKind, 2> kModelKinds = {{{ModelKind::kSlip, "slip"}, {ModelKind::kFull, "full"}}};
+constexpr EnumNames<TouchdownKind, 2> kTouchdownKinds = {{{TouchdownKind::kMatched, "matched"},
+                                                          {TouchdownKind::kAtRest, "at_rest"}}};
+constexpr EnumNames<IntegratorKind, 2> kIntegratorKinds = {{{IntegratorKind::kArkodeErk, "arkode_erk"},
+                                                            {IntegratorKind::kCvodeAdams, "cvode_adams"}}};
+constexpr EnumNames<GaitMethod, 2> kGaitMethods = {{{GaitMethod::kNewton, "newton"},
+                                                    {GaitMethod::kBracketing, "bracketing"}}};
 
 }  // namespace
 
-std::optional<ModelKind> ParseModelKind(std::string_view name) {
-  return ParseOf({ModelKind::kSlip, ModelKind::kFull}, name);
-}
-std::optional<TouchdownKind> ParseTouchdownKind(std::string_view name) {
-  return ParseOf({TouchdownKind::kMatched, TouchdownKind::kAtRest}, name);
-}
-std::optional<IntegratorKind> ParseIntegratorKind(std::string_view name) {
-  return ParseOf({IntegratorKind::kArkodeErk, IntegratorKind::kCvodeAdams}, name);
-}
-std::optional<GaitMethod> ParseGaitMethod(std::string_view name) {
-  return ParseOf({GaitMethod::kNewton, GaitMethod::kBracketing}, name);
-}
+std::string_view Name(ModelKind kind) { return NameIn(kModelKinds, kind); }
+std::string_view Name(TouchdownKind kind) { return NameIn(kTouchdownKinds, kind); }
+std::string_view Name(IntegratorKind kind) { return NameIn(kIntegratorKinds, kind); }
+std::string_view Name(GaitMethod method) { return NameIn(kGaitMethods, method); }
+
+std::optional<ModelKind> ParseModelKind(std::string_view name) { return ParseIn(kModelKinds, name); }
+std::optional<TouchdownKind> ParseTouchdownKind(std::string_view name) { return ParseIn(kTouchdownKinds, name); }
+std::optional<IntegratorKind> ParseIntegratorKind(std::string_view name) { return ParseIn(kIntegratorKinds, name); }
+std::optional<GaitMethod> ParseGaitMethod(std::string_view name) { return ParseIn(kGaitMethods, name); }
 
 }  // namespace hopsweep::model

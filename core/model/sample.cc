@@ -56,16 +56,7 @@ void FillStability(const HopperParams& params, const GaitParams& gait, Workspace
 
 }  // namespace
 
-std::string_view Name(SampleStatus status) {
-  switch (status) {
-    case SampleStatus::kOk: return "ok";
-    case SampleStatus::kNoPeriodicGait: return "no_periodic_gait";
-    case SampleStatus::kFalls: return "falls";
-    case SampleStatus::kMotorSaturates: return "motor_saturates";
-    case SampleStatus::kIntegratorFailed: return "integrator_failed";
-  }
-  return "unknown";
-}
+std::string_view Name(SampleStatus status) { return NameIn(kSampleStatusNames, status); }
 
 Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
                      std::optional<double> guess_m_per_s) {

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/model/apex_stability.h"
+#include "core/model/enum_names.h"
 #include "core/model/params.h"
 #include "core/model/workspace.h"
 
@@ -22,6 +23,13 @@ enum class SampleStatus {
   kIntegratorFailed,  // the integrator gave up (error flag, step budget, no event)
 };
 
+// Each status's name at the edges (SQL, JSON, CSV): the one table Name and ParseSampleStatus
+// (sample_fields.h) read.
+inline constexpr EnumNames<SampleStatus, 5> kSampleStatusNames = {{{SampleStatus::kOk, "ok"},
+                                                                   {SampleStatus::kNoPeriodicGait, "no_periodic_gait"},
+                                                                   {SampleStatus::kFalls, "falls"},
+                                                                   {SampleStatus::kMotorSaturates, "motor_saturates"},
+                                                                   {SampleStatus::kIntegratorFailed, "integrator_failed"}}};
 std::string_view Name(SampleStatus status);
 
 struct SolverStats {

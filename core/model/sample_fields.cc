@@ -92,11 +92,6 @@ std::span<const SampleStatus> AllSampleStatuses() {
   return kAll;
 }
 
-std::optional<SampleStatus> ParseSampleStatus(std::string_view name) {
-  for (SampleStatus status : AllSampleStatuses()) {
-    if (Name(status) == name) return status;
-  }
-  return std::nullopt;
-}
+std::optional<SampleStatus> ParseSampleStatus(std::string_view name) { return ParseIn(kSampleStatusNames, name); }
 
 }  // namespace hopsweep::model

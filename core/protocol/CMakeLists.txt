@@ -11,8 +11,3 @@ add_library(hopsweep_protocol
 )
 target_include_directories(hopsweep_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_protocol PUBLIC hopsweep_model nlohmann_json::nlohmann_json PRIVATE PkgConfig::ZSTD hopsweep_warnings)
-
-# enum_names.h alone (header-only): the one Name/Parse table mechanism, for enums above the
-# protocol (the client's) without linking the protocol.
-add_library(hopsweep_enum_names INTERFACE)
-target_include_directories(hopsweep_enum_names INTERFACE ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,14 @@
 #include "core/protocol/states.h"
 
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 #include "core/protocol/roles.h"
 
 namespace hopsweep::protocol {
 namespace {
+
+using model::EnumNames;
+using model::NameIn;
+using model::ParseIn;
 
 constexpr EnumNames<SweepState, 5> kSweepStates = {{
     {SweepState::kRunning, "running"},

@@ -10,8 +10,11 @@
 // The one way an enum gets its names at the edges (SQL, JSON, CSV, flags, URLs): a table of
 // (value, name) pairs beside the enum's Name(E) and ParseE(name) -> optional, which only look it
 // up here. A value missing from its table (never, for a complete table) is named "unknown".
+// Header-only and standard-library-only, so it sits in the lowest layer (core/model, whose own
+// enums use it) and every layer above uses the same one: core/protocol's states, the client's
+// fit models, plot kinds and row formats.
 
-namespace hopsweep::protocol {
+namespace hopsweep::model {
 
 template <class Enum, std::size_t N>
 using EnumNames = std::array<std::pair<Enum, std::string_view>, N>;
@@ -40,4 +43,4 @@ std::string NamesIn(const EnumNames<Enum, N>& table) {
   return names;
 }
 
-}  // namespace hopsweep::protocol
+}  // namespace hopsweep::model

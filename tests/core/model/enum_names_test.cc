@@ -1,11 +1,11 @@
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 
 #include <gtest/gtest.h>
 
 // The one Name/Parse mechanism: a table names each value once, Parse inverts Name, and a name
 // not in the table parses to nothing.
 
-namespace hopsweep::protocol {
+namespace hopsweep::model {
 namespace {
 
 enum class Colour { kRed, kGreen, kBlue, kUnnamed };
@@ -26,4 +26,4 @@ TEST(EnumNamesTest, ParseInvertsNameAndRefusesOtherNames) {
 TEST(EnumNamesTest, NamesInListsEveryNameInTableOrder) { EXPECT_EQ(NamesIn(kColours), "red|green|blue"); }
 
 }  // namespace
-}  // namespace hopsweep::protocol
+}  // namespace hopsweep::model
