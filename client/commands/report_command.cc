@@ -46,7 +46,7 @@ fs::path MakeDirectories(const std::string& out_dir) {
 std::string SurfaceSection(const ReportCommand& c, const report::ReportData& data, const fs::path& dir,
                            report::FigureEmbedder& figures, std::vector<std::string>& files) {
   using report::Note;
-  const std::string html = "<h2>Correction surface</h2>\n";
+  const std::string html = report::Heading(2, "Correction surface");
   if (!c.fit_path.empty()) {
     try {
       const analysis::FitFile fit = analysis::ReadFitFile(c.fit_path);
@@ -77,7 +77,7 @@ std::string AnalysisSections(const ReportCommand& c, const report::ReportData& d
                              std::vector<std::string>& files) {
   if (data.optima.empty()) {
     WriteFile(dir / "errors.csv", "");
-    return "<h2>Optima</h2>\n" + report::Note("This sweep has no cell with a gait: no optima, errors, fits or plots.");
+    return report::Heading(2, "Optima") + report::Note("This sweep has no cell with a gait: no optima, errors, fits or plots.");
   }
   std::string errors_csv;
   std::string html = report::OptimaSection(data.optima) + report::ErrorsSection(data.optima, errors_csv);

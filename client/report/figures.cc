@@ -148,7 +148,7 @@ std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
     models.insert(analysis::ModelName(o));
     motor = motor || o.motor_limited;
   }
-  std::string html = "<h2>Plots</h2>\n";
+  std::string html = Heading(2, "Plots");
   for (const std::string& m : models) {
     // Every figure is drawn per physics model: the models' curves would overlay, and a heatmap
     // over cells needs the other columns fixed.

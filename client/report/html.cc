@@ -4,13 +4,10 @@
 #include <boost/archive/iterators/transform_width.hpp>
 
 #include "client/output/embedded_files.h"
-#include "client/output/html_escape.h"
 #include "client/output/html_table.h"
 #include "client/output/html_template.h"
 
 namespace hopsweep::client::report {
-
-std::string Escape(const std::string& text) { return EscapeHtml(text); }
 
 std::string Base64(const std::string& bytes) {
   using namespace boost::archive::iterators;
@@ -27,6 +24,15 @@ std::string HtmlTable(const std::vector<std::string>& header, const std::vector<
 }
 
 std::string Note(const std::string& text) { return RenderTemplate("note", TemplateData("text", text)); }
+
+std::string Heading(int level, const std::string& text) {
+  TemplateData data;
+  data.set("level", std::to_string(level));
+  data.set("text", text);
+  return RenderTemplate("heading", data);
+}
+
+std::string Preformatted(const std::string& text) { return RenderTemplate("pre", TemplateData("text", text)); }
 
 std::string Figure(const std::string& png_bytes, const std::string& caption) {
   TemplateData data;

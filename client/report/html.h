@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-// The pieces of `hopsweep report`'s HTML page: escaped text, tables, notes and embedded images.
-// The page is self-contained (no external resources).
+// The pieces of `hopsweep report`'s HTML page, each from a template (client/output/assets/):
+// headings, tables, notes, preformatted text and embedded images; a section is its pieces one
+// after another. The page is self-contained (no external resources).
 
 namespace hopsweep::client::report {
 
-std::string Escape(const std::string& text);
 std::string Base64(const std::string& bytes);
 
 // A table through client::HtmlTable, the dashboard's: numbers (and text that reads as one) to
@@ -18,6 +18,9 @@ using Row = std::vector<nlohmann::ordered_json>;
 std::string HtmlTable(const std::vector<std::string>& header, const std::vector<Row>& rows);
 
 std::string Note(const std::string& text);
+// <hLEVEL>text</hLEVEL> and <pre>text</pre>, text escaped (assets/heading.mustache, pre.mustache).
+std::string Heading(int level, const std::string& text);
+std::string Preformatted(const std::string& text);
 
 // A PNG as an <img> with a data URI, captioned.
 std::string Figure(const std::string& png_bytes, const std::string& caption);

@@ -57,8 +57,7 @@ std::string SummaryTables(const std::vector<analysis::CellOptimum>& optima) {
     const analysis::ErrorTable table = analysis::ComputeErrors(optima, by);
     std::vector<Row> rows;
     for (const analysis::ErrorGroup& group : table.groups) rows.push_back(SummaryRow(group));
-    html += "<h3>Summary of s (%)" + Escape(by.empty() ? "" : " by " + by) + "</h3>\n" +
-            HtmlTable(SummaryColumns(table), rows);
+    html += Heading(3, "Summary of s (%)" + (by.empty() ? "" : " by " + by)) + HtmlTable(SummaryColumns(table), rows);
   }
   return html;
 }
@@ -66,12 +65,12 @@ std::string SummaryTables(const std::vector<analysis::CellOptimum>& optima) {
 }  // namespace
 
 std::string SummarySection(const ReportData& d) {
-  std::string html = "<h1>Sweep " + Escape(d.sweep.id) + "</h1>\n";
+  std::string html = Heading(1, "Sweep " + d.sweep.id);
   html += HtmlTable({"id", "name", "state", "points", "done", "without gait", "gait cells"},
                     {{d.sweep.id, d.sweep.name, std::string(protocol::Name(d.sweep.state)), d.sweep.total,
                       d.counts.done, d.counts.failed, d.optima.size()}});
   if (!d.sweep.message.empty()) html += Note(d.sweep.message);
-  return html + "<h2>Spec</h2>\n<pre>" + Escape(d.sweep.spec_text) + "</pre>\n";
+  return html + Heading(2, "Spec") + Preformatted(d.sweep.spec_text);
 }
 
 std::string OptimaCsv(const std::vector<analysis::CellOptimum>& optima) {
@@ -83,14 +82,14 @@ std::string OptimaCsv(const std::vector<analysis::CellOptimum>& optima) {
 std::string OptimaSection(const std::vector<analysis::CellOptimum>& optima) {
   std::vector<Row> rows;
   for (const auto& o : optima) rows.push_back(OptimaRow(o));
-  return "<h2>Per-cell optima</h2>\n" +
+  return Heading(2, "Per-cell optima") +
          Note("theta0_opt: best grid point refined by the parabola through its neighbours; with V_max, "
               "motor-feasible points only.") +
          HtmlTable(OptimaColumns(), rows);
 }
 
 std::string ErrorsSection(const std::vector<analysis::CellOptimum>& optima, std::string& csv) {
-  std::string html = "<h2>Errors of the paper's formulas (cf. Table 1)</h2>\n";
+  std::string html = Heading(2, "Errors of the paper's formulas (cf. Table 1)");
   try {
     const analysis::ErrorTable table = analysis::ComputeErrors(optima, "");
     std::vector<Row> rows;
@@ -106,12 +105,12 @@ std::string ErrorsSection(const std::vector<analysis::CellOptimum>& optima, std:
 
 std::string FitsSection(const std::vector<analysis::CellOptimum>& optima) {
   const std::vector<analysis::FitPoint> points = analysis::FitPointsOf(optima);  // as `hopsweep fit` builds them
-  std::string html = "<h2>Correction-factor fits (SuiteSparseQR)</h2>\n" +
+  std::string html = Heading(2, "Correction-factor fits (SuiteSparseQR)") +
                      Note("Against the prefactor-free (m g h_d/(k L²))^(1/4), over " +
                           std::to_string(points.size()) + " cells; the paper's Eq. (41) uses 1.2.");
   auto solver = analysis::LeastSquaresSolver::Create(analysis::LeastSquaresSolver::Kind::kSuiteSparseQR);
   for (const auto& [name, fitter] : {std::pair{"global", &analysis::FitGlobalFactor}, std::pair{"powerlaw", &analysis::FitPowerLaw}}) {
-    html += "<h3>" + std::string(name) + "</h3>\n";
+    html += Heading(3, name);
     try {
       const analysis::Fit fit = fitter(points, *solver);
       std::vector<Row> rows;
