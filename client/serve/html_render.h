@@ -8,7 +8,7 @@
 #include "client/serve/sweep_views.h"
 
 // Pieces of the dashboard's HTML: the page frame, tables and figures. Every piece of text
-// that comes from a user or the database goes through EscapeHtml here.
+// that comes from a user or the database is a template value, escaped by the template engine.
 
 namespace hopsweep::serve {
 

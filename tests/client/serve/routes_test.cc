@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "client/output/html_escape.h"
 #include "client/serve/html_escape.h"
 
 namespace hopsweep::serve {
@@ -59,9 +60,9 @@ TEST(RoutesTest, SafeNames) {
 }
 
 TEST(HtmlEscapeTest, ScriptInUserTextBecomesText) {
-  EXPECT_EQ(EscapeHtml("<script>alert('x')</script>"), "&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;");
-  EXPECT_EQ(EscapeHtml("a & \"b\""), "a &amp; &quot;b&quot;");
-  EXPECT_EQ(EscapeHtml("plain ütf-8"), "plain ütf-8");
+  EXPECT_EQ(client::EscapeHtml("<script>alert('x')</script>"), "&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;");
+  EXPECT_EQ(client::EscapeHtml("a & \"b\""), "a &amp; &quot;b&quot;");
+  EXPECT_EQ(client::EscapeHtml("plain ütf-8"), "plain ütf-8");
 }
 
 TEST(HtmlEscapeTest, UrlComponentsKeepOnlyUnreservedBytes) {
