@@ -33,7 +33,7 @@ void WriteFile(const fs::path& path, const std::string& text) {
   if (!out) throw CommandError("cannot write " + path.string());
 }
 
-// DIR and DIR/.report-plots (the PNGs before they are embedded).
+// DIR (the figures are drawn in memory: nothing but the report's own files is written).
 fs::path MakeDirectories(const std::string& out_dir) {
   const fs::path dir(out_dir);
   std::error_code ec;
@@ -41,8 +41,6 @@ fs::path MakeDirectories(const std::string& out_dir) {
   if (ec || !fs::is_directory(dir)) {
     throw CommandError("cannot create report directory " + out_dir + (ec ? ": " + ec.message() : ": not a directory"));
   }
-  fs::create_directories(dir / ".report-plots", ec);
-  if (ec) throw CommandError("cannot write in report directory " + out_dir + ": " + ec.message());
   return dir;
 }
 
@@ -51,7 +49,7 @@ fs::path MakeDirectories(const std::string& out_dir) {
 std::string SurfaceSection(const ReportCommand& c, const report::ReportData& data, const fs::path& dir,
                            report::FigureEmbedder& figures, std::vector<std::string>& files) {
   using report::Note;
-  const std::string html = "<h2>Correction surface</h2>\n";
+  const std::string html = report::Heading(2, "Correction surface");
   if (!c.fit_path.empty()) {
     try {
       const analysis::FitFile fit = analysis::ReadFitFile(c.fit_path);
@@ -82,13 +80,13 @@ std::string AnalysisSections(const ReportCommand& c, const report::ReportData& d
                              std::vector<std::string>& files) {
   if (data.optima.empty()) {
     WriteFile(dir / "errors.csv", "");
-    return "<h2>Optima</h2>\n" + report::Note("This sweep has no cell with a gait: no optima, errors, fits or plots.");
+    return report::Heading(2, "Optima") + report::Note("This sweep has no cell with a gait: no optima, errors, fits or plots.");
   }
   std::string errors_csv;
   std::string html = report::OptimaSection(data.optima) + report::ErrorsSection(data.optima, errors_csv);
   WriteFile(dir / "errors.csv", errors_csv);
   files.push_back("errors.csv");
-  report::FigureEmbedder figures(dir / ".report-plots", dir);  // each figure also as dir/figures/figNN.svg + .csv
+  report::FigureEmbedder figures(dir);  // each figure also as dir/figures/figNN.svg + .csv
   html += report::FitsSection(data.optima) + report::PlotsSection(data, figures);
   return html + SurfaceSection(c, data, dir, figures, files);
 }
@@ -153,8 +151,6 @@ int RunReport(const ReportCommand& c, std::ostream& out) {
   std::vector<std::string> files = {"optima.csv", "samples.csv"};
   const std::string sections = report::SummarySection(data) + AnalysisSections(c, data, dir, files);
   WriteFile(dir / "index.html", report::Page(c.sweep_id, sections, files));
-  std::error_code ec;
-  fs::remove_all(dir / ".report-plots", ec);
   out << "wrote " << (dir / "index.html").string() << " (" << data.optima.size() << " cells) and ";
   for (std::size_t i = 0; i < files.size(); ++i) out << (i ? ", " : "") << files[i];
   out << "\n";

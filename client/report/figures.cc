@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <set>
 
 #include "client/plot/cell_heatmaps.h"
@@ -21,11 +20,6 @@ namespace hopsweep::client::report {
 namespace {
 
 using plot::FigureKind;
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::string Text(const nlohmann::ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -171,16 +165,15 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
 std::string FigureEmbedder::Embed(const plot::FigureRequest& request, const std::function<Built()>& build,
                                   const std::string& caption) {
   const int number = count_++;
-  const std::filesystem::path png = scratch_ / (std::string(plot::Name(request.kind)) + std::to_string(number) + ".png");
-  std::string links;
+  std::string png, links;
   try {
     const Built figure = build();
-    std::visit([&](const auto& f) { plot::RenderFigure(request, f, png.string()); }, figure);
+    png = std::visit([&](const auto& f) { return plot::RenderFigureBytes(request, f, plot::Device::kPng); }, figure);
     links = Downloads(request, figure, number);
   } catch (const UserError& e) {
     return Note(caption + ": not drawn: " + e.what());
   }
-  return Figure(ReadFile(png), caption) + links;
+  return Figure(png, caption) + links;
 }
 
 std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const Built& figure, int number) {
@@ -191,10 +184,12 @@ std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const 
   std::filesystem::create_directories(dir);
   const std::string base = std::string("figures/") + name;
   std::visit([&](const auto& f) {
-    plot::RenderFigure(request, f, (dir / (std::string(name) + ".svg")).string());
+    std::ofstream(dir / (std::string(name) + ".svg"), std::ios::binary)
+        << plot::RenderFigureBytes(request, f, plot::Device::kSvg);
     std::ofstream(dir / (std::string(name) + ".csv"), std::ios::binary) << plot::FigureCsv(f);
   }, figure);
   return "<p class=\"downloads\"><a href=\"" + base + ".svg\">SVG</a> · <a href=\"" + base + ".csv\">data (CSV)</a></p>\n";
+}
 }
 
 std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
@@ -204,7 +199,7 @@ std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {
     models.insert(analysis::ModelName(o));
     motor = motor || o.motor_limited;
   }
-  std::string html = "<h2>Plots</h2>\n";
+  std::string html = Heading(2, "Plots");
   for (const std::string& m : models) {
     // Every figure is drawn per physics model: the models' curves would overlay, and a heatmap
     // over cells needs the other columns fixed.

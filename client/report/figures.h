@@ -10,8 +10,8 @@
 #include "client/plot/figures.h"
 #include "client/report/report_data.h"
 
-// The report's figures: built by client/plot from the data loaded once, rendered to PNG in a
-// scratch directory and embedded in the page. A figure the data cannot make becomes a note
+// The report's figures: built by client/plot from the data loaded once, rendered to PNG in
+// memory and embedded in the page. A figure the data cannot make becomes a note
 // saying why.
 
 namespace hopsweep::client::report {
@@ -20,8 +20,7 @@ class FigureEmbedder {
  public:
   // downloads: where each figure is also written as figures/figNN.svg and its data as
   // figures/figNN.csv, linked under it (empty: not written).
-  explicit FigureEmbedder(std::filesystem::path scratch, std::filesystem::path downloads = {})
-      : scratch_(std::move(scratch)), downloads_(std::move(downloads)) {}
+  explicit FigureEmbedder(std::filesystem::path downloads = {}) : downloads_(std::move(downloads)) {}
 
   using Built = std::variant<plot::LinePlot, plot::Heatmap>;
   // The figure `build` makes for `request` as an embedded PNG, or a note "CAPTION: not drawn:
@@ -32,7 +31,7 @@ class FigureEmbedder {
   // The figure as SVG and CSV under downloads_, and the links to them.
   std::string Downloads(const plot::FigureRequest& request, const Built& figure, int number);
 
-  std::filesystem::path scratch_, downloads_;
+  std::filesystem::path downloads_;
   int count_ = 0;
 };
 
