@@ -116,10 +116,8 @@ int RunDesignReport(const ReportCommand& c, store::ResultsStore& store, std::ost
     r.best.push_back({"active constraints", active.empty() ? "none" : active, ""});
   }
   WriteFile(dir / "design.json", j.dump(1) + "\n");
-  report::FigureEmbedder figures(dir / ".report-plots");
+  report::FigureEmbedder figures(dir);  // each figure also as dir/figures/figNN.svg + .csv
   WriteFile(dir / "index.html", report::Page(c.sweep_id, report::DesignSection(r, figures), {"design.json"}));
-  std::error_code ec;
-  fs::remove_all(dir / ".report-plots", ec);
   out << "wrote " << (dir / "index.html").string() << " (design, " << d.run.evaluations.size()
       << " evaluations) and design.json\n";
   return 0;

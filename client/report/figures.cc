@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 
+#include "client/output/html_escape.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figure_csv.h"
@@ -149,7 +150,7 @@ std::string HeatmapFigures(const std::string& sweep_id, FigureKind kind, const p
                                   caption + (label.empty() ? "" : ": " + label)));
   }
   if (!single.empty()) {
-    drawn.push_back("<p class=\"single-cells\">" + Escape(caption) + ", panels of one cell:</p>" +
+    drawn.push_back("<p class=\"single-cells\">" + EscapeHtml(caption) + ", panels of one cell:</p>" +
                     HtmlTable({"panel", "cell", ValueHeader(kind)}, single));
   }
   if (!without_stable_gait.empty()) {
@@ -189,7 +190,6 @@ std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const 
     std::ofstream(dir / (std::string(name) + ".csv"), std::ios::binary) << plot::FigureCsv(f);
   }, figure);
   return "<p class=\"downloads\"><a href=\"" + base + ".svg\">SVG</a> · <a href=\"" + base + ".csv\">data (CSV)</a></p>\n";
-}
 }
 
 std::string PlotsSection(const ReportData& data, FigureEmbedder& figures) {

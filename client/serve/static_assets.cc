@@ -20,7 +20,7 @@ std::optional<StaticAsset> FindAsset(std::string_view name) {
     }
   }
   // The stylesheet is the report's too: client/output's; its templates are not served.
-  if (name == kSharedStylesheet) return StaticAsset{kSharedStylesheet, ContentType(name), *client::OutputAsset(name)};
+  if (name == kSharedStylesheet) return StaticAsset{kSharedStylesheet, ContentTypeOf(name), *client::OutputAsset(name)};
   return std::nullopt;
 }
 

@@ -8,13 +8,13 @@
 #include <toml++/toml.h>
 
 #include "core/model/validation_error.h"
-#include "core/protocol/enum_names.h"
+#include "core/model/enum_names.h"
 #include "core/spec/spec_error.h"
 
 namespace hopsweep::design {
 namespace {
 
-constexpr protocol::EnumNames<Objective, 2> kObjectiveNames{{
+constexpr model::EnumNames<Objective, 2> kObjectiveNames{{
     {Objective::kEhatOpt, "ehat_opt"},
     {Objective::kEhatOptStable, "ehat_opt_stable"},
 }};
@@ -222,8 +222,8 @@ void CheckBounds(const Reader& in, const toml::array& vars, const DesignSpec& d)
 
 }  // namespace
 
-std::string_view Name(Objective objective) { return protocol::NameIn(kObjectiveNames, objective); }
-std::optional<Objective> ParseObjective(std::string_view name) { return protocol::ParseIn(kObjectiveNames, name); }
+std::string_view Name(Objective objective) { return model::NameIn(kObjectiveNames, objective); }
+std::optional<Objective> ParseObjective(std::string_view name) { return model::ParseIn(kObjectiveNames, name); }
 
 spec::Point DesignPoint(const DesignSpec& spec, std::uint64_t cell, const std::vector<double>& x) {
   spec::Point p = spec::PointAt(spec.base, cell);
@@ -256,7 +256,7 @@ DesignSpec ParseDesignSpec(const std::string& text, const std::string& source) {
   }
   if (auto n = t.get("objective")) {
     const auto o = ParseObjective(in.String(*n, "design.objective"));
-    if (!o) in.Fail(*n, "design.objective", "expected one of " + protocol::NamesIn(kObjectiveNames));
+    if (!o) in.Fail(*n, "design.objective", "expected one of " + model::NamesIn(kObjectiveNames));
     d.objective = *o;
   }
   const toml::array* vars = t.contains("variables") ? t.get("variables")->as_array() : nullptr;
