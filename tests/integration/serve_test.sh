@@ -135,7 +135,7 @@ try:
 finally:
     driver.quit()
 PY
-where="m = 8 and k = 8000 and h = 0.6 and theta0_deg <= 10.105"
+where="m = 8 and k = 8000 and h = 0.6 and theta0_deg <= 10.0105"
 /usr/bin/python3 "$WORK/browser.py" "$url" "$id" "$name" "$OUT" "$where" "$HOPSWEEP" "$db" 2>"$WORK/browser.log" || {
   cat "$WORK/browser.log" >&2
   fail "browser checks"
