@@ -3,12 +3,13 @@
 #   output     tables, number text, progress lines: the formats every layer prints in
 #   analysis   typed options -> run -> typed result (optima, errors, fits); no flags, no printing
 #   design     a robot design's search (nlopt) over per-cell optimum evaluations; typed spec -> run
+#              (its figures' data, hopsweep_design_figures, above plot)
 #   plot       figures from analysis results (PLplot)
 #   report     the HTML report's pages and tables from analysis results and figures
 #   remote     the coordinator's control topic, and the local workers of `run` (Fast DDS)
 #   certs      the CAs and identities of a secured domain (OpenSSL)
 #   netcdf     a sweep's grid as a CF NetCDF-4 file (libnetcdf), below the commands
-#   serve      the web dashboard over analysis, plot, report, the store and remote (cpp-httplib)
+#   serve      the web dashboard over analysis, design, plot, report, the store and remote (cpp-httplib)
 #   cli        the command table, the runner and the flags every program shares
 #   commands   one file per command: flags into typed options, one call, output
 #   programs   the thin mains

@@ -26,8 +26,8 @@ target_link_libraries(hopsweep_commands
   PRIVATE hopsweep_netcdf hopsweep_warnings)
 # `plot` and `report` exist only with the plots part.
 if(HOPSWEEP_WITH_PLOTS)
-  target_sources(hopsweep_commands PRIVATE design_figure_data.cc plot_command.cc report_command.cc)
-  target_link_libraries(hopsweep_commands PUBLIC hopsweep_plot hopsweep_report)
+  target_sources(hopsweep_commands PRIVATE plot_command.cc report_command.cc)
+  target_link_libraries(hopsweep_commands PUBLIC hopsweep_design_figures hopsweep_plot hopsweep_report)
 endif()
 # The commands over DDS, and `run` with its embedded coordinator.
 if(HOPSWEEP_WITH_DDS)

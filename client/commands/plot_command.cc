@@ -3,7 +3,7 @@
 
 #include "client/commands/analysis_commands.h"
 #include "client/commands/stored_sweep.h"
-#include "client/commands/design_figure_data.h"
+#include "client/design/design_figure_data.h"
 #include "client/plot/cell_heatmaps.h"
 #include "client/plot/curves.h"
 #include "client/plot/figures.h"
@@ -49,8 +49,8 @@ int RunDesignPlot(const PlotCommand& c, std::ostream& out) {
   RequireDatabase(c.db, "plot");
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
   const design::StoredDesign d = LoadDesign(store, c.sweep_id);
-  if (c.kind == "convergence") plot::Render(plot::ConvergencePlot(ConvergenceDataOf(d)), c.out);
-  else plot::Render(plot::ParetoPlot(ParetoDataOf(d, c.kind == "pareto")), c.out);
+  if (c.kind == "convergence") plot::Render(plot::ConvergencePlot(design::ConvergenceDataOf(d)), c.out);
+  else plot::Render(plot::ParetoPlot(design::ParetoDataOf(d, c.kind == "pareto")), c.out);
   const std::vector<design::Evaluation>& all = d.run.evaluations;
   out << "wrote " << c.out << " (" << c.kind << ", " << all.size() << " evaluations)\n";
   return 0;

@@ -7,9 +7,10 @@
 #include "client/analysis/fit_run.h"
 #include "client/cli/command_error.h"
 #include "client/commands/analysis_commands.h"
-#include "client/commands/design_figure_data.h"
 #include "client/commands/stored_rows.h"
+#include "client/design/design_figure_data.h"
 #include "client/design/design_json.h"
+#include "client/design/design_table.h"
 #include "client/commands/stored_sweep.h"
 #include "client/report/design_section.h"
 #include "client/report/figures.h"
@@ -96,25 +97,10 @@ int RunDesignReport(const ReportCommand& c, store::ResultsStore& store, std::ost
   const design::StoredDesign d = LoadDesign(store, c.sweep_id);
   const fs::path dir = MakeDirectories(c.out_dir);
   const nlohmann::json j = design::DesignRunToJson(d.spec, d.run);
-  report::DesignReport r{d.row.id, d.row.name, j["message"].get<std::string>() + "; minimised " +
-                             std::string(design::Name(d.spec.objective)) + " over " +
-                             std::to_string(d.run.evaluations.size()) + " evaluations (" + d.run.stop + ")",
-                         {}, design::NoFeasibleMessage(d.run), ParetoDataOf(d, true), ParetoDataOf(d, false),
-                         ConvergenceDataOf(d)};
-  if (d.run.best) {
-    const design::Evaluation& b = d.run.evaluations[*d.run.best];
-    for (std::size_t i = 0; i < d.spec.variables.size(); ++i) {
-      r.best.push_back({d.spec.variables[i].name, b.x[i], std::string(d.spec.variables[i].field->unit)});
-    }
-    r.best.push_back({"theta0", b.theta0_deg, "deg"});
-    r.best.push_back({"e_hat", b.objective_J_per_m, "J/m"});
-    r.best.push_back({"lambda", b.apex_eigenvalue, ""});
-    r.best.push_back({"forward speed", b.speed_m_per_s, "m/s"});
-    if (b.voltage_margin_V) r.best.push_back({"voltage margin", *b.voltage_margin_V, "V"});
-    std::string active;
-    for (const std::string& a : b.active_constraints) active += (active.empty() ? "" : ", ") + a;
-    r.best.push_back({"active constraints", active.empty() ? "none" : active, ""});
-  }
+  const report::DesignReport r{d.row.id, d.row.name, design::DesignSummary(d.spec, d.run),
+                               design::BestDesignRows(d.spec, d.run), design::NoFeasibleMessage(d.run),
+                               design::ParetoDataOf(d, true), design::ParetoDataOf(d, false),
+                               design::ConvergenceDataOf(d)};
   WriteFile(dir / "design.json", j.dump(1) + "\n");
   report::FigureEmbedder figures(dir);  // each figure also as dir/figures/figNN.svg + .csv
   WriteFile(dir / "index.html", report::Page(c.sweep_id, report::DesignSection(r, figures), {"design.json"}));

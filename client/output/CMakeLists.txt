@@ -20,6 +20,7 @@ endfunction()
 # of the report and the dashboard.
 set(HOPSWEEP_OUTPUT_ASSETS hopsweep.css table.mustache note.mustache figure.mustache report_page.mustache
   dashboard_page.mustache sweeps_page.mustache sweep_page.mustache query_page.mustache unknown_sweep.mustache
+  design_page.mustache unknown_design.mustache
   view_table.mustache plots.mustache fits.mustache heading.mustache pre.mustache)
 list(TRANSFORM HOPSWEEP_OUTPUT_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/assets/)
 hopsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/output_assets.cc client/output/embedded_files.h hopsweep::client

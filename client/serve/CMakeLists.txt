@@ -17,6 +17,7 @@ add_library(hopsweep_serve
   curve_thinning.cc
   dashboard.cc
   db_progress.cc
+  design_views.cc
   explore_views.cc
   html_escape.cc
   html_pages.cc
@@ -42,6 +43,6 @@ add_library(hopsweep_serve
 )
 target_include_directories(hopsweep_serve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hopsweep_serve
-  PUBLIC hopsweep_analysis hopsweep_plot hopsweep_report hopsweep_remote hopsweep_output hopsweep_store hopsweep_spec hopsweep_dds
+  PUBLIC hopsweep_analysis hopsweep_design hopsweep_design_figures hopsweep_plot hopsweep_report hopsweep_remote hopsweep_output hopsweep_store hopsweep_spec hopsweep_dds
          nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CPP_HTTPLIB tomlplusplus::tomlplusplus hopsweep_warnings)

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "client/design/design_json.h"
 #include "client/serve/dashboard.h"
+#include "client/serve/design_views.h"
 #include "client/serve/explore_views.h"
 #include "client/serve/request_params.h"
 #include "client/serve/sample_query.h"
@@ -68,6 +70,15 @@ HttpReply SweepsList(ServeContext& cx) {
   return Json(list);
 }
 
+HttpReply DesignsList(ServeContext& cx) { return Json(DesignListJson(*cx.store.Acquire())); }
+
+// The object `hopsweep design ID --db FILE --json` prints, by its one codec.
+HttpReply OneDesign(ServeContext& cx, const std::string& id) {
+  const std::optional<design::StoredDesign> d = FindDesign(*cx.store.Acquire(), id);
+  if (!d) throw ApiError(404, "unknown design id " + id);
+  return JsonReply(design::DesignRunToJson(d->spec, d->run).dump());
+}
+
 HttpReply OneSweep(ServeContext& cx, const std::string& id) {
   StorePool::Lease store = cx.store.Acquire();
   const std::optional<store::SweepRow> row = store->Sweep(id);
@@ -123,6 +134,16 @@ HttpReply Plots(ServeContext& cx, const std::string& id) {
   return Json({{"plots", plots}, {"notes", notes}, {"views", ViewsStatusJson(cx, id, views)}});
 }
 
+HttpReply SvgReply(std::string svg) {
+  HttpReply reply;
+  reply.content_type = "image/svg+xml";
+  reply.body = std::move(svg);
+  // Opened on its own, an SVG is a document: nothing in it may run.
+  reply.headers.emplace_back("Content-Security-Policy", "default-src 'none'; style-src 'unsafe-inline'");
+  reply.headers.emplace_back("Cache-Control", "no-cache");
+  return reply;
+}
+
 HttpReply PlotSvg(ServeContext& cx, const Route& route) {
   RequireSweep(cx, route.sweep_id);
   const auto views = cx.views.Get(route.sweep_id);
@@ -134,15 +155,15 @@ HttpReply PlotSvg(ServeContext& cx, const Route& route) {
   for (const PlotView& p : views->plots) {
     if (p.name != route.name) continue;
     if (p.svg.empty()) return ErrorReply(404, "plot " + p.name + " is not drawn: " + p.note);
-    HttpReply reply;
-    reply.content_type = "image/svg+xml";
-    reply.body = p.svg;
-    // Opened on its own, an SVG is a document: nothing in it may run.
-    reply.headers.emplace_back("Content-Security-Policy", "default-src 'none'; style-src 'unsafe-inline'");
-    reply.headers.emplace_back("Cache-Control", "no-cache");
-    return reply;
+    return SvgReply(p.svg);
   }
   return ErrorReply(404, "sweep " + route.sweep_id + " has no plot named " + route.name);
+}
+
+HttpReply DesignPlot(ServeContext& cx, const Route& route) {
+  const std::optional<design::StoredDesign> d = FindDesign(*cx.store.Acquire(), route.sweep_id);
+  if (!d) throw ApiError(404, "unknown design id " + route.sweep_id);
+  return SvgReply(DesignFigureSvg(*d, route.name));
 }
 
 HttpReply Cells(ServeContext& cx, const std::string& id) {
@@ -302,6 +323,9 @@ HttpReply HandleApi(ServeContext& cx, const Route& route, const HttpRequest& req
     case RouteKind::kPlot: return PlotSvg(cx, route);
     case RouteKind::kCells: return Cells(cx, route.sweep_id);
     case RouteKind::kCurves: return Curves(cx, route.sweep_id, request);
+    case RouteKind::kDesigns: return DesignsList(cx);
+    case RouteKind::kDesign: return OneDesign(cx, route.sweep_id);
+    case RouteKind::kDesignPlot: return DesignPlot(cx, route);
     default: throw ApiError(404, "no such endpoint: " + request.path);
   }
 }

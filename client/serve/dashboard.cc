@@ -68,6 +68,7 @@ HttpReply Answer(ServeContext& context, const HttpRequest& request) {
     case RouteKind::kSweepsPage:
     case RouteKind::kSweepPage:
     case RouteKind::kQueryPage:
+    case RouteKind::kDesignPage:
       return HandlePage(context, route, request);
     default:
       return HandleApi(context, route, request);

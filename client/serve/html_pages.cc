@@ -1,15 +1,18 @@
 #include "client/output/html_template.h"
 #include "client/serve/dashboard.h"
+#include "client/serve/design_views.h"
 #include "client/serve/html_escape.h"
 #include "client/serve/html_render.h"
 #include "client/serve/request_params.h"
 #include "client/serve/sample_query.h"
 #include "client/serve/sweep_json_views.h"
 
-// The three pages, from their templates (client/output/assets/*_page.mustache). Each renders
+// The pages, from their templates (client/output/assets/*_page.mustache). Each renders
 // from what is at hand at once — the sweep rows, the board, the views cache — and never waits
 // on a computation: what is not computed yet is a placeholder that dashboard.js fills in when
-// the JSON API has it.
+// the JSON API has it. The one exception is a stored design (the list on the sweeps page, and
+// /designs/ID): its search is replayed from its stored evaluations at each request, a read of
+// their few samples per evaluation (milliseconds; no gait is solved again).
 
 namespace hopsweep::serve {
 namespace {
@@ -75,9 +78,22 @@ HttpReply SweepsPage(ServeContext& cx) {
     sweep.set("finished", FormatTime(row.finished_at));
     sweeps.push_back(sweep);
   }
+  client::TemplateList designs;
+  for (const ordered_json& d : DesignListJson(*store)) {
+    client::TemplateData design;
+    design.set("id", d["id"].get<std::string>());
+    design.set("url", "/designs/" + EscapeUrlComponent(d["id"].get<std::string>()));
+    design.set("name", d["name"].get<std::string>());
+    design.set("objective", d["objective"].get<std::string>());
+    design.set("evaluations", d["finished"].get<bool>() ? Text(d["evaluations"]) : "not finished");
+    design.set("ehat", d["ehat"].is_null() ? "none" : Text(d["ehat"]));
+    designs.push_back(design);
+  }
   client::TemplateData data;
   data.set("db", cx.store.path());
   data.set("sweeps", sweeps);
+  data.set("has_designs", !designs.empty());
+  data.set("designs", designs);
   data.set("control", cx.control.allowed);
   return Page(cx, {"sweeps", "sweeps", "", false}, client::RenderTemplate("sweeps_page", data));
 }
@@ -140,6 +156,15 @@ HttpReply SweepPage(ServeContext& cx, const std::string& id) {
   return Page(cx, {row->name, "sweep", id, false}, client::RenderTemplate("sweep_page", data));
 }
 
+HttpReply DesignPage(ServeContext& cx, const std::string& id) {
+  const std::optional<design::StoredDesign> d = FindDesign(*cx.store.Acquire(), id);
+  if (!d) {
+    return Page(cx, {"unknown design", "error", "", false},
+                client::RenderTemplate("unknown_design", client::TemplateData("id", id)), 404);
+  }
+  return Page(cx, {"design " + d->row.name, "design", "", false}, DesignPageHtml(*d));
+}
+
 HttpReply QueryPage(ServeContext& cx, const std::string& id, const HttpRequest& request) {
   StorePool::Lease store = cx.store.Acquire();
   const std::optional<store::SweepRow> row = store->Sweep(id);
@@ -183,6 +208,7 @@ HttpReply HandlePage(ServeContext& cx, const Route& route, const HttpRequest& re
     case RouteKind::kSweepsPage: return SweepsPage(cx);
     case RouteKind::kSweepPage: return SweepPage(cx, route.sweep_id);
     case RouteKind::kQueryPage: return QueryPage(cx, route.sweep_id, request);
+    case RouteKind::kDesignPage: return DesignPage(cx, route.sweep_id);
     default: throw ApiError(404, "no such page: " + request.path);
   }
 }

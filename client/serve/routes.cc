@@ -32,6 +32,12 @@ RouteMatch Only(std::string_view want, std::string_view method, RouteMatch match
   return {std::nullopt, RouteError::kMethodNotAllowed, std::string(want)};
 }
 
+// NAME.svg with NAME a safe name: a plot's segment.
+bool IsSvgName(std::string_view segment) {
+  return segment.size() > 4 && segment.substr(segment.size() - 4) == ".svg" &&
+         IsSafeName(segment.substr(0, segment.size() - 4));
+}
+
 RouteMatch UnderSweep(std::string_view method, std::string_view id, const std::vector<std::string_view>& rest) {
   if (rest.empty()) return Only("GET", method, Found(RouteKind::kSweep, id));
   if (rest.size() == 1) {
@@ -49,11 +55,8 @@ RouteMatch UnderSweep(std::string_view method, std::string_view id, const std::v
     if (what == "curves") return Only("GET", method, Found(RouteKind::kCurves, id));
     return NotFound();
   }
-  if (rest.size() == 2 && rest[0] == "plots" && rest[1].size() > 4 &&
-      rest[1].substr(rest[1].size() - 4) == ".svg") {
-    const std::string_view name = rest[1].substr(0, rest[1].size() - 4);
-    if (!IsSafeName(name)) return NotFound();
-    return Only("GET", method, Found(RouteKind::kPlot, id, name));
+  if (rest.size() == 2 && rest[0] == "plots" && IsSvgName(rest[1])) {
+    return Only("GET", method, Found(RouteKind::kPlot, id, rest[1].substr(0, rest[1].size() - 4)));
   }
   return NotFound();
 }
@@ -85,7 +88,18 @@ RouteMatch MatchRoute(std::string_view method, std::string_view path) {
     if (parts.size() == 3 && parts[2] == "query") return Only("GET", method, Found(RouteKind::kQueryPage, parts[1]));
     return NotFound();
   }
+  if (parts[0] == "designs") {
+    if (parts.size() != 2 || !IsSafeName(parts[1])) return NotFound();
+    return Only("GET", method, Found(RouteKind::kDesignPage, parts[1]));
+  }
   if (parts[0] != "api" || parts.size() < 2) return NotFound();
+  if (parts[1] == "designs") {
+    if (parts.size() == 2) return Only("GET", method, Found(RouteKind::kDesigns));
+    if (!IsSafeName(parts[2])) return NotFound();
+    if (parts.size() == 3) return Only("GET", method, Found(RouteKind::kDesign, parts[2]));
+    if (parts.size() != 5 || parts[3] != "plots" || !IsSvgName(parts[4])) return NotFound();
+    return Only("GET", method, Found(RouteKind::kDesignPlot, parts[2], parts[4].substr(0, parts[4].size() - 4)));
+  }
   if (parts.size() == 2 && parts[1] == "server") return Only("GET", method, Found(RouteKind::kServerInfo));
   if (parts.size() == 2 && parts[1] == "events") return Only("GET", method, Found(RouteKind::kEventsAll));
   if (parts[1] != "sweeps") return NotFound();

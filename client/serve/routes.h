@@ -15,6 +15,7 @@ enum class RouteKind {
   kSweepsPage,    // GET /
   kSweepPage,     // GET /sweeps/ID
   kQueryPage,     // GET /sweeps/ID/query
+  kDesignPage,    // GET /designs/ID
   kAsset,         // GET /assets/NAME
   kServerInfo,    // GET /api/server
   kSweeps,        // GET /api/sweeps
@@ -33,11 +34,14 @@ enum class RouteKind {
   kPlot,          // GET /api/sweeps/ID/plots/NAME.svg
   kCells,         // GET /api/sweeps/ID/cells   (the interactive plots' cells)
   kCurves,        // GET /api/sweeps/ID/curves  (their e_hat curves, thinned)
+  kDesigns,       // GET /api/designs
+  kDesign,        // GET /api/designs/ID
+  kDesignPlot,    // GET /api/designs/ID/plots/NAME.svg
 };
 
 struct Route {
   RouteKind kind;
-  std::string sweep_id;  // for routes under a sweep
+  std::string sweep_id;  // for routes under a sweep, and a design's id for routes of a design
   std::string name;      // asset or plot name (without .svg)
 };
 

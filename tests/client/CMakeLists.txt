@@ -19,6 +19,7 @@ hopsweep_add_test(client/commands/sample_command LIBS hopsweep_client)
 hopsweep_add_test(client/commands/optimum_command LIBS hopsweep_client)
 hopsweep_add_test(client/commands/sweep_list LIBS hopsweep_client)
 hopsweep_add_test(client/serve/routes LIBS hopsweep_serve)
+hopsweep_add_test(client/serve/design_views LIBS hopsweep_serve hopsweep_coordinator hopsweep_worker)  # a design stored in-process
 hopsweep_add_test(client/serve/request_params LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/plot_panels LIBS hopsweep_serve)
 hopsweep_add_test(client/serve/curve_thinning LIBS hopsweep_serve)

@@ -28,6 +28,22 @@ done
 grep -q "<td>active constraints</td><td>motor_feasible</td>" "$WORK/report/index.html" || fail "the design report lacks the best design"
 pass "plot ID pareto|pareto_stability|convergence and report ID draw the stored design"
 
+"$HOPSWEEP" serve --db "$db" --listen 127.0.0.1:0 --no-live >"$WORK/serve.out" 2>"$WORK/serve.log" &
+serve_pid=$!
+PIDS+=("$serve_pid")
+wait_until 20 grep -q "^hopsweep serve: http://127.0.0.1:" "$WORK/serve.out"
+url=$(sed -nE 's|^hopsweep serve: (http://127.0.0.1:[0-9]+)/.*|\1|p' "$WORK/serve.out")
+"$HOPSWEEP" design "$id" --db "$db" --json >"$WORK/design.json" || fail "design ID --db --json failed"
+ehat=$(python3 -c 'import json,sys; print("%.6g" % json.load(open(sys.argv[1]))["best"]["ehat"])' "$WORK/design.json")
+curl -sf "$url/designs/$id" >"$WORK/design.html" || fail "GET /designs/$id failed"
+grep -q "<td>e_hat</td><td>$ehat</td>" "$WORK/design.html" || fail "the design page lacks the best e_hat $ehat"
+[ "$(grep -c '<img src="/api/designs/' "$WORK/design.html")" = 3 ] || fail "the design page lacks its 3 figures"
+curl -sf "$url/api/designs/$id" | python3 -c 'import json,sys; sys.exit(json.load(sys.stdin) != json.load(open(sys.argv[1])))' \
+  "$WORK/design.json" || fail "GET /api/designs/$id is not design ID --json"
+kill "$serve_pid"
+wait "$serve_pid" 2>/dev/null || true
+pass "serve shows the stored design at /designs/ID (best e_hat $ehat, 3 figures) and /api/designs/ID"
+
 "$HOPSWEEP" design "$spec" --db "$db" 2>"$WORK/again.log" >/dev/null || fail "second run exited $?"
 grep -q "0 evaluation sweep(s) computed, $n reused" "$WORK/again.log" || fail "second run: $(grep 'design:' "$WORK/again.log")"
 sed 's/^to = 2000.0/to = 4000.0/' "$spec" >"$WORK/wider.toml"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "client/output/html_escape.h"
 #include "client/serve/html_escape.h"
 
@@ -30,13 +32,32 @@ TEST(RoutesTest, MatchesEveryRouteWithItsParts) {
   EXPECT_EQ(MatchRoute("POST", "/api/sweeps/x/curves").error, RouteError::kMethodNotAllowed);
 }
 
+// The route `path` matches, with its id and name, as one comparable tuple (kind -1: none).
+std::tuple<int, std::string, std::string> Parts(const char* path) {
+  const RouteMatch m = MatchRoute("GET", path);
+  if (!m.route) return {-1, "", ""};
+  return {static_cast<int>(m.route->kind), m.route->sweep_id, m.route->name};
+}
+
+TEST(RoutesTest, MatchesTheDesignRoutes) {
+  using Tuple = std::tuple<int, std::string, std::string>;
+  EXPECT_EQ(Parts("/api/designs"), Tuple(static_cast<int>(RouteKind::kDesigns), "", ""));
+  EXPECT_EQ(Parts("/designs/redesign-fig3-0a1b"), Tuple(static_cast<int>(RouteKind::kDesignPage), "redesign-fig3-0a1b", ""));
+  EXPECT_EQ(Parts("/api/designs/d"), Tuple(static_cast<int>(RouteKind::kDesign), "d", ""));
+  EXPECT_EQ(Parts("/api/designs/d/plots/pareto_stability.svg"),
+            Tuple(static_cast<int>(RouteKind::kDesignPlot), "d", "pareto_stability"));
+  EXPECT_EQ(MatchRoute("POST", "/api/designs/d").error, RouteError::kMethodNotAllowed);
+}
+
 TEST(RoutesTest, RefusesPathTraversalInEveryNamedSegment) {
   // Paths arrive percent-decoded, so "%2e%2e" is ".." here.
   for (const char* path : {"/assets/..", "/assets/.", "/assets/../CMakeLists.txt", "/assets/a/b.js",
                            "/assets//dashboard.js", "/assets/..%2fx", "/sweeps/../api", "/sweeps/..",
                            "/api/sweeps/../../etc/passwd", "/api/sweeps/x/plots/../../a.svg",
                            "/api/sweeps/x/plots/..svg", "/api/sweeps/x/plots/a%2fb.svg", "/api/sweeps/a b",
-                           "/api/sweeps/x/plots/.svg", "assets/dashboard.js", ""}) {
+                           "/api/sweeps/x/plots/.svg", "/designs/..", "/designs/a/b", "/api/designs/..",
+                           "/api/designs/d/plots/../x.svg", "/api/designs/d/plots/..svg", "/api/designs/d/x",
+                           "assets/dashboard.js", ""}) {
     const RouteMatch m = MatchRoute("GET", path);
     EXPECT_FALSE(m.route) << path;
     EXPECT_EQ(m.error, RouteError::kNotFound) << path;
