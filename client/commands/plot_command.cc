@@ -49,15 +49,14 @@ int RunDesignPlot(const PlotCommand& c, std::ostream& out) {
   RequireDatabase(c.db, "plot");
   store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
   const design::StoredDesign d = LoadDesign(store, c.sweep_id);
-  if (c.kind == "convergence") plot::Render(plot::ConvergencePlot(design::ConvergenceDataOf(d)), c.out);
-  else plot::Render(plot::ParetoPlot(design::ParetoDataOf(d, c.kind == "pareto")), c.out);
+  plot::Render(design::DesignFigure(d, c.kind), c.out);
   const std::vector<design::Evaluation>& all = d.run.evaluations;
   out << "wrote " << c.out << " (" << c.kind << ", " << all.size() << " evaluations)\n";
   return 0;
 }
 
 int RunPlot(const PlotCommand& c, std::ostream& out) {
-  if (c.kind == "pareto" || c.kind == "pareto_stability" || c.kind == "convergence") return RunDesignPlot(c, out);
+  if (plot::IsDesignFigure(c.kind)) return RunDesignPlot(c, out);
   const plot::FigureRequest request = Request(c);
   if (!plot::DeviceForPath(c.out)) throw model::ValidationError("--out", c.out, "a file name ending in .png or .svg");
   std::size_t cells = 0;

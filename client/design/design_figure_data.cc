@@ -23,4 +23,9 @@ plot::ConvergenceData ConvergenceDataOf(const StoredDesign& d) {
   return data;
 }
 
+plot::LinePlot DesignFigure(const StoredDesign& d, const std::string& name) {
+  if (name == "convergence") return plot::ConvergencePlot(ConvergenceDataOf(d));
+  return plot::ParetoPlot(ParetoDataOf(d, name == "pareto"));
+}
+
 }  // namespace hopsweep::design

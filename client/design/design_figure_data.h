@@ -13,5 +13,7 @@ namespace hopsweep::design {
 // speed: e_hat against forward speed, else against the stability margin.
 plot::ParetoData ParetoDataOf(const StoredDesign& design, bool speed);
 plot::ConvergenceData ConvergenceDataOf(const StoredDesign& design);
+// The figure of plot::kDesignFigures called `name` (pareto, pareto_stability or convergence).
+plot::LinePlot DesignFigure(const StoredDesign& design, const std::string& name);
 
 }  // namespace hopsweep::design

@@ -7,6 +7,13 @@
 
 namespace hopsweep::plot {
 
+bool IsDesignFigure(const std::string& name) {
+  for (const DesignFigureName& f : kDesignFigures) {
+    if (name == f.name) return true;
+  }
+  return false;
+}
+
 LinePlot ParetoPlot(const ParetoData& data) {
   if (data.front.empty()) throw PlotError("plot pareto: design " + data.design_id + " has no feasible design to draw");
   LinePlot p;

@@ -30,6 +30,19 @@ struct ConvergenceData {
   std::size_t scan_evaluations = 0;      // the scan's end, marked
 };
 
+// A design's figures by their names on the command line and the dashboard, with the caption
+// the report and the dashboard give them, in the report's order: every view's one list.
+struct DesignFigureName {
+  const char* name;
+  const char* caption;
+};
+inline constexpr DesignFigureName kDesignFigures[] = {
+    {"pareto", "e_hat against forward speed"},
+    {"pareto_stability", "e_hat against the stability margin 1 - |lambda|"},
+    {"convergence", "the least feasible e_hat after each evaluation"},
+};
+bool IsDesignFigure(const std::string& name);
+
 // Throws PlotError when there is nothing to draw (no feasible design).
 LinePlot ParetoPlot(const ParetoData& data);
 LinePlot ConvergencePlot(const ConvergenceData& data);

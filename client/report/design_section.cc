@@ -9,12 +9,12 @@ std::string DesignSection(const DesignReport& r, FigureEmbedder& figures) {
   html += HtmlTable({"quantity", "value", "unit"}, r.best);
   const plot::FigureRequest request{r.id, plot::FigureKind::kCurves, "", "", "", {}};
   html += Heading(2, "Pareto fronts");
-  html += figures.Embed(request, [&] { return plot::ParetoPlot(r.speed_front); }, "e_hat against forward speed");
+  html += figures.Embed(request, [&] { return plot::ParetoPlot(r.speed_front); }, plot::kDesignFigures[0].caption);
   html += figures.Embed(request, [&] { return plot::ParetoPlot(r.stability_front); },
-                        "e_hat against the stability margin 1 - |lambda|");
+                        plot::kDesignFigures[1].caption);
   html += Heading(2, "Convergence");
   html += figures.Embed(request, [&] { return plot::ConvergencePlot(r.convergence); },
-                        "the least feasible e_hat after each evaluation");
+                        plot::kDesignFigures[2].caption);
   return html;
 }
 

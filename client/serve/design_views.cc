@@ -13,28 +13,8 @@
 #include "client/serve/http_types.h"
 
 namespace hopsweep::serve {
-namespace {
 
 using nlohmann::ordered_json;
-
-struct DesignFigure {
-  const char* name;
-  const char* caption;
-};
-
-// The report's three (client/report/design_section.cc), in its order.
-constexpr DesignFigure kFigures[] = {
-    {"pareto", "e_hat against forward speed"},
-    {"pareto_stability", "e_hat against the stability margin 1 - |lambda|"},
-    {"convergence", "the least feasible e_hat after each evaluation"},
-};
-
-plot::LinePlot Build(const design::StoredDesign& d, const std::string& name) {
-  if (name == "convergence") return plot::ConvergencePlot(design::ConvergenceDataOf(d));
-  return plot::ParetoPlot(design::ParetoDataOf(d, name == "pareto"));
-}
-
-}  // namespace
 
 ordered_json DesignListJson(store::ResultsStore& store) {
   ordered_json list = ordered_json::array();
@@ -78,7 +58,7 @@ std::string DesignPageHtml(const design::StoredDesign& d) {
   if (!best.empty()) data.set("table", RenderTable({"quantity", "value", "unit"}, cells));
   data.set("json_url", "/api/designs/" + EscapeUrlComponent(d.row.id));
   client::TemplateList figures;
-  for (const DesignFigure& f : kFigures) {
+  for (const plot::DesignFigureName& f : plot::kDesignFigures) {
     client::TemplateData figure;
     figure.set("name", std::string(f.name));
     figure.set("caption", std::string(f.caption));
@@ -90,11 +70,11 @@ std::string DesignPageHtml(const design::StoredDesign& d) {
 }
 
 std::string DesignFigureSvg(const design::StoredDesign& d, const std::string& name) {
-  for (const DesignFigure& f : kFigures) {
+  for (const plot::DesignFigureName& f : plot::kDesignFigures) {
     if (name != f.name) continue;
     try {
       const plot::FigureRequest request{d.row.id, plot::FigureKind::kCurves, "", "", "", {}};
-      return plot::RenderFigureBytes(request, Build(d, name), plot::Device::kSvg);
+      return plot::RenderFigureBytes(request, design::DesignFigure(d, name), plot::Device::kSvg);
     } catch (const plot::PlotError& e) {
       throw ApiError(404, "plot " + name + " of design " + d.row.id + " is not drawn: " + e.what());
     }
