@@ -34,7 +34,7 @@ target_compile_options(hopsweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Bumped whenever a change alters any computed number; stored with every sample (replayable results).
-set(HOPSWEEP_MODEL_VERSION 3)
+set(HOPSWEEP_MODEL_VERSION 4)
 # The build version stored as provenance with every sample: the git commit at configure time.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE HOPSWEEP_GIT_VERSION

@@ -13,6 +13,9 @@ namespace {
 constexpr std::size_t kN = kTangentDimension;
 using Matrix = double[kN][kN];
 
+// |theta| at the end of the stability pass above which it did not retrace the solved gait.
+constexpr double kMidStanceAngleBound = 1e-4;
+
 // The time reversal (l, theta, l_dot, theta_dot) -> (l, -theta, -l_dot, theta_dot).
 constexpr double kReversal[kN] = {1.0, -1.0, -1.0, 1.0};
 
@@ -92,11 +95,23 @@ constexpr EnumNames<StabilityStatus, 4> kStabilityStatuses = {{{StabilityStatus:
 
 std::string_view Name(StabilityStatus status) { return NameIn(kStabilityStatuses, status); }
 
+namespace {
+
+const StabilityTolerance& ToleranceOf(const SolverOptions& solver) {
+  return solver.integrator == IntegratorKind::kCvodeAdams ? kCvodeStabilityTolerance
+                                                          : kArkodeStabilityTolerance;
+}
+
+}  // namespace
+
 double StabilityRtol(const SolverOptions& solver) {
-  const StabilityTolerance t = solver.integrator == IntegratorKind::kCvodeAdams
-                                   ? kCvodeStabilityTolerance
-                                   : kArkodeStabilityTolerance;
+  const StabilityTolerance& t = ToleranceOf(solver);
   return std::min(t.factor * solver.rtol, t.cap);
+}
+
+std::optional<double> StabilityStopTime(const SolverOptions& solver, double mid_stance_s) {
+  if (!ToleranceOf(solver).to_known_mid_stance) return std::nullopt;
+  return mid_stance_s;
 }
 
 bool SelfStable(const ApexStability& stability) {
@@ -104,17 +119,27 @@ bool SelfStable(const ApexStability& stability) {
 }
 
 ApexStability ComputeApexStability(const HopperParams& params, const GaitParams& gait,
-                                   double apex_speed_m_per_s, StanceIntegrator& integrator,
-                                   double rtol) {
+                                   double apex_speed_m_per_s, std::optional<double> mid_stance_s,
+                                   StanceIntegrator& integrator, double rtol) {
   ApexStability result;
   result.status = StabilityStatus::kFailed;
   const StanceConstants constants = MakeStanceConstants(params);
   const StanceStart start = MakeStanceStart(params.robot, gait, apex_speed_m_per_s);
-  const StanceTrace trace = integrator.Integrate(constants, start, StanceStop::kMidStance,
-                                                 StanceVariations::kTangent, rtol);
+  const StanceTrace trace =
+      mid_stance_s ? integrator.IntegrateFor(constants, start, *mid_stance_s,
+                                             StanceVariations::kTangent, rtol)
+                   : integrator.Integrate(constants, start, StanceStop::kMidStance,
+                                          StanceVariations::kTangent, rtol);
   result.steps = trace.steps;
   result.rhs_evals = trace.rhs_evals;
   if (trace.outcome != StanceOutcome::kReachedStop) return result;
+  // With no guards, only the end state can say the pass followed the solved gait: at its
+  // mid-stance the leg is vertical (theta within the gait tolerance, plus this integration's
+  // error, far below this bound) and not collapsed.
+  if (!(std::abs(trace.mid[kAngle]) < kMidStanceAngleBound) ||
+      !(trace.mid[kLength] > kCollapseFraction * params.robot.leg_length_m)) {
+    return result;
+  }
 
   Matrix phi;
   TransitionMatrix(constants, start, trace.mid, phi);

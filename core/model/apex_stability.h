@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "core/model/apex_map.h"
@@ -26,16 +27,20 @@ namespace hopsweep::model {
 // sensitivities are outside error control, so lambda's error follows the state's tolerance and
 // the steps the state allows. CVODE, measured over theta0 = 2..60 deg at h = 0.57 and 0.70 m
 // (docs/validation.md §8): max error 3.2e-7 at 1e-9, with 23 % fewer steps than at the sample's
-// default rtol. ARKODE, whose first step is set (arkode_stance_integrator.cc), so that its
-// early steps are no longer tiny: over 1,278 warm samples (SLIP and full; k 5, 10, 20 kN/m;
-// h 0.57, 0.7, 1.0 m; theta0 5..40 deg) against rtol 1e-13, max error 4.9e-8 at 3e-9, 1.6e-7 at
-// 1e-8, in fewer steps at 3e-9 than ARKODE's own first step took at 1e-8 (docs/benchmarks.md).
+// default rtol. ARKODE, to the gait's mid-stance time: over 1,278 warm samples (SLIP and full;
+// k 5, 10, 20 kN/m; h 0.57, 0.7, 1.0 m; theta0 5..40 deg) against rtol 1e-13, max error 3.8e-8
+// at 1e-8 and 1.4e-7 at 3e-8 (tests/bench/accuracy_check.sh; docs/benchmarks.md).
 struct StabilityTolerance {
   double factor;  // times the sample's rtol
   double cap;     // never looser than this
+  // Integrate to the mid-stance time the gait solve found, with no event functions (ARKODE:
+  // no root finding, and lambda as exact); else to the pass's own l_dot = 0 event (CVODE:
+  // its Adams error at a fixed time is ~3x its error at its own root, 7.8e-7 against 2.1e-7 at
+  // 1e-9, since a root sits where its own trajectory is symmetric).
+  bool to_known_mid_stance;
 };
-inline constexpr StabilityTolerance kArkodeStabilityTolerance{30.0, 3e-9};
-inline constexpr StabilityTolerance kCvodeStabilityTolerance{10.0, 1e-9};
+inline constexpr StabilityTolerance kArkodeStabilityTolerance{100.0, 1e-8, true};
+inline constexpr StabilityTolerance kCvodeStabilityTolerance{10.0, 1e-9, false};
 
 double StabilityRtol(const SolverOptions& solver);
 
@@ -59,10 +64,16 @@ struct ApexStability {
 // True when |lambda| < 1 (and it was computed).
 bool SelfStable(const ApexStability& stability);
 
-// params must pass Validate(); (gait, apex_speed_m_per_s) is a solved passive gait. The stance
-// is integrated at `rtol` (samples use StabilityRtol(params.solver)).
+// The stop time of a sample's stability pass (ComputeApexStability) for a gait whose mid-stance
+// the gait solve found at mid_stance_s after touchdown: that time, or none (the pass's own event).
+std::optional<double> StabilityStopTime(const SolverOptions& solver, double mid_stance_s);
+
+// params must pass Validate(); (gait, apex_speed_m_per_s) is a solved passive gait. Its half
+// stance is integrated again with the transition matrix, at `rtol` (samples use
+// StabilityRtol(params.solver)), to mid_stance_s with no event functions when given (the time
+// is known: root finding was a tenth of the pass), else to its own l_dot = 0 event.
 ApexStability ComputeApexStability(const HopperParams& params, const GaitParams& gait,
-                                   double apex_speed_m_per_s, StanceIntegrator& integrator,
-                                   double rtol);
+                                   double apex_speed_m_per_s, std::optional<double> mid_stance_s,
+                                   StanceIntegrator& integrator, double rtol);
 
 }  // namespace hopsweep::model

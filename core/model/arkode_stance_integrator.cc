@@ -36,13 +36,15 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
       CheckSetup(ERKStepSetTableNum(memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
       CheckSetup(ERKStepWFtolerances(memory, stance_callbacks::ErrorWeights),
                  "ERKStepWFtolerances");
-      CheckSetup(ERKStepRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
-                 "ERKStepRootInit");
-      int directions[stance_callbacks::kRootCount];
-      std::copy(std::begin(stance_callbacks::kRootDirections),
-                std::end(stance_callbacks::kRootDirections), directions);
-      CheckSetup(ERKStepSetRootDirection(memory, directions), "ERKStepSetRootDirection");
-      CheckSetup(ERKStepSetNoInactiveRootWarn(memory), "ERKStepSetNoInactiveRootWarn");
+      if (HasEvents(slot)) {
+        CheckSetup(ERKStepRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
+                   "ERKStepRootInit");
+        int directions[stance_callbacks::kRootCount];
+        std::copy(std::begin(stance_callbacks::kRootDirections),
+                  std::end(stance_callbacks::kRootDirections), directions);
+        CheckSetup(ERKStepSetRootDirection(memory, directions), "ERKStepSetRootDirection");
+        CheckSetup(ERKStepSetNoInactiveRootWarn(memory), "ERKStepSetNoInactiveRootWarn");
+      }
       CheckSetup(ERKStepSetMaxNumSteps(memory, kMaxSteps), "ERKStepSetMaxNumSteps");
       CheckSetup(ERKStepSetErrHandlerFn(memory, stance_callbacks::SilenceErrors, nullptr),
                  "ERKStepSetErrHandlerFn");

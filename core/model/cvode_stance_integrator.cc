@@ -32,13 +32,15 @@ class CvodeStanceIntegrator final : public SundialsStanceIntegrator {
       CheckSetup(solver, "SUNNonlinSol_FixedPoint");
       solver_[i].reset(solver);
       CheckSetup(CVodeSetNonlinearSolver(memory, solver), "CVodeSetNonlinearSolver");
-      CheckSetup(CVodeRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
-                 "CVodeRootInit");
-      int directions[stance_callbacks::kRootCount];
-      std::copy(std::begin(stance_callbacks::kRootDirections),
-                std::end(stance_callbacks::kRootDirections), directions);
-      CheckSetup(CVodeSetRootDirection(memory, directions), "CVodeSetRootDirection");
-      CheckSetup(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
+      if (HasEvents(slot)) {
+        CheckSetup(CVodeRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
+                   "CVodeRootInit");
+        int directions[stance_callbacks::kRootCount];
+        std::copy(std::begin(stance_callbacks::kRootDirections),
+                  std::end(stance_callbacks::kRootDirections), directions);
+        CheckSetup(CVodeSetRootDirection(memory, directions), "CVodeSetRootDirection");
+        CheckSetup(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
+      }
       CheckSetup(CVodeSetMaxNumSteps(memory, kMaxSteps), "CVodeSetMaxNumSteps");
       CheckSetup(CVodeSetErrHandlerFn(memory, stance_callbacks::SilenceErrors, nullptr),
                  "CVodeSetErrHandlerFn");

@@ -43,6 +43,7 @@ void FillStability(const HopperParams& params, const GaitParams& gait, Workspace
   }
   const ApexStability a =
       ComputeApexStability(params, gait, s.apex_speed_m_per_s,
+                           StabilityStopTime(params.solver, 0.5 * s.stance_time_s),
                            workspace.Integrator(params.solver.integrator),
                            StabilityRtol(params.solver));
   s.stability = a.status;

@@ -1,8 +1,15 @@
 #include <cmath>
 
 #include "core/model/stance_integrator.h"
+#include "core/model/stance_trig.h"
 
 namespace hopsweep::model::stance_callbacks {
+namespace {
+
+constexpr double kRidingAbsTol = 1e30;
+constexpr double kRidingWeight = 1.0 / kRidingAbsTol;
+
+}  // namespace
 
 int Rhs(double /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* data = static_cast<const UserData*>(user_data);
@@ -18,7 +25,7 @@ int Roots(double /*t*/, N_Vector y, double* g, void* user_data) {
   // too (theta_ddot and its sine are not needed here: evaluated at every step).
   const double l = s[kLength];
   const double w = s[kAngleRate];
-  const double cos_t = std::cos(s[kAngle]);
+  const double cos_t = StanceCos(s[kAngle]);
   g[kRootMidStance] = s[kLengthRate];
   g[kRootPeakSpeed] =
       l * w * w - c.k_over_m_per_s2 * (l - c.leg_length_m) - c.gravity_m_per_s2 * cos_t;
@@ -32,11 +39,14 @@ int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
   const auto* data = static_cast<const UserData*>(user_data);
   const double* s = N_VGetArrayPointer(y);
   double* weight = N_VGetArrayPointer(ewt);
-  for (std::size_t i = 0; i < data->size; ++i) {
+  for (std::size_t i = 0; i < kStanceStateSize; ++i) {
     const double scale = data->rtol * std::fabs(s[i]) + data->abstol[i];
     if (!(scale > 0.0)) return -1;
     weight[i] = 1.0 / scale;
   }
+  // The variations ride (SetAbsoluteTolerances): their weight is 1 / kRidingAbsTol, a constant,
+  // and rtol |s_i| vanishes beside kRidingAbsTol, so the division is skipped.
+  for (std::size_t i = kStanceStateSize; i < data->size; ++i) weight[i] = kRidingWeight;
   return 0;
 }
 
@@ -53,7 +63,7 @@ void SetAbsoluteTolerances(const StanceConstants& c, double rtol, std::size_t si
   // Sensitivities ride on the steps chosen for the state and are kept out of error control
   // (a huge absolute tolerance zeroes their error weight): they steer Newton and move the
   // outputs through the last, tiny Newton step; the residual itself is error-controlled.
-  for (std::size_t i = kStanceStateSize; i < size; ++i) a[i] = 1e30;
+  for (std::size_t i = kStanceStateSize; i < size; ++i) a[i] = kRidingAbsTol;
 }
 
 double StopTime(const StanceConstants& c) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/model/stance_trig.h"
+
 namespace hopsweep::model {
 
 StanceConstants MakeStanceConstants(const HopperParams& params) {
@@ -17,10 +19,11 @@ StanceConstants MakeStanceConstants(const HopperParams& params) {
 
 StanceAccelerations ComputeAccelerations(const StanceConstants& c, double l, double theta,
                                          double l_dot, double theta_dot) {
+  const SinCos trig = StanceSinCos(theta);
   const double l_ddot = l * theta_dot * theta_dot - c.k_over_m_per_s2 * (l - c.leg_length_m) -
-                        c.gravity_m_per_s2 * std::cos(theta);
+                        c.gravity_m_per_s2 * trig.cos;
   const double theta_ddot =
-      (c.gravity_m_per_s2 * l * std::sin(theta) - 2.0 * l * l_dot * theta_dot) /
+      (c.gravity_m_per_s2 * l * trig.sin - 2.0 * l * l_dot * theta_dot) /
       (l * l + c.inertia_ratio_m2);
   return {l_ddot, theta_ddot};
 }
@@ -54,16 +57,19 @@ void StanceDerivatives(const StanceConstants& c, const double* y, double* dydt,
   const double theta = y[kAngle];
   const double v = y[kLengthRate];
   const double w = y[kAngleRate];
-  const double sin_t = std::sin(theta);
-  const double cos_t = std::cos(theta);
+  const SinCos trig = StanceSinCos(theta);
+  const double sin_t = trig.sin;
+  const double cos_t = trig.cos;
   const double g = c.gravity_m_per_s2;
-  const double denom = l * l + c.inertia_ratio_m2;
+  // One division: the variational coefficients below share it.
+  const double inv_denom = 1.0 / (l * l + c.inertia_ratio_m2);
   const double numer = g * l * sin_t - 2.0 * l * v * w;
+  const double w_dot = numer * inv_denom;
 
   dydt[kLength] = v;
   dydt[kAngle] = w;
   dydt[kLengthRate] = l * w * w - c.k_over_m_per_s2 * (l - c.leg_length_m) - g * cos_t;
-  dydt[kAngleRate] = numer / denom;
+  dydt[kAngleRate] = w_dot;
   dydt[kWork] = v * v;
   if (size < kStanceStateWithSensitivitySize) return;
 
@@ -72,10 +78,10 @@ void StanceDerivatives(const StanceConstants& c, const double* y, double* dydt,
       .dv_dl = w * w - c.k_over_m_per_s2,
       .dv_dt = g * sin_t,
       .dv_dw = 2.0 * l * w,
-      .dw_dl = ((g * sin_t - 2.0 * v * w) * denom - numer * 2.0 * l) / (denom * denom),
-      .dw_dt = g * l * cos_t / denom,
-      .dw_dv = -2.0 * l * w / denom,
-      .dw_dw = -2.0 * l * v / denom,
+      .dw_dl = (g * sin_t - 2.0 * v * w - 2.0 * l * w_dot) * inv_denom,
+      .dw_dt = g * l * cos_t * inv_denom,
+      .dw_dv = -2.0 * l * w * inv_denom,
+      .dw_dw = -2.0 * l * v * inv_denom,
   };
   if (size == kStanceStateWithTangentSize) {
     for (std::size_t column = kAngle; column <= kAngleRate; ++column) {

@@ -69,6 +69,13 @@ class StanceIntegrator {
   virtual ~StanceIntegrator() = default;
   virtual StanceTrace Integrate(const StanceConstants& constants, const StanceStart& start,
                                 StanceStop stop, StanceVariations variations, double rtol) = 0;
+  // The same stance from touchdown to t = duration_s with no event functions at all (no
+  // guards either): a second pass over a half stance whose mid-stance time is already known
+  // (the apex stability's, after the gait solve found it). The state at duration_s is in `mid`
+  // and mid_time_s = duration_s; outcome kReachedStop, or kIntegratorError.
+  virtual StanceTrace IntegrateFor(const StanceConstants& constants, const StanceStart& start,
+                                   double duration_s, StanceVariations variations,
+                                   double rtol) = 0;
 };
 
 std::unique_ptr<StanceIntegrator> MakeStanceIntegrator(IntegratorKind kind,

@@ -27,10 +27,9 @@ SundialsStanceIntegrator::SundialsStanceIntegrator(const SundialsContext& contex
   }
 }
 
-StanceTrace SundialsStanceIntegrator::Integrate(const StanceConstants& constants,
-                                                const StanceStart& start, StanceStop stop,
-                                                StanceVariations variations, double rtol) {
-  const Slot slot = static_cast<Slot>(variations);
+double SundialsStanceIntegrator::Prepare(Slot slot, const StanceConstants& constants,
+                                         const StanceStart& start, double rtol,
+                                         double stop_time) {
   const int i = static_cast<int>(slot);
   const std::size_t size = Size(slot);
   const bool tolerances_changed =
@@ -42,8 +41,38 @@ StanceTrace SundialsStanceIntegrator::Integrate(const StanceConstants& constants
   }
   data_ = {constants, size, rtol, N_VGetArrayPointer(AbsTol(slot))};
   stance_callbacks::LoadStart(constants, start, size, State(slot));
-  const double stop_time = stance_callbacks::StopTime(constants);
   Reset(slot, &data_, stop_time);
+  return stop_time;
+}
+
+StanceTrace SundialsStanceIntegrator::IntegrateFor(const StanceConstants& constants,
+                                                   const StanceStart& start, double duration_s,
+                                                   StanceVariations variations, double rtol) {
+  const Slot slot = static_cast<Slot>(static_cast<int>(variations) + kVariationsCount);
+  Prepare(slot, constants, start, rtol, duration_s);
+  StanceTrace trace;
+  double t = 0.0;
+  int flag = 0;
+  // No events: one call runs to the stop time (a step never passes it).
+  if (Advance(slot, duration_s, &t, &flag) == StepResult::kReachedStopTime) {
+    trace.outcome = StanceOutcome::kReachedStop;
+    trace.mid_time_s = t;
+    CopyState(State(slot), Size(slot), trace.mid);
+  } else {
+    trace.outcome = StanceOutcome::kIntegratorError;
+    trace.error_flag = flag;
+  }
+  GetStats(slot, &trace.steps, &trace.rhs_evals);
+  return trace;
+}
+
+StanceTrace SundialsStanceIntegrator::Integrate(const StanceConstants& constants,
+                                                const StanceStart& start, StanceStop stop,
+                                                StanceVariations variations, double rtol) {
+  const Slot slot = static_cast<Slot>(variations);
+  const std::size_t size = Size(slot);
+  const double stop_time =
+      Prepare(slot, constants, start, rtol, stance_callbacks::StopTime(constants));
 
   StanceTrace trace;
   bool mid_reached = false;

@@ -245,7 +245,9 @@ void Convergence() {
           for (int i = 0; i < 5; ++i) {
             const ApexStability a =
                 ComputeApexStability(params, GaitParams{h, theta * kDeg}, s.apex_speed_m_per_s,
-                                     workspace.Integrator(integrator), rtols[i]);
+                                     StabilityStopTime(params.solver, 0.5 * s.stance_time_s),
+                                     workspace.Integrator(integrator),
+                                     rtols[i]);
             worst[i] = std::max(worst[i], std::abs(a.eigenvalue - s.apex_eigenvalue));
             steps[i] += static_cast<double>(a.steps);
           }

@@ -1,6 +1,7 @@
 hopsweep_add_test(core/model/params LIBS hopsweep_model)
 hopsweep_add_test(core/model/stance_dynamics LIBS hopsweep_model)
 hopsweep_add_test(core/model/stance_integrator LIBS hopsweep_model)
+hopsweep_add_test(core/model/stance_trig LIBS hopsweep_model)
 hopsweep_add_test(core/model/gait_solver LIBS hopsweep_model)
 hopsweep_add_test(core/model/sample LIBS hopsweep_model)
 hopsweep_add_test(core/model/analytic LIBS hopsweep_model)

@@ -292,9 +292,9 @@ TEST(ApexStabilityOptions, AtRestTouchdownHasNoEigenvalue) {
 
 TEST(ApexStabilityOptions, StabilityRtolFollowsTheIntegrator) {
   SolverOptions arkode;
-  EXPECT_EQ(StabilityRtol(arkode), 3e-9);  // min(30 * 1e-10, 3e-9)
+  EXPECT_DOUBLE_EQ(StabilityRtol(arkode), 1e-8);  // min(100 * 1e-10, 1e-8)
   arkode.rtol = 1e-12;
-  EXPECT_EQ(StabilityRtol(arkode), 30 * 1e-12);
+  EXPECT_EQ(StabilityRtol(arkode), 100 * 1e-12);
   SolverOptions cvode;
   cvode.integrator = IntegratorKind::kCvodeAdams;
   EXPECT_EQ(StabilityRtol(cvode), 1e-9);

@@ -129,6 +129,10 @@ class ScriptedIntegrator : public StanceIntegrator {
     trace.error_flag = -4;
     return trace;
   }
+  StanceTrace IntegrateFor(const StanceConstants& c, const StanceStart& start, double,
+                           StanceVariations variations, double rtol) override {
+    return Integrate(c, start, StanceStop::kMidStance, variations, rtol);
+  }
   int calls = 0;
 
  private:

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/test_tolerances.h"
@@ -83,6 +84,36 @@ TEST_P(StanceIntegratorTest, ReinitialisedIntegrationsRepeatExactly) {
                                                   StanceVariations::kApexSpeed, params.solver.rtol);
   EXPECT_EQ(first.mid, again.mid);
   EXPECT_EQ(first.steps, again.steps);
+}
+
+// IntegrateFor runs to the time it is given with no events: to the mid-stance time Integrate
+// found it lands on Integrate's mid-stance state, and a time past it goes on through it.
+TEST_P(StanceIntegratorTest, IntegrateForStopsAtItsTimeAndOnlyThere) {
+  const HopperParams params = Params();
+  auto integrator = MakeStanceIntegrator(GetParam().integrator, context_);
+  const StanceConstants c = MakeStanceConstants(params);
+  const StanceStart start = SomeTouchdown(params);
+  const StanceTrace events = integrator->Integrate(c, start, StanceStop::kLiftoff,
+                                                   StanceVariations::kTangent, params.solver.rtol);
+  ASSERT_EQ(events.outcome, StanceOutcome::kReachedStop);
+  const StanceTrace at_mid = integrator->IntegrateFor(c, start, events.mid_time_s,
+                                                      StanceVariations::kTangent,
+                                                      params.solver.rtol);
+  ASSERT_EQ(at_mid.outcome, StanceOutcome::kReachedStop);
+  EXPECT_EQ(at_mid.mid_time_s, events.mid_time_s);
+  // Two integrations of one stance at rtol, each with ~100 steps of local error ~rtol, the first
+  // also interpolated to its root: 1e3 rtol bounds their difference, states and tangents alike.
+  for (std::size_t i = 0; i < kStanceStateWithTangentSize; ++i) {
+    EXPECT_NEAR(at_mid.mid[i], events.mid[i],
+                testing::kEnergyDriftBound * std::max(1.0, std::abs(events.mid[i])))
+        << "entry " << i;
+  }
+  const StanceTrace past = integrator->IntegrateFor(c, start, events.liftoff_time_s,
+                                                    StanceVariations::kTangent,
+                                                    params.solver.rtol);
+  ASSERT_EQ(past.outcome, StanceOutcome::kReachedStop);
+  EXPECT_NEAR(past.mid[kLength], c.leg_length_m, 1e-8);  // at liftoff, as Integrate found it
+  EXPECT_GT(past.mid[kLengthRate], 0.0);
 }
 
 TEST_P(StanceIntegratorTest, ReportsFallsInsteadOfFailing) {
