@@ -1,8 +1,14 @@
 # The main job's report in a real browser: `hopsweep run examples/paper.toml` (real workers over
 # DDS), `hopsweep report`, and Debian's headless Chromium (Selenium) reads the page: the number
 # of figures, every image decoded, no heatmap of one cell (the h = 0.57 m panels are rows of a
-# value table instead), Fig. 3 drawn per model and apex height. Screenshots (the page and each
-# figure) go to REPORT_BROWSER_TEST_OUT (default ./report_browser_test_output).
+# value table instead), Fig. 3 drawn per model and apex height, and every legend off the data:
+# each figure's SVG opened in Chromium, its legend box and its data found in the SVG's elements
+# and no data line, shaded area or marked point meeting the box (svg_legend.py), and the same
+# check shown to fail on a legend moved onto the data. The SVG is the PNG's drawing: the report's
+# FigureEmbedder renders both through plot::RenderFigureBytes -> RenderBytes (line_plot.cc,
+# legend spot from legend_place.h), the one difference the device (pngcairo or svgcairo).
+# Screenshots (the page, each figure, each figure's SVG with its legend box outlined, the
+# covered counterparts) go to REPORT_BROWSER_TEST_OUT (default ./report_browser_test_output).
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/browser_lib.sh"
 needs_browser report_browser_test
@@ -19,6 +25,81 @@ import os, sys
 from selenium.webdriver.common.by import By
 sys.path.insert(0, os.environ["HOPSWEEP_SOURCE_DIR"] + "/tests/integration")
 from browser_lib import Browser
+
+import svg_legend
+
+# Which figures draw a legend: the line plots (e_hat curves, motor plot), one each; the heatmaps
+# have a colour bar beside the plot area instead, and must show no legend.
+def has_legend(caption):
+    return caption.startswith("e_hat vs theta0") or caption.startswith("motor-limited optimum")
+
+def legend_hits(browser, path):
+    browser.driver.get("file://" + path)
+    return svg_legend.check(browser.driver)
+
+def shot_svg(browser, name):
+    """The open SVG, its legend outlined, in a window as large as it (a taller page holds the
+    legend below the plot)."""
+    d = browser.driver
+    svg_legend.outline(d)
+    w, h = d.execute_script("const r = document.documentElement.getBoundingClientRect(); return [r.width, r.height]")
+    d.set_window_size(max(browser.width, int(w) + 50), max(browser.height, int(h) + 200))
+    d.find_element(By.CSS_SELECTOR, "svg").screenshot(os.path.join(browser.out, name))
+    d.set_window_size(browser.width, browser.height)
+
+def check_legends(browser, folder, svgs, captions):
+    fail = browser.fail
+    with_legend = []
+    for href, caption in zip(svgs, captions):
+        r = legend_hits(browser, os.path.join(folder, href))
+        name = os.path.basename(href)
+        shot_svg(browser, "svg-" + name.replace(".svg", ".png"))
+        if not has_legend(caption):
+            if r["legends"]:
+                fail("%s (%s): a legend where the report draws none: %s" % (name, caption, r["legends"]))
+            continue
+        if len(r["legends"]) != 1:
+            fail("%s (%s): %d legends, expected one" % (name, caption, len(r["legends"])))
+        box, client = r["legends"][0], r["client_box"]
+        if any(abs(box[k] - client[k]) > 1 for k in box):
+            fail("%s: the legend's box from its points %s is not the browser's %s" % (name, box, client))
+        if r["lines"] == 0 or r["segments"] == 0:
+            fail("%s: no data line found before the legend: %s" % (name, r))
+        if r["hits"]:
+            fail("%s (%s): the legend %s covers data: %s" % (name, caption, box, r["hits"]))
+        with_legend.append("%s: %d lines (%d segments), %d shaded, %d points" %
+                           (name, r["lines"], r["segments"], r["shades"], r["glyphs"]))
+    expected = sum(1 for c in captions if has_legend(c))
+    if len(with_legend) != expected or expected != 2 * 3:  # per model: two e_hat plots and the motor plot
+        fail("%d figures with a legend checked, the report draws %d (expected 6)" % (len(with_legend), expected))
+    print("PASS: %d legends, none over data (%s); %d heatmaps without one" %
+          (len(with_legend), "; ".join(with_legend), len(captions) - len(with_legend)))
+    # The failing counterparts. A real figure with its legend moved onto its longest line:
+    first = os.path.join(folder, svgs[[has_legend(c) for c in captions].index(True)])
+    browser.driver.get("file://" + first)
+    covered = os.path.join(browser.out, "covered-" + os.path.basename(first))
+    with open(covered, "w") as f:
+        f.write(svg_legend.covered_copy(browser.driver))
+    r = legend_hits(browser, covered)
+    shot_svg(browser, os.path.basename(covered).replace(".svg", ".png"))
+    if len(r["legends"]) != 1 or not r["hits"]:
+        fail("the check accepts %s, whose legend is moved onto its data: %s" % (covered, r))
+    print("PASS: the check fails a legend moved onto the data (%s): %d hits, e.g. %s" %
+          (os.path.basename(covered), len(r["hits"]), r["hits"][0][:80]))
+    # Hand-written SVGs in cairo's structure: a line through the legend with no vertex in it, a
+    # shaded area under all of it, a marked point inside it; and the line beside it, accepted.
+    for name, data, hit in [
+            ("crossing", svg_legend.line("M 10 10 L 390 290"), True), ("shaded", svg_legend.SHADE, True),
+            ("point", svg_legend.POINT, True), ("beside", svg_legend.line("M 10 10 L 390 40"), False)]:
+        path = os.path.join(browser.out, "counterpart-%s.svg" % name)
+        with open(path, "w") as f:
+            f.write(svg_legend.hand_written(data))
+        r = legend_hits(browser, path)
+        shot_svg(browser, "counterpart-%s.png" % name)
+        if len(r["legends"]) != 1 or bool(r["hits"]) != hit or (r["lines"] + r["shades"] + r["glyphs"]) != 1:
+            fail("counterpart %s: expected %s, the check says %s" % (name, "a hit" if hit else "no hit", r))
+    print("PASS: the check fails a line crossing the legend between its vertices, a shaded area under it "
+          "and a point in it, and accepts the line beside it")
 
 page, out = sys.argv[1:3]
 browser = Browser(out)
@@ -64,6 +145,9 @@ try:
     for i, f in enumerate(figures):
         driver.execute_script("arguments[0].scrollIntoView()", f)
         f.screenshot(os.path.join(out, "figure-%02d.png" % i))
+    svgs = driver.execute_script("""return Array.from(document.querySelectorAll('figure'))
+        .map(f => f.nextElementSibling.querySelector('a[href$=".svg"]').getAttribute('href'))""")
+    check_legends(browser, os.path.dirname(page), svgs, captions)
 finally:
     driver.quit()
 PY
