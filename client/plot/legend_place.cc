@@ -33,13 +33,19 @@ bool Intersects(const Segment& s, const Box& b) {
   return true;
 }
 
-std::optional<LegendSpot> FreeSpot(std::span<const Segment> data, double w, double h, double gap, double margin) {
+bool Overlaps(const Box& a, const Box& b) { return a.u0 <= b.u1 && b.u0 <= a.u1 && a.v0 <= b.v1 && b.v0 <= a.v1; }
+
+std::optional<LegendSpot> FreeSpot(std::span<const Segment> data, double w, double h, double gap, double margin,
+                                   std::span<const Box> areas) {
   if (w + 2 * gap > 1 || h + 2 * gap > 1) return std::nullopt;
   for (LegendSpot spot : {LegendSpot::kTopRight, LegendSpot::kTopLeft, LegendSpot::kTop, LegendSpot::kBottomRight,
                           LegendSpot::kBottomLeft, LegendSpot::kBottom}) {
     Box box = SpotBox(spot, w, h, gap);
     box = {box.u0 - margin, box.v0 - margin, box.u1 + margin, box.v1 + margin};
-    if (std::none_of(data.begin(), data.end(), [&](const Segment& s) { return Intersects(s, box); })) return spot;
+    if (std::none_of(data.begin(), data.end(), [&](const Segment& s) { return Intersects(s, box); }) &&
+        std::none_of(areas.begin(), areas.end(), [&](const Box& a) { return Overlaps(a, box); })) {
+      return spot;
+    }
   }
   return std::nullopt;
 }

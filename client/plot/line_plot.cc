@@ -8,10 +8,10 @@
 #include "client/plot/page.h"
 #include "client/plot/plot_stream.h"
 
-// A line plot's legend never covers its data: its size is measured by drawing it once on a
-// scratch page (PLplot exports no text metrics), then it goes in the first free spot inside the
-// plot area (legend_place.h) or, when there is none, below the plot on a page made taller by
-// its height.
+// A line plot's legend never covers its data (curves, marked points, marker lines, shaded
+// intervals): its size is measured by drawing it once on a scratch page (PLplot exports no text
+// metrics), then it goes in the first free spot inside the plot area (legend_place.h) or, when
+// there is none, below the plot on a page made taller by its height.
 
 namespace hopsweep::plot {
 namespace {
@@ -168,6 +168,17 @@ std::vector<Segment> DataSegments(const LinePlot& plot, const Window& w, double 
   return out;
 }
 
+// The shaded intervals as drawn (clipped to the window), in normalized viewport coordinates: the
+// legend's white background would hide them as it would a curve.
+std::vector<Box> ShadedAreas(const LinePlot& plot, const Window& w) {
+  std::vector<Box> out;
+  for (const Interval& i : plot.shaded) {
+    const double from = std::max(i.from, w.x0), to = std::min(i.to, w.x1);
+    if (from < to) out.push_back({(from - w.x0) / (w.x1 - w.x0), 0, (to - w.x0) / (w.x1 - w.x0), 1});
+  }
+  return out;
+}
+
 void DrawData(const LinePlot& plot, const Window& w) {
   plcol0(kShade);
   for (const Interval& i : plot.shaded) FillRect(std::max(i.from, w.x0), std::min(i.to, w.x1), w.y0, w.y1);
@@ -248,7 +259,8 @@ std::string RenderBytes(const LinePlot& plot, Device device, int width_px, int h
   // character between the legend's box and anything drawn.
   const double mark_px = 0.5 * size.char_px;
   const std::vector<Segment> data = DataSegments(plot, w, mark_px / area_w_px, mark_px / area_h_px);
-  const std::optional<LegendSpot> spot = FreeSpot(data, size.width, size.height, kGap, size.char_px / 3 / area_h_px);
+  const std::optional<LegendSpot> spot =
+      FreeSpot(data, size.width, size.height, kGap, size.char_px / 3 / area_h_px, ShadedAreas(plot, w));
   // None inside: below the plot, under the x axis' label (in the page's bottom margin), on a
   // page taller by the legend and half a character.
   const int below_px = spot ? 0 : static_cast<int>(std::ceil(size.height * area_h_px + 0.5 * size.char_px));

@@ -41,6 +41,17 @@ TEST(LegendPlace, FirstFreeSpotInOrder) {
   EXPECT_EQ(FreeSpot({}, 0.3, 0.2, 0.01, 0.01), LegendSpot::kTopRight);
 }
 
+TEST(LegendPlace, ShadedAreasAreDataToo) {
+  EXPECT_TRUE(Overlaps({0, 0, 1, 1}, {0.2, 0.2, 0.4, 0.4}));  // one inside the other
+  EXPECT_TRUE(Overlaps({0.3, 0.3, 0.5, 0.5}, {0.2, 0.2, 0.4, 0.4}));
+  EXPECT_FALSE(Overlaps({0.5, 0, 1, 1}, {0.2, 0.2, 0.4, 0.4}));
+  // The right half shaded, no line anywhere: the top left, not the top right over the shading.
+  const std::vector<Box> right_half = {{0.5, 0, 1, 1}};
+  EXPECT_EQ(FreeSpot({}, 0.3, 0.2, 0.01, 0.01, right_half), LegendSpot::kTopLeft);
+  const std::vector<Box> everywhere = {{0, 0, 1, 1}};
+  EXPECT_FALSE(FreeSpot({}, 0.3, 0.2, 0.01, 0.01, everywhere).has_value());
+}
+
 TEST(LegendPlace, NoSpotWhenEveryOneIsTakenOrTheLegendIsTooLarge) {
   std::vector<Segment> lines;
   for (int i = 0; i <= 10; ++i) lines.push_back({0, i / 10.0, 1, i / 10.0});  // every tenth of the height

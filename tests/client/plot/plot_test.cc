@@ -189,6 +189,29 @@ TEST(PlotTest, LegendSitsWhereNoCurvePasses) {
   EXPECT_NE(svg.find("viewBox=\"0 0 1000 680\""), std::string::npos);
 }
 
+TEST(PlotTest, LegendLeavesTheShadedIntervalsUncovered) {
+  LinePlot plot;
+  plot.title = "a rising line, its left half shaded";
+  Series s;
+  s.label = "rising";
+  s.x = {0, 30};
+  s.y = {0, 1};
+  plot.series.push_back(s);
+  plot.shaded = {{0, 15}};  // the top left, free of the line, is shaded: not the legend's spot
+  ScratchDir dir;
+  const std::string path = dir.path() + "/shaded.svg";
+  Render(plot, path);
+  const std::string svg = ReadFile(path);
+  const std::vector<std::vector<Point>> legend = Paths(svg, {"fill:rgb(100%,100%,100%)"});
+  const std::vector<std::vector<Point>> shade = Paths(svg, {"fill:rgb(100%,83.921569%,83.921569%)"});
+  ASSERT_EQ(legend.size(), 1u);
+  ASSERT_EQ(shade.size(), 1u);
+  const Bounds box = BoundsOf(legend[0]), shaded = BoundsOf(shade[0]);
+  EXPECT_TRUE(box.x0 > shaded.x1 || box.x1 < shaded.x0) << "legend " << box.x0 << ".." << box.x1 << ", shaded "
+                                                       << shaded.x0 << ".." << shaded.x1;
+  EXPECT_NE(svg.find("viewBox=\"0 0 1000 680\""), std::string::npos);  // inside: the bottom right is free
+}
+
 TEST(PlotTest, CrowdedLegendGoesBelowThePlotOnATallerPage) {
   LinePlot plot;
   plot.title = "lines everywhere";
