@@ -184,6 +184,9 @@ std::string FigureEmbedder::Downloads(const plot::FigureRequest& request, const 
   const std::filesystem::path dir = downloads_ / "figures";
   std::filesystem::create_directories(dir);
   const std::string base = std::string("figures/") + name;
+  // The SVG is the embedded PNG's drawing: the same figure through the same RenderFigureBytes ->
+  // RenderBytes (line_plot.cc, heatmap.cc; the legend's spot from legend_place.h), only on the
+  // svgcairo device instead of pngcairo. report_browser_test checks the legends on these SVGs.
   std::visit([&](const auto& f) {
     std::ofstream(dir / (std::string(name) + ".svg"), std::ios::binary)
         << plot::RenderFigureBytes(request, f, plot::Device::kSvg);
