@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "core/model/optimum.h"
 #include "core/model/sample.h"
@@ -32,6 +34,45 @@ void Record(std::uint32_t offset, double theta0_rad, const model::Sample& sample
   }
   out.Append(offset, theta0_rad, sample.status, role, static_cast<float>(wall_time_us), values, sample.message);
 }
+
+// A line's samples whose apex stability is still to come: filled kEnsembleMembers at a time,
+// as one ODE system (model::FillStabilities), then recorded in the line's order. Flushed when
+// full, when the line ends and at the job's end, so a job's batches are the same every time.
+class PendingLine {
+ public:
+  void Add(const model::HopperParams& params, std::uint32_t offset, const model::GaitParams& gait,
+           model::Sample sample, double wall_time_us) {
+    if (samples_.empty()) params_ = params;
+    offsets_.push_back(offset);
+    gaits_.push_back(gait);
+    samples_.push_back(std::move(sample));
+    wall_us_.push_back(wall_time_us);
+  }
+  bool Full() const { return samples_.size() >= model::kEnsembleMembers; }
+
+  // The passes' time is shared evenly among the samples they served.
+  void Flush(model::Workspace& workspace, protocol::SampleColumns& out) {
+    if (samples_.empty()) return;
+    const auto start = Clock::now();
+    model::FillStabilities(params_, gaits_, samples_, workspace);
+    const double share = MicrosecondsSince(start) / static_cast<double>(samples_.size());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      Record(offsets_[i], gaits_[i].touchdown_angle_rad, samples_[i], wall_us_[i] + share,
+             protocol::SampleRole::kGridPoint, out);
+    }
+    offsets_.clear();
+    gaits_.clear();
+    samples_.clear();
+    wall_us_.clear();
+  }
+
+ private:
+  model::HopperParams params_;
+  std::vector<std::uint32_t> offsets_;
+  std::vector<model::GaitParams> gaits_;
+  std::vector<model::Sample> samples_;
+  std::vector<double> wall_us_;
+};
 
 // The row of the cell's point when its search found no optimum: its best sample with a gait, or
 // its first sample.
@@ -153,12 +194,14 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
   protocol::SampleColumns batch;
   batch.Clear(model::SampleFields().size());
   model::WarmStart warm;
+  PendingLine pending;
   std::uint64_t cell = UINT64_MAX;
   for (std::size_t n = 0; n < offsets.size(); ++n) {
     if (cancelled && cancelled()) break;
     const std::uint64_t idx = begin + offsets[n];
     const spec::Point point = spec::PointAt(spec, idx);
     if (point.cell != cell) {
+      pending.Flush(workspace, batch);
       warm = model::WarmStart();  // a new theta0 line
       cell = point.cell;
     }
@@ -166,14 +209,16 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
     model::Sample sample;
     try {
       model::Validate(point.params, point.gait);
-      sample = model::ComputeSample(point.params, point.gait, workspace, warm.Guess(point.gait.touchdown_angle_rad));
+      sample = model::ComputeSample(point.params, point.gait, workspace, warm.Guess(point.gait.touchdown_angle_rad),
+                                    model::StabilityTiming::kDeferred);
     } catch (const model::ValidationError& e) {
       // The spec was validated before dispatch; a point that still fails is reported, not fatal.
       sample.status = model::SampleStatus::kIntegratorFailed;
       sample.message = e.what();
     } catch (const std::exception& e) {
       // Not physics (memory, an internal error): never stored as a result. What is done goes out
-      // as the job's last batch, so the coordinator re-issues the rest at once.
+      // as the job's last batch, so the coordinator re-issues the rest at once; the samples still
+      // waiting for their stability are dropped with the point (recomputed with the rest).
       sink(std::move(batch), {}, true);
       throw TransientFailure("point " + std::to_string(idx) + ": " + e.what());
     }
@@ -182,8 +227,9 @@ void RunJob(const spec::SweepSpec& spec, std::uint64_t begin, std::uint64_t end,
       warm.Remember(point.gait.touchdown_angle_rad, sample.apex_speed_m_per_s,
                     sample.stats.measured_curvature);
     }
-    Record(offsets[n], point.gait.touchdown_angle_rad, sample, wall_time_us, protocol::SampleRole::kGridPoint, batch);
+    pending.Add(point.params, offsets[n], point.gait, std::move(sample), wall_time_us);
     const bool last = n + 1 == offsets.size();
+    if (pending.Full() || last) pending.Flush(workspace, batch);
     if (batch.size() >= kBatchSamples || last) {
       sink(std::move(batch), {}, last);
       batch.Clear(model::SampleFields().size());

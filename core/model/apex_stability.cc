@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "core/model/enum_names.h"
 #include "core/model/flight.h"
@@ -118,18 +119,14 @@ bool SelfStable(const ApexStability& stability) {
   return stability.status == StabilityStatus::kOk && std::abs(stability.eigenvalue) < 1.0;
 }
 
-ApexStability ComputeApexStability(const HopperParams& params, const GaitParams& gait,
-                                   double apex_speed_m_per_s, std::optional<double> mid_stance_s,
-                                   StanceIntegrator& integrator, double rtol) {
+namespace {
+
+// J and lambda from a pass's trace (touchdown `start` to the symmetric mid-stance).
+ApexStability FromPass(const HopperParams& params, const GaitParams& gait,
+                       const StanceConstants& constants, const StanceStart& start,
+                       const StanceTrace& trace) {
   ApexStability result;
   result.status = StabilityStatus::kFailed;
-  const StanceConstants constants = MakeStanceConstants(params);
-  const StanceStart start = MakeStanceStart(params.robot, gait, apex_speed_m_per_s);
-  const StanceTrace trace =
-      mid_stance_s ? integrator.IntegrateFor(constants, start, *mid_stance_s,
-                                             StanceVariations::kTangent, rtol)
-                   : integrator.Integrate(constants, start, StanceStop::kMidStance,
-                                          StanceVariations::kTangent, rtol);
   result.steps = trace.steps;
   result.rhs_evals = trace.rhs_evals;
   if (trace.outcome != StanceOutcome::kReachedStop) return result;
@@ -165,6 +162,46 @@ ApexStability ComputeApexStability(const HopperParams& params, const GaitParams&
   if (!std::isfinite(result.eigenvalue)) return result;
   result.status = StabilityStatus::kOk;
   return result;
+}
+
+}  // namespace
+
+ApexStability ComputeApexStability(const HopperParams& params, const GaitParams& gait,
+                                   double apex_speed_m_per_s, std::optional<double> mid_stance_s,
+                                   StanceIntegrator& integrator, double rtol) {
+  const StanceConstants constants = MakeStanceConstants(params);
+  const StanceStart start = MakeStanceStart(params.robot, gait, apex_speed_m_per_s);
+  const StanceTrace trace =
+      mid_stance_s ? integrator.IntegrateFor(constants, start, *mid_stance_s,
+                                             StanceVariations::kTangent, rtol)
+                   : integrator.Integrate(constants, start, StanceStop::kMidStance,
+                                          StanceVariations::kTangent, rtol);
+  return FromPass(params, gait, constants, start, trace);
+}
+
+std::vector<ApexStability> ComputeApexStabilities(const HopperParams& params,
+                                                  std::span<const StabilityRequest> gaits,
+                                                  StanceIntegrator& integrator, double rtol) {
+  const StanceConstants constants = MakeStanceConstants(params);
+  std::vector<ApexStability> results;
+  results.reserve(gaits.size());
+  for (std::size_t first = 0; first < gaits.size(); first += kEnsembleMembers) {
+    const std::size_t n = std::min(kEnsembleMembers, gaits.size() - first);
+    StanceStart starts[kEnsembleMembers];
+    double durations[kEnsembleMembers];
+    StanceTrace traces[kEnsembleMembers];
+    for (std::size_t m = 0; m < n; ++m) {
+      const StabilityRequest& g = gaits[first + m];
+      starts[m] = MakeStanceStart(params.robot, g.gait, g.apex_speed_m_per_s);
+      durations[m] = g.mid_stance_s;
+    }
+    integrator.IntegrateEnsembleFor(constants, std::span(starts, n), std::span(durations, n), rtol,
+                                    std::span(traces, n));
+    for (std::size_t m = 0; m < n; ++m) {
+      results.push_back(FromPass(params, gaits[first + m].gait, constants, starts[m], traces[m]));
+    }
+  }
+  return results;
 }
 
 }  // namespace hopsweep::model

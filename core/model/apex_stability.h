@@ -1,7 +1,9 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include "core/model/apex_map.h"
 #include "core/model/params.h"
@@ -75,5 +77,22 @@ std::optional<double> StabilityStopTime(const SolverOptions& solver, double mid_
 ApexStability ComputeApexStability(const HopperParams& params, const GaitParams& gait,
                                    double apex_speed_m_per_s, std::optional<double> mid_stance_s,
                                    StanceIntegrator& integrator, double rtol);
+
+// One solved gait of a line whose mid-stance time is known (StabilityStopTime gave one).
+struct StabilityRequest {
+  GaitParams gait;
+  double apex_speed_m_per_s;
+  double mid_stance_s;
+};
+
+// ComputeApexStability for several solved gaits of one robot (params), to their known
+// mid-stance times, kEnsembleMembers at a time as one ODE system
+// (StanceIntegrator::IntegrateEnsembleFor): each member meets its own tolerance (the error test
+// takes the largest member's norm), and the steps' overhead is shared. A result differs from
+// ComputeApexStability's in its last bits (the shared steps are at most as long as its own);
+// for one set of gaits it is deterministic.
+std::vector<ApexStability> ComputeApexStabilities(const HopperParams& params,
+                                                  std::span<const StabilityRequest> gaits,
+                                                  StanceIntegrator& integrator, double rtol);
 
 }  // namespace hopsweep::model

@@ -30,11 +30,11 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
       : SundialsStanceIntegrator(context) {
     for (Slot slot : kSlots) {
       const int i = static_cast<int>(slot);
-      void* memory = ERKStepCreate(stance_callbacks::Rhs, 0.0, State(slot), context.get());
+      void* memory = ERKStepCreate(RhsOf(slot), 0.0, State(slot), context.get());
       CheckSetup(memory, "ERKStepCreate");
       memory_[i].reset(memory);
       CheckSetup(ERKStepSetTableNum(memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-      CheckSetup(ERKStepWFtolerances(memory, stance_callbacks::ErrorWeights),
+      CheckSetup(ERKStepWFtolerances(memory, WeightsOf(slot)),
                  "ERKStepWFtolerances");
       if (HasEvents(slot)) {
         CheckSetup(ERKStepRootInit(memory, stance_callbacks::kRootCount, stance_callbacks::Roots),
@@ -56,11 +56,12 @@ class ArkodeStanceIntegrator final : public SundialsStanceIntegrator {
 
   void Reset(Slot slot, stance_callbacks::UserData* data, double stop_time) override {
     void* memory = Memory(slot);
-    CheckSetup(ERKStepReInit(memory, stance_callbacks::Rhs, 0.0, State(slot)), "ERKStepReInit");
+    CheckSetup(ERKStepReInit(memory, RhsOf(slot), 0.0, State(slot)), "ERKStepReInit");
     CheckSetup(ERKStepSetUserData(memory, data), "ERKStepSetUserData");
     CheckSetup(ERKStepSetStopTime(memory, stop_time), "ERKStepSetStopTime");
+    // In an ensemble's scaled time (time_scale: its longest member's end) the step is shorter.
     const double first_step = kFirstStepFraction * std::pow(data->rtol, 0.2) /
-                              std::sqrt(data->constants.k_over_m_per_s2);
+                              std::sqrt(data->constants.k_over_m_per_s2) / data->time_scale;
     CheckSetup(ERKStepSetInitStep(memory, first_step), "ERKStepSetInitStep");
   }
 

@@ -26,8 +26,8 @@ class CvodeStanceIntegrator final : public SundialsStanceIntegrator {
       void* memory = CVodeCreate(CV_ADAMS, context.get());
       CheckSetup(memory, "CVodeCreate");
       memory_[i].reset(memory);
-      CheckSetup(CVodeInit(memory, stance_callbacks::Rhs, 0.0, State(slot)), "CVodeInit");
-      CheckSetup(CVodeWFtolerances(memory, stance_callbacks::ErrorWeights), "CVodeWFtolerances");
+      CheckSetup(CVodeInit(memory, RhsOf(slot), 0.0, State(slot)), "CVodeInit");
+      CheckSetup(CVodeWFtolerances(memory, WeightsOf(slot)), "CVodeWFtolerances");
       SUNNonlinearSolver solver = SUNNonlinSol_FixedPoint(State(slot), 0, context.get());
       CheckSetup(solver, "SUNNonlinSol_FixedPoint");
       solver_[i].reset(solver);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/model/flight.h"
 #include "core/model/gait_solver.h"
@@ -33,19 +34,7 @@ void FillMotor(const HopperParams& params, Sample& s) {
   }
 }
 
-// The at_rest variant bills an impact the stance then ignores (docs/model.md §5): its passive
-// gait is a fixed point of no consistent map, so it has no eigenvalue.
-void FillStability(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
-                   Sample& s) {
-  if (params.model.kind == ModelKind::kFull && params.model.touchdown == TouchdownKind::kAtRest) {
-    s.stability = StabilityStatus::kNotDefined;
-    return;
-  }
-  const ApexStability a =
-      ComputeApexStability(params, gait, s.apex_speed_m_per_s,
-                           StabilityStopTime(params.solver, 0.5 * s.stance_time_s),
-                           workspace.Integrator(params.solver.integrator),
-                           StabilityRtol(params.solver));
+void ApplyStability(const ApexStability& a, Sample& s) {
   s.stability = a.status;
   s.stats.stability_steps = a.steps;
   s.stats.stability_rhs_evals = a.rhs_evals;
@@ -55,12 +44,36 @@ void FillStability(const HopperParams& params, const GaitParams& gait, Workspace
   s.apex_jacobian = a.jacobian;
 }
 
+// The at_rest variant bills an impact the stance then ignores (docs/model.md §5): its passive
+// gait is a fixed point of no consistent map, so it has no eigenvalue.
+bool StabilityDefined(const HopperParams& params) {
+  return !(params.model.kind == ModelKind::kFull && params.model.touchdown == TouchdownKind::kAtRest);
+}
+
+void FillStability(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
+                   Sample& s) {
+  if (!StabilityDefined(params)) {
+    s.stability = StabilityStatus::kNotDefined;
+    return;
+  }
+  ApplyStability(ComputeApexStability(params, gait, s.apex_speed_m_per_s,
+                                      StabilityStopTime(params.solver, 0.5 * s.stance_time_s),
+                                      workspace.Integrator(params.solver.integrator),
+                                      StabilityRtol(params.solver)),
+                 s);
+}
+
+// The samples ComputeSample reaches the end of (it returns early without a gait).
+bool ReachedTheEnd(const Sample& s) {
+  return s.status == SampleStatus::kOk || s.status == SampleStatus::kMotorSaturates;
+}
+
 }  // namespace
 
 std::string_view Name(SampleStatus status) { return NameIn(kSampleStatusNames, status); }
 
 Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
-                     std::optional<GaitGuess> guess) {
+                     std::optional<GaitGuess> guess, StabilityTiming timing) {
   const RobotParams& robot = params.robot;
   const GaitSolution gait_solution = SolvePassiveGait(
       params, gait, workspace.Integrator(params.solver.integrator), guess);
@@ -121,8 +134,32 @@ Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspa
     s.message = "friction compensation needs " + std::to_string(s.peak_voltage_V) +
                 " V at max |l_dot|, above V_max";
   }
-  if (params.solver.stability) FillStability(params, gait, workspace, s);
+  if (params.solver.stability && timing == StabilityTiming::kNow) {
+    FillStability(params, gait, workspace, s);
+  }
   return s;
+}
+
+void FillStabilities(const HopperParams& params, std::span<const GaitParams> gaits,
+                     std::span<Sample> samples, Workspace& workspace) {
+  if (!params.solver.stability) return;
+  std::vector<StabilityRequest> requests;
+  std::vector<std::size_t> requested;
+  for (std::size_t i = 0; i < samples.size() && i < gaits.size(); ++i) {
+    Sample& s = samples[i];
+    if (!ReachedTheEnd(s) || s.stability != StabilityStatus::kNotRequested) continue;
+    const std::optional<double> stop = StabilityStopTime(params.solver, 0.5 * s.stance_time_s);
+    if (!StabilityDefined(params) || !stop) {
+      FillStability(params, gaits[i], workspace, s);  // not defined, or CVODE: one at a time
+      continue;
+    }
+    requests.push_back({gaits[i], s.apex_speed_m_per_s, *stop});
+    requested.push_back(i);
+  }
+  const std::vector<ApexStability> results =
+      ComputeApexStabilities(params, requests, workspace.Integrator(params.solver.integrator),
+                             StabilityRtol(params.solver));
+  for (std::size_t k = 0; k < results.size(); ++k) ApplyStability(results[k], samples[requested[k]]);
 }
 
 }  // namespace hopsweep::model

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -85,8 +86,24 @@ struct Sample {
   SolverStats stats;
 };
 
+// When a sample's apex stability is computed: inside ComputeSample, or later for several
+// samples of a line at once (FillStabilities: the passes as one ODE system).
+enum class StabilityTiming { kNow, kDeferred };
+
 // params and gait must have passed Validate(). guess warm-starts the gait solve (WarmStart).
+// With kDeferred and params.solver.stability, a sample with a gait keeps stability
+// kNotRequested until FillStabilities fills it.
 Sample ComputeSample(const HopperParams& params, const GaitParams& gait, Workspace& workspace,
-                     std::optional<GaitGuess> guess = std::nullopt);
+                     std::optional<GaitGuess> guess = std::nullopt,
+                     StabilityTiming timing = StabilityTiming::kNow);
+
+// The apex stability of samples[i] (computed by ComputeSample with kDeferred at gaits[i], all
+// with these params but for the gait) for every sample that still needs one, kEnsembleMembers
+// of them at a time as one ODE system where the integrator's pass runs to a known time (ARKODE;
+// CVODE, one at a time). A sample's numbers then depend in their last bits on the samples it is
+// batched with: callers batch a line's samples in its order, so a job computes the same bits
+// every time.
+void FillStabilities(const HopperParams& params, std::span<const GaitParams> gaits,
+                     std::span<Sample> samples, Workspace& workspace);
 
 }  // namespace hopsweep::model

@@ -1,5 +1,6 @@
 #include "core/model/small_vector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 
@@ -158,7 +159,24 @@ struct Ops {
     return sum;
   }
   static double WrmsNorm(N_Vector x, N_Vector w) {
-    return std::sqrt(WSqrSum(x, w) / static_cast<double>(Length(x)));
+    if constexpr (N == static_cast<int>(kEnsembleSize)) {
+      // An ensemble: the largest member norm (small_vector.h).
+      const double* xd = Data(x);
+      const double* wd = Data(w);
+      double largest = 0.0;
+      for (std::size_t m = 0; m < kEnsembleMembers; ++m) {
+        double sum = 0.0;
+        for (std::size_t i = m * kStanceStateWithTangentSize;
+             i < (m + 1) * kStanceStateWithTangentSize; ++i) {
+          const double p = xd[i] * wd[i];
+          sum += p * p;
+        }
+        largest = std::max(largest, sum);
+      }
+      return std::sqrt(largest / static_cast<double>(kStanceStateWithTangentSize));
+    } else {
+      return std::sqrt(WSqrSum(x, w) / static_cast<double>(Length(x)));
+    }
   }
   static double WrmsNormMask(N_Vector x, N_Vector w, N_Vector id) {
     return std::sqrt(WSqrSumMask(x, w, id) / static_cast<double>(Length(x)));
@@ -411,6 +429,7 @@ N_Vector NewSmallVector(std::size_t length, SUNContext context) {
     case kStanceStateSize: Ops<kStanceStateSize>::Attach(v); break;
     case kStanceStateWithSensitivitySize: Ops<kStanceStateWithSensitivitySize>::Attach(v); break;
     case kStanceStateWithTangentSize: Ops<kStanceStateWithTangentSize>::Attach(v); break;
+    case kEnsembleSize: Ops<kEnsembleSize>::Attach(v); break;
     default: Ops<0>::Attach(v); break;
   }
   auto* content = new (std::nothrow) Content{};

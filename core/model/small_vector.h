@@ -20,11 +20,17 @@
 // against N_Vector_Serial operation by operation.
 //
 // The data live inside the vector (one allocation, made once per vector; clones copy the ops
-// table, whose loops are compiled for the vector's length when it is 5, 10 or 17).
+// table, whose loops are compiled for the vector's length when it is 5, 10, 17 or 136).
+//
+// One exception to "the serial vector's numbers": a vector of kEnsembleSize (kEnsembleMembers
+// stance states with their tangents, one after another) is an ensemble, and its weighted RMS
+// norm is the largest of its members' own norms (each over its kStanceStateWithTangentSize
+// entries), not the RMS over all: an integrator's error test on it then passes only when every
+// member's own test passes, so each member meets its own tolerance.
 
 namespace hopsweep::model {
 
-inline constexpr std::size_t kSmallVectorCapacity = 32;
+inline constexpr std::size_t kSmallVectorCapacity = 136;  // kEnsembleSize
 
 // A new vector of `length` (1..kSmallVectorCapacity) doubles, zero-filled; nullptr on failure.
 N_Vector NewSmallVector(std::size_t length, SUNContext context);

@@ -17,6 +17,19 @@ int Rhs(double /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
+int EnsembleRhs(double /*s*/, N_Vector y, N_Vector ydot, void* user_data) {
+  const auto* data = static_cast<const UserData*>(user_data);
+  const double* in = N_VGetArrayPointer(y);
+  double* out = N_VGetArrayPointer(ydot);
+  for (std::size_t m = 0; m < data->members; ++m) {
+    const std::size_t at = m * data->size;
+    StanceDerivatives(data->constants, in + at, out + at, data->size);
+    const double scale = data->time_scales[m];  // d/ds = t_end d/dt
+    for (std::size_t i = at; i < at + data->size; ++i) out[i] *= scale;
+  }
+  return 0;
+}
+
 int Roots(double /*t*/, N_Vector y, double* g, void* user_data) {
   const auto* data = static_cast<const UserData*>(user_data);
   const double* s = N_VGetArrayPointer(y);
@@ -50,6 +63,22 @@ int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
   return 0;
 }
 
+int EnsembleErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
+  const auto* data = static_cast<const UserData*>(user_data);
+  const double* s = N_VGetArrayPointer(y);
+  double* weight = N_VGetArrayPointer(ewt);
+  for (std::size_t m = 0; m < data->members; ++m) {
+    const std::size_t at = m * data->size;
+    for (std::size_t i = 0; i < kStanceStateSize; ++i) {
+      const double scale = data->rtol * std::fabs(s[at + i]) + data->abstol[i];
+      if (!(scale > 0.0)) return -1;
+      weight[at + i] = 1.0 / scale;
+    }
+    for (std::size_t i = kStanceStateSize; i < data->size; ++i) weight[at + i] = kRidingWeight;
+  }
+  return 0;
+}
+
 void SetAbsoluteTolerances(const StanceConstants& c, double rtol, std::size_t size,
                            N_Vector atol) {
   double* a = N_VGetArrayPointer(atol);
@@ -74,7 +103,10 @@ double StopTime(const StanceConstants& c) {
 }
 
 void LoadStart(const StanceConstants& c, const StanceStart& start, std::size_t size, N_Vector y) {
-  double* s = N_VGetArrayPointer(y);
+  LoadStart(c, start, size, N_VGetArrayPointer(y));
+}
+
+void LoadStart(const StanceConstants& c, const StanceStart& start, std::size_t size, double* s) {
   s[kLength] = c.leg_length_m;
   s[kAngle] = start.angle_rad;
   s[kLengthRate] = start.length_rate_m_per_s;

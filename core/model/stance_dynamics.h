@@ -43,6 +43,10 @@ inline constexpr std::size_t kTangentDimension = 4;  // rows: (l, theta, l_dot, 
 inline constexpr std::size_t kTangentColumns = 3;    // columns: theta, l_dot, theta_dot
 inline constexpr std::size_t kStanceStateWithTangentSize =
     kStanceStateSize + kTangentDimension * kTangentColumns;
+// The stability passes of several gaits of one line integrated as one system (an ensemble,
+// apex_stability.h): this many members of kStanceStateWithTangentSize each, one after another.
+inline constexpr std::size_t kEnsembleMembers = 8;
+inline constexpr std::size_t kEnsembleSize = kEnsembleMembers * kStanceStateWithTangentSize;
 // Row `row` (StanceIndex kLength..kAngleRate) of the column for the initial perturbation of
 // state `column` (kAngle..kAngleRate).
 constexpr std::size_t TangentIndex(std::size_t row, std::size_t column) {

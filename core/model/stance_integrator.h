@@ -2,6 +2,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 
 #include "core/model/params.h"
 #include "core/model/stance_dynamics.h"
@@ -76,6 +77,15 @@ class StanceIntegrator {
   virtual StanceTrace IntegrateFor(const StanceConstants& constants, const StanceStart& start,
                                    double duration_s, StanceVariations variations,
                                    double rtol) = 0;
+  // IntegrateFor with the tangent for up to kEnsembleMembers stances of one robot at once, as
+  // one ODE system: member i in its own scaled time s = t / durations[i], so that every member
+  // ends at s = 1, and the error test on the largest member norm (small_vector.h), so that each
+  // member passes its own test at every accepted step. The steps are shared: ARKODE's work per
+  // step is paid once for all. traces[i] is member i's; steps and rhs_evals are the system's.
+  virtual void IntegrateEnsembleFor(const StanceConstants& constants,
+                                    std::span<const StanceStart> starts,
+                                    std::span<const double> durations_s, double rtol,
+                                    std::span<StanceTrace> traces) = 0;
 };
 
 std::unique_ptr<StanceIntegrator> MakeStanceIntegrator(IntegratorKind kind,
@@ -87,9 +97,14 @@ namespace stance_callbacks {
 
 struct UserData {
   StanceConstants constants;
-  std::size_t size;
+  std::size_t size;      // of one member
   double rtol;
   const double* abstol;  // size entries (SetAbsoluteTolerances)
+  // An ensemble (EnsembleRhs): `members` states of `size`, member i's time scaled by
+  // time_scales[i]; the first step is set for the longest (time_scale, its largest).
+  std::size_t members = 1;
+  const double* time_scales = nullptr;
+  double time_scale = 1.0;
 };
 
 inline constexpr int kRootCount = 5;
@@ -97,15 +112,18 @@ enum RootIndex { kRootMidStance = 0, kRootPeakSpeed, kRootFall, kRootCollapse, k
 inline constexpr int kRootDirections[kRootCount] = {+1, +1, -1, -1, +1};
 
 int Rhs(double t, N_Vector y, N_Vector ydot, void* user_data);
+int EnsembleRhs(double s, N_Vector y, N_Vector ydot, void* user_data);
 int Roots(double t, N_Vector y, double* g, void* user_data);
 void SetAbsoluteTolerances(const StanceConstants& c, double rtol, std::size_t size, N_Vector atol);
 // The integrators' error weights, 1 / (rtol |y_i| + abstol_i): what their own SV tolerances
 // compute to the bit, in one loop instead of four vector operations per step.
 int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data);
+int EnsembleErrorWeights(N_Vector y, N_Vector ewt, void* user_data);
 double StopTime(const StanceConstants& c);
 // size selects the variations (StateSize): kApexSpeed is seeded from `start`, kTangent with
 // the unit vectors.
 void LoadStart(const StanceConstants& c, const StanceStart& start, std::size_t size, N_Vector y);
+void LoadStart(const StanceConstants& c, const StanceStart& start, std::size_t size, double* y);
 std::size_t StateSize(StanceVariations variations);
 void SilenceErrors(int, const char*, const char*, char*, void*);
 

@@ -27,22 +27,74 @@ SundialsStanceIntegrator::SundialsStanceIntegrator(const SundialsContext& contex
   }
 }
 
-double SundialsStanceIntegrator::Prepare(Slot slot, const StanceConstants& constants,
-                                         const StanceStart& start, double rtol,
-                                         double stop_time) {
+void SundialsStanceIntegrator::SetTolerances(Slot slot, const StanceConstants& constants,
+                                             double rtol) {
   const int i = static_cast<int>(slot);
-  const std::size_t size = Size(slot);
   const bool tolerances_changed =
       rtol != last_rtol_[i] || !SameConstants(constants, last_constants_[i]);
   if (tolerances_changed) {
-    stance_callbacks::SetAbsoluteTolerances(constants, rtol, size, AbsTol(slot));
+    stance_callbacks::SetAbsoluteTolerances(constants, rtol, MemberSize(slot), AbsTol(slot));
     last_rtol_[i] = rtol;
     last_constants_[i] = constants;
   }
-  data_ = {constants, size, rtol, N_VGetArrayPointer(AbsTol(slot))};
-  stance_callbacks::LoadStart(constants, start, size, State(slot));
+  data_ = {constants, MemberSize(slot), rtol, N_VGetArrayPointer(AbsTol(slot))};
+}
+
+double SundialsStanceIntegrator::Prepare(Slot slot, const StanceConstants& constants,
+                                         const StanceStart& start, double rtol,
+                                         double stop_time) {
+  SetTolerances(slot, constants, rtol);
+  stance_callbacks::LoadStart(constants, start, Size(slot), State(slot));
   Reset(slot, &data_, stop_time);
   return stop_time;
+}
+
+void SundialsStanceIntegrator::IntegrateEnsembleFor(const StanceConstants& constants,
+                                                    std::span<const StanceStart> starts,
+                                                    std::span<const double> durations_s,
+                                                    double rtol, std::span<StanceTrace> traces) {
+  const Slot slot = Slot::kTangentEnsemble;
+  const std::size_t n = std::min({starts.size(), durations_s.size(), traces.size()});
+  if (n == 0) return;
+  if (n > kEnsembleMembers) {
+    for (StanceTrace& t : traces) t.outcome = StanceOutcome::kIntegratorError;
+    return;
+  }
+  SetTolerances(slot, constants, rtol);
+  const std::size_t member = MemberSize(slot);
+  double* y = N_VGetArrayPointer(State(slot));
+  double longest = 0.0;
+  for (std::size_t m = 0; m < kEnsembleMembers; ++m) {
+    // Fewer members than places: the last one is repeated; its copies have its errors, so they
+    // change neither the steps nor the error test.
+    const std::size_t from = std::min(m, n - 1);
+    stance_callbacks::LoadStart(constants, starts[from], member, y + m * member);
+    ensemble_scales_[m] = durations_s[from];
+    longest = std::max(longest, durations_s[from]);
+  }
+  data_.members = kEnsembleMembers;
+  data_.time_scales = ensemble_scales_;
+  data_.time_scale = longest;
+  Reset(slot, &data_, 1.0);
+  double s = 0.0;
+  int flag = 0;
+  const bool reached = Advance(slot, 1.0, &s, &flag) == StepResult::kReachedStopTime;
+  long steps = 0, rhs_evals = 0;
+  GetStats(slot, &steps, &rhs_evals);
+  for (std::size_t m = 0; m < n; ++m) {
+    StanceTrace& trace = traces[m];
+    trace = StanceTrace{};
+    trace.steps = steps;
+    trace.rhs_evals = rhs_evals;
+    if (!reached) {
+      trace.outcome = StanceOutcome::kIntegratorError;
+      trace.error_flag = flag;
+      continue;
+    }
+    trace.outcome = StanceOutcome::kReachedStop;
+    trace.mid_time_s = durations_s[m];
+    std::copy(y + m * member, y + (m + 1) * member, trace.mid.begin());
+  }
 }
 
 StanceTrace SundialsStanceIntegrator::IntegrateFor(const StanceConstants& constants,

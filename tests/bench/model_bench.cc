@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/model/flight.h"
 #include "core/model/optimum.h"
@@ -62,22 +63,36 @@ void ColdSample(benchmark::State& state, ModelKind kind, IntegratorKind integrat
 }
 
 // A theta0 line of a sweep job (5..30 deg in 0.5 deg steps), each solve warm-started from its
-// neighbours.
+// neighbours, the stability passes kEnsembleMembers at a time as the worker's job runner does.
 void WarmLine(benchmark::State& state, ModelKind kind, IntegratorKind integrator, double rtol,
               bool stability = false) {
   const HopperParams params = Params(kind, integrator, rtol, GaitMethod::kNewton, stability);
   Workspace workspace;
   long samples = 0, integrations = 0, rhs = 0;
-  for (auto _ : state) {
-    WarmStart warm;
-    for (double theta = 5.0; theta <= 30.0 + 1e-9; theta += 0.5) {
-      const Sample s = ComputeSample(params, GaitParams{0.57, theta * kDeg}, workspace,
-                                     warm.Guess(theta * kDeg));
-      warm.Remember(theta * kDeg, s.apex_speed_m_per_s, s.stats.measured_curvature);
+  std::vector<Sample> pending;
+  std::vector<GaitParams> gaits;
+  auto flush = [&] {
+    FillStabilities(params, gaits, pending, workspace);
+    for (const Sample& s : pending) {
       ++samples;
       integrations += s.stats.integrations;
       rhs += s.stats.rhs_evals + s.stats.stability_rhs_evals;
     }
+    pending.clear();
+    gaits.clear();
+  };
+  for (auto _ : state) {
+    WarmStart warm;
+    for (double theta = 5.0; theta <= 30.0 + 1e-9; theta += 0.5) {
+      const GaitParams gait{0.57, theta * kDeg};
+      pending.push_back(ComputeSample(params, gait, workspace, warm.Guess(theta * kDeg),
+                                      StabilityTiming::kDeferred));
+      gaits.push_back(gait);
+      const Sample& s = pending.back();
+      warm.Remember(theta * kDeg, s.apex_speed_m_per_s, s.stats.measured_curvature);
+      if (pending.size() == kEnsembleMembers) flush();
+    }
+    flush();
   }
   Report(state, samples, integrations, rhs);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/model/gait_solver.h"
 #include "core/model/sample.h"
@@ -260,6 +261,57 @@ TEST_P(ApexStabilityTest, CvodeAndArkodeAgree) {
 INSTANTIATE_TEST_SUITE_P(Models, ApexStabilityTest,
                          ::testing::Values(ModelKind::kSlip, ModelKind::kFull),
                          [](const auto& info) { return std::string(Name(info.param)); });
+
+// The passes of several gaits as one system (ComputeApexStabilities: kEnsembleMembers at a
+// time, the shared steps no longer than any member's own) against one pass each, over nine
+// gaits (a full ensemble and one of a single member, padded). At rtol 1e-10 each is ~4 rtol from
+// the exact lambda (docs/validation.md 8.1), so 30 rtol bounds their difference.
+TEST_P(ApexStabilityTest, PassesAsOneSystemAgreeWithOnePassEach) {
+  const HopperParams params = Params(GetParam());
+  const double rtol = 1e-10;
+  std::vector<StabilityRequest> requests;
+  for (double theta0 : {6.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0}) {
+    const Sample s = At(params, theta0 < 30.0 ? 0.57 : 0.70, theta0);
+    requests.push_back({GaitParams{theta0 < 30.0 ? 0.57 : 0.70, theta0 * kDeg},
+                        s.apex_speed_m_per_s, 0.5 * s.stance_time_s});
+  }
+  const std::vector<ApexStability> together =
+      ComputeApexStabilities(params, requests, Integrator(params), rtol);
+  ASSERT_EQ(together.size(), requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const StabilityRequest& r = requests[i];
+    const ApexStability alone = ComputeApexStability(params, r.gait, r.apex_speed_m_per_s,
+                                                     r.mid_stance_s, Integrator(params), rtol);
+    ASSERT_EQ(together[i].status, StabilityStatus::kOk) << i;
+    ASSERT_EQ(alone.status, StabilityStatus::kOk) << i;
+    EXPECT_NEAR(together[i].eigenvalue, alone.eigenvalue, 30 * rtol) << i;
+    // Shared steps: every member takes the ensemble's, at least as many as its own.
+    EXPECT_GE(together[i].steps, alone.steps) << i;
+  }
+}
+
+// A line's samples with their stability deferred and then filled together are the samples
+// computed one by one, but for lambda's last bits.
+TEST_P(ApexStabilityTest, DeferredStabilityFillsWhatComputeSampleWould) {
+  const HopperParams params = Params(GetParam());
+  std::vector<GaitParams> gaits;
+  std::vector<Sample> deferred;
+  for (double theta0 = 10.0; theta0 <= 22.0; theta0 += 1.5) {
+    gaits.push_back(GaitParams{0.57, theta0 * kDeg});
+    deferred.push_back(ComputeSample(params, gaits.back(), workspace_, std::nullopt,
+                                     StabilityTiming::kDeferred));
+    EXPECT_EQ(deferred.back().stability, StabilityStatus::kNotRequested);
+  }
+  FillStabilities(params, gaits, deferred, workspace_);
+  for (std::size_t i = 0; i < gaits.size(); ++i) {
+    const Sample now = ComputeSample(params, gaits[i], workspace_);
+    EXPECT_EQ(deferred[i].energy_per_metre_J_per_m, now.energy_per_metre_J_per_m);
+    ASSERT_EQ(deferred[i].stability, StabilityStatus::kOk);
+    // Both passes at StabilityRtol (1e-8 here), each within ~7e-8 of the exact lambda.
+    EXPECT_NEAR(deferred[i].apex_eigenvalue, now.apex_eigenvalue, 2e-7) << i;
+    EXPECT_EQ(deferred[i].self_stable, now.self_stable) << i;
+  }
+}
 
 TEST(ApexStabilityOptions, OffCostsNothingAndChangesNoOtherNumber) {
   HopperParams on = Params(ModelKind::kFull);

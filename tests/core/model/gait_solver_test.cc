@@ -133,6 +133,13 @@ class ScriptedIntegrator : public StanceIntegrator {
                            StanceVariations variations, double rtol) override {
     return Integrate(c, start, StanceStop::kMidStance, variations, rtol);
   }
+  void IntegrateEnsembleFor(const StanceConstants& c, std::span<const StanceStart> starts,
+                            std::span<const double>, double rtol,
+                            std::span<StanceTrace> traces) override {
+    for (std::size_t i = 0; i < traces.size() && i < starts.size(); ++i) {
+      traces[i] = Integrate(c, starts[i], StanceStop::kMidStance, StanceVariations::kTangent, rtol);
+    }
+  }
   int calls = 0;
 
  private:

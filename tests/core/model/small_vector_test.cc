@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <memory>
 #include <vector>
 
+#include "core/model/stance_dynamics.h"
 #include "core/model/sundials_handles.h"
 
 // The project's N_Vector must give the serial vector's numbers to the bit (small_vector.h):
@@ -218,6 +221,37 @@ TEST(SmallVector, RefusesLengthsOutsideItsCapacity) {
   SundialsContext context;
   EXPECT_EQ(NewSmallVector(0, context.get()), nullptr);
   EXPECT_EQ(NewSmallVector(kSmallVectorCapacity + 1, context.get()), nullptr);
+}
+
+// An ensemble vector's weighted RMS norm is its largest member's own norm (small_vector.h), so
+// an error test on it passes only when each member's would; the plain RMS over all entries,
+// which a member with a large error hides behind seven small ones, is smaller.
+TEST(SmallVector, AnEnsembleNormIsItsLargestMemberNorm) {
+  SundialsContext context;
+  UniqueVector x(NewSmallVector(kEnsembleSize, context.get()));
+  UniqueVector w(NewSmallVector(kEnsembleSize, context.get()));
+  UniqueVector mx(NewSmallVector(kStanceStateWithTangentSize, context.get()));
+  UniqueVector mw(NewSmallVector(kStanceStateWithTangentSize, context.get()));
+  double* xd = N_VGetArrayPointer(x.get());
+  double* wd = N_VGetArrayPointer(w.get());
+  for (std::size_t i = 0; i < kEnsembleSize; ++i) {
+    const std::size_t member = i / kStanceStateWithTangentSize;
+    xd[i] = (static_cast<double>((i * 104729) % 2003) - 1001.0) * (member == 5 ? 10.0 : 1.0);
+    wd[i] = 1e-3 * static_cast<double>(1 + i % 7);
+  }
+  double largest = 0.0;
+  double sum = 0.0;
+  for (std::size_t m = 0; m < kEnsembleMembers; ++m) {
+    std::memcpy(N_VGetArrayPointer(mx.get()), xd + m * kStanceStateWithTangentSize,
+                sizeof(double) * kStanceStateWithTangentSize);
+    std::memcpy(N_VGetArrayPointer(mw.get()), wd + m * kStanceStateWithTangentSize,
+                sizeof(double) * kStanceStateWithTangentSize);
+    const double norm = N_VWrmsNorm(mx.get(), mw.get());
+    largest = std::max(largest, norm);
+    sum += norm * norm;
+  }
+  EXPECT_EQ(N_VWrmsNorm(x.get(), w.get()), largest);  // the same sums in the same order
+  EXPECT_LT(std::sqrt(sum / kEnsembleMembers), 0.5 * largest);
 }
 
 // 5, 10 and 17: the model's states (compiled loops); 3 and 32: the generic path.

@@ -116,6 +116,42 @@ TEST_P(StanceIntegratorTest, IntegrateForStopsAtItsTimeAndOnlyThere) {
   EXPECT_GT(past.mid[kLengthRate], 0.0);
 }
 
+// Members of an ensemble, each in its own scaled time, end where each would alone: three
+// stances of different lengths (and the padding of the five places left) in one system.
+TEST_P(StanceIntegratorTest, EnsembleMembersEndWhereEachWouldAlone) {
+  const HopperParams params = Params();
+  auto integrator = MakeStanceIntegrator(GetParam().integrator, context_);
+  const StanceConstants c = MakeStanceConstants(params);
+  const StanceStart starts[] = {SomeTouchdown(params),
+                                MakeStanceStart(params.robot, GaitParams{0.8, 30 * kDeg}, 4.0),
+                                MakeStanceStart(params.robot, GaitParams{0.5, 8 * kDeg}, 1.2)};
+  double durations[3];
+  StanceTrace alone[3];
+  for (int m = 0; m < 3; ++m) {
+    const StanceTrace events = integrator->Integrate(c, starts[m], StanceStop::kMidStance,
+                                                     StanceVariations::kNone, params.solver.rtol);
+    ASSERT_EQ(events.outcome, StanceOutcome::kReachedStop);
+    durations[m] = events.mid_time_s;
+    alone[m] = integrator->IntegrateFor(c, starts[m], durations[m], StanceVariations::kTangent,
+                                        params.solver.rtol);
+  }
+  ASSERT_NE(durations[1], durations[2]);
+  StanceTrace together[3];
+  integrator->IntegrateEnsembleFor(c, starts, durations, params.solver.rtol, together);
+  for (int m = 0; m < 3; ++m) {
+    ASSERT_EQ(together[m].outcome, StanceOutcome::kReachedStop) << m;
+    EXPECT_EQ(together[m].mid_time_s, durations[m]);
+    // Each member passes its own error test at every shared step (the largest member norm):
+    // the same 1e3 rtol bound as two integrations of one stance.
+    for (std::size_t i = 0; i < kStanceStateWithTangentSize; ++i) {
+      EXPECT_NEAR(together[m].mid[i], alone[m].mid[i],
+                  testing::kEnergyDriftBound * std::max(1.0, std::abs(alone[m].mid[i])))
+          << "member " << m << " entry " << i;
+    }
+    EXPECT_NEAR(together[m].mid[kLengthRate], 0.0, 1e-7);  // at its own mid-stance
+  }
+}
+
 TEST_P(StanceIntegratorTest, ReportsFallsInsteadOfFailing) {
   HopperParams soft = Params();
   soft.robot.stiffness_N_per_m = 50.0;  // cannot stop a 5 m drop before the leg collapses
