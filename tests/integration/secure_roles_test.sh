@@ -30,9 +30,12 @@ refused() { status_counter "$(as val "$HOPSWEEP" status --json --timeout 20)" "$
 
 db="$WORK/results.db"
 start_coordinator "$db" --identity "$ca/coord"
-# 200,400 SLIP points (the big spec at a finer theta0 step): several seconds of one worker's
-# time, so the worker-side forgeries below land while it runs.
-sed -e 's/step = 0.25/step = 0.05/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+# 200,400 SLIP points (the big spec at a finer theta0 step) at rtol 1e-11: ~8 s of one worker's
+# time, so the worker-side forgeries below land while it runs (at the spec's 1e-9 the science
+# core now takes ~3 s, too short under a loaded CI).
+sed -e 's/step = 0.25/step = 0.05/' -e 's/rtol = 1e-9/rtol = 1e-11/' \
+  "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+grep -q "rtol = 1e-11" "$WORK/spec.toml" || fail "fault-sweep.toml no longer has the rtol this test tightens"
 total=200400
 # No worker yet: the sweep stays running with nothing stored while the attacks run.
 id=$(as alice "$HOPSWEEP" submit "$WORK/spec.toml" --timeout 20) || fail "alice's submit failed"
