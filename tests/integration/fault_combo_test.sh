@@ -21,7 +21,7 @@
 # restarted coordinator stores its first batch within 2 s with the workers running (the issue's
 # bound; 0.37-1.11 s in ten runs at load 4-10, docs/benchmarks.md, and the test runs alone in
 # ctest). The machine's load changes the CPU time a point takes between the two runs, by several
-# per cent in a fault-free run of ~14 s (waste measured from -1.8 to +8.5 % with nothing
+# per cent in a fault-free run of ~14-20 s (waste measured from -1.8 to +8.5 % with nothing
 # recomputed): the recomputed samples are the exact measure, the CPU time the sanity bound. (The poison-job
 # counterpart that is quarantined is tests/integration/poison_job_test.sh.)
 source "$(dirname "$0")/lib.sh"
