@@ -126,12 +126,17 @@ check_matches_fault_free_run() {
   pass "values equal the fault-free run"
 }
 
-# The ~40k-point fault-injection spec (tests/integration/fault-sweep.toml).
-write_big_spec() { cp "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" "$1"; }
+# The ~40k-point fault-injection spec (tests/integration/fault-sweep.toml) at rtol 1e-12: ~4x
+# the work per point of the spec's 1e-9, a few seconds on two workers, so a fault placed while
+# it runs lands in it (at 1e-9 the science core finishes it in well under a second).
+write_big_spec() {
+  sed 's/rtol = 1e-9/rtol = 1e-12/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$1"
+  grep -q "rtol = 1e-12" "$1" || fail "fault-sweep.toml no longer has the rtol write_big_spec tightens"
+}
 BIG_TOTAL=40400
 # write_long_spec FILE: the big sweep ten times finer in theta0 (400,400 points, jobs of 2 lines of
 # 1001): tens of seconds of work, for a test that must act on a sweep still running however fast
-# the workers are (the big one takes about a second on two cores). Cancel it; never wait for it.
+# the workers are. Cancel it; never wait for it.
 write_long_spec() { sed 's/step = 0.25/step = 0.025/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$1"; }
 LONG_TOTAL=400400
 LONG_JOB=2002
