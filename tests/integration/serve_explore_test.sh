@@ -10,13 +10,13 @@ source "$(dirname "$0")/browser_lib.sh"
 needs_browser serve_explore_test
 [ -f /usr/share/javascript/dygraphs/dygraph.min.js ] || fail "libjs-dygraphs is needed (deploy/install-deps.sh)"
 
-# 3 m x 3 k x 2 h = 18 cells of 32001 angles (~576k points) at rtol 1e-10 (~25 s on one worker
+# 3 m x 3 k x 2 h = 18 cells of 32001 angles (~576k points) at rtol 1e-12 (~30 s on one worker
 # thread; at the spec's 1e-8 the science core now takes ~10 s, too short to see a curve grow
 # under a loaded CI), and each curve longer than the 600 points a page asks for.
 { echo 'name = "explore"'
-  sed -e 's/step = 0.005 }/step = 0.0005 }/' -e 's/rtol = 1e-8/rtol = 1e-10/' \
+  sed -e 's/step = 0.005 }/step = 0.0005 }/' -e 's/rtol = 1e-8/rtol = 1e-12/' \
     "$HOPSWEEP_SOURCE_DIR/tests/integration/serve-sweep.toml"; } >"$WORK/spec.toml"
-grep -q "step = 0.0005 }" "$WORK/spec.toml" && grep -q "rtol = 1e-10" "$WORK/spec.toml" ||
+grep -q "step = 0.0005 }" "$WORK/spec.toml" && grep -q "rtol = 1e-12" "$WORK/spec.toml" ||
   fail "serve-sweep.toml no longer has the step and rtol this test refines"
 db="$WORK/results.db"
 start_coordinator "$db"
