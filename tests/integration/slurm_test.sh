@@ -86,9 +86,11 @@ pass "sweep $id submitted; workers: Slurm job array $job (tasks 0-$((TASKS - 1))
 victim=0
 wait_until 60 task_running "$victim"
 wait_until 120 task_stored_before_ending "$victim"
+# Its count is read before the scancel: a job in hand takes tens of milliseconds, so read after,
+# the count could already hold what the drain stored.
+before=$(task_points "$victim")
 scancel "${job}_$victim"
 at_cancel=$(done_points "$db" "$id")
-before=$(task_points "$victim")
 [ "$at_cancel" -lt "$TOTAL" ] && ! is_done "$db" "$id" ||
   fail "the sweep had ended ($at_cancel of $TOTAL points) before task $victim was cancelled"
 echo "scancel ${job}_$victim at $at_cancel of $TOTAL points; its worker had stored $before"
