@@ -87,13 +87,16 @@
       </qos>
       <!-- A worker's compute thread waits for the coordinator's acknowledgement of each batch (it
            writes again what is not acknowledged), and a reader acknowledges on the writer's
-           heartbeat: at the default 3 s period every small job cost 3 s (docs/benchmarks.md,
-           "Result heartbeats"). Heartbeats go out only while a batch is unacknowledged. -->
-      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
+           heartbeat: the period is a job's wait after its last batch (docs/benchmarks.md, "Result
+           heartbeats": at 3 s a small job cost 3 s, at 20 ms the paper run's jobs 4x their
+           computing). Heartbeats go out only while a batch is unacknowledged. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>1000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="hopsweep_results">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <!-- Acknowledged at the heartbeat, not Fast DDS's 5 ms later: a worker waits for it. -->
+      <times><heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay></times>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>

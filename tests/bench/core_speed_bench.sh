@@ -10,6 +10,8 @@
 #      front end's start-up, to subtract): wall ms.
 # Needs root: the runs of 2 are inside a private network namespace, on DDS domain 45.
 #   bash tests/bench/core_speed_bench.sh A_BUILD_DIR B_BUILD_DIR      (ROUNDS=5 by default)
+# A_PROFILE / B_PROFILE: the DDS profile of that side's run in 2 (default: the build's own, read
+# from the source tree it was built from, which is B's tree for a copy of an older build).
 set -euo pipefail
 a=$(cd "$1" && pwd)
 b=$(cd "$2" && pwd)
@@ -30,10 +32,12 @@ wall_ms() {  # wall time of a command in ms, its output discarded
 for ((r = 0; r < rounds; ++r)); do
   for side in a b; do
     build=${!side}
+    profile_var=${side^^}_PROFILE
+    profile=${!profile_var:-}
     taskset -c 0 "$build/tests/bench/inprocess_sweep" "$src/tests/bench/theta-grid-bench.toml" |
       awk '{print $1 / $4}' >>"$work/grid_$side"  # points per CPU second: load-proof
     rm -f "$work/paper.db"
-    unshare -n bash -c 'ip link set lo up && HOPSWEEP_DOMAIN=45 exec "$@"' run \
+    unshare -n env ${profile:+HOPSWEEP_DDS_PROFILE="$profile"} bash -c 'ip link set lo up && HOPSWEEP_DOMAIN=45 exec "$@"' run \
       bash -c 'TIMEFORMAT=%R; { time "$0" run "$1" --workers 2 --db "$2" >/dev/null 2>&1; } 2>&1' \
       "$build/client/hopsweep" "$src/examples/paper.toml" "$work/paper.db" >>"$work/paper_$side"
     wall_ms "$build/client/hopsweep" optimum --model slip --h 0.57 --rtol 1e-10 --json >>"$work/opt_$side"
@@ -50,4 +54,4 @@ printf '%-58s %12.1f %12.1f\n' "hopsweep optimum --model slip --h 0.57 --rtol 1e
   "$(median <"$work/opt_a")" "$(median <"$work/opt_b")"
 printf '%-58s %12.1f %12.1f\n' "hopsweep --help (start-up), ms" \
   "$(median <"$work/help_a")" "$(median <"$work/help_b")"
-echo "A = $a, B = $b; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "A = $a${A_PROFILE:+ ($A_PROFILE)}, B = $b${B_PROFILE:+ ($B_PROFILE)}; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
