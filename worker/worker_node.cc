@@ -25,10 +25,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 // run`) still exits promptly. Results not written are the coordinator's lease to re-issue.
 constexpr int kMatchWaitSteps = 300;
 constexpr int kMatchWaitStepsStopping = 20;
-// After a coordinator matches: this many requests kQuickAskPeriodS apart (a lost first request
-// costs 20 ms instead of the request period), covering the other side's discovery (tens of ms).
-constexpr int kQuickAsks = 10;
-constexpr double kQuickAskPeriodS = 0.02;
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -139,10 +135,7 @@ class WorkerNode::DiscoveryListener : public fdds::DomainParticipantListener {
 };
 
 // A coordinator that has just matched is asked for work at once: waiting for the next request
-// period cost every fresh `hopsweep run` up to 0.2 s of both workers' time. Matching is one-sided:
-// this writer can match the coordinator's reader before that reader has matched this writer, and
-// a volatile reader drops what arrived before it did. So the next few requests come quickly,
-// until a coordinator answers (an assignment) or kQuickAsks have gone.
+// period cost every fresh `hopsweep run` up to 0.2 s of both workers' time.
 class WorkerNode::MatchListener : public fdds::DataWriterListener {
  public:
   explicit MatchListener(WorkerNode& node) : node_(node) {}
@@ -151,7 +144,6 @@ class WorkerNode::MatchListener : public fdds::DataWriterListener {
     {
       std::lock_guard lock(node_.mutex_);
       node_.coordinator_seen_ = true;
-      node_.quick_asks_left_ = kQuickAsks;
       node_.core_.CoordinatorAppeared(Now());  // idle time counts from here
     }
     node_.Wake();
@@ -231,7 +223,6 @@ void WorkerNode::OnAssignment(protocol::Assignment assignment, std::string sourc
   {
     std::lock_guard lock(mutex_);
     coordinator_seen_ = true;
-    quick_asks_left_ = 0;  // answered: the coordinator has this worker's requests
     const Admission admitted = core_.Admit(std::move(assignment), std::move(source), Now());
     if (admitted == Admission::kDropped) {
       sweeps_ended_ = core_.sweeps_ended();  // a running copy stops at its next point
@@ -500,10 +491,7 @@ void WorkerNode::Run() {
     if (rematched_.exchange(false)) RewriteRecent();
     lock.lock();
     // Ask again as soon as a job finishes or a coordinator appears, or after the period.
-    const bool quick = quick_asks_left_ > 0;
-    if (quick) --quick_asks_left_;
-    job_done_.wait_for(lock, quick ? std::chrono::duration<double>(kQuickAskPeriodS) : period,
-                       [&] { return stop_ || wake_; });
+    job_done_.wait_for(lock, period, [&] { return stop_ || wake_; });
     if (IdleTooLong(Now())) {
       std::fprintf(stderr, "hopsweep-worker %s: no job for %g s: exiting (--exit-when-idle)\n",
                    options_.worker_id.c_str(), options_.exit_when_idle_s);

@@ -108,7 +108,6 @@ class WorkerNode {
   bool stop_ = false;
   bool wake_ = false;  // a coordinator just matched or a job ended: ask for work now
   bool coordinator_seen_ = false;
-  int quick_asks_left_ = 0;  // requests still to come quickly after a match (MatchListener)
   std::atomic<std::uint64_t> sweeps_ended_{0};  // core_.sweeps_ended(), read without the mutex
   std::atomic<std::uint64_t> refused_{0};       // secured: not from a coordinator identity
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;

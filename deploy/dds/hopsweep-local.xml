@@ -87,10 +87,12 @@
       </qos>
       <!-- A worker's compute thread waits for the coordinator's acknowledgement of each batch (it
            writes again what is not acknowledged), and a reader acknowledges on the writer's
-           heartbeat: the period is a job's wait after its last batch (docs/benchmarks.md, "Result
-           heartbeats": at 3 s a small job cost 3 s, at 20 ms the paper run's jobs 4x their
-           computing). Heartbeats go out only while a batch is unacknowledged. -->
-      <times><heartbeatPeriod><sec>0</sec><nanosec>1000000</nanosec></heartbeatPeriod></times>
+           heartbeat (a large batch carries one; a small one, as a job's last, waits for the period):
+           at 3 s a small job cost 3 s, at 20 ms the paper run's jobs 4x their computing; shorter
+           costs the coordinator CPU under full load (+4 % per sample at 2 ms, +8 % at 1 ms;
+           docs/benchmarks.md, "Result heartbeats"). Heartbeats go out only while a batch is
+           unacknowledged. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>2000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="hopsweep_results">
