@@ -126,8 +126,29 @@ void WorkerCore::ReopenSweep(const std::string& sweep_id) {
   std::erase(ended_order_, sweep_id);
 }
 
-void WorkerCore::NoteSpec(const std::string& sweep_id) {
-  if (specs_.insert(sweep_id).second) spec_order_.push_back(sweep_id);
+std::optional<std::string> WorkerCore::NoteSpec(const std::string& sweep_id) {
+  if (!specs_.insert(sweep_id).second) {
+    std::erase(spec_order_, sweep_id);  // used again: the most recent
+    spec_order_.push_back(sweep_id);
+    return std::nullopt;
+  }
+  spec_order_.push_back(sweep_id);
+  if (spec_order_.size() <= kKeptSpecs) return std::nullopt;
+  // The newest is never the one forgotten; one whose job is queued here would come back without
+  // its spec, and a running one holds its own reference, but both are skipped all the same.
+  for (auto it = spec_order_.begin(); it + 1 != spec_order_.end(); ++it) {
+    if (HasJobOf(*it)) continue;
+    std::string forgotten = std::move(*it);
+    spec_order_.erase(it);
+    specs_.erase(forgotten);
+    return forgotten;
+  }
+  return std::nullopt;  // every kept spec has a job here: over the bound until one ends
+}
+
+bool WorkerCore::HasJobOf(const std::string& sweep_id) const {
+  return std::any_of(queue_.begin(), queue_.end(), [&](const HeldJob& j) { return j.assignment.sweep_id == sweep_id; }) ||
+         std::any_of(running_.begin(), running_.end(), [&](const protocol::JobRef& r) { return r.sweep_id == sweep_id; });
 }
 
 void WorkerCore::Stop(double now) {

@@ -74,9 +74,14 @@ class WorkerCore {
   bool HasEnded(const std::string& sweep_id) const;
   // The sweep runs again (`hopsweep retry`): its assignments are taken again.
   void ReopenSweep(const std::string& sweep_id);
-  // The sweep's spec has been read (and is kept): its later assignments may come without it, and
-  // the requests say so. An assignment without a spec this worker has is handed back.
-  void NoteSpec(const std::string& sweep_id);
+  // The sweep's spec has been read (and is kept), or used again: its later assignments may come
+  // without it, and the requests say so, the latest first. An assignment without a spec this
+  // worker has is handed back. At most kKeptSpecs are kept, for a worker that serves for months
+  // sees thousands of sweeps: beyond, the least recently used one with no job queued or running
+  // here is forgotten and returned, so the node lets its parsed spec go (that sweep's next
+  // assignment comes with its spec again).
+  std::optional<std::string> NoteSpec(const std::string& sweep_id);
+  static constexpr std::size_t kKeptSpecs = protocol::kMaxNamedSpecs;
   bool HasSpec(const std::string& sweep_id) const { return specs_.count(sweep_id) > 0; }
   // Counts the sweeps ended and running jobs dropped so far: a running job need only look itself
   // up (Stopped) when this changes.
@@ -108,6 +113,7 @@ class WorkerCore {
   using AssignmentKey = std::tuple<std::string, std::string, std::uint64_t, std::uint32_t>;
   void Remember(AssignmentKey key);
   void MarkIdleIfSo(double now);
+  bool HasJobOf(const std::string& sweep_id) const;
 
   std::string id_;
   int threads_;
@@ -120,7 +126,7 @@ class WorkerCore {
   std::set<AssignmentKey> seen_;  // (source, sweep, job, attempt), the latest kRemembered
   std::deque<AssignmentKey> seen_order_;
   std::set<std::string> specs_;   // sweeps whose spec was read (NoteSpec)
-  std::deque<std::string> spec_order_;
+  std::deque<std::string> spec_order_;  // the same, least recently used first
   std::set<std::string> ended_;   // the latest kRememberedEnds sweeps that ended
   std::deque<std::string> ended_order_;
   std::uint64_t sweeps_ended_ = 0;

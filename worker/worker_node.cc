@@ -274,7 +274,10 @@ bool WorkerNode::Stopped(const protocol::JobRef& job) {
 std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const protocol::Assignment& a) {
   std::lock_guard lock(mutex_);
   auto it = specs_.find(a.sweep_id);
-  if (it != specs_.end()) return it->second;
+  if (it != specs_.end()) {
+    core_.NoteSpec(a.sweep_id);  // used again: kept longest
+    return it->second;
+  }
   // Parsed once per sweep; limits are the coordinator's business, so none apply here.
   // A spec bigger than any a coordinator accepts is refused before it is parsed, and parsing
   // itself refuses an axis or grid beyond the caps before allocating it.
@@ -284,7 +287,7 @@ std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const protocol::Assig
   }
   auto spec = std::make_shared<const spec::SweepSpec>(spec::ParseSpec(a.spec_text, a.sweep_id, {}));
   specs_[a.sweep_id] = spec;
-  core_.NoteSpec(a.sweep_id);
+  if (const std::optional<std::string> forgotten = core_.NoteSpec(a.sweep_id)) specs_.erase(*forgotten);
   return spec;
 }
 

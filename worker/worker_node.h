@@ -110,6 +110,7 @@ class WorkerNode {
   bool coordinator_seen_ = false;
   std::atomic<std::uint64_t> sweeps_ended_{0};  // core_.sweeps_ended(), read without the mutex
   std::atomic<std::uint64_t> refused_{0};       // secured: not from a coordinator identity
+  // Parsed specs, those the core keeps (WorkerCore::kKeptSpecs); a running job holds its own.
   std::map<std::string, std::shared_ptr<const spec::SweepSpec>> specs_;
   std::unique_ptr<AssignmentListener> assignment_listener_;
   std::unique_ptr<MatchListener> match_listener_;

@@ -1,5 +1,7 @@
 #include "worker/worker_core.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 // The worker's bookkeeping without DDS or threads: credits, copies, ended sweeps, hand-back on
@@ -55,6 +57,31 @@ TEST(WorkerCoreTest, ASpecIsNamedOnceReadAndAnAssignmentWithoutAKnownSpecIsHande
   EXPECT_EQ(core.Admit(later, kCoordinator), Admission::kQueued);
   core.EndSweep("t", 1.0);
   EXPECT_EQ(core.NextRequest(Info()).specs, std::vector<std::string>{"s"}) << "an ended sweep is not named";
+}
+
+// A worker that serves for months reads thousands of specs: it keeps the kKeptSpecs used most
+// recently, never one of a job it holds, and the one it forgets is no longer named (so that
+// sweep's next assignment brings its spec again).
+TEST(WorkerCoreTest, SpecsAreKeptUpToABoundLeastRecentlyUsedFirstOutButNeverOneInUse) {
+  WorkerCore core("w1", 1, 0.0);
+  const std::size_t n = WorkerCore::kKeptSpecs;
+  for (std::size_t i = 0; i < n; ++i) EXPECT_FALSE(core.NoteSpec("s" + std::to_string(i)));
+  ASSERT_EQ(core.Admit(Job("s0", 0), kCoordinator), Admission::kQueued);  // s0 has a job here
+  EXPECT_FALSE(core.NoteSpec("s1")) << "used again: nothing forgotten";
+  EXPECT_EQ(core.NoteSpec("new-1"), "s2") << "s0 is in use and s1 was just used";
+  EXPECT_FALSE(core.HasSpec("s2"));
+  EXPECT_TRUE(core.HasSpec("s0"));
+  EXPECT_TRUE(core.HasSpec("s1"));
+  const protocol::WorkRequest r = core.NextRequest(Info());
+  EXPECT_EQ(r.specs.size(), n);
+  EXPECT_EQ(r.specs.front(), "new-1");
+  EXPECT_EQ(std::count(r.specs.begin(), r.specs.end(), "s2"), 0) << "a forgotten spec is not named";
+  ASSERT_TRUE(core.StartNext());  // s0's job now runs: still in use
+  EXPECT_EQ(core.NoteSpec("new-2"), "s3");
+  EXPECT_TRUE(core.HasSpec("s0"));
+  protocol::Assignment bare = Job("s2", 5);
+  bare.spec_text.clear();
+  EXPECT_EQ(core.Admit(bare, kCoordinator), Admission::kReleased) << "comes again with its spec";
 }
 
 TEST(WorkerCoreTest, ACopyIsIgnoredButTheSameJobFromAnotherCoordinatorIsNot) {
