@@ -5,6 +5,7 @@
 #include <pthread.h>
 #include <nlohmann/json.hpp>
 
+#include "core/design/design_spec.h"
 #include "core/protocol/control_bodies.h"
 #include "core/spec/spec_error.h"
 #include "core/spec/sweep_spec.h"
@@ -214,6 +215,7 @@ void Coordinator::HandleControl(const ControlEvent& event, double now) {
         break;
       }
       case protocol::ControlCommand::kStatus: AnswerStatus(c, reply); break;
+      case protocol::ControlCommand::kRecordDesign: AnswerRecordDesign(c, reply); break;
       case protocol::ControlCommand::kQuery:
         // Streams from its own read-only connection so a large query never stalls scheduling.
         // A repeat runs it again; the client keeps each chunk once.
@@ -265,6 +267,18 @@ std::optional<std::string> Coordinator::SubmitQuotaRefusal(const protocol::Contr
     return std::nullopt;  // the scheduler's own parse refuses it, with the same message as always
   }
   return QuotaRefusal(q, owner.subject, points, StatusOnLoop().sweeps);
+}
+
+void Coordinator::AnswerRecordDesign(const protocol::ControlRequest& c, protocol::ControlReply& reply) {
+  try {
+    const design::DesignSpec spec = design::ParseDesignSpec(c.argument, c.sweep_id.empty() ? "design" : c.sweep_id);
+    const std::string id = design::DesignId(spec.base.text);
+    store_.RecordDesign({id, spec.base.name, spec.base.text, 0});  // again: ignored (the same id)
+    reply.body = protocol::Json(protocol::DesignReply{id}).dump();
+  } catch (const spec::SpecError& e) {
+    reply.ok = false;
+    reply.error = e.what();
+  }
 }
 
 void Coordinator::AnswerStatus(const protocol::ControlRequest& c, protocol::ControlReply& reply) {

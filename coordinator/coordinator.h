@@ -74,6 +74,9 @@ class Coordinator {
   std::optional<std::string> SubmitQuotaRefusal(const protocol::ControlRequest& request, const Requester& owner,
                                                 const std::string& request_key);
   void AnswerStatus(const protocol::ControlRequest& request, protocol::ControlReply& reply);
+  // A design run against this coordinator (`hopsweep design SPEC --remote`), recorded so that
+  // `design ID` and the dashboard know it; a spec that is not a valid design writes nothing.
+  void AnswerRecordDesign(const protocol::ControlRequest& request, protocol::ControlReply& reply);
   void RunQuery(protocol::ControlRequest request);
   void PublishProgress(double now);
   CoordinatorStatus StatusOnLoop() const;

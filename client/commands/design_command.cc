@@ -1,5 +1,7 @@
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <ostream>
 #include <thread>
@@ -108,29 +110,32 @@ int RunDesignOnFleet(const RunCommand& c, std::ostream& out) {
   return Print(spec, run, c.json, out);
 }
 
-// A submit to the domain's coordinator; when none answers (it may be restarting), asked again of
-// whichever coordinator answers next, unless the sweep reached the database meanwhile.
-class RemoteSubmitter {
+// Control requests to the domain's coordinator. When none answers in time (it may be
+// restarting), a request is asked again of whichever coordinator answers next, up to kAttempts,
+// unless `carried_out` (asked before each retry) finds that it was carried out and only its reply
+// was lost: then there is no answer. Throws CommandError when a coordinator refuses it, or none
+// answers.
+class RemoteControl {
  public:
-  RemoteSubmitter(const DdsOptions& dds, std::string db) : dds_(dds), db_(std::move(db)) {}
+  explicit RemoteControl(const DdsOptions& dds) : dds_(dds) {}
 
-  std::string operator()(const std::string& text) {
+  std::optional<ControlAnswer> Ask(protocol::ControlCommand command, const std::string& name, const std::string& text,
+                                   const std::function<bool()>& carried_out) {
     for (int attempt = 0;; ++attempt) {
       try {
         if (!client_) {
           client_ = std::make_unique<ControlClient>(dds::DdsConfig{dds_.profile, dds_.domain, "hopsweep_participant", dds_.identity},
                                                     std::chrono::milliseconds(static_cast<int>(dds_.timeout_s * 1000)));
         }
-        const ControlAnswer answer = client_->Request(protocol::ControlCommand::kSubmit, "design evaluation", text);
+        ControlAnswer answer = client_->Request(command, name, text);
         if (!answer.ok) throw CommandError(answer.error);
-        return protocol::ParseBody<protocol::SubmitReply>(answer.bodies.at(0)).sweep_id;
+        return answer;
       } catch (const CommandError&) {
         throw;  // the coordinator refused it
       } catch (const std::runtime_error& e) {  // no coordinator answered in time
         if (attempt >= kAttempts) throw CommandError(std::string("design --remote: ") + e.what());
         client_.reset();  // bound to a coordinator that no longer answers
-        store::ResultsStore store(db_, store::ResultsStore::Access::kRead);
-        if (auto row = store.SweepWithSpec(text)) return row->id;  // the lost reply's sweep
+        if (carried_out()) return std::nullopt;
       }
     }
   }
@@ -138,22 +143,64 @@ class RemoteSubmitter {
  private:
   static constexpr int kAttempts = 5;  // of --timeout each: a restart takes a second or two
   DdsOptions dds_;
-  std::string db_;
   std::unique_ptr<ControlClient> client_;
 };
+
+// An evaluation sweep submitted to the domain's coordinator: its id, read from the database when
+// the reply was what was lost.
+class RemoteSubmitter {
+ public:
+  RemoteSubmitter(RemoteControl& control, std::string db) : control_(control), db_(std::move(db)) {}
+
+  std::string operator()(const std::string& text) {
+    std::string stored_id;
+    const auto stored = [&] {
+      store::ResultsStore store(db_, store::ResultsStore::Access::kRead);
+      if (auto row = store.SweepWithSpec(text)) stored_id = row->id;
+      return !stored_id.empty();
+    };
+    const std::optional<ControlAnswer> answer = control_.Ask(protocol::ControlCommand::kSubmit, "design evaluation", text, stored);
+    return answer ? protocol::ParseBody<protocol::SubmitReply>(answer->bodies.at(0)).sweep_id : stored_id;
+  }
+
+ private:
+  RemoteControl& control_;
+  std::string db_;
+};
+
+// The design recorded in the coordinator's database (which this process may only read), so that
+// `design ID --db FILE` and the dashboard know it. Its id either way. A coordinator that cannot
+// record it (one older than record-design) is said on stderr, and the design runs unrecorded.
+std::string RecordRemoteDesign(RemoteControl& control, const design::DesignSpec& spec, const DesignCommand& c) {
+  const std::string id = design::DesignId(spec.base.text);
+  const auto recorded = [&] {
+    store::ResultsStore store(c.db, store::ResultsStore::Access::kRead);
+    return store.Design(id).has_value();
+  };
+  try {
+    control.Ask(protocol::ControlCommand::kRecordDesign, c.target, spec.base.text, recorded);
+  } catch (const CommandError& e) {
+    std::fprintf(stderr, "hopsweep design: %s is not recorded in the coordinator's database (%s): `design %s --db %s` will not know it\n",
+                 id.c_str(), e.what(), id.c_str(), c.db.c_str());
+  }
+  return id;
+}
 
 int RunDesignRemote(const DesignCommand& c, std::ostream& out) {
   const design::DesignSpec spec = design::LoadDesignFile(c.target);
   if (!std::filesystem::exists(c.db)) {
     throw CommandError("--db " + c.db + ": no such database (with --remote, the coordinator's, read directly)");
   }
-  RemoteSubmitter submitter(c.dds, c.db);
+  RemoteControl control(c.dds);
+  const std::string id = RecordRemoteDesign(control, spec, c);
+  RemoteSubmitter submitter(control, c.db);
   design::FleetEvaluator fleet(spec, c.db, {std::ref(submitter), {}});
   const design::DesignRun run = design::SearchDesign(spec, std::ref(fleet));
   std::fprintf(stderr, "hopsweep design: %llu evaluation sweep(s) computed, %llu reused, %llu resumed\n",
                static_cast<unsigned long long>(fleet.counts().submitted),
                static_cast<unsigned long long>(fleet.counts().reused),
                static_cast<unsigned long long>(fleet.counts().resumed));
+  out << (c.json ? "" : "design id " + id + " (hopsweep design " + id + " --db " + c.db + ")\n");
   return Print(spec, run, c.json, out);
 }
 #endif

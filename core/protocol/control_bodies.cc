@@ -54,6 +54,7 @@ const auto kSubmitFields = std::tuple{Field{"jobs", &SubmitReply::jobs}, Field{"
                                       Field{"total", &SubmitReply::total}};
 const auto kRetryFields = std::tuple{Field{"retried_jobs", &RetryReply::retried_jobs},
                                      Field{"sweep_id", &RetryReply::sweep_id}};
+const auto kDesignFields = std::tuple{Field{"design_id", &DesignReply::design_id}};
 const auto kIgnoredFields = std::tuple{
     Field{"wrong_version", &IgnoredMessages::wrong_version}, Field{"malformed", &IgnoredMessages::malformed},
     Field{"stale", &IgnoredMessages::stale}, Field{"not_holder", &IgnoredMessages::not_holder},
@@ -136,6 +137,8 @@ void to_json(Json& j, const SubmitReply& r) { WriteAll(j, r, kSubmitFields); }
 void from_json(const Json& j, SubmitReply& r) { ReadAll(j, r, kSubmitFields); }
 void to_json(Json& j, const RetryReply& r) { WriteAll(j, r, kRetryFields); }
 void from_json(const Json& j, RetryReply& r) { ReadAll(j, r, kRetryFields); }
+void to_json(Json& j, const DesignReply& r) { WriteAll(j, r, kDesignFields); }
+void from_json(const Json& j, DesignReply& r) { ReadAll(j, r, kDesignFields); }
 void to_json(Json& j, const IgnoredMessages& m) { WriteAll(j, m, kIgnoredFields); }
 void from_json(const Json& j, IgnoredMessages& m) { ReadAll(j, m, kIgnoredFields); }
 void to_json(Json& j, const RefusedMessages& m) { WriteAll(j, m, kRefusedFields); }

@@ -37,6 +37,13 @@ struct RetryReply {
   bool operator==(const RetryReply&) const = default;
 };
 
+// record-design: the design's id in the coordinator's database (`hopsweep design ID --db FILE`).
+struct DesignReply {
+  std::string design_id;
+
+  bool operator==(const DesignReply&) const = default;
+};
+
 // status: results refused or dropped since the coordinator started, by cause.
 struct IgnoredMessages {
   std::uint64_t wrong_version = 0, malformed = 0, stale = 0, not_holder = 0, wrong_model = 0;
@@ -126,6 +133,8 @@ void to_json(Json& j, const SubmitReply& r);
 void from_json(const Json& j, SubmitReply& r);
 void to_json(Json& j, const RetryReply& r);
 void from_json(const Json& j, RetryReply& r);
+void to_json(Json& j, const DesignReply& r);
+void from_json(const Json& j, DesignReply& r);
 void to_json(Json& j, const IgnoredMessages& m);
 void from_json(const Json& j, IgnoredMessages& m);
 void to_json(Json& j, const RefusedMessages& m);

@@ -18,13 +18,14 @@ constexpr EnumNames<SweepState, 5> kSweepStates = {{
     {SweepState::kIncomplete, "incomplete"},
 }};
 
-constexpr EnumNames<ControlCommand, 6> kCommands = {{
+constexpr EnumNames<ControlCommand, 7> kCommands = {{
     {ControlCommand::kSubmit, "submit"},
     {ControlCommand::kCancel, "cancel"},
     {ControlCommand::kList, "list"},
     {ControlCommand::kStatus, "status"},
     {ControlCommand::kQuery, "query"},
     {ControlCommand::kRetry, "retry"},
+    {ControlCommand::kRecordDesign, "record-design"},
 }};
 
 constexpr EnumNames<Role, 5> kRoles = {{

@@ -44,6 +44,7 @@ enum class ControlCommand : std::uint8_t {
   kStatus = 3,  // sweep_id empty: every sweep in memory
   kQuery = 4,   // argument: the --where filter
   kRetry = 5,   // runs the sweep's quarantined jobs again
+  kRecordDesign = 6,  // argument: a design spec's TOML, recorded in the database's designs
 };
 
 std::string_view Name(ControlCommand command);

@@ -40,6 +40,12 @@ TEST(ControlBodiesTest, RetryRoundTrips) {
   EXPECT_EQ(Json(r).dump(), R"({"retried_jobs":3,"sweep_id":"s-1"})");
 }
 
+TEST(ControlBodiesTest, DesignRoundTrips) {
+  const DesignReply r{"design-0123456789abcdef"};
+  EXPECT_EQ(RoundTrip(r), r);
+  EXPECT_EQ(Json(r).dump(), R"({"design_id":"design-0123456789abcdef"})");
+}
+
 TEST(ControlBodiesTest, ProgressRoundTripsExceptItsWorkersAliveWhichStatusSendsOnce) {
   const Progress p = SomeProgress();  // its workers_alive 0: not part of a status entry
   EXPECT_EQ(RoundTrip(p), p);

@@ -28,11 +28,13 @@ TEST(SweepStateTest, NamesRoundTripAndAreTheStoredOnes) {
 
 TEST(ControlCommandTest, NamesRoundTrip) {
   for (ControlCommand c : {ControlCommand::kSubmit, ControlCommand::kCancel, ControlCommand::kList,
-                           ControlCommand::kStatus, ControlCommand::kQuery, ControlCommand::kRetry}) {
+                           ControlCommand::kStatus, ControlCommand::kQuery, ControlCommand::kRetry,
+                           ControlCommand::kRecordDesign}) {
     EXPECT_EQ(ParseControlCommand(Name(c)), c);
   }
   EXPECT_EQ(Name(ControlCommand::kSubmit), "submit");
   EXPECT_EQ(Name(ControlCommand::kRetry), "retry");
+  EXPECT_EQ(Name(ControlCommand::kRecordDesign), "record-design");
   EXPECT_FALSE(ParseControlCommand("frobnicate").has_value());
 }
 
