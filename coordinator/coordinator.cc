@@ -271,7 +271,8 @@ std::optional<std::string> Coordinator::SubmitQuotaRefusal(const protocol::Contr
 
 void Coordinator::AnswerRecordDesign(const protocol::ControlRequest& c, protocol::ControlReply& reply) {
   try {
-    const design::DesignSpec spec = design::ParseDesignSpec(c.argument, c.sweep_id.empty() ? "design" : c.sweep_id);
+    const design::DesignSpec spec =
+        design::ParseDesignSpec(c.argument, c.sweep_id.empty() ? "design" : c.sweep_id, options_.scheduler.limits);
     const std::string id = design::DesignId(spec.base.text);
     store_.RecordDesign({id, spec.base.name, spec.base.text, 0});  // again: ignored (the same id)
     reply.body = protocol::Json(protocol::DesignReply{id}).dump();

@@ -126,24 +126,36 @@ void WorkerCore::ReopenSweep(const std::string& sweep_id) {
   std::erase(ended_order_, sweep_id);
 }
 
-std::optional<std::string> WorkerCore::NoteSpec(const std::string& sweep_id) {
+std::vector<std::string> WorkerCore::NoteSpec(const std::string& sweep_id) {
+  std::vector<std::string> forgotten;
   if (!specs_.insert(sweep_id).second) {
     std::erase(spec_order_, sweep_id);  // used again: the most recent
     spec_order_.push_back(sweep_id);
-    return std::nullopt;
-  }
-  spec_order_.push_back(sweep_id);
-  if (spec_order_.size() <= kKeptSpecs) return std::nullopt;
-  // The newest is never the one forgotten; one whose job is queued here would come back without
-  // its spec, and a running one holds its own reference, but both are skipped all the same.
-  for (auto it = spec_order_.begin(); it + 1 != spec_order_.end(); ++it) {
-    if (HasJobOf(*it)) continue;
-    std::string forgotten = std::move(*it);
-    spec_order_.erase(it);
-    specs_.erase(forgotten);
     return forgotten;
   }
-  return std::nullopt;  // every kept spec has a job here: over the bound until one ends
+  spec_order_.push_back(sweep_id);
+  while (spec_order_.size() > kKeptSpecs) {
+    std::optional<std::string> one = ForgetOneSpec();
+    if (!one) break;  // every kept spec has a job here: over the bound until one ends
+    forgotten.push_back(std::move(*one));
+  }
+  return forgotten;
+}
+
+std::optional<std::string> WorkerCore::ForgetOneSpec() {
+  // An ended sweep's first, then the least recently used. The newest is never the one forgotten;
+  // one whose job is queued here would come back without its spec, and a running one holds its
+  // own reference, but both are skipped all the same.
+  for (const bool ended_only : {true, false}) {
+    for (auto it = spec_order_.begin(); it + 1 != spec_order_.end(); ++it) {
+      if (HasJobOf(*it) || (ended_only && !HasEnded(*it))) continue;
+      std::string forgotten = std::move(*it);
+      spec_order_.erase(it);
+      specs_.erase(forgotten);
+      return forgotten;
+    }
+  }
+  return std::nullopt;
 }
 
 bool WorkerCore::HasJobOf(const std::string& sweep_id) const {

@@ -77,10 +77,10 @@ class WorkerCore {
   // The sweep's spec has been read (and is kept), or used again: its later assignments may come
   // without it, and the requests say so, the latest first. An assignment without a spec this
   // worker has is handed back. At most kKeptSpecs are kept, for a worker that serves for months
-  // sees thousands of sweeps: beyond, the least recently used one with no job queued or running
-  // here is forgotten and returned, so the node lets its parsed spec go (that sweep's next
-  // assignment comes with its spec again).
-  std::optional<std::string> NoteSpec(const std::string& sweep_id);
+  // sees thousands of sweeps: beyond, those of ended sweeps and then the least recently used,
+  // never one with a job queued or running here, are forgotten and returned, so the node lets
+  // their parsed specs go (such a sweep's next assignment comes with its spec again).
+  std::vector<std::string> NoteSpec(const std::string& sweep_id);
   static constexpr std::size_t kKeptSpecs = protocol::kMaxNamedSpecs;
   bool HasSpec(const std::string& sweep_id) const { return specs_.count(sweep_id) > 0; }
   // Counts the sweeps ended and running jobs dropped so far: a running job need only look itself
@@ -114,6 +114,7 @@ class WorkerCore {
   void Remember(AssignmentKey key);
   void MarkIdleIfSo(double now);
   bool HasJobOf(const std::string& sweep_id) const;
+  std::optional<std::string> ForgetOneSpec();
 
   std::string id_;
   int threads_;

@@ -287,7 +287,7 @@ std::shared_ptr<const spec::SweepSpec> WorkerNode::SpecFor(const protocol::Assig
   }
   auto spec = std::make_shared<const spec::SweepSpec>(spec::ParseSpec(a.spec_text, a.sweep_id, {}));
   specs_[a.sweep_id] = spec;
-  if (const std::optional<std::string> forgotten = core_.NoteSpec(a.sweep_id)) specs_.erase(*forgotten);
+  for (const std::string& forgotten : core_.NoteSpec(a.sweep_id)) specs_.erase(forgotten);
   return spec;
 }
 

@@ -110,11 +110,16 @@ int RunDesignOnFleet(const RunCommand& c, std::ostream& out) {
   return Print(spec, run, c.json, out);
 }
 
+// A coordinator's refusal of a request (as against no coordinator answering).
+struct Refused : CommandError {
+  using CommandError::CommandError;
+};
+
 // Control requests to the domain's coordinator. When none answers in time (it may be
 // restarting), a request is asked again of whichever coordinator answers next, up to kAttempts,
 // unless `carried_out` (asked before each retry) finds that it was carried out and only its reply
-// was lost: then there is no answer. Throws CommandError when a coordinator refuses it, or none
-// answers.
+// was lost: then there is no answer. Throws Refused when a coordinator refuses it, CommandError
+// when none answers.
 class RemoteControl {
  public:
   explicit RemoteControl(const DdsOptions& dds) : dds_(dds) {}
@@ -128,7 +133,7 @@ class RemoteControl {
                                                     std::chrono::milliseconds(static_cast<int>(dds_.timeout_s * 1000)));
         }
         ControlAnswer answer = client_->Request(command, name, text);
-        if (!answer.ok) throw CommandError(answer.error);
+        if (!answer.ok) throw Refused(answer.error);
         return answer;
       } catch (const CommandError&) {
         throw;  // the coordinator refused it
@@ -169,8 +174,9 @@ class RemoteSubmitter {
 };
 
 // The design recorded in the coordinator's database (which this process may only read), so that
-// `design ID --db FILE` and the dashboard know it. Its id either way. A coordinator that cannot
-// record it (one older than record-design) is said on stderr, and the design runs unrecorded.
+// `design ID --db FILE` and the dashboard know it. Its id either way. A coordinator that refuses
+// to record it (one older than record-design) is said on stderr, and the design runs unrecorded;
+// none answering ends the command, as it would at the first submit.
 std::string RecordRemoteDesign(RemoteControl& control, const design::DesignSpec& spec, const DesignCommand& c) {
   const std::string id = design::DesignId(spec.base.text);
   const auto recorded = [&] {
@@ -179,7 +185,7 @@ std::string RecordRemoteDesign(RemoteControl& control, const design::DesignSpec&
   };
   try {
     control.Ask(protocol::ControlCommand::kRecordDesign, c.target, spec.base.text, recorded);
-  } catch (const CommandError& e) {
+  } catch (const Refused& e) {
     std::fprintf(stderr, "hopsweep design: %s is not recorded in the coordinator's database (%s): `design %s --db %s` will not know it\n",
                  id.c_str(), e.what(), id.c_str(), c.db.c_str());
   }

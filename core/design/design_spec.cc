@@ -234,8 +234,7 @@ spec::Point DesignPoint(const DesignSpec& spec, std::uint64_t cell, const std::v
   return p;
 }
 
-DesignSpec ParseDesignSpec(const std::string& text, const std::string& source) {
-  spec::SpecLimits limits;
+DesignSpec ParseDesignSpec(const std::string& text, const std::string& source, spec::SpecLimits limits) {
   limits.design_section = true;
   DesignSpec d;
   d.base = spec::ParseSpec(text, source, limits);

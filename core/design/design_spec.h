@@ -71,7 +71,8 @@ std::string_view Name(Objective objective);
 std::optional<Objective> ParseObjective(std::string_view name);
 
 // Parses and validates; throws spec::SpecError naming file, line, key, value and reason.
-DesignSpec ParseDesignSpec(const std::string& text, const std::string& source);
+// `limits` (design_section is set here): a coordinator's own, when it checks a design it records.
+DesignSpec ParseDesignSpec(const std::string& text, const std::string& source, spec::SpecLimits limits = {});
 DesignSpec LoadDesignFile(const std::string& path);
 
 // Whether the TOML text has a [design] table (false on a syntax error: the sweep parser says why).

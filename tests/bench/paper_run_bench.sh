@@ -6,8 +6,10 @@
 # quartiles as well as the median.
 #   bash tests/bench/paper_run_bench.sh LABEL=BUILD_DIR[:PROFILE] ...    (ROUNDS=15 by default)
 # PROFILE: the DDS profile of that configuration (default: the build's own, read from the source
-# tree it was built from). Needs root (unshare).
+# tree it was built from, whatever HOPSWEEP_DDS_PROFILE says). Needs root (unshare). A run that
+# fails stops the bench with its output.
 set -euo pipefail
+export LC_ALL=C  # `time` prints seconds with a point, as sort and awk read them
 [ $# -ge 1 ] || { echo "usage: $0 LABEL=BUILD_DIR[:PROFILE] ..." >&2; exit 2; }
 src=$(cd "$(dirname "$0")/../.." && pwd)
 rounds=${ROUNDS:-15}
@@ -16,6 +18,7 @@ trap 'rm -rf "$work"' EXIT
 
 labels=() builds=() profiles=()
 for arg in "$@"; do
+  [[ $arg == *=* ]] || { echo "$0: '$arg' is not LABEL=BUILD_DIR[:PROFILE]" >&2; exit 2; }
   label=${arg%%=*} rest=${arg#*=}
   build=${rest%%:*} profile=""
   [ "$rest" = "$build" ] || profile=${rest#*:}
@@ -24,11 +27,12 @@ done
 
 for ((r = 0; r < rounds; ++r)); do
   for i in "${!labels[@]}"; do
-    rm -f "$work/paper.db"
-    unshare -n env ${profiles[$i]:+HOPSWEEP_DDS_PROFILE="${profiles[$i]}"} \
-      bash -c 'ip link set lo up && HOPSWEEP_DOMAIN=45 exec "$@"' run \
-      bash -c 'TIMEFORMAT=%R; { time "$0" run "$1" --workers 2 --db "$2" >/dev/null 2>&1; } 2>&1' \
-      "${builds[$i]}/client/hopsweep" "$src/examples/paper.toml" "$work/paper.db" >>"$work/run_$i"
+    rm -f "$work"/paper.db*
+    if [ -n "${profiles[$i]}" ]; then profile_env=(HOPSWEEP_DDS_PROFILE="${profiles[$i]}"); else profile_env=(-u HOPSWEEP_DDS_PROFILE); fi
+    unshare -n env "${profile_env[@]}" bash -c 'ip link set lo up && HOPSWEEP_DOMAIN=45 exec "$@"' run \
+      bash -c 'TIMEFORMAT=%R; { time "$0" run "$1" --workers 2 --db "$2" >"$3" 2>&1; } 2>&1' \
+      "${builds[$i]}/client/hopsweep" "$src/examples/paper.toml" "$work/paper.db" "$work/out" >>"$work/run_$i" ||
+      { echo "$0: a run of ${labels[$i]} failed:" >&2; tail -n 5 "$work/out" >&2; exit 1; }
   done
 done
 

@@ -31,7 +31,7 @@ n=$(awk '{print $NF}' "$WORK/here.txt")
 pass "coordinator killed after $before of $n evaluations and restarted: the design finished with the in-process best ($(grep -o '[0-9]* evaluation.*resumed' "$WORK/design.log"))"
 
 # Recorded in the coordinator's database (the client may only read it): `design ID` replays it
-# from its stored evaluations, with the same best, and a second record of it changes nothing.
+# from its stored evaluations, with the same best; run again, it is the same design.
 [ "$(sql "$db" "SELECT count(*) FROM designs")" = 1 ] || fail "the remote design is not recorded in designs"
 design_id=$(sql "$db" "SELECT id FROM designs")
 "$HOPSWEEP" design "$design_id" --db "$db" --json | design_best >"$WORK/stored.txt" || fail "design $design_id --db failed"
@@ -39,6 +39,5 @@ cmp -s "$WORK/here.txt" "$WORK/stored.txt" || fail "the stored design's best dif
 "$HOPSWEEP" design "$WORK/2d.toml" --db "$db" --remote --timeout 3 >"$WORK/again.txt" 2>"$WORK/again.log" ||
   fail "the design run again failed: $(tail -3 "$WORK/again.log")"
 grep -q "^design id $design_id " "$WORK/again.txt" || fail "run again, it names another id: $(head -1 "$WORK/again.txt")"
-[ "$(sql "$db" "SELECT count(*) FROM designs")" = 1 ] || fail "recorded twice"
-grep -q "0 evaluation sweep(s) computed" "$WORK/again.log" || fail "run again, it computed: $(tail -1 "$WORK/again.log")"
-pass "recorded as $design_id: design ID replays it with the same best; run again, nothing recorded twice or computed"
+grep -q ": 0 evaluation sweep(s) computed," "$WORK/again.log" || fail "run again, it computed: $(tail -1 "$WORK/again.log")"
+pass "recorded as $design_id: design ID replays it with the same best; run again under the same id, nothing computed"

@@ -60,15 +60,16 @@ TEST(WorkerCoreTest, ASpecIsNamedOnceReadAndAnAssignmentWithoutAKnownSpecIsHande
 }
 
 // A worker that serves for months reads thousands of specs: it keeps the kKeptSpecs used most
-// recently, never one of a job it holds, and the one it forgets is no longer named (so that
-// sweep's next assignment brings its spec again).
+// recently, ended sweeps' going first, never one of a job it holds, and the one it forgets is
+// no longer named (so that sweep's next assignment brings its spec again).
 TEST(WorkerCoreTest, SpecsAreKeptUpToABoundLeastRecentlyUsedFirstOutButNeverOneInUse) {
+  using Names = std::vector<std::string>;
   WorkerCore core("w1", 1, 0.0);
   const std::size_t n = WorkerCore::kKeptSpecs;
-  for (std::size_t i = 0; i < n; ++i) EXPECT_FALSE(core.NoteSpec("s" + std::to_string(i)));
+  for (std::size_t i = 0; i < n; ++i) EXPECT_TRUE(core.NoteSpec("s" + std::to_string(i)).empty());
   ASSERT_EQ(core.Admit(Job("s0", 0), kCoordinator), Admission::kQueued);  // s0 has a job here
-  EXPECT_FALSE(core.NoteSpec("s1")) << "used again: nothing forgotten";
-  EXPECT_EQ(core.NoteSpec("new-1"), "s2") << "s0 is in use and s1 was just used";
+  EXPECT_TRUE(core.NoteSpec("s1").empty()) << "used again: nothing forgotten";
+  EXPECT_EQ(core.NoteSpec("new-1"), Names{"s2"}) << "s0 is in use and s1 was just used";
   EXPECT_FALSE(core.HasSpec("s2"));
   EXPECT_TRUE(core.HasSpec("s0"));
   EXPECT_TRUE(core.HasSpec("s1"));
@@ -77,11 +78,32 @@ TEST(WorkerCoreTest, SpecsAreKeptUpToABoundLeastRecentlyUsedFirstOutButNeverOneI
   EXPECT_EQ(r.specs.front(), "new-1");
   EXPECT_EQ(std::count(r.specs.begin(), r.specs.end(), "s2"), 0) << "a forgotten spec is not named";
   ASSERT_TRUE(core.StartNext());  // s0's job now runs: still in use
-  EXPECT_EQ(core.NoteSpec("new-2"), "s3");
+  EXPECT_EQ(core.NoteSpec("new-2"), Names{"s3"});
   EXPECT_TRUE(core.HasSpec("s0"));
+  core.EndSweep("s40", 1.0);
+  EXPECT_EQ(core.NoteSpec("new-3"), Names{"s40"}) << "an ended sweep's spec goes first";
   protocol::Assignment bare = Job("s2", 5);
   bare.spec_text.clear();
   EXPECT_EQ(core.Admit(bare, kCoordinator), Admission::kReleased) << "comes again with its spec";
+}
+
+// Over the bound while every kept spec has a job here, the worker comes back to it as soon as
+// those jobs end, not one spec per new sweep.
+TEST(WorkerCoreTest, SpecsBeyondTheBoundAreForgottenOnceTheirJobsEnd) {
+  WorkerCore core("w1", 300, 0.0);  // room for a job of every kept sweep and more
+  const std::size_t n = WorkerCore::kKeptSpecs;
+  for (std::size_t i = 0; i < n + 3; ++i) {
+    const std::string s = "s" + std::to_string(i);
+    ASSERT_EQ(core.Admit(Job(s, 0), kCoordinator), Admission::kQueued);
+    EXPECT_TRUE(core.NoteSpec(s).empty()) << "every kept spec has a job: none can go";
+  }
+  for (std::size_t i = 0; i < n + 3; ++i) {
+    const std::optional<HeldJob> job = core.StartNext();
+    ASSERT_TRUE(job);
+    core.Finish(*job, 1.0);
+  }
+  EXPECT_EQ(core.NoteSpec("next").size(), 4u) << "back to the bound at once";
+  EXPECT_EQ(core.NextRequest(Info()).specs.size(), std::min(n, protocol::kMaxNamedSpecs));
 }
 
 TEST(WorkerCoreTest, ACopyIsIgnoredButTheSameJobFromAnotherCoordinatorIsNot) {
