@@ -44,10 +44,6 @@ RoleTopics TopicsOf(protocol::Role role) {
   return {};
 }
 
-// Every submessage and payload is encrypted (discovery, liveliness and each topic's metadata and
-// data), but not whole RTPS messages: Fast DDS 2.9.1 aborts on an assertion in its RTPS-message
-// encoding (`encode_rtps_message: receiving_list.size() > 0`), seen in a coordinator after a
-// participant with another CA's permissions was refused, and after a restart (docs/security.md).
 std::string GovernanceXml() {
   return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -59,7 +55,7 @@ std::string GovernanceXml() {
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>
