@@ -32,8 +32,11 @@ stop_cluster() {
 
 # fast-discovery-server serves DDS domain 0 only; this network namespace is private.
 export HOPSWEEP_DOMAIN=0
-spec="$HOPSWEEP_SOURCE_DIR/examples/paper-table1.toml"
-total=732
+# Sized by work (a few seconds on two workers), so both workers join before it ends however fast
+# they compute: a small sweep can be done by the first worker discovered.
+spec="$WORK/spec.toml"
+write_big_spec "$spec"
+total=$BIG_TOTAL
 
 # The same profile with Fast DDS's builtin transports (shared memory and UDPv4) instead of UDPv4 only.
 bash "$HOPSWEEP_SOURCE_DIR/deploy/dds/render-discovery-profile.sh" 127.0.0.1 11811 |

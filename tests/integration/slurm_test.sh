@@ -99,6 +99,9 @@ grep -q 'stopped on a signal after finishing its jobs' "$WORK/task-${job}_$victi
   fail "task $victim's worker did not drain on SIGTERM: $(tail -n 3 "$WORK/task-${job}_$victim.log")"
 # Drained means its jobs in hand were finished and stored, not dropped: its points grew after
 # the scancel (it held jobs then: it was computing mid-sweep), and no job had to be re-issued.
+# Its last batches reach the database within the coordinator's commit interval (0.25 s), which
+# can end after the task is gone.
+for _ in $(seq 50); do [ "$(task_points "$victim")" -gt "$before" ] && break; sleep 0.2; done
 after=$(task_points "$victim")
 [ "$after" -gt "$before" ] ||
   fail "task $victim's worker stored nothing after the scancel ($before points before, $after after)"
