@@ -24,10 +24,13 @@ PIDS+=($!)
 ip netns exec "$C" "$HOPSWEEP_WORKER" --threads 1 --id worker-c --dds-profile "$WORK/host3.xml" >"$WORK/worker-c.log" 2>&1 &
 PIDS+=($!)
 
-id=$(ip netns exec "$A" "$HOPSWEEP" submit "$HOPSWEEP_SOURCE_DIR/examples/paper-table1.toml" \
+# Sized by work (write_big_spec: a few seconds for two workers), so both take part however fast
+# they compute.
+write_big_spec "$WORK/spec.toml"
+id=$(ip netns exec "$A" "$HOPSWEEP" submit "$WORK/spec.toml" \
        --dds-profile "$WORK/host1.xml" --timeout 30) || { for f in "$WORK"/*.log; do echo "== $f"; tail -n 5 "$f"; done; fail "submit over the discovery server failed"; }
 wait_until 120 is_done "$db" "$id"
-check_exactly_once "$db" "$id" 732
+check_exactly_once "$db" "$id" "$BIG_TOTAL"
 hosts=$(sql "$db" "SELECT group_concat(DISTINCT worker_id) FROM (SELECT w.worker_id FROM blocks b JOIN provenance w ON w.id = b.provenance ORDER BY w.worker_id)")
 [ "$hosts" = "worker-b,worker-c" ] || fail "results came from '$hosts', expected both remote workers"
 pass "sweep completed across three hosts; results from $hosts"

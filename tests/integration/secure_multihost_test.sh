@@ -22,10 +22,11 @@ issue "$ca" worker worker-b
 issue "$ca" worker worker-c
 issue "$ca" client alice
 canary="canary-$(od -An -N8 -tx1 /dev/urandom | tr -d ' \n')"
-# 8,080 SLIP points: about a second of work for each of two workers, so both take part.
-sed -e "s/^name = .*/name = \"$canary\"/" -e 's/^m = .*/m = { linspace = [8.0, 12.0, 2] }/' \
-  "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
-total=8080
+# The big sweep (write_big_spec), sized by work: a few seconds for two workers, so both take part
+# however fast they compute.
+write_big_spec "$WORK/big.toml"
+sed -e "s/^name = .*/name = \"$canary\"/" "$WORK/big.toml" >"$WORK/spec.toml"
+total=$BIG_TOTAL
 grep -q "^name = \"$canary\"" "$WORK/spec.toml" || fail "the spec has no canary name"
 host_canary="host-$(od -An -N6 -tx1 /dev/urandom | tr -d ' \n')"
 client_ids='client-[0-9a-f]{32}'  # control_client.cc: "client-" and 32 hex digits
