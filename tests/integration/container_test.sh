@@ -74,11 +74,14 @@ base=$(bash "$HOPSWEEP_SOURCE_DIR/deploy/container/build-local.sh" "$BUILD" "$im
 size=$(pm image inspect --format '{{.Size}}' "$image")
 pass "image $image built on $base in $((SECONDS - started)) s, $((size / 1000000)) MB"
 
-# A 323,200-point SLIP sweep: well over ten seconds of work on two cores, so that the faults
-# below land mid-sweep (each is checked to have done so), with room for the newcomers' first
-# results before they are held (two newcomers with nothing else to wait for once finished a
-# 101,000-point sweep before both had been seen storing).
-sed 's/^m = .*/m = { linspace = [8.0, 12.0, 80] }/' "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+# A 323,200-point SLIP sweep at rtol 1e-11, sized by work (a faster core keeps shortening a sweep
+# sized by points): well over ten seconds on two cores, so that the faults below land mid-sweep
+# (each is checked to have done so), with room for the newcomers' first results before they are
+# held (two newcomers with nothing else to wait for once finished a 101,000-point sweep before
+# both had been seen storing).
+sed -e 's/^m = .*/m = { linspace = [8.0, 12.0, 80] }/' -e 's/^rtol = 1e-9$/rtol = 1e-11/' \
+  "$HOPSWEEP_SOURCE_DIR/tests/integration/fault-sweep.toml" >"$WORK/spec.toml"
+grep -q "^rtol = 1e-11$" "$WORK/spec.toml" || fail "fault-sweep.toml no longer has the rtol this test tightens"
 total=323200
 chmod 644 "$WORK/spec.toml"
 chmod 755 "$WORK"  # the containers' uid 10001 reads the profiles and the spec mounted from here
