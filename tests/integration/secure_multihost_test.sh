@@ -64,7 +64,15 @@ sweep() {
   wait_until 30 both_workers
   id=$(ip netns exec "$A" "${client[@]}" "$HOPSWEEP" submit "$WORK/spec.toml" --dds-profile "$WORK/host1.xml" \
          --timeout 30) || fail "$mode submit failed"
+  # A client that lives for the sweep (the submit and status clients end within milliseconds of
+  # their reply, often before host B's participants have discovered them): its participant and
+  # its reply reader, whose filter names its client id, are announced to host B's workers too.
+  ip netns exec "$A" "${client[@]}" "$HOPSWEEP" watch "$id" --dds-profile "$WORK/host1.xml" --timeout 30 \
+    >"$WORK/watch-$mode.log" 2>&1 &
+  local watcher=$!
+  PIDS+=("$watcher")
   wait_until 90 is_done "$db" "$id"
+  wait "$watcher" || fail "$mode: hopsweep watch failed: $(tail -n 3 "$WORK/watch-$mode.log")"
   check_exactly_once "$db" "$id" "$total"
   local hosts
   hosts=$(sql "$db" "SELECT group_concat(DISTINCT worker_id) FROM (SELECT w.worker_id FROM blocks b
@@ -80,7 +88,7 @@ sweep() {
 sweep secured
 pass "secured sweep $SWEEP_ID completed across three hosts, every point once, from worker-b and worker-c"
 packets=$(tcpdump -r "$WORK/secured.pcap" -n 2>/dev/null | wc -l)
-# A sweep of 8,080 points is hundreds of packets on B's link (discovery, handshakes,
+# The sweep is hundreds of packets on B's link (discovery, handshakes,
 # assignments, results, progress); far fewer would mean the capture missed the sweep.
 [ "$packets" -ge 100 ] || fail "only $packets packets captured on host B's link during the secured sweep"
 found=$(grep -a -c "$canary" "$WORK/secured.pcap" || true)
